@@ -1,0 +1,27 @@
+//! # arm_dyn
+//!
+//! The plant, the geometry, the reactive controllers and the simulator of pyfuzzy.
+//!
+//! Frames and signs (SPEC.md section 1): the arm moves in a vertical plane, base at the
+//! origin, x right, y up, gravity along -y. Joint angles are measured from the downward
+//! vertical, positive counter-clockwise. Units are SI (m, rad, s, kg, N m).
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod state;
+
+pub mod arm;
+pub mod dynamics;
+pub mod integrator;
+pub mod kinematics;
+pub mod rk4;
+pub mod semi_implicit_euler;
+
+pub mod link_capsules;
+pub mod motion;
+pub mod obstacle;
+pub mod proximity;
+
+pub use error::ArmError;
+pub use state::{ArmState, Mat2, Point, Vec2};

@@ -1,0 +1,7 @@
+//! PyO3 bindings (in progress).
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _native(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+    Ok(())
+}
