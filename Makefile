@@ -1,0 +1,52 @@
+# pyfuzzy: everything a fresh machine needs is installed by these targets.
+#   make demo   - create .venv, build + install the release wheel, reproduce the paper into ./out/
+#   make test   - fmt, clippy, cargo test, no_std build, wheel into .venv, pytest
+#   make bench  - criterion benches of the Rust crates + the Python bench script
+
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.deps-stamp
+export PYO3_PYTHON := $(abspath $(PY))
+WHEEL_DIR := target/wheels
+
+.PHONY: all demo test bench rust-test lint nostd wheel pytest clean
+
+all: test
+
+$(STAMP): requirements-dev.txt
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --disable-pip-version-check -r requirements-dev.txt
+	touch $(STAMP)
+
+lint: $(STAMP)
+	cargo fmt --all --check
+	cargo clippy --workspace --all-targets -- -D warnings
+
+rust-test:
+	cargo test
+
+nostd:
+	cargo build -p fuzzy_core --no-default-features
+
+wheel: $(STAMP)
+	rm -rf $(WHEEL_DIR)
+	$(VENV)/bin/maturin build --release --quiet -i $(PY) -o $(WHEEL_DIR)
+	$(PY) -m pip install -q --disable-pip-version-check --force-reinstall --no-deps $(WHEEL_DIR)/pyfuzzy-*.whl
+
+# pytest exits 5 when it collected no test: that is a failure here, like any non-zero status.
+pytest: wheel
+	cd tests && ../$(PY) -m pytest -q -p no:cacheprovider .
+
+test: lint rust-test nostd pytest
+
+demo: wheel
+	$(PY) -m pyfuzzy reproduce --out out
+
+bench: wheel
+	cargo bench -p fuzzy_core -p arm_dyn
+	$(PY) benchmarks/bench_python.py
+
+clean:
+	rm -rf $(VENV) target out

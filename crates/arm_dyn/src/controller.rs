@@ -1,0 +1,69 @@
+//! The controller interface shared by the fuzzy reactive controller and the baselines.
+//!
+//! A controller is fixed configuration (`&self`): every tick it is handed the joint
+//! state, the goal and what the sensors saw *at this instant* (the nearest obstacle to
+//! each link with closest points, see [`crate::proximity`]), and returns joint torques.
+//! It never sees obstacle motion. `torque` must not allocate (checked by a counting
+//! allocator in the firmware-loop example and tests).
+
+use crate::proximity::Proximity;
+use crate::state::{ArmState, Point, Vec2};
+
+/// What a controller is given each control tick.
+#[derive(Clone, Copy, Debug)]
+pub struct ControlInput<'a> {
+    /// Time (s). Controllers of this crate are time-invariant; it is passed for logging
+    /// and for user controllers that schedule gains.
+    pub t: f64,
+    /// Joint state (rad, rad/s).
+    pub state: ArmState,
+    /// Goal configuration q_d (rad).
+    pub goal: Vec2,
+    /// Link segments at `state.q`: `[(base, elbow), (elbow, tip)]` (m, base frame).
+    pub segments: [(Point, Point); 2],
+    /// Nearest obstacle to each link at time `t`, as sensed.
+    pub proximity: &'a Proximity,
+}
+
+/// What a controller saw and used, for logging (one value per joint where it applies).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Observation {
+    /// The error input the controller used (rad). For the fuzzy controller this is
+    /// e_f = q - q_d (SPEC.md section 1 erratum); the baselines report e = q_d - q (eq. 12).
+    pub e: Vec2,
+    /// The distance input per joint (m): for the fuzzy controller the signed clipped
+    /// distance of SPEC.md section 3; for the others the unsigned clearance used.
+    /// `f64::INFINITY` when nothing is sensed for that joint.
+    pub d: [f64; 2],
+    /// The artificial potential j_art(q) where the controller has one (harmonic, Khatib).
+    pub potential: Option<f64>,
+}
+
+impl Observation {
+    /// An observation with the given error, nothing sensed and no potential.
+    pub fn unsensed(e: Vec2) -> Self {
+        Self {
+            e,
+            d: [f64::INFINITY; 2],
+            potential: None,
+        }
+    }
+}
+
+/// A controller's answer for one tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlOutput {
+    /// Joint torques (N m), before any limit or filter of the simulator.
+    pub tau: Vec2,
+    /// What the controller saw.
+    pub observation: Observation,
+}
+
+/// A reactive joint-torque controller: `T = f(state, goal, sensing)`.
+pub trait Controller {
+    /// Joint torques for this tick. Must not allocate and must not panic on finite input.
+    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput;
+
+    /// A short name for logs and tables, e.g. `"fuzzy"`.
+    fn name(&self) -> &'static str;
+}
