@@ -1,1 +1,258 @@
-//! (in progress)
+//! Obstacles: a rigid convex shape (disk, oriented box, convex polygon) whose reference
+//! point follows a [`Motion`].
+//!
+//! Frames (SPEC.md section 1): base frame, x right, y up, metres; angles in rad, CCW
+//! positive from +x. A shape is described in the obstacle's local frame, whose origin is
+//! the obstacle's reference point (its "center") and whose axes are the base axes rotated
+//! by the shape's angle (`Box::angle`; 0 for disks and polygons). Obstacles translate
+//! only: the angle does not change with time.
+//!
+//! A local point `v` is at `position_at(t) + R(angle) v` in the base frame, with
+//! `R(a) = [[cos a, -sin a], [sin a, cos a]]`.
+//!
+//! Construction validates every parameter (naming it in the [`ArmError`]) and
+//! precomputes the collision data used by [`crate::link_capsules`] (including the parry
+//! shape), so per-tick queries neither allocate nor rebuild anything. Construction may
+//! allocate (the polygon's vertex list).
+
+use crate::error::{finite, positive, ArmError};
+use crate::link_capsules::Collider;
+use crate::motion::Motion;
+use crate::state::{Point, Vec2};
+
+/// The geometry of an obstacle, in its local frame (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// A disk centred on the reference point.
+    Disk {
+        /// Radius (m), > 0.
+        radius: f64,
+    },
+    /// A rectangle centred on the reference point, with half side lengths
+    /// `half_extents` along its own axes, rotated by `angle` (rad, CCW) from the base
+    /// axes (axis aligned when `angle == 0`).
+    Box {
+        /// Half side lengths (m) along the box's local x and y axes, both > 0.
+        half_extents: Vec2,
+        /// Orientation (rad, CCW from +x), finite.
+        angle: f64,
+    },
+    /// A convex polygon: vertices (m) relative to the reference point, counter-clockwise,
+    /// strictly convex (no three consecutive collinear vertices), at least 3. The
+    /// reference point need not be inside.
+    Polygon {
+        /// The vertices, counter-clockwise.
+        vertices: Vec<Point>,
+    },
+}
+
+impl Shape {
+    /// Checks the invariants documented on each variant. Errors name the parameter:
+    /// `"radius"` (`NotPositive`/`NonFinite`), `"half_extents"` (`NotPositive`/
+    /// `NonFinite`), `"angle"` (`NonFinite`), `"vertices"` (`TooFew` below 3,
+    /// `NonFinite`, `NotConvex` with the index of the first vertex where the boundary
+    /// fails to turn strictly left, or where the total turning exceeds one full turn).
+    pub fn validate(&self) -> Result<(), ArmError> {
+        match self {
+            Shape::Disk { radius } => positive("radius", *radius).map(|_| ()),
+            Shape::Box {
+                half_extents,
+                angle,
+            } => {
+                for &h in half_extents.iter() {
+                    positive("half_extents", h)?;
+                }
+                finite("angle", *angle).map(|_| ())
+            }
+            Shape::Polygon { vertices } => validate_convex_ccw(vertices),
+        }
+    }
+
+    /// Orientation of the local frame (rad): the box's angle, 0 for disks and polygons.
+    pub fn angle(&self) -> f64 {
+        match self {
+            Shape::Box { angle, .. } => *angle,
+            Shape::Disk { .. } | Shape::Polygon { .. } => 0.0,
+        }
+    }
+
+    /// Radius (m) of the smallest disk about the reference point containing the shape:
+    /// `radius`, `|half_extents|`, or the largest vertex norm.
+    pub fn bounding_radius(&self) -> f64 {
+        match self {
+            Shape::Disk { radius } => *radius,
+            Shape::Box { half_extents, .. } => half_extents.norm(),
+            Shape::Polygon { vertices } => {
+                vertices.iter().map(|v| v.coords.norm()).fold(0.0, f64::max)
+            }
+        }
+    }
+}
+
+/// `vertices` is a strictly convex, counter-clockwise, simple polygon with >= 3
+/// finite vertices.
+///
+/// Every turn `cross(v[i] - v[i-1], v[i+1] - v[i])` must be > 0 (so no repeated or
+/// collinear vertices and no clockwise turn), and the exterior angles must add up to
+/// exactly one turn (2 pi; a pentagram turns left everywhere but twice around).
+fn validate_convex_ccw(vertices: &[Point]) -> Result<(), ArmError> {
+    let n = vertices.len();
+    if n < 3 {
+        return Err(ArmError::TooFew {
+            name: "vertices",
+            got: n,
+            min: 3,
+        });
+    }
+    for v in vertices {
+        for &c in v.coords.iter() {
+            finite("vertices", c)?;
+        }
+    }
+    let edge = |i: usize| vertices[(i + 1) % n] - vertices[i % n];
+    let mut turning = 0.0;
+    for i in 0..n {
+        let (e0, e1) = (edge(i), edge(i + 1));
+        let cross = e0.perp(&e1);
+        let index = (i + 1) % n;
+        if cross <= 0.0 {
+            return Err(ArmError::NotConvex {
+                name: "vertices",
+                index,
+            });
+        }
+        turning += cross.atan2(e0.dot(&e1));
+        // One full turn is 2 pi; allow rounding, reject a second turn (>= 4 pi in exact
+        // arithmetic for a star, since each turn is in (0, pi)).
+        if turning > 3.0 * std::f64::consts::PI {
+            return Err(ArmError::NotConvex {
+                name: "vertices",
+                index,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// An obstacle: a validated [`Shape`] whose reference point starts at `center` and
+/// moves by a [`Motion`], with its collision data precomputed.
+///
+/// Fields are private so that the precomputed data can never disagree with the shape;
+/// read them with [`Obstacle::shape`], [`Obstacle::center`], [`Obstacle::motion`].
+#[derive(Clone, Debug)]
+pub struct Obstacle {
+    shape: Shape,
+    center: Point,
+    motion: Motion,
+    collider: Collider,
+}
+
+impl PartialEq for Obstacle {
+    /// Equal shape, initial center and motion (the collision data follows from them).
+    fn eq(&self, other: &Self) -> bool {
+        self.shape == other.shape && self.center == other.center && self.motion == other.motion
+    }
+}
+
+impl Obstacle {
+    /// A static obstacle of any shape with its reference point at `center` (m).
+    /// Errors: `NonFinite` naming `"center"`, or the shape's error
+    /// (see [`Shape::validate`]).
+    pub fn new(center: Point, shape: Shape) -> Result<Self, ArmError> {
+        for &c in center.coords.iter() {
+            finite("center", c)?;
+        }
+        shape.validate()?;
+        let collider = Collider::new(&shape)?;
+        Ok(Self {
+            shape,
+            center,
+            motion: Motion::Static,
+            collider,
+        })
+    }
+
+    /// A static disk of `radius` (m, > 0) centred at `center` (m).
+    pub fn disk(center: Point, radius: f64) -> Result<Self, ArmError> {
+        Self::new(center, Shape::Disk { radius })
+    }
+
+    /// A static box centred at `center` (m) with half side lengths `half_extents`
+    /// (m, > 0) along its own axes, rotated by `angle` (rad, CCW; 0 = axis aligned).
+    pub fn boxed(center: Point, half_extents: Vec2, angle: f64) -> Result<Self, ArmError> {
+        Self::new(
+            center,
+            Shape::Box {
+                half_extents,
+                angle,
+            },
+        )
+    }
+
+    /// A static convex polygon: `vertices` (m, counter-clockwise, strictly convex, >= 3)
+    /// relative to the reference point `center` (m).
+    pub fn polygon(center: Point, vertices: impl Into<Vec<Point>>) -> Result<Self, ArmError> {
+        Self::new(
+            center,
+            Shape::Polygon {
+                vertices: vertices.into(),
+            },
+        )
+    }
+
+    /// The same obstacle moving by `motion` (validated, see [`Motion::validate`]).
+    pub fn with_motion(mut self, motion: Motion) -> Result<Self, ArmError> {
+        motion.validate()?;
+        self.motion = motion;
+        Ok(self)
+    }
+
+    /// The shape, in the local frame.
+    pub fn shape(&self) -> &Shape {
+        &self.shape
+    }
+
+    /// The reference point's initial position (m): where a `Static` or
+    /// `ConstantVelocity` obstacle is at t = 0.
+    pub fn center(&self) -> Point {
+        self.center
+    }
+
+    /// The motion of the reference point.
+    pub fn motion(&self) -> &Motion {
+        &self.motion
+    }
+
+    /// Radius (m) of the smallest disk about the reference point containing the shape
+    /// (precomputed, see [`Shape::bounding_radius`]).
+    #[inline]
+    pub fn bounding_radius(&self) -> f64 {
+        self.collider.bounding_radius()
+    }
+
+    /// Position (m, base frame) of the reference point at time `t` (s).
+    #[inline]
+    pub fn position_at(&self, t: f64) -> Point {
+        self.motion.position_at(self.center, t)
+    }
+
+    /// Pose at time `t` (s): the reference point's position (m, base frame) and the
+    /// orientation of the local frame (rad, CCW; constant, see [`Shape::angle`]).
+    #[inline]
+    pub fn pose_at(&self, t: f64) -> (Point, f64) {
+        (self.position_at(t), self.shape.angle())
+    }
+
+    /// Velocity (m/s, base frame) of the reference point, hence of every point of the
+    /// obstacle (it does not rotate), at time `t` (s).
+    #[inline]
+    pub fn velocity_at(&self, t: f64) -> Vec2 {
+        self.motion.velocity_at(t)
+    }
+
+    /// The precomputed collision data.
+    #[inline]
+    pub(crate) fn collider(&self) -> &Collider {
+        &self.collider
+    }
+}
