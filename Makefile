@@ -2,6 +2,7 @@
 #   make demo   - create .venv, build + install the release wheel, reproduce the paper into ./out/
 #   make test   - fmt, clippy, cargo test, no_std build, wheel into .venv, pytest
 #   make bench  - criterion benches of the Rust crates + the Python bench script
+#   make bench-peers - pyfuzzy against ferrifuzz, pyfuzzylite, simpful, scikit-fuzzy, numpy, Pinocchio
 
 SHELL := /bin/bash
 PYTHON ?= python3
@@ -11,7 +12,7 @@ STAMP := $(VENV)/.deps-stamp
 export PYO3_PYTHON := $(abspath $(PY))
 WHEEL_DIR := target/wheels
 
-.PHONY: all demo test bench rust-test lint nostd wheel pytest clean
+.PHONY: all demo test bench bench-peers rust-test lint nostd wheel pytest clean
 
 all: test
 
@@ -47,6 +48,10 @@ demo: wheel
 bench: wheel
 	cargo bench -p fuzzy_core -p arm_dyn
 	$(PY) benchmarks/bench_python.py
+
+# Peers (ferrifuzz, pyfuzzylite, simpful, scikit-fuzzy, Pinocchio) go into their own venv.
+bench-peers: wheel
+	bash benchmarks/peers/run.sh
 
 clean:
 	rm -rf $(VENV) target out
