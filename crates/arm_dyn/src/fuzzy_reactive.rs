@@ -1,0 +1,311 @@
+//! The paper's fuzzy reactive controller, eq. (17) with Table 2 (section IV), as fixed by
+//! SPEC.md sections 1 and 3.
+//!
+//! # Public API
+//!
+//! ```text
+//! pub struct FuzzyGains { pub e_range: [f64; 2], pub torque_gain: [f64; 2],  // E rad, K N m
+//!                         pub d_mid: [f64; 2], pub d_far: [f64; 2],          // Dm, Df m
+//!                         pub approach: [f64; 2],                            // d_a m
+//!                         pub kd: [f64; 2], pub kp_attract: [f64; 2] }       // N m s, N m/rad
+//! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub fn validate(&self) -> Result<(), ArmError> }
+//! impl Default for FuzzyGains                                     // = paper_defaults()
+//! pub struct FuzzyReactive                                        // Copy, ~1 KiB
+//! impl FuzzyReactive {
+//!     pub fn new(arm: TwoLinkArm, gains: FuzzyGains) -> Result<Self, ArmError>;
+//!     pub fn paper() -> Self;                                     // paper arm, defaults
+//!     pub fn arm(&self) -> &TwoLinkArm;
+//!     pub fn gains(&self) -> &FuzzyGains;
+//!     pub fn rule_bases(&self) -> &[PaperFis<f64>; 2];            // one per joint
+//!     pub fn distance_inputs(&self, segments: &[(Point, Point); 2],
+//!                            proximity: &Proximity) -> [Option<f64>; 2];  // eq. (11), m
+//!     pub fn fuzzy_torque(&self, e_f: Vec2, d: [Option<f64>; 2]) -> Vec2; // K .* t, N m
+//! }
+//! impl Controller for FuzzyReactive                               // name() = "fuzzy"
+//! ```
+//!
+//! # Law
+//!
+//! ```text
+//! T = G(q) + tau_fuzzy - K_D qdot + K_pa (q_d - q)                      (17)   N m
+//! tau_fuzzy_i = K_i * t_i(e_f_i, d_i)             e_f = q - q_d (erratum, below), rad
+//! d_i = side_i * max(d_o,i - d_a,i, 0)            (11), m, side -1 left / +1 right
+//! ```
+//!
+//! * `t_i` is joint `i`'s zero-order Takagi-Sugeno rule base, Table 2 exactly as printed
+//!   (`fuzzy_core::paper_rule_base(E_i, Dm_i, Df_i)`): e sets BN SN Z SP BP peaking at
+//!   `-E, -E/2, 0, E/2, E`; d sets FL L CL | CR R FR with CL/CR at zero clearance, L/R at
+//!   `-/+Dm`, FL/FR from `-/+Df` outwards; product t-norm, weighted average (20). The sign
+//!   bit of `d` picks the side, also at zero (`-0.0` = left = CL column, `+0.0` = right = CR).
+//!   Output: a dimensionless consequent in `[-0.5, 0.5]`, scaled by `K_i` (N m per unit).
+//! * Joint 1 sees the nearer of the two links' nearest obstacles, joint 2 link 2's, the
+//!   side judged from the joint's axis ([`crate::proximity::joint_distances`]); the clipped
+//!   signed distance is [`crate::proximity::signed_clipped_distance`] with `d_a,i`.
+//! * A joint that senses nothing (no obstacle, or all beyond the simulator's sensing
+//!   range) gets the mean of the FL and FR columns (`eval_unsensed`): no side favoured.
+//! * `K_D qdot` is the paper's damping (section V: `K_D = diag(8, 15)` N m s).
+//! * `K_pa (q_d - q)`: an optional small attractive P term (SPEC.md section 6, default 0:
+//!   the paper has none). `(1, 10)` N m/rad frees the arm from the "obstacle under the
+//!   base" local minimum; larger values deadlock it.
+//!
+//! # Erratum (SPEC.md section 1)
+//!
+//! The paper defines `e = q_d - q` (eq. 12), but with that input Table 2's far-field
+//! columns FL/FR output a torque of the sign of `-e`, pushing every joint *away* from its
+//! goal. The table agrees with its own obstacle columns (CL -> move right, CR -> move
+//! left) only when fed `e_f = q - q_d`, which is what this controller does (and what it
+//! reports as [`Observation::e`]). The table is antisymmetric, `t(-e, -d) = -t(e, d)`, so
+//! the alternative fix (flip the output and the side) gives identical motion.
+//!
+//! # Known limits (SPEC.md section 6)
+//!
+//! Not the gradient of a potential (no Lyapunov proof, `Observation::potential` is
+//! `None`); a joint parks short of an obstacle on its goal side; local minima; torque
+//! steps of up to about 12 N m per tick when the nearest obstacle changes side (filter or
+//! rate-limit in the simulator); fast head-on obstacles still hit the arm.
+//!
+//! # Cost, failure behaviour
+//!
+//! One [`crate::proximity::joint_distances`] (two cross products), two fuzzy evaluations
+//! (at most 4 of the 30 rules fire each), one `G` (two `sin_cos`): tens of ns, no
+//! allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
+//! propagates through `G` and the damping and P products; `fuzzy_core` itself returns
+//! its finite fallback 0 for a NaN input), which the simulator reports as divergence.
+
+use fuzzy_core::{paper_rule_base, FuzzyError, PaperFis};
+
+use crate::arm::{TwoLinkArm, PAPER_KD};
+use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
+use crate::error::{non_negative, positive, ArmError};
+use crate::proximity::{joint_distances, signed_clipped_distance, Proximity};
+use crate::state::{ArmState, Point, Vec2};
+
+/// Configuration of [`FuzzyReactive`], one entry per joint (module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FuzzyGains {
+    /// `E` (rad): the error at which BN/BP saturate (peaks at `-E, -E/2, 0, E/2, E`).
+    /// Finite, > 0.
+    pub e_range: [f64; 2],
+    /// `K` (N m per unit consequent): scales the rule-base output (in `[-0.5, 0.5]`).
+    /// Finite, >= 0.
+    pub torque_gain: [f64; 2],
+    /// `Dm` (m): peaks of L and R at `-Dm`, `+Dm`. Finite, > 0.
+    pub d_mid: [f64; 2],
+    /// `Df` (m): FL and FR are 1 beyond `-Df`, `+Df`. Finite, `> d_mid`.
+    pub d_far: [f64; 2],
+    /// `d_a` (m): minimum approach distance of eq. (11), subtracted from the clearance.
+    /// Finite, >= 0.
+    pub approach: [f64; 2],
+    /// `K_D` (N m s): damping. Finite, >= 0.
+    pub kd: [f64; 2],
+    /// `K_pa` (N m/rad): optional attractive P term (SPEC.md section 6). Finite, >= 0;
+    /// 0 (the paper's law) by default.
+    pub kp_attract: [f64; 2],
+}
+
+impl FuzzyGains {
+    /// The prototype's per-joint values (SPEC.md section 3): `E = (1.5, 3.0)` rad,
+    /// `K = (15, 70)` N m, `Dm = (0.05, 0.20)` m, `Df = (0.15, 0.35)` m, `d_a = 0.15` m,
+    /// `K_D = (8, 15)` N m s (the paper's), `K_pa = 0`.
+    ///
+    /// Joint 2 reacts from farther away than joint 1 (with equal ranges the arm stalls
+    /// far from the goal), and its large `E2` keeps the folding error in the small-error
+    /// rows so that joint 2 unfolds again. Near the goal the law is linear with stiffness
+    /// `K_i 0.1 / (E_i / 2) = (2.0, 4.67)` N m/rad; with `K_D1 = 8` on an inertia near
+    /// 11 kg m^2, joint 1 settles in about 10 s.
+    pub const fn paper_defaults() -> Self {
+        Self {
+            e_range: [1.5, 3.0],
+            torque_gain: [15.0, 70.0],
+            d_mid: [0.05, 0.20],
+            d_far: [0.15, 0.35],
+            approach: [0.15, 0.15],
+            kd: PAPER_KD,
+            kp_attract: [0.0, 0.0],
+        }
+    }
+
+    /// Checks every entry (field docs). Errors name it, e.g. `"e_range[1]"`,
+    /// `"d_far[0]"` (`OutOfRange`, expected `"> d_mid"`).
+    pub fn validate(&self) -> Result<(), ArmError> {
+        const E: [&str; 2] = ["e_range[0]", "e_range[1]"];
+        const K: [&str; 2] = ["torque_gain[0]", "torque_gain[1]"];
+        const DM: [&str; 2] = ["d_mid[0]", "d_mid[1]"];
+        const DF: [&str; 2] = ["d_far[0]", "d_far[1]"];
+        const DA: [&str; 2] = ["approach[0]", "approach[1]"];
+        const KD: [&str; 2] = ["kd[0]", "kd[1]"];
+        const KP: [&str; 2] = ["kp_attract[0]", "kp_attract[1]"];
+        for i in 0..2 {
+            positive(E[i], self.e_range[i])?;
+            non_negative(K[i], self.torque_gain[i])?;
+            positive(DM[i], self.d_mid[i])?;
+            positive(DF[i], self.d_far[i])?;
+            if self.d_far[i] <= self.d_mid[i] {
+                return Err(ArmError::OutOfRange {
+                    name: DF[i],
+                    value: self.d_far[i],
+                    expected: "> d_mid",
+                });
+            }
+            non_negative(DA[i], self.approach[i])?;
+            non_negative(KD[i], self.kd[i])?;
+            non_negative(KP[i], self.kp_attract[i])?;
+        }
+        Ok(())
+    }
+}
+
+impl Default for FuzzyGains {
+    fn default() -> Self {
+        Self::paper_defaults()
+    }
+}
+
+/// Maps a [`FuzzyError`] of joint `i`'s rule base onto the [`FuzzyGains`] field it names
+/// (`E`/`2/E` -> `e_range`, `Dm`/`1/Dm` -> `d_mid`, `Df`/`1/(Df - Dm)` -> `d_far`).
+fn rule_base_error(gains: &FuzzyGains, i: usize, err: FuzzyError) -> ArmError {
+    const E: [&str; 2] = ["e_range[0]", "e_range[1]"];
+    const DM: [&str; 2] = ["d_mid[0]", "d_mid[1]"];
+    const DF: [&str; 2] = ["d_far[0]", "d_far[1]"];
+    let param = match err {
+        FuzzyError::NonFinite { param, .. }
+        | FuzzyError::NotPositive { param, .. }
+        | FuzzyError::Unordered { param, .. }
+        | FuzzyError::ZeroWidth { param, .. } => param,
+        _ => "E",
+    };
+    if param.contains("Df") {
+        ArmError::OutOfRange {
+            name: DF[i],
+            value: gains.d_far[i],
+            expected: "> d_mid, with 1/(d_far - d_mid) finite",
+        }
+    } else if param.contains("Dm") {
+        ArmError::OutOfRange {
+            name: DM[i],
+            value: gains.d_mid[i],
+            expected: "> 0, with 1/d_mid finite",
+        }
+    } else {
+        ArmError::OutOfRange {
+            name: E[i],
+            value: gains.e_range[i],
+            expected: "> 0, with 2/e_range finite",
+        }
+    }
+}
+
+/// The fuzzy reactive controller, eq. (17) (module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FuzzyReactive {
+    arm: TwoLinkArm,
+    gains: FuzzyGains,
+    fis: [PaperFis<f64>; 2],
+}
+
+impl FuzzyReactive {
+    /// A controller for `arm` (its `G` is compensated) with validated `gains`, building
+    /// one Table 2 rule base per joint from `(E_i, Dm_i, Df_i)`.
+    ///
+    /// Errors: [`FuzzyGains::validate`]'s; then a rule base that `fuzzy_core` still
+    /// rejects (a width so small that its inverse overflows, e.g.
+    /// `d_far - d_mid = 1e-320`) as `OutOfRange` naming the field the
+    /// [`FuzzyError`] points at (`"e_range[i]"`, `"d_mid[i]"` or `"d_far[i]"`).
+    pub fn new(arm: TwoLinkArm, gains: FuzzyGains) -> Result<Self, ArmError> {
+        gains.validate()?;
+        let build = |i: usize| {
+            paper_rule_base::<f64>(gains.e_range[i], gains.d_mid[i], gains.d_far[i])
+                .map_err(|err| rule_base_error(&gains, i, err))
+        };
+        let fis = [build(0)?, build(1)?];
+        Ok(Self { arm, gains, fis })
+    }
+
+    /// The paper's arm with [`FuzzyGains::paper_defaults`].
+    pub fn paper() -> Self {
+        Self::new(TwoLinkArm::paper(), FuzzyGains::paper_defaults())
+            .expect("the paper defaults are valid")
+    }
+
+    /// The arm model whose gravity torque is compensated.
+    pub fn arm(&self) -> &TwoLinkArm {
+        &self.arm
+    }
+
+    /// The gains.
+    pub fn gains(&self) -> &FuzzyGains {
+        &self.gains
+    }
+
+    /// The two rule bases, `[joint 1, joint 2]`.
+    pub fn rule_bases(&self) -> &[PaperFis<f64>; 2] {
+        &self.fis
+    }
+
+    /// The distance input `d_i` (m) of each joint, eq. (11) with the clearance clipped at
+    /// zero: `side * max(d_o - d_a,i, 0)`, `-0.0` / `+0.0` within `d_a` on the left /
+    /// right; `None` for a joint that senses nothing. `segments` and `proximity` as in
+    /// [`ControlInput`].
+    #[inline]
+    pub fn distance_inputs(
+        &self,
+        segments: &[(Point, Point); 2],
+        proximity: &Proximity,
+    ) -> [Option<f64>; 2] {
+        let jd = joint_distances(segments, proximity);
+        [
+            jd[0]
+                .as_ref()
+                .map(|j| signed_clipped_distance(j, self.gains.approach[0])),
+            jd[1]
+                .as_ref()
+                .map(|j| signed_clipped_distance(j, self.gains.approach[1])),
+        ]
+    }
+
+    /// `tau_fuzzy` (N m): `K_i * t_i(e_f_i, d_i)`, or `K_i * t_i,unsensed(e_f_i)` (mean of
+    /// the FL and FR columns) for `d_i = None`. `e_f = q - q_d` (rad, the erratum of the
+    /// module docs), `d` from [`FuzzyReactive::distance_inputs`] (m).
+    #[inline]
+    pub fn fuzzy_torque(&self, e_f: Vec2, d: [Option<f64>; 2]) -> Vec2 {
+        let t = |i: usize| {
+            let fis = &self.fis[i];
+            let out = match d[i] {
+                Some(d) => fis.eval(e_f[i], d),
+                None => fis.eval_unsensed(e_f[i]),
+            };
+            self.gains.torque_gain[i] * out
+        };
+        Vec2::new(t(0), t(1))
+    }
+}
+
+impl Controller for FuzzyReactive {
+    /// Eq. (17): `T = G(q) + K .* t(q - q_d, d) - K_D qdot + K_pa (q_d - q)` (N m).
+    #[inline]
+    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+        let ArmState { q, qdot } = input.state;
+        // ERRATUM (SPEC.md section 1): Table 2 is fed e_f = q - q_d, not eq. (12)'s
+        // e = q_d - q; with the paper's sign its far-field columns push away from the goal.
+        let e_f = q - input.goal;
+        let d = self.distance_inputs(&input.segments, input.proximity);
+        let tau_fuzzy = self.fuzzy_torque(e_f, d);
+        let [kd1, kd2] = self.gains.kd;
+        let [kp1, kp2] = self.gains.kp_attract;
+        let tau = self.arm.gravity(q)
+            + tau_fuzzy
+            + Vec2::new(-kd1 * qdot.x - kp1 * e_f.x, -kd2 * qdot.y - kp2 * e_f.y);
+        ControlOutput {
+            tau,
+            observation: Observation {
+                e: e_f,
+                d: [d[0].unwrap_or(f64::INFINITY), d[1].unwrap_or(f64::INFINITY)],
+                potential: None,
+            },
+        }
+    }
+
+    fn name(&self) -> &'static str {
+        "fuzzy"
+    }
+}
