@@ -1,1 +1,282 @@
-//! (in progress)
+//! What the controllers sense: the nearest obstacle to each link, the per-joint
+//! distance and side (SPEC.md sections 1 and 3), and the signed clipped distance of
+//! eq. (11).
+//!
+//! Frames: base frame, x right, y up, metres. Links are given as segments
+//! `[(base, elbow), (elbow, tip)]` (link 1, link 2) plus one capsule radius, so this
+//! module needs nothing from the arm model.
+//!
+//! # Side convention
+//!
+//! A positive (counter-clockwise) torque at joint `i` turns the links it drives about
+//! the joint axis `J_i`; a point `p` of those links moves along `rot90(p - J_i)`, with
+//! `rot90(x, y) = (-y, x)`. The obstacle is on the *left* when that motion approaches
+//! it: `rot90(p - J_i) . (o - p) = cross(p - J_i, o - p) > 0`, with `o` the closest point
+//! of the obstacle, and then `side = -1` (eq. 11's `d < 0`); when the cross is `< 0` it
+//! is on the *right* (`side = +1`).
+//!
+//! The implementation evaluates `cross(p - J_i, n)` with `n` the [`Separation::normal`]:
+//! whenever the link's axis is outside the obstacle `n = (o - p)/|o - p|`, so the sign is
+//! exactly SPEC's; when the axis is inside the obstacle (`o - p` meaningless) `n` is the
+//! direction of the minimum translation. Degenerate cases, deterministic:
+//! * `p == J_i` (the closest point is the joint itself, e.g. an obstacle behind the
+//!   elbow for joint 2): `p - J_i` is replaced by the link's direction `b - a`, the
+//!   limit of `p - J_i` as `p` approaches the joint along the link;
+//! * the cross product is exactly 0 (the obstacle lies straight along the ray from the
+//!   joint through `p`, where joint motion neither approaches nor recedes): right,
+//!   `side = +1`. Measure-zero, and it does not flip under mirroring.
+
+use crate::link_capsules::{
+    capsule_obstacle_at, cross, is_cheapest, point_obstacle, signed_distance_lower_bound,
+    LinkCapsule, Separation,
+};
+use crate::obstacle::Obstacle;
+use crate::state::{Point, Vec2};
+
+/// The nearest obstacle to one link.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkProximity {
+    /// Index of the obstacle in the slice given to [`sense`].
+    pub obstacle: usize,
+    /// Its separation from the link's capsule.
+    pub separation: Separation,
+}
+
+/// The nearest sensed obstacle to each link at one time: `links[0]` for link 1
+/// (base-elbow), `links[1]` for link 2 (elbow-tip); `None` when no obstacle is within
+/// the sensing range.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Proximity {
+    /// Per link.
+    pub links: [Option<LinkProximity>; 2],
+}
+
+/// Running minimum of the signed distance among sensed obstacles.
+#[derive(Clone, Copy)]
+struct Nearest {
+    best: Option<LinkProximity>,
+    signed: f64,
+}
+
+impl Nearest {
+    const NONE: Self = Self {
+        best: None,
+        signed: f64::INFINITY,
+    };
+
+    /// True when an obstacle whose signed distance is at least `lower_bound` cannot
+    /// replace the current best or be sensed (so its exact separation is not needed).
+    #[inline(always)]
+    fn rules_out(&self, lower_bound: f64, sensing_range: f64) -> bool {
+        lower_bound > sensing_range || (self.best.is_some() && lower_bound > self.signed)
+    }
+
+    /// Keeps `separation` when sensed and strictly nearer (ties keep the lower index).
+    #[inline(always)]
+    fn offer(&mut self, obstacle: usize, separation: Separation, sensing_range: f64) {
+        let s = separation.signed_distance();
+        if separation.distance <= sensing_range && (self.best.is_none() || s < self.signed) {
+            self.best = Some(LinkProximity {
+                obstacle,
+                separation,
+            });
+            self.signed = s;
+        }
+    }
+}
+
+/// The nearest obstacle to each link at time `t` (s) among those whose gap
+/// ([`Separation::distance`]) is `<= sensing_range` (m; `f64::INFINITY` = unlimited,
+/// overlapping obstacles are always sensed; NaN senses nothing).
+///
+/// "Nearest" = smallest signed distance (so the deepest of several overlapping
+/// obstacles); ties go to the lower obstacle index. `segments` = `[(base, elbow),
+/// (elbow, tip)]` (m, finite), `radius` the links' capsule radius (m, >= 0).
+///
+/// Each obstacle is posed once per call; boxes and polygons that a cheap lower bound
+/// ([`signed_distance_lower_bound`]) rules out are skipped. No allocation. Cost: about
+/// 2 x (5 ns per disk, 10 ns per box) plus parry's cost per polygon.
+pub fn sense(
+    segments: &[(Point, Point); 2],
+    radius: f64,
+    obstacles: &[Obstacle],
+    t: f64,
+    sensing_range: f64,
+) -> Proximity {
+    let caps = [
+        LinkCapsule::from_segment(&segments[0], radius),
+        LinkCapsule::from_segment(&segments[1], radius),
+    ];
+    let mut nearest = [Nearest::NONE; 2];
+    for (i, obstacle) in obstacles.iter().enumerate() {
+        let position = obstacle.position_at(t);
+        let cheap = is_cheapest(obstacle);
+        for (cap, near) in caps.iter().zip(nearest.iter_mut()) {
+            if !cheap
+                && near.rules_out(
+                    signed_distance_lower_bound(cap, obstacle, position),
+                    sensing_range,
+                )
+            {
+                continue;
+            }
+            near.offer(
+                i,
+                capsule_obstacle_at(cap, obstacle, position),
+                sensing_range,
+            );
+        }
+    }
+    Proximity {
+        links: [nearest[0].best, nearest[1].best],
+    }
+}
+
+/// The nearest obstacle to one capsule at time `t` (same rules as [`sense`]).
+pub fn nearest_to_capsule(
+    capsule: &LinkCapsule,
+    obstacles: &[Obstacle],
+    t: f64,
+    sensing_range: f64,
+) -> Option<LinkProximity> {
+    let mut near = Nearest::NONE;
+    for (i, obstacle) in obstacles.iter().enumerate() {
+        let position = obstacle.position_at(t);
+        if !is_cheapest(obstacle)
+            && near.rules_out(
+                signed_distance_lower_bound(capsule, obstacle, position),
+                sensing_range,
+            )
+        {
+            continue;
+        }
+        near.offer(
+            i,
+            capsule_obstacle_at(capsule, obstacle, position),
+            sensing_range,
+        );
+    }
+    near.best
+}
+
+/// The obstacle nearest to the point `p` (m) at time `t` and the separation
+/// (`distance` = the point's clearance, 0 inside; e.g. the end effector's distance to
+/// the nearest obstacle, SPEC section 5's figures). `None` without obstacles.
+pub fn nearest_to_point(p: Point, obstacles: &[Obstacle], t: f64) -> Option<LinkProximity> {
+    let mut near = Nearest::NONE;
+    for (i, obstacle) in obstacles.iter().enumerate() {
+        near.offer(i, point_obstacle(p, obstacle, t), f64::INFINITY);
+    }
+    near.best
+}
+
+/// Each link's clearance (m): the gap between its capsule and the nearest obstacle at
+/// time `t`, 0 when touching or overlapping, `f64::INFINITY` without obstacles.
+pub fn link_clearances(
+    segments: &[(Point, Point); 2],
+    radius: f64,
+    obstacles: &[Obstacle],
+    t: f64,
+) -> [f64; 2] {
+    let p = sense(segments, radius, obstacles, t, f64::INFINITY);
+    p.links
+        .map(|l| l.map_or(f64::INFINITY, |l| l.separation.distance))
+}
+
+/// The distance one joint controller sees (SPEC section 3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointDistance {
+    /// `d_o` (m): gap between the link capsule and the obstacle, >= 0 (0 when touching or
+    /// overlapping).
+    pub clearance: f64,
+    /// -1.0 when the obstacle is on the left of the joint (a positive torque moves the
+    /// link toward it), +1.0 on the right (module docs).
+    pub side: f64,
+    /// Which link the nearest obstacle is nearest to: 0 (link 1) or 1 (link 2).
+    pub link: usize,
+    /// Index of the obstacle.
+    pub obstacle: usize,
+    /// `p` (m): closest point on that link's axis.
+    pub point_on_link: Point,
+    /// `o` (m): closest point on the obstacle's boundary.
+    pub point_on_obstacle: Point,
+}
+
+/// The side (-1.0 left, +1.0 right) of an obstacle for the joint at `joint`, seen from
+/// `point_on_link` on `link = (a, b)` with `normal` pointing from the link to the
+/// obstacle. `sign` of `cross(p - J, n)`, negated; degenerate cases in the module docs.
+#[inline]
+pub fn side(joint: Point, link: &(Point, Point), point_on_link: Point, normal: Vec2) -> f64 {
+    let r = point_on_link - joint;
+    let lever = if r == Vec2::zeros() {
+        link.1 - link.0
+    } else {
+        r
+    };
+    if cross(lever, normal) > 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+fn joint_distance(
+    joint: Point,
+    segment: &(Point, Point),
+    link: usize,
+    lp: &LinkProximity,
+) -> JointDistance {
+    let s = &lp.separation;
+    JointDistance {
+        clearance: s.distance,
+        side: side(joint, segment, s.point_on_link, s.normal),
+        link,
+        obstacle: lp.obstacle,
+        point_on_link: s.point_on_link,
+        point_on_obstacle: s.point_on_obstacle,
+    }
+}
+
+/// Per-joint distances from a [`Proximity`] of the same `segments`.
+///
+/// * Joint 1 (axis at the base, `segments[0].0`) drives both links: it sees the nearer
+///   (smaller signed distance; link 1 on ties) of the two links' nearest obstacles.
+/// * Joint 2 (axis at the elbow, `segments[1].0`) sees link 2's nearest obstacle only.
+///
+/// `None` for a joint that senses no obstacle. No allocation.
+pub fn joint_distances(
+    segments: &[(Point, Point); 2],
+    proximity: &Proximity,
+) -> [Option<JointDistance>; 2] {
+    let j1 = match (&proximity.links[0], &proximity.links[1]) {
+        (Some(l1), Some(l2)) => {
+            if l2.separation.signed_distance() < l1.separation.signed_distance() {
+                Some((1, l2))
+            } else {
+                Some((0, l1))
+            }
+        }
+        (Some(l1), None) => Some((0, l1)),
+        (None, Some(l2)) => Some((1, l2)),
+        (None, None) => None,
+    };
+    [
+        j1.map(|(link, lp)| joint_distance(segments[0].0, &segments[link], link, lp)),
+        proximity.links[1]
+            .as_ref()
+            .map(|lp| joint_distance(segments[1].0, &segments[1], 1, lp)),
+    ]
+}
+
+/// Eq. (11) with the clearance clipped at zero (SPEC section 3):
+/// `d = side * max(d_o - d_a, 0)` (m), `d_a` the minimum approach distance (m).
+///
+/// Keeps the IEEE sign of zero: within `d_a` the result is `-0.0` on the left and
+/// `+0.0` on the right, and the fuzzy rule base reads the sign bit there
+/// (`f64::is_sign_negative`).
+#[inline]
+pub fn signed_clipped_distance(jd: &JointDistance, d_a: f64) -> f64 {
+    let excess = jd.clearance - d_a;
+    // An explicit +0.0 (not `f64::max`, whose choice between -0.0 and +0.0 is unspecified).
+    jd.side * if excess > 0.0 { excess } else { 0.0 }
+}
