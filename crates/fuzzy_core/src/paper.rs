@@ -170,7 +170,7 @@ impl<T: Float> PaperFis<T> {
         positive("E", e_max)?;
         positive("Dm", d_m)?;
         check_finite("Df", d_f)?;
-        if !(d_f > d_m) {
+        if d_f <= d_m {
             return Err(FuzzyError::Unordered {
                 param: "Df",
                 value: to_f64(d_f),

@@ -135,7 +135,7 @@ impl<T: Float, const N: usize> Partition<T, N> {
                 return Some(Location { index, frac: zero });
             }
         }
-        if !(x > self.peaks[0]) {
+        if x <= self.peaks[0] || x.is_nan() {
             // At or left of the first peak, or NaN: only set 0 can be active. The
             // threshold matches the engines' "fired" test (a normal weight sum).
             return (self.first.eval(x) >= T::min_positive_value()).then_some(Location {
@@ -143,7 +143,7 @@ impl<T: Float, const N: usize> Partition<T, N> {
                 frac: zero,
             });
         }
-        if !(x < self.peaks[N - 1]) {
+        if x >= self.peaks[N - 1] {
             return (self.last.eval(x) >= T::min_positive_value()).then_some(Location {
                 index: N - 1,
                 frac: zero,

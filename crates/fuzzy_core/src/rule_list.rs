@@ -175,9 +175,10 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
             return Err(zero);
         }
         let mut mu = [[zero; S]; N];
-        for n in 0..N {
-            for k in 0..self.set_counts[n] {
-                mu[n][k] = self.sets[n][k].eval(x[n]);
+        for (((m, sets), &count), &xn) in mu.iter_mut().zip(&self.sets).zip(&self.set_counts).zip(x)
+        {
+            for (slot, set) in m[..count].iter_mut().zip(&sets[..count]) {
+                *slot = set.eval(xn);
             }
         }
         let mut num = zero;
