@@ -1,0 +1,112 @@
+//! How a simulation ended, and the contacts it met.
+
+use crate::kinematics::Link;
+
+/// Why a simulation stopped. Times in s, depths in m, errors in rad.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StopReason {
+    /// The arm settled at the goal: `|q - q_d|_inf <= goal_tolerance` and
+    /// `|qdot|_inf <= settle_speed` held for `settle_time` (see
+    /// [`crate::simulator::SimConfig`]). `time` is when the run stopped, `time_to_goal`
+    /// when the held window began.
+    GoalReached {
+        /// Stop time (s).
+        time: f64,
+        /// Start of the settled window (s).
+        time_to_goal: f64,
+    },
+    /// A link capsule penetrated an obstacle (checked at every plant substep).
+    Collision {
+        /// Time of the substep where the overlap was first seen (s).
+        time: f64,
+        /// The link.
+        link: Link,
+        /// Index of the obstacle (scenario order).
+        obstacle: usize,
+        /// Penetration depth then (m), > 0.
+        depth: f64,
+    },
+    /// Link 2 folded onto link 1 (see [`crate::self_collision`]).
+    SelfCollision {
+        /// Time of the substep where the overlap was first seen (s).
+        time: f64,
+        /// Overlap depth then (m), > 0.
+        depth: f64,
+    },
+    /// The state (or the commanded torque) became non-finite.
+    Diverged {
+        /// Time (s) of the first non-finite value.
+        time: f64,
+    },
+    /// Not at the goal and `|qdot|_inf < stall_speed` for `stall_time`: a local minimum or
+    /// a deadlock. Reported as stuck, never as success.
+    Stalled {
+        /// Stop time (s).
+        time: f64,
+        /// `|q - q_d|_inf` then (rad).
+        error: f64,
+    },
+    /// The run reached its duration.
+    TimeLimit {
+        /// Stop time (s), the duration.
+        time: f64,
+    },
+}
+
+impl StopReason {
+    /// The time the run stopped (s).
+    pub fn time(&self) -> f64 {
+        match *self {
+            StopReason::GoalReached { time, .. }
+            | StopReason::Collision { time, .. }
+            | StopReason::SelfCollision { time, .. }
+            | StopReason::Diverged { time }
+            | StopReason::Stalled { time, .. }
+            | StopReason::TimeLimit { time } => time,
+        }
+    }
+
+    /// A short lowercase name: `"goal_reached"`, `"collision"`, `"self_collision"`,
+    /// `"diverged"`, `"stalled"`, `"time_limit"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            StopReason::GoalReached { .. } => "goal_reached",
+            StopReason::Collision { .. } => "collision",
+            StopReason::SelfCollision { .. } => "self_collision",
+            StopReason::Diverged { .. } => "diverged",
+            StopReason::Stalled { .. } => "stalled",
+            StopReason::TimeLimit { .. } => "time_limit",
+        }
+    }
+}
+
+/// What touched what.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Contact {
+    /// A link capsule and an obstacle (index in scenario order).
+    Obstacle {
+        /// The link.
+        link: Link,
+        /// The obstacle's index.
+        obstacle: usize,
+    },
+    /// Link 2 (beyond the elbow exclusion) and link 1.
+    SelfCollision,
+}
+
+/// One contact episode: from the substep the overlap began to the one it ended (or the
+/// end of the run). Per link, only the deepest overlapping obstacle is tracked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CollisionEvent {
+    /// When the overlap was first seen (s).
+    pub time: f64,
+    /// What overlapped.
+    pub contact: Contact,
+    /// Depth when first seen (m), > 0.
+    pub depth: f64,
+    /// Deepest overlap during the episode (m).
+    pub max_depth: f64,
+    /// When the overlap ended (s); `None` if it lasted to the end of the run (always the
+    /// case when the run stops on collisions).
+    pub end_time: Option<f64>,
+}

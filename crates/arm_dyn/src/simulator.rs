@@ -1,0 +1,797 @@
+//! The fixed-rate simulation loop: controller, torque post-processing, plant, obstacles,
+//! contact detection, recording and metrics.
+//!
+//! # One control tick (`dt = 1 / control_rate`, default 1 ms)
+//!
+//! At `t_k = k dt` (computed as `k * dt`, never accumulated):
+//!
+//! 1. **Sense.** The obstacles are posed at `t_k` (they move on their own, the controller
+//!    never sees their motion) and [`proximity::sense`] finds each link's nearest obstacle.
+//!    The controller gets only the obstacles within `sensing_range` (m, default infinite).
+//! 2. **Control.** [`Controller::torque`] returns the command; [`TorqueShaper`] applies the
+//!    optional low-pass, rate limit and the plant's torque limits
+//!    ([`TwoLinkArm::saturate`]). The result is held over the tick (zero-order hold).
+//! 3. **Record** the row (state, torques, errors, observation, tip, clearances,
+//!    potential, Lyapunov function) and update the streaming [`Metrics`].
+//! 4. **Stop checks** on the state at `t_k`: settled at the goal, stalled, time limit.
+//! 5. **Integrate** `substeps` plant steps of `h = dt / substeps` with the chosen
+//!    [`Scheme`] (RK4 by default), with the optional `q2` stop ([`JointLimit`]) inside the
+//!    dynamics or as a projection. After every substep: divergence (non-finite state),
+//!    then contacts with the obstacles posed at that substep's time (penetration of a link
+//!    capsule) and self-collision ([`crate::self_collision`]).
+//!
+//! Contacts are never passed through silently: when a point of the arm or an obstacle can
+//! move more than one capsule radius within a substep (bound: `h (|q1dot| (l1 + l2) +
+//! |q2dot| l2 + max obstacle speed)`, the larger of the two end states), the substep is
+//! also checked at evenly spaced intermediate instants (linear interpolation of the
+//! state), at most [`MAX_SWEEP_CHECKS`] of them, so that every check is less than a
+//! radius apart. At the default 1 ms step this only triggers above about 28 rad/s or
+//! 50 m/s.
+//!
+//! # Stopping
+//!
+//! With `e = q_d - q`, `|.|_inf` the largest component:
+//! * **goal reached**: `|e|_inf <= goal_tolerance` (default 0.05 rad) and
+//!   `|qdot|_inf <= settle_speed` (default 0.05 rad/s) held at every tick for
+//!   `settle_time` (default 0.5 s); `time_to_goal` is the start of that window;
+//! * **collision** / **self-collision**: the first substep with an overlap (if
+//!   `stop_on_collision`, the default; otherwise every episode is logged and the run goes
+//!   on);
+//! * **diverged**: a non-finite state or commanded torque;
+//! * **stalled**: `|e|_inf > goal_tolerance` and `|qdot|_inf < stall_speed` (default
+//!   0.01 rad/s) for `stall_time` (default 3 s): a local minimum or deadlock, reported as
+//!   stuck, never as success;
+//! * **time limit**: `t = duration` (default 30 s).
+//!
+//! `stop_on_settle = false` and `stop_on_stall = false` run to the time limit (fixed-length
+//! runs for benchmarks and plots); success is then "settled at the end".
+//!
+//! # Cost
+//!
+//! Per tick: one `sense` (a few ns per disk, about 10 ns per box, hundreds per polygon, per
+//! link), the controller, one end-effector distance query, `substeps` integrator steps (4
+//! dynamics evaluations for RK4, ~15 ns each) each followed by a `sense`, and 15 column
+//! pushes into preallocated vectors. No allocation in the loop, except for a new entry
+//! in the contact list.
+
+use crate::arm::TwoLinkArm;
+use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
+use crate::error::{finite, non_negative, positive, ArmError};
+use crate::integrator::{Integrator, Scheme};
+use crate::joint_limit::{JointLimit, StopModel};
+use crate::kinematics::Link;
+use crate::metrics::{Metrics, MetricsAccumulator};
+use crate::obstacle::Obstacle;
+use crate::outcome::{CollisionEvent, Contact, StopReason};
+use crate::proximity::{self, Proximity};
+use crate::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
+use crate::state::{ArmState, Point, Vec2};
+use crate::torque_shaping::{TorqueShaper, TorqueShaping};
+use crate::trajectory::{Sample, Trajectory};
+
+/// Most intermediate contact checks within one substep (module docs).
+pub const MAX_SWEEP_CHECKS: usize = 1024;
+
+/// Most control ticks of one run (`duration * control_rate`), 10^8 (a day at 1 kHz); keeps
+/// the preallocated trajectory within reason.
+pub const MAX_TICKS: f64 = 1.0e8;
+
+/// Simulation settings. `Default` gives the documented defaults (module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimConfig {
+    /// Simulated time limit (s), > 0. Default 30.
+    pub duration: f64,
+    /// Control rate (Hz), > 0. Default 1000.
+    pub control_rate: f64,
+    /// Plant steps per control tick, >= 1. Default 1.
+    pub substeps: u32,
+    /// Integration scheme. Default RK4.
+    pub integrator: Scheme,
+    /// Goal tolerance on `|q_d - q|_inf` (rad), > 0. Default 0.05.
+    pub goal_tolerance: f64,
+    /// Largest `|qdot|_inf` (rad/s) counted as settled, >= 0. Default 0.05.
+    pub settle_speed: f64,
+    /// How long the goal condition must hold (s), >= 0. Default 0.5.
+    pub settle_time: f64,
+    /// `|qdot|_inf` (rad/s) below which the arm counts as not moving, >= 0. Default 0.01.
+    pub stall_speed: f64,
+    /// How long the arm may stand still away from the goal before the run is declared
+    /// stalled (s), > 0. Default 3.
+    pub stall_time: f64,
+    /// Obstacles farther than this from a link (gap, m) are not sensed by the controller.
+    /// Non-negative; `f64::INFINITY` (default) senses everything. Contacts and metrics
+    /// always use every obstacle.
+    pub sensing_range: f64,
+    /// The near/far split of the metrics (m), >= 0. Default 0.3.
+    pub near_distance: f64,
+    /// Stop when settled at the goal. Default true.
+    pub stop_on_settle: bool,
+    /// Stop when stalled. Default true.
+    pub stop_on_stall: bool,
+    /// Stop at the first contact. Default true.
+    pub stop_on_collision: bool,
+    /// Detect self-collisions (link 2 folding onto link 1). Default true.
+    pub detect_self_collision: bool,
+    /// Length of link 2 left out at the elbow by the self-collision check (m), >= 0;
+    /// `None` (default) = [`DEFAULT_EXCLUSION_RADII`] capsule radii.
+    pub self_collision_exclusion: Option<f64>,
+    /// Record the trajectory. Default true. Metrics are computed either way.
+    pub record: bool,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            duration: 30.0,
+            control_rate: 1000.0,
+            substeps: 1,
+            integrator: Scheme::Rk4,
+            goal_tolerance: 0.05,
+            settle_speed: 0.05,
+            settle_time: 0.5,
+            stall_speed: 0.01,
+            stall_time: 3.0,
+            sensing_range: f64::INFINITY,
+            near_distance: 0.3,
+            stop_on_settle: true,
+            stop_on_stall: true,
+            stop_on_collision: true,
+            detect_self_collision: true,
+            self_collision_exclusion: None,
+            record: true,
+        }
+    }
+}
+
+impl SimConfig {
+    /// Checks every field; errors name it (`"duration"`, `"control_rate"`, ...).
+    pub fn validate(&self) -> Result<(), ArmError> {
+        positive("duration", self.duration)?;
+        positive("control_rate", self.control_rate)?;
+        let ticks = self.duration * self.control_rate;
+        if ticks > MAX_TICKS {
+            return Err(ArmError::OutOfRange {
+                name: "duration",
+                value: self.duration,
+                expected: "<= 1e8 / control_rate (at most 1e8 control ticks)",
+            });
+        }
+        if self.substeps == 0 {
+            return Err(ArmError::NotPositive {
+                name: "substeps",
+                value: 0.0,
+            });
+        }
+        positive("goal_tolerance", self.goal_tolerance)?;
+        non_negative("settle_speed", self.settle_speed)?;
+        non_negative("settle_time", self.settle_time)?;
+        non_negative("stall_speed", self.stall_speed)?;
+        positive("stall_time", self.stall_time)?;
+        if self.sensing_range.is_nan() || self.sensing_range < 0.0 {
+            return Err(ArmError::OutOfRange {
+                name: "sensing_range",
+                value: self.sensing_range,
+                expected: ">= 0 (inf for unlimited)",
+            });
+        }
+        non_negative("near_distance", self.near_distance)?;
+        if let Some(x) = self.self_collision_exclusion {
+            non_negative("self_collision_exclusion", x)?;
+        }
+        Ok(())
+    }
+
+    /// The control period `1 / control_rate` (s).
+    pub fn dt(&self) -> f64 {
+        1.0 / self.control_rate
+    }
+
+    /// Control ticks of a full-length run, `round(duration * control_rate)`, at least 1.
+    pub fn ticks(&self) -> usize {
+        ((self.duration * self.control_rate).round() as usize).max(1)
+    }
+}
+
+/// Optional limits of the plant and the actuators; all off by default (SPEC.md
+/// section 6). The arm's own torque limits ([`TwoLinkArm::with_torque_limits`]) apply in
+/// any case.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Limits {
+    /// Mechanical stop of the elbow angle `q2`.
+    pub q2: Option<JointLimit>,
+    /// Torque rate limit and low-pass filter.
+    pub torque: TorqueShaping,
+}
+
+impl Limits {
+    /// Checks the joint limit and the torque shaping.
+    pub fn validate(&self) -> Result<(), ArmError> {
+        if let Some(l) = &self.q2 {
+            l.validate()?;
+        }
+        self.torque.validate()
+    }
+}
+
+/// The outcome of [`Simulator::run`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimResult {
+    /// The metrics (always computed).
+    pub metrics: Metrics,
+    /// The recorded rows (empty when recording is off).
+    pub trajectory: Trajectory,
+    /// The state when the run stopped.
+    pub final_state: ArmState,
+    /// The controller's name ([`Controller::name`]).
+    pub controller: &'static str,
+}
+
+/// A simulation setup: the plant, a controller, the obstacles, start, goal, settings and
+/// limits. [`Simulator::run`] takes `&self`, so one setup can be run repeatedly; runs are
+/// deterministic (bit-identical).
+#[derive(Clone, Debug)]
+pub struct Simulator<C> {
+    arm: TwoLinkArm,
+    controller: C,
+    obstacles: Vec<Obstacle>,
+    start: ArmState,
+    goal: Vec2,
+    config: SimConfig,
+    limits: Limits,
+}
+
+/// Open contact episodes and the list of all of them.
+struct ContactTracker {
+    events: Vec<CollisionEvent>,
+    open: [Option<(usize, usize)>; 2],
+    self_open: Option<usize>,
+}
+
+impl ContactTracker {
+    fn new() -> Self {
+        Self {
+            events: Vec::new(),
+            open: [None; 2],
+            self_open: None,
+        }
+    }
+
+    fn close(&mut self, index: usize, t: f64) {
+        self.events[index].end_time = Some(t);
+    }
+
+    fn open_event(&mut self, t: f64, contact: Contact, depth: f64) -> usize {
+        self.events.push(CollisionEvent {
+            time: t,
+            contact,
+            depth,
+            max_depth: depth,
+            end_time: None,
+        });
+        self.events.len() - 1
+    }
+
+    /// Updates the episodes at time `t`; returns the stop reason of the first new contact.
+    fn update(&mut self, t: f64, truth: &Proximity, self_sep: f64) -> Option<StopReason> {
+        let mut first = None;
+        for (i, link) in Link::ALL.iter().enumerate() {
+            let overlap = truth.links[i]
+                .filter(|lp| lp.separation.penetration > 0.0)
+                .map(|lp| (lp.obstacle, lp.separation.penetration));
+            match (overlap, self.open[i]) {
+                (Some((o, depth)), Some((open_o, idx))) if o == open_o => {
+                    let e = &mut self.events[idx];
+                    e.max_depth = e.max_depth.max(depth);
+                }
+                (Some((o, depth)), current) => {
+                    if let Some((_, idx)) = current {
+                        self.close(idx, t);
+                    }
+                    let contact = Contact::Obstacle {
+                        link: *link,
+                        obstacle: o,
+                    };
+                    let idx = self.open_event(t, contact, depth);
+                    self.open[i] = Some((o, idx));
+                    first.get_or_insert(StopReason::Collision {
+                        time: t,
+                        link: *link,
+                        obstacle: o,
+                        depth,
+                    });
+                }
+                (None, Some((_, idx))) => {
+                    self.close(idx, t);
+                    self.open[i] = None;
+                }
+                (None, None) => {}
+            }
+        }
+        if self_sep < 0.0 {
+            let depth = -self_sep;
+            match self.self_open {
+                Some(idx) => {
+                    let e = &mut self.events[idx];
+                    e.max_depth = e.max_depth.max(depth);
+                }
+                None => {
+                    self.self_open = Some(self.open_event(t, Contact::SelfCollision, depth));
+                    first.get_or_insert(StopReason::SelfCollision { time: t, depth });
+                }
+            }
+        } else if let Some(idx) = self.self_open.take() {
+            self.close(idx, t);
+        }
+        first
+    }
+}
+
+/// Where a run's loop ended.
+struct Ending {
+    reason: StopReason,
+    settled_since: Option<f64>,
+}
+
+impl<C: Controller> Simulator<C> {
+    /// A setup with [`SimConfig::default`] and no limits. `arm` is the plant (its torque
+    /// limits apply; the controller carries its own model). Errors: `NonFinite` naming
+    /// `"start.q"`, `"start.qdot"` or `"goal"`.
+    pub fn new(
+        arm: TwoLinkArm,
+        controller: C,
+        obstacles: Vec<Obstacle>,
+        start: ArmState,
+        goal: Vec2,
+    ) -> Result<Self, ArmError> {
+        for &v in start.q.iter() {
+            finite("start.q", v)?;
+        }
+        for &v in start.qdot.iter() {
+            finite("start.qdot", v)?;
+        }
+        for &v in goal.iter() {
+            finite("goal", v)?;
+        }
+        Ok(Self {
+            arm,
+            controller,
+            obstacles,
+            start,
+            goal,
+            config: SimConfig::default(),
+            limits: Limits::default(),
+        })
+    }
+
+    /// The same setup with validated `config`.
+    pub fn with_config(mut self, config: SimConfig) -> Result<Self, ArmError> {
+        config.validate()?;
+        self.config = config;
+        Ok(self)
+    }
+
+    /// The same setup with validated `limits`.
+    pub fn with_limits(mut self, limits: Limits) -> Result<Self, ArmError> {
+        limits.validate()?;
+        self.limits = limits;
+        Ok(self)
+    }
+
+    /// The plant.
+    pub fn arm(&self) -> &TwoLinkArm {
+        &self.arm
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &C {
+        &self.controller
+    }
+
+    /// The obstacles.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// The initial state.
+    pub fn start(&self) -> ArmState {
+        self.start
+    }
+
+    /// The goal `q_d` (rad).
+    pub fn goal(&self) -> Vec2 {
+        self.goal
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The limits.
+    pub fn limits(&self) -> &Limits {
+        &self.limits
+    }
+
+    /// Every obstacle's reference-point position at time `t` (s), m (for plots).
+    pub fn obstacle_positions_at(&self, t: f64) -> Vec<Point> {
+        self.obstacles.iter().map(|o| o.position_at(t)).collect()
+    }
+
+    #[inline]
+    fn sense_all(&self, segments: &[(Point, Point); 2], t: f64) -> Proximity {
+        proximity::sense(
+            segments,
+            self.arm.radius(),
+            &self.obstacles,
+            t,
+            f64::INFINITY,
+        )
+    }
+
+    /// What the controller senses: each link's nearest obstacle if within range (the
+    /// nearest overall has the smallest gap, so this equals sensing with the range).
+    #[inline]
+    fn sensed(&self, truth: &Proximity) -> Proximity {
+        let range = self.config.sensing_range;
+        if range == f64::INFINITY {
+            return *truth;
+        }
+        Proximity {
+            links: truth
+                .links
+                .map(|l| l.filter(|lp| lp.separation.distance <= range)),
+        }
+    }
+
+    #[inline]
+    fn plant_step(&self, state: &ArmState, tau: Vec2, h: f64) -> ArmState {
+        let scheme = self.config.integrator;
+        match self.limits.q2 {
+            Some(limit) => {
+                let next = match limit.model {
+                    StopModel::SpringDamper { .. } => scheme.step(state, h, |s| {
+                        let stop = Vec2::new(0.0, limit.torque(s.q.y, s.qdot.y));
+                        self.arm.forward_dynamics(s.q, s.qdot, tau + stop)
+                    }),
+                    StopModel::Inelastic => self.arm.step(&scheme, state, tau, h),
+                };
+                limit.project(&self.arm, next)
+            }
+            None => self.arm.step(&scheme, state, tau, h),
+        }
+    }
+
+    fn self_sep(&self, segments: &[(Point, Point); 2], exclusion: f64) -> f64 {
+        if self.config.detect_self_collision {
+            self_separation(segments, self.arm.radius(), exclusion)
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// One row from the state at `t`, the sensed truth, the controller's observation and
+    /// the (commanded, applied) torques.
+    fn sample(
+        &self,
+        t: f64,
+        state: &ArmState,
+        segments: &[(Point, Point); 2],
+        truth: &Proximity,
+        observation: &Observation,
+        (tau_command, tau): (Vec2, Vec2),
+    ) -> Sample {
+        let tip = segments[1].1;
+        let tip_clearance = proximity::nearest_to_point(tip, &self.obstacles, t)
+            .map_or(f64::INFINITY, |n| n.separation.distance);
+        let link_clearance = truth
+            .links
+            .map(|l| l.map_or(f64::INFINITY, |l| l.separation.distance));
+        let potential = observation.potential.unwrap_or(f64::NAN);
+        let lyapunov = potential + self.arm.kinetic_energy(state.q, state.qdot);
+        let e = self.goal - state.q;
+        Sample {
+            t,
+            q: state.q.into(),
+            qdot: state.qdot.into(),
+            tau: tau.into(),
+            tau_command: tau_command.into(),
+            e: e.into(),
+            observed_e: observation.e.into(),
+            observed_d: observation.d,
+            tip: [tip.x, tip.y],
+            tip_speed: self.arm.tip_velocity(state.q, state.qdot).norm(),
+            tip_clearance,
+            link_clearance,
+            potential,
+            lyapunov,
+        }
+    }
+
+    /// The row of a non-finite state: no geometric query is made on it.
+    fn diverged_sample(&self, t: f64, state: &ArmState, tau: Vec2) -> Sample {
+        let tip = self.arm.tip(state.q);
+        let e = self.goal - state.q;
+        Sample {
+            t,
+            q: state.q.into(),
+            qdot: state.qdot.into(),
+            tau: tau.into(),
+            tau_command: tau.into(),
+            e: e.into(),
+            observed_e: e.into(),
+            observed_d: [f64::INFINITY; 2],
+            tip: [tip.x, tip.y],
+            tip_speed: f64::NAN,
+            tip_clearance: f64::NAN,
+            link_clearance: [f64::NAN; 2],
+            potential: f64::NAN,
+            lyapunov: f64::NAN,
+        }
+    }
+
+    fn control(
+        &self,
+        t: f64,
+        state: ArmState,
+        segments: [(Point, Point); 2],
+        truth: &Proximity,
+    ) -> ControlOutput {
+        let sensed = self.sensed(truth);
+        self.controller.torque(&ControlInput {
+            t,
+            state,
+            goal: self.goal,
+            segments,
+            proximity: &sensed,
+        })
+    }
+
+    /// Bound (m) on how far any point of the arm or an obstacle moves relative to the other
+    /// within the substep from `(a, t0)` to `(b, t1)`.
+    fn travel_bound(&self, a: &ArmState, b: &ArmState, t0: f64, t1: f64, moving: bool) -> f64 {
+        let [l1, l2] = self.arm.lengths();
+        let w1 = a.qdot.x.abs().max(b.qdot.x.abs());
+        let w2 = a.qdot.y.abs().max(b.qdot.y.abs());
+        let mut v = w1 * (l1 + l2) + w2 * l2;
+        if moving {
+            let mut vo: f64 = 0.0;
+            for o in &self.obstacles {
+                vo = vo
+                    .max(o.velocity_at(t0).norm())
+                    .max(o.velocity_at(t1).norm());
+            }
+            v += vo;
+        }
+        v * (t1 - t0)
+    }
+
+    /// Runs the simulation (module docs). Deterministic: the same setup gives
+    /// bit-identical results.
+    pub fn run(&self) -> SimResult {
+        let cfg = self.config;
+        let dt = cfg.dt();
+        let n_ticks = cfg.ticks();
+        let substeps = cfg.substeps as usize;
+        let h = dt / substeps as f64;
+        let radius = self.arm.radius();
+        let exclusion = cfg
+            .self_collision_exclusion
+            .unwrap_or(DEFAULT_EXCLUSION_RADII * radius);
+        let settle_ticks = (cfg.settle_time * cfg.control_rate).round() as usize;
+        let stall_ticks = ((cfg.stall_time * cfg.control_rate).round() as usize).max(1);
+        let moving = self
+            .obstacles
+            .iter()
+            .any(|o| *o.motion() != crate::motion::Motion::Static);
+
+        let mut trajectory = if cfg.record {
+            Trajectory::with_capacity(n_ticks + 1)
+        } else {
+            Trajectory::default()
+        };
+        let mut acc = MetricsAccumulator::new(cfg.near_distance);
+        let mut contacts = ContactTracker::new();
+        let mut shaper = TorqueShaper::new(&self.limits.torque, dt);
+
+        let mut state = self.start;
+        let mut segments = self.arm.link_segments(state.q);
+        let mut truth = self.sense_all(&segments, 0.0);
+        let mut settle_start: Option<usize> = None;
+        let mut stall_start: Option<usize> = None;
+        let mut stalled_at: Option<f64> = None;
+
+        let record = |s: &Sample, acc: &mut MetricsAccumulator, traj: &mut Trajectory| {
+            acc.observe(s);
+            if cfg.record {
+                traj.push(s);
+            }
+        };
+
+        // A start inside an obstacle (or folded) is reported at t = 0.
+        acc.observe_clearance(truth.links.iter().fold(f64::INFINITY, |m, l| {
+            m.min(l.map_or(f64::INFINITY, |l| l.separation.distance))
+        }));
+        let initial_contact = contacts.update(0.0, &truth, self.self_sep(&segments, exclusion));
+
+        let ending = 'run: {
+            if let (Some(reason), true) = (initial_contact, cfg.stop_on_collision) {
+                let out = self.control(0.0, state, segments, &truth);
+                let s = self.sample(
+                    0.0,
+                    &state,
+                    &segments,
+                    &truth,
+                    &out.observation,
+                    (out.tau, out.tau),
+                );
+                record(&s, &mut acc, &mut trajectory);
+                break 'run Ending {
+                    reason,
+                    settled_since: None,
+                };
+            }
+            let mut k = 0usize;
+            loop {
+                let t = k as f64 * dt;
+                let out = self.control(t, state, segments, &truth);
+                let tau = shaper.apply(out.tau, &self.arm);
+                let s = self.sample(
+                    t,
+                    &state,
+                    &segments,
+                    &truth,
+                    &out.observation,
+                    (out.tau, tau),
+                );
+                record(&s, &mut acc, &mut trajectory);
+
+                let error = (self.goal - state.q).amax();
+                let speed = state.qdot.amax();
+                if error <= cfg.goal_tolerance && speed <= cfg.settle_speed {
+                    settle_start.get_or_insert(k);
+                } else {
+                    settle_start = None;
+                }
+                if error > cfg.goal_tolerance && speed < cfg.stall_speed {
+                    stall_start.get_or_insert(k);
+                } else {
+                    stall_start = None;
+                }
+                let settled_since = settle_start
+                    .filter(|&s| k - s >= settle_ticks)
+                    .map(|s| s as f64 * dt);
+                if !(tau.x.is_finite() && tau.y.is_finite()) {
+                    break 'run Ending {
+                        reason: StopReason::Diverged { time: t },
+                        settled_since: None,
+                    };
+                }
+                if let (Some(since), true) = (settled_since, cfg.stop_on_settle) {
+                    break 'run Ending {
+                        reason: StopReason::GoalReached {
+                            time: t,
+                            time_to_goal: since,
+                        },
+                        settled_since,
+                    };
+                }
+                if stall_start.is_some_and(|s| k - s >= stall_ticks) {
+                    stalled_at.get_or_insert(t);
+                    if cfg.stop_on_stall {
+                        break 'run Ending {
+                            reason: StopReason::Stalled { time: t, error },
+                            settled_since: None,
+                        };
+                    }
+                }
+                if k >= n_ticks {
+                    break 'run Ending {
+                        reason: StopReason::TimeLimit { time: t },
+                        settled_since,
+                    };
+                }
+                acc.observe_torque(tau.into());
+
+                for j in 0..substeps {
+                    let t0 = t + j as f64 * h;
+                    let t1 = if j + 1 == substeps {
+                        (k + 1) as f64 * dt
+                    } else {
+                        t + (j + 1) as f64 * h
+                    };
+                    let prev = state;
+                    state = self.plant_step(&prev, tau, h);
+                    if !state.is_finite() {
+                        // Recorded (the blow-up is worth seeing) but kept out of the metrics.
+                        if cfg.record {
+                            trajectory.push(&self.diverged_sample(t1, &state, tau));
+                        }
+                        break 'run Ending {
+                            reason: StopReason::Diverged { time: t1 },
+                            settled_since: None,
+                        };
+                    }
+                    // Intermediate checks when the substep is long compared to the radius.
+                    let travel = self.travel_bound(&prev, &state, t0, t1, moving);
+                    if travel > radius {
+                        let n = ((travel / radius).ceil() as usize).min(MAX_SWEEP_CHECKS);
+                        for i in 1..n {
+                            let f = i as f64 / n as f64;
+                            let ti = t0 + f * (t1 - t0);
+                            let si = ArmState::new(
+                                prev.q + (state.q - prev.q) * f,
+                                prev.qdot + (state.qdot - prev.qdot) * f,
+                            );
+                            let seg_i = self.arm.link_segments(si.q);
+                            let truth_i = self.sense_all(&seg_i, ti);
+                            acc.observe_clearance(min_gap(&truth_i));
+                            let hit =
+                                contacts.update(ti, &truth_i, self.self_sep(&seg_i, exclusion));
+                            if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
+                                state = si;
+                                let out = self.control(ti, si, seg_i, &truth_i);
+                                let s = self.sample(
+                                    ti,
+                                    &si,
+                                    &seg_i,
+                                    &truth_i,
+                                    &out.observation,
+                                    (tau, tau),
+                                );
+                                record(&s, &mut acc, &mut trajectory);
+                                break 'run Ending {
+                                    reason,
+                                    settled_since: None,
+                                };
+                            }
+                        }
+                    }
+                    segments = self.arm.link_segments(state.q);
+                    truth = self.sense_all(&segments, t1);
+                    acc.observe_clearance(min_gap(&truth));
+                    let hit = contacts.update(t1, &truth, self.self_sep(&segments, exclusion));
+                    if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
+                        let out = self.control(t1, state, segments, &truth);
+                        let s = self.sample(
+                            t1,
+                            &state,
+                            &segments,
+                            &truth,
+                            &out.observation,
+                            (tau, tau),
+                        );
+                        record(&s, &mut acc, &mut trajectory);
+                        break 'run Ending {
+                            reason,
+                            settled_since: None,
+                        };
+                    }
+                }
+                k += 1;
+            }
+        };
+
+        let final_error = (self.goal - state.q).amax();
+        let metrics = acc.finish(
+            ending.reason,
+            ending.settled_since,
+            stalled_at,
+            final_error,
+            contacts.events,
+        );
+        SimResult {
+            metrics,
+            trajectory,
+            final_state: state,
+            controller: self.controller.name(),
+        }
+    }
+}
+
+/// The smaller of the two links' gaps (m), `INFINITY` without obstacles.
+#[inline]
+fn min_gap(p: &Proximity) -> f64 {
+    p.links.iter().fold(f64::INFINITY, |m, l| {
+        m.min(l.map_or(f64::INFINITY, |l| l.separation.distance))
+    })
+}
