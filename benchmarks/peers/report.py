@@ -44,7 +44,7 @@ def timing_table(groups):
             lines.append(
                 f"| {title} ({unit}) | {c.impl} | {fmt_time(c.median)} | {fmt_time(c.min)} | "
                 f"{fmt_time(c.max)} | {fmt_ratio(ratio)} | "
-                f"{c.note}{'; ' if c.note else ''}{len(c.samples)} rounds x {c.number} calls |"
+                f"{c.note}{'; ' if c.note else ''}{c.timed} |"
             )
     return "\n".join(lines)
 

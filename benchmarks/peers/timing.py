@@ -19,8 +19,17 @@ class Case:
     scale: float = 1.0        # reported time = measured time per call * scale
     rounds: int = None        # None: the group's rounds; fewer for very slow cases
     note: str = ""            # e.g. "extrapolated from 400 scalar calls"
-    number: int = 0           # calls per sample (0: calibrate)
+    number: int = 0           # fn calls per sample (0: calibrate)
+    per_fn: int = 1           # timed units (calls, pairs, runs) per fn call, for the table
+    unit: str = "calls"       # what per_fn counts
+    warmup: bool = True       # call fn once before sampling (off for multi-second cases
+                              # already warmed by the agreement checks)
     samples: list = field(default_factory=list)
+
+    @property
+    def timed(self):
+        """E.g. '5 rounds x 1000 calls'."""
+        return f"{len(self.samples)} rounds x {self.number * self.per_fn} {self.unit}"
 
     @property
     def median(self):
@@ -50,6 +59,8 @@ def _sample(fn, number):
 
 def calibrate(case, target):
     """Warm up once and pick ``number`` so that a sample lasts about ``target`` s."""
+    if case.number > 0 and not case.warmup:
+        return
     t0 = time.perf_counter()
     case.fn()
     once = time.perf_counter() - t0
