@@ -1,0 +1,603 @@
+//! Conversions between Python objects / numpy arrays and the Rust types, with the input
+//! checks every boundary needs (finite values, shapes, dtypes). No domain logic.
+//!
+//! Rules, the same for every function of the module:
+//! * a scalar argument accepts a Python `float` or `int` (and numpy float64 scalars);
+//! * an array argument accepts a numpy `float64` array of any layout (non-contiguous and
+//!   broadcast views included), or anything `numpy.asarray(x, dtype=float64)` accepts
+//!   that is not an ndarray (lists, tuples); an ndarray of another dtype is a
+//!   `InputTypeError` (no silent casts of ints or float32);
+//! * NaN or infinite values are an `InputError` naming the argument and the index.
+
+use arm_dyn::{Point, Vec2};
+use numpy::ndarray::{ArrayD, ArrayViewD, IxDyn};
+use numpy::prelude::*;
+use numpy::{PyArray1, PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArray};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyFloat, PyInt, PyList, PyTuple};
+
+use crate::errors::{input_err, input_value_err, type_err};
+
+/// Arrays at least this long are evaluated on several threads with the GIL released.
+pub const PARALLEL_MIN: usize = 1 << 16;
+
+/// The Python type name of `obj` (for messages).
+pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".to_owned())
+}
+
+/// `Ok(v)` if finite, else an `InputError` naming `name`.
+#[inline]
+pub fn finite(name: &str, v: f64) -> PyResult<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(input_value_err(
+            name,
+            v,
+            format!("`{name}` must be finite, got {v}"),
+        ))
+    }
+}
+
+/// A finite float from a Python number.
+#[inline]
+pub fn float(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    finite(name, float_any(name, obj)?)
+}
+
+/// A float (possibly non-finite) from a Python number.
+pub fn float_any(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if let Ok(f) = obj.cast::<PyFloat>() {
+        return Ok(f.value());
+    }
+    if obj.is_instance_of::<PyInt>() || obj.hasattr("__float__").unwrap_or(false) {
+        if let Ok(v) = obj.extract::<f64>() {
+            return Ok(v);
+        }
+    }
+    if let Ok(a) = obj.cast::<PyUntypedArray>() {
+        if a.ndim() == 0 {
+            if let Ok(v) = obj.extract::<f64>() {
+                return Ok(v);
+            }
+        }
+    }
+    Err(type_err(format!(
+        "`{name}` must be a float, got {}",
+        type_name(obj)
+    )))
+}
+
+/// Optional finite float (`None` passes through).
+pub fn opt_float(name: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
+    match obj {
+        None => Ok(None),
+        Some(o) if o.is_none() => Ok(None),
+        Some(o) => float(name, o).map(Some),
+    }
+}
+
+/// A numpy float64 array view of `obj` (see the module docs for what is accepted).
+pub fn array<'py>(name: &str, obj: &Bound<'py, PyAny>) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
+    let py = obj.py();
+    let arr: Bound<'py, PyArrayDyn<f64>> = if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+        a.clone()
+    } else if let Ok(a) = obj.cast::<PyUntypedArray>() {
+        return Err(type_err(format!(
+            "`{name}` must have dtype float64, got {} (convert with .astype(numpy.float64))",
+            a.dtype()
+        )));
+    } else {
+        let np = py.import("numpy")?;
+        let converted = np
+            .getattr("asarray")?
+            .call1((obj, np.getattr("float64")?))
+            .map_err(|e| {
+                let msg = format!(
+                    "`{name}` must be a float or a float64 array, got {} ({})",
+                    type_name(obj),
+                    e.value(py)
+                );
+                if e.is_instance_of::<PyValueError>(py) && !msg.contains("could not convert") {
+                    input_err(msg)
+                } else {
+                    type_err(msg)
+                }
+            })?;
+        converted
+            .cast_into::<PyArrayDyn<f64>>()
+            .map_err(|_| type_err(format!("`{name}`: numpy did not return a float64 array")))?
+    };
+    arr.try_readonly()
+        .map_err(|e| input_err(format!("`{name}`: cannot borrow the array ({e})")))
+}
+
+/// The numpy-style index of flat (C order) position `k` in `shape`, e.g. `[2, 0]`.
+pub fn index_string(shape: &[usize], mut k: usize) -> String {
+    if shape.is_empty() {
+        return String::new();
+    }
+    let mut idx = vec![0usize; shape.len()];
+    for (i, &n) in shape.iter().enumerate().rev() {
+        if n > 0 {
+            idx[i] = k % n;
+            k /= n;
+        }
+    }
+    let inner: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+    format!("[{}]", inner.join(", "))
+}
+
+/// Error for a non-finite element `v` at flat position `k` of an array of `shape`.
+pub fn non_finite_at(name: &str, shape: &[usize], k: usize, v: f64) -> PyErr {
+    let at = index_string(shape, k);
+    input_value_err(
+        name,
+        v,
+        format!("`{name}{at}` must be finite, got {v}"),
+    )
+}
+
+/// Checks that every element of `view` is finite.
+pub fn check_finite_view(name: &str, view: &ArrayViewD<'_, f64>) -> PyResult<()> {
+    if let Some(s) = view.as_slice() {
+        if let Some(k) = s.iter().position(|v| !v.is_finite()) {
+            return Err(non_finite_at(name, view.shape(), k, s[k]));
+        }
+        return Ok(());
+    }
+    for (k, &v) in view.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(non_finite_at(name, view.shape(), k, v));
+        }
+    }
+    Ok(())
+}
+
+/// numpy's broadcasting of `shapes` (right-aligned; 1 stretches), or an `InputError`.
+pub fn broadcast_shape(names: &[&str], shapes: &[&[usize]]) -> PyResult<Vec<usize>> {
+    let nd = shapes.iter().map(|s| s.len()).max().unwrap_or(0);
+    let mut out = vec![1usize; nd];
+    for (i, o) in out.iter_mut().enumerate() {
+        for (name, s) in names.iter().zip(shapes) {
+            let off = nd - s.len();
+            if i < off {
+                continue;
+            }
+            let n = s[i - off];
+            if n == *o || n == 1 {
+                continue;
+            }
+            if *o == 1 {
+                *o = n;
+            } else {
+                let all: Vec<String> = names
+                    .iter()
+                    .zip(shapes)
+                    .map(|(n, s)| format!("{n}: {s:?}"))
+                    .collect();
+                return Err(input_err(format!(
+                    "shapes cannot be broadcast together ({}); `{name}` is the first mismatch",
+                    all.join(", ")
+                )));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// An argument of an element-wise function: a scalar or an array.
+pub enum Arg<'py> {
+    /// A Python float or int.
+    Scalar(f64),
+    /// A float64 array.
+    Array(PyReadonlyArrayDyn<'py, f64>),
+}
+
+impl Arg<'_> {
+    pub fn shape(&self) -> &[usize] {
+        match self {
+            Arg::Scalar(_) => &[],
+            Arg::Array(a) => a.shape(),
+        }
+    }
+}
+
+/// A scalar or an array argument (not yet checked for finiteness).
+pub fn arg<'py>(name: &str, obj: &Bound<'py, PyAny>) -> PyResult<Arg<'py>> {
+    if let Ok(f) = obj.cast::<PyFloat>() {
+        return Ok(Arg::Scalar(f.value()));
+    }
+    if obj.is_instance_of::<PyInt>() {
+        return Ok(Arg::Scalar(obj.extract::<f64>()?));
+    }
+    Ok(Arg::Array(array(name, obj)?))
+}
+
+/// Element-wise `f` over `N` broadcast arguments, checking every input element is finite.
+///
+/// Returns a Python float when every argument is a scalar or 0-d, else a float64 array
+/// of the broadcast shape. Large inputs are split across threads with the GIL released.
+pub fn map_elementwise<'py, const N: usize, F>(
+    py: Python<'py>,
+    names: [&str; N],
+    objs: [&Bound<'py, PyAny>; N],
+    f: F,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    F: Fn([f64; N]) -> f64 + Sync,
+{
+    let mut args = Vec::with_capacity(N);
+    for (name, obj) in names.iter().zip(objs) {
+        args.push(arg(name, obj)?);
+    }
+    if args.iter().all(|a| matches!(a, Arg::Scalar(_))) {
+        let mut x = [0.0; N];
+        for (i, a) in args.iter().enumerate() {
+            if let Arg::Scalar(v) = a {
+                x[i] = finite(names[i], *v)?;
+            }
+        }
+        return Ok(PyFloat::new(py, f(x)).into_any());
+    }
+    let shapes: Vec<&[usize]> = args.iter().map(|a| a.shape()).collect();
+    let shape = broadcast_shape(&names, &shapes)?;
+    let n: usize = shape.iter().product();
+    // Contiguous views of the broadcast shape (copies only where the layout requires).
+    let scalars: Vec<ArrayD<f64>> = args
+        .iter()
+        .map(|a| match a {
+            Arg::Scalar(v) => ArrayD::from_elem(IxDyn(&[]), *v),
+            Arg::Array(_) => ArrayD::zeros(IxDyn(&[])),
+        })
+        .collect();
+    let bases: Vec<ArrayViewD<'_, f64>> = args
+        .iter()
+        .enumerate()
+        .map(|(i, a)| match a {
+            Arg::Scalar(_) => scalars[i].view(),
+            Arg::Array(arr) => arr.as_array(),
+        })
+        .collect();
+    let mut bcast = Vec::with_capacity(N);
+    for (i, v) in bases.iter().enumerate() {
+        bcast.push(
+            v.broadcast(IxDyn(&shape))
+                .ok_or_else(|| input_err(format!("`{}` cannot be broadcast to {shape:?}", names[i])))?,
+        );
+    }
+    let views: Vec<_> = bcast.iter().map(|b| b.as_standard_layout()).collect();
+    let slices: Vec<&[f64]> = views
+        .iter()
+        .map(|v| v.as_slice().expect("standard layout is contiguous"))
+        .collect();
+    let mut out = vec![0.0f64; n];
+    let bad = py.detach(|| run_chunks(&slices, &mut out, &f));
+    if let Some(k) = bad {
+        for (i, s) in slices.iter().enumerate() {
+            if !s[k].is_finite() {
+                return Err(non_finite_at(names[i], &shape, k, s[k]));
+            }
+        }
+    }
+    let out = ArrayD::from_shape_vec(IxDyn(&shape), out).expect("shape matches");
+    if shape.is_empty() {
+        return Ok(PyFloat::new(py, out[IxDyn(&[])]).into_any());
+    }
+    Ok(numpy::PyArray::from_owned_array(py, out).into_any())
+}
+
+/// Fills `out[k] = f(inputs[.][k])`; returns the first `k` with a non-finite input.
+fn run_chunks<const N: usize, F>(inputs: &[&[f64]], out: &mut [f64], f: &F) -> Option<usize>
+where
+    F: Fn([f64; N]) -> f64 + Sync,
+{
+    let n = out.len();
+    let threads = if n >= PARALLEL_MIN {
+        std::thread::available_parallelism()
+            .map(|p| p.get())
+            .unwrap_or(1)
+            .clamp(1, 8)
+    } else {
+        1
+    };
+    let run = |start: usize, out: &mut [f64]| -> Option<usize> {
+        let mut bad = None;
+        for (j, y) in out.iter_mut().enumerate() {
+            let k = start + j;
+            let mut x = [0.0; N];
+            let mut ok = true;
+            for (xi, s) in x.iter_mut().zip(inputs) {
+                let v = s[k];
+                ok &= v.is_finite();
+                *xi = v;
+            }
+            if !ok && bad.is_none() {
+                bad = Some(k);
+            }
+            *y = f(x);
+        }
+        bad
+    };
+    if threads <= 1 {
+        return run(0, out);
+    }
+    let chunk = n.div_ceil(threads);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = out
+            .chunks_mut(chunk)
+            .enumerate()
+            .map(|(i, c)| {
+                let run = &run;
+                s.spawn(move || run(i * chunk, c))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .filter_map(|h| h.join().ok().flatten())
+            .min()
+    })
+}
+
+/// A finite 2-vector from a tuple/list of two numbers or a float64 array of shape (2,).
+pub fn vec2(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec2> {
+    let [a, b] = pair(name, obj)?;
+    Ok(Vec2::new(a, b))
+}
+
+/// A finite point from a tuple/list of two numbers or a float64 array of shape (2,).
+pub fn point(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Point> {
+    let [a, b] = pair(name, obj)?;
+    Ok(Point::new(a, b))
+}
+
+/// Two finite floats from a length-2 sequence or array.
+pub fn pair(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 2]> {
+    let v = pair_any(name, obj)?;
+    finite_pair(name, v)
+}
+
+/// `[a, b]` checked finite, the error naming `name[i]`.
+pub fn finite_pair(name: &str, v: [f64; 2]) -> PyResult<[f64; 2]> {
+    for (i, &x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(input_value_err(
+                name,
+                x,
+                format!("`{name}[{i}]` must be finite, got {x}"),
+            ));
+        }
+    }
+    Ok(v)
+}
+
+/// Two floats (unchecked) from a length-2 sequence or array.
+pub fn pair_any(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 2]> {
+    if let Ok(a) = obj.cast::<PyArray1<f64>>() {
+        if let Ok(r) = a.try_readonly() {
+            if let Ok(s) = r.as_slice() {
+                if s.len() == 2 {
+                    return Ok([s[0], s[1]]);
+                }
+            }
+            let v = r.as_array();
+            if v.len() == 2 {
+                return Ok([v[0], v[1]]);
+            }
+            return Err(input_err(format!(
+                "`{name}` must have shape (2,), got ({},)",
+                v.len()
+            )));
+        }
+    }
+    if let Ok(t) = obj.cast::<PyTuple>() {
+        if t.len() == 2 {
+            return Ok([
+                float_any(&format!("{name}[0]"), &t.get_item(0)?)?,
+                float_any(&format!("{name}[1]"), &t.get_item(1)?)?,
+            ]);
+        }
+        return Err(input_err(format!(
+            "`{name}` must have 2 entries, got {}",
+            t.len()
+        )));
+    }
+    if let Ok(l) = obj.cast::<PyList>() {
+        if l.len() == 2 {
+            return Ok([
+                float_any(&format!("{name}[0]"), &l.get_item(0)?)?,
+                float_any(&format!("{name}[1]"), &l.get_item(1)?)?,
+            ]);
+        }
+        return Err(input_err(format!(
+            "`{name}` must have 2 entries, got {}",
+            l.len()
+        )));
+    }
+    let a = array(name, obj)?;
+    let v = a.as_array();
+    if v.shape() != [2] {
+        return Err(input_err(format!(
+            "`{name}` must have shape (2,), got {:?}",
+            v.shape()
+        )));
+    }
+    Ok([v[0], v[1]])
+}
+
+/// An (n, 2) list of finite points from a nested sequence or array.
+pub fn points(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
+    let a = array(name, obj)?;
+    let v = a.as_array();
+    if v.ndim() != 2 || v.shape()[1] != 2 {
+        return Err(input_err(format!(
+            "`{name}` must have shape (n, 2), got {:?}",
+            v.shape()
+        )));
+    }
+    check_finite_view(name, &v)?;
+    Ok(v.outer_iter().map(|r| Point::new(r[0], r[1])).collect())
+}
+
+/// A 1-D list of finite floats.
+pub fn floats(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let a = array(name, obj)?;
+    let v = a.as_array();
+    if v.ndim() != 1 {
+        return Err(input_err(format!(
+            "`{name}` must be 1-D, got shape {:?}",
+            v.shape()
+        )));
+    }
+    check_finite_view(name, &v)?;
+    Ok(v.iter().copied().collect())
+}
+
+/// A 2-D table of finite floats, rectangular and non-empty (ragged lists are rejected
+/// by numpy's conversion with an `InputError`).
+pub fn table(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<(Vec<f64>, usize, usize)> {
+    let a = array(name, obj)?;
+    let v = a.as_array();
+    if v.ndim() != 2 {
+        return Err(input_err(format!(
+            "`{name}` must be a 2-D table, got shape {:?}",
+            v.shape()
+        )));
+    }
+    let (r, c) = (v.shape()[0], v.shape()[1]);
+    if r == 0 || c == 0 {
+        return Err(input_err(format!(
+            "`{name}` must not be empty, got shape ({r}, {c})"
+        )));
+    }
+    check_finite_view(name, &v)?;
+    Ok((v.iter().copied().collect(), r, c))
+}
+
+/// Numpy (2,) array.
+#[inline]
+pub fn vec2_out<'py>(py: Python<'py>, v: Vec2) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, &[v.x, v.y])
+}
+
+/// Numpy (2,) array from a point.
+#[inline]
+pub fn point_out<'py>(py: Python<'py>, p: Point) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, &[p.x, p.y])
+}
+
+/// A float64 array of `shape` from row-major `data`.
+pub fn array_out<'py>(py: Python<'py>, shape: &[usize], data: Vec<f64>) -> PyResult<Bound<'py, PyAny>> {
+    let a = ArrayD::from_shape_vec(IxDyn(shape), data)
+        .map_err(|e| input_err(format!("internal shape error: {e}")))?;
+    Ok(numpy::PyArray::from_owned_array(py, a).into_any())
+}
+
+/// Batch over leading dimensions: each of the `N` arguments is a 2-vector or an array of
+/// shape `(..., 2)`; the leading dimensions broadcast. `f` maps one set of 2-vectors to
+/// `K` numbers, returned with trailing shape `tail` (`product(tail) == K`; an empty
+/// `tail` with `K == 1` gives a float per element, a Python float for unbatched input).
+pub fn map_vec2<'py, const N: usize, const K: usize, F>(
+    py: Python<'py>,
+    names: [&str; N],
+    objs: [&Bound<'py, PyAny>; N],
+    tail: &[usize],
+    f: F,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    F: Fn([Vec2; N]) -> [f64; K],
+{
+    // Fast path: every argument is a single 2-vector.
+    let mut single = [Vec2::zeros(); N];
+    let mut all_single = true;
+    for i in 0..N {
+        match single_pair(objs[i]) {
+            Some(v) => single[i] = Vec2::from(finite_pair(names[i], v)?),
+            None => {
+                all_single = false;
+                break;
+            }
+        }
+    }
+    if all_single {
+        let y = f(single);
+        if tail.is_empty() {
+            return Ok(PyFloat::new(py, y[0]).into_any());
+        }
+        return array_out(py, tail, y.to_vec());
+    }
+    let mut arrays = Vec::with_capacity(N);
+    for (name, obj) in names.iter().zip(objs) {
+        let a = array(name, obj)?;
+        let s = a.shape();
+        if s.last() != Some(&2) {
+            return Err(input_err(format!(
+                "`{name}` must have shape (..., 2), got {s:?}"
+            )));
+        }
+        check_finite_view(name, &a.as_array())?;
+        arrays.push(a);
+    }
+    let lead_shapes: Vec<&[usize]> = arrays.iter().map(|a| &a.shape()[..a.ndim() - 1]).collect();
+    let lead = broadcast_shape(&names, &lead_shapes)?;
+    let mut full = lead.clone();
+    full.push(2);
+    let bases: Vec<ArrayViewD<'_, f64>> = arrays.iter().map(|a| a.as_array()).collect();
+    let mut bcast = Vec::with_capacity(N);
+    for (i, v) in bases.iter().enumerate() {
+        bcast.push(
+            v.broadcast(IxDyn(&full))
+                .ok_or_else(|| input_err(format!("`{}` cannot be broadcast to {full:?}", names[i])))?,
+        );
+    }
+    let views: Vec<_> = bcast.iter().map(|b| b.as_standard_layout()).collect();
+    let slices: Vec<&[f64]> = views
+        .iter()
+        .map(|v| v.as_slice().expect("standard layout is contiguous"))
+        .collect();
+    let n: usize = lead.iter().product();
+    let mut out = Vec::with_capacity(n * K);
+    for k in 0..n {
+        let mut x = [Vec2::zeros(); N];
+        for (xi, s) in x.iter_mut().zip(&slices) {
+            *xi = Vec2::new(s[2 * k], s[2 * k + 1]);
+        }
+        out.extend_from_slice(&f(x));
+    }
+    let mut shape = lead;
+    shape.extend_from_slice(tail);
+    if shape.is_empty() {
+        return Ok(PyFloat::new(py, out[0]).into_any());
+    }
+    array_out(py, &shape, out)
+}
+
+/// A single 2-vector if `obj` is a length-2 tuple/list of numbers or a (2,) float64 array.
+fn single_pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
+    if let Ok(a) = obj.cast::<PyArray1<f64>>() {
+        let r = a.try_readonly().ok()?;
+        let s = r.as_slice().ok()?;
+        return (s.len() == 2).then(|| [s[0], s[1]]);
+    }
+    if let Ok(t) = obj.cast::<PyTuple>() {
+        if t.len() == 2 {
+            let a = t.get_item(0).ok()?.extract::<f64>().ok()?;
+            let b = t.get_item(1).ok()?.extract::<f64>().ok()?;
+            return Some([a, b]);
+        }
+        return None;
+    }
+    if let Ok(l) = obj.cast::<PyList>() {
+        if l.len() == 2 {
+            let a = l.get_item(0).ok()?.extract::<f64>().ok()?;
+            let b = l.get_item(1).ok()?.extract::<f64>().ok()?;
+            return Some([a, b]);
+        }
+    }
+    None
+}

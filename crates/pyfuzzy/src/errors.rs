@@ -1,0 +1,230 @@
+//! The Python exception tree and the mapping of the Rust error enums onto it.
+//!
+//! ```text
+//! PyfuzzyError(Exception)                 base of everything pyfuzzy raises
+//! ├── FuzzyError(PyfuzzyError, ValueError)     fuzzy_core::FuzzyError
+//! ├── ArmError(PyfuzzyError, ValueError)       arm_dyn::ArmError
+//! ├── ScenarioError(PyfuzzyError, ValueError)  arm_dyn scenario files (file, key, expected)
+//! ├── InputError(PyfuzzyError, ValueError)     a bad value at the binding boundary
+//! │                                            (NaN/inf, wrong shape, ragged/empty tables)
+//! └── InputTypeError(PyfuzzyError, TypeError)  a wrong Python type or numpy dtype
+//! ```
+//!
+//! The classes need two bases each (so `except ValueError` keeps working), which
+//! `create_exception!` cannot express: they are built once with `type(name, bases, ns)`
+//! and cached. Every mapped error carries attributes for programmatic use: `kind` (the
+//! Rust variant's name), `param` (the offending parameter, or `None`) and `value` (its
+//! value, or `None`).
+//!
+//! Each Rust error enum is mapped in exactly one `match` ([`fuzzy_err`], [`arm_err`]).
+
+use pyo3::exceptions::{PyException, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyTuple, PyType};
+
+/// The cached exception classes.
+pub struct Exceptions {
+    pub base: Py<PyType>,
+    pub fuzzy: Py<PyType>,
+    pub arm: Py<PyType>,
+    pub scenario: Py<PyType>,
+    pub input: Py<PyType>,
+    pub input_type: Py<PyType>,
+}
+
+static EXCEPTIONS: PyOnceLock<Exceptions> = PyOnceLock::new();
+
+fn make_type<'py>(
+    py: Python<'py>,
+    name: &str,
+    bases: &[Bound<'py, PyType>],
+    doc: &str,
+) -> PyResult<Py<PyType>> {
+    let ns = PyDict::new(py);
+    ns.set_item("__module__", "pyfuzzy")?;
+    ns.set_item("__doc__", doc)?;
+    let bases = PyTuple::new(py, bases)?;
+    let ty = py.get_type::<PyType>().call1((name, bases, ns))?;
+    Ok(ty.cast_into::<PyType>()?.unbind())
+}
+
+fn build(py: Python<'_>) -> PyResult<Exceptions> {
+    let value_error = py.get_type::<PyValueError>();
+    let type_error = py.get_type::<PyTypeError>();
+    let base = make_type(
+        py,
+        "PyfuzzyError",
+        &[py.get_type::<PyException>()],
+        "Base class of every error raised by pyfuzzy.\n\nAttributes: `kind` (the Rust \
+         error variant, e.g. 'NonFinite'), `param` (the offending parameter or None), \
+         `value` (its value or None).",
+    )?;
+    let b = base.bind(py).clone();
+    let fuzzy = make_type(
+        py,
+        "FuzzyError",
+        &[b.clone(), value_error.clone()],
+        "A membership function, rule base or FIS preset was rejected (fuzzy_core::FuzzyError).",
+    )?;
+    let arm = make_type(
+        py,
+        "ArmError",
+        &[b.clone(), value_error.clone()],
+        "An arm, obstacle, motion, controller or simulation parameter was rejected \
+         (arm_dyn::ArmError).",
+    )?;
+    let scenario = make_type(
+        py,
+        "ScenarioError",
+        &[b.clone(), value_error.clone()],
+        "A scenario (TOML file or dict) is invalid; the message names the file, the key \
+         and what was expected.",
+    )?;
+    let input = make_type(
+        py,
+        "InputError",
+        &[b.clone(), value_error],
+        "A value passed to pyfuzzy is unusable: NaN or infinite, wrong shape, empty or \
+         ragged.",
+    )?;
+    let input_type = make_type(
+        py,
+        "InputTypeError",
+        &[b, type_error],
+        "A value passed to pyfuzzy has the wrong Python type or numpy dtype.",
+    )?;
+    Ok(Exceptions {
+        base,
+        fuzzy,
+        arm,
+        scenario,
+        input,
+        input_type,
+    })
+}
+
+/// The exception classes (built on first use).
+pub fn exceptions(py: Python<'_>) -> PyResult<&Exceptions> {
+    EXCEPTIONS.get_or_try_init(py, || build(py))
+}
+
+/// Which class of the tree.
+#[derive(Clone, Copy, Debug)]
+pub enum Class {
+    Fuzzy,
+    Arm,
+    Scenario,
+    Input,
+    InputType,
+}
+
+/// An instance of `class` with message `msg` and the `kind`/`param`/`value` attributes.
+pub fn raise(
+    py: Python<'_>,
+    class: Class,
+    msg: String,
+    kind: &str,
+    param: Option<&str>,
+    value: Option<f64>,
+) -> PyErr {
+    let make = || -> PyResult<PyErr> {
+        let exc = exceptions(py)?;
+        let ty = match class {
+            Class::Fuzzy => &exc.fuzzy,
+            Class::Arm => &exc.arm,
+            Class::Scenario => &exc.scenario,
+            Class::Input => &exc.input,
+            Class::InputType => &exc.input_type,
+        };
+        let obj = ty.bind(py).call1((msg.clone(),))?;
+        obj.setattr("kind", kind)?;
+        obj.setattr("param", param)?;
+        obj.setattr("value", value)?;
+        Ok(PyErr::from_value(obj))
+    };
+    match make() {
+        Ok(e) => e,
+        // Building the exception itself failed (out of memory...): still raise something.
+        Err(_) => PyValueError::new_err(msg),
+    }
+}
+
+/// A bad value at the boundary (`InputError`, a `ValueError`).
+pub fn input_err(msg: impl Into<String>) -> PyErr {
+    Python::attach(|py| raise(py, Class::Input, msg.into(), "Input", None, None))
+}
+
+/// A bad value naming the parameter and its value (`InputError`).
+pub fn input_value_err(param: &str, value: f64, msg: impl Into<String>) -> PyErr {
+    Python::attach(|py| {
+        raise(
+            py,
+            Class::Input,
+            msg.into(),
+            "Input",
+            Some(param),
+            Some(value),
+        )
+    })
+}
+
+/// A wrong type or dtype (`InputTypeError`, a `TypeError`).
+pub fn type_err(msg: impl Into<String>) -> PyErr {
+    Python::attach(|py| raise(py, Class::InputType, msg.into(), "Type", None, None))
+}
+
+/// A scenario error (`ScenarioError`); `key` is the dotted TOML key when known.
+pub fn scenario_err(msg: impl Into<String>, key: Option<&str>) -> PyErr {
+    Python::attach(|py| raise(py, Class::Scenario, msg.into(), "Scenario", key, None))
+}
+
+/// `fuzzy_core::FuzzyError` -> `pyfuzzy.FuzzyError`. The single mapping of that enum.
+pub fn fuzzy_err(e: fuzzy_core::FuzzyError) -> PyErr {
+    use fuzzy_core::FuzzyError as F;
+    let msg = e.to_string();
+    let (kind, param, value): (&str, Option<&str>, Option<f64>) = match e {
+        F::NonFinite { param, value } => ("NonFinite", Some(param), Some(value)),
+        F::Unordered { param, value, .. } => ("Unordered", Some(param), Some(value)),
+        F::NotPositive { param, value } => ("NotPositive", Some(param), Some(value)),
+        F::ZeroWidth { param, value } => ("ZeroWidth", Some(param), Some(value)),
+        F::Empty { param } => ("Empty", Some(param), None),
+        F::Capacity { param, len, .. } => ("Capacity", Some(param), Some(len as f64)),
+        F::SetIndex { index, .. } => ("SetIndex", Some("rules"), Some(index as f64)),
+        F::LengthMismatch { param, len, .. } => ("LengthMismatch", Some(param), Some(len as f64)),
+        // `FuzzyError` is `#[non_exhaustive]`: a variant added later still maps to
+        // `FuzzyError` with its Display message.
+        _ => ("Other", None, None),
+    };
+    Python::attach(|py| raise(py, Class::Fuzzy, msg, kind, param, value))
+}
+
+/// `arm_dyn::ArmError` -> `pyfuzzy.ArmError`. The single mapping of that enum.
+pub fn arm_err(e: arm_dyn::ArmError) -> PyErr {
+    use arm_dyn::ArmError as A;
+    let msg = e.to_string();
+    let (kind, param, value): (&str, Option<&str>, Option<f64>) = match e {
+        A::NonFinite { name, value } => ("NonFinite", Some(name), Some(value)),
+        A::NotPositive { name, value } => ("NotPositive", Some(name), Some(value)),
+        A::Negative { name, value } => ("Negative", Some(name), Some(value)),
+        A::OutOfRange { name, value, .. } => ("OutOfRange", Some(name), Some(value)),
+        A::TooFew { name, got, .. } => ("TooFew", Some(name), Some(got as f64)),
+        A::NotConvex { name, index } => ("NotConvex", Some(name), Some(index as f64)),
+        A::NotIncreasing { name, index } => ("NotIncreasing", Some(name), Some(index as f64)),
+        A::Singular { determinant } => ("Singular", None, Some(determinant)),
+    };
+    Python::attach(|py| raise(py, Class::Arm, msg, kind, param, value))
+}
+
+/// Registers the classes as module attributes.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    let exc = exceptions(py)?;
+    m.add("PyfuzzyError", exc.base.bind(py))?;
+    m.add("FuzzyError", exc.fuzzy.bind(py))?;
+    m.add("ArmError", exc.arm.bind(py))?;
+    m.add("ScenarioError", exc.scenario.bind(py))?;
+    m.add("InputError", exc.input.bind(py))?;
+    m.add("InputTypeError", exc.input_type.bind(py))?;
+    Ok(())
+}
