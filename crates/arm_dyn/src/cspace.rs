@@ -35,8 +35,29 @@
 //! linear in the number of cells and loop vertices. Everything here runs once, at
 //! construction of the controller, and allocates.
 
+use crate::arm::TwoLinkArm;
 use crate::error::{finite, positive, ArmError};
+use crate::link_capsules::{capsule_obstacle, LinkCapsule};
+use crate::obstacle::Obstacle;
 use crate::state::Vec2;
+
+/// The arm's signed clearance to the scene at joint angles `q` (rad) with the obstacles
+/// posed at time `t` (s): the smallest signed distance (m) between either link capsule
+/// and any obstacle, negative = penetration depth, `f64::INFINITY` without obstacles.
+///
+/// This is the smooth field `c(q)` whose contour bounds the C-obstacles. Cost: two
+/// capsule distances per obstacle; no allocation.
+pub fn arm_clearance(arm: &TwoLinkArm, obstacles: &[Obstacle], t: f64, q: Vec2) -> f64 {
+    let segments = arm.link_segments(q);
+    let caps = segments.map(|s| LinkCapsule::from_segment(&s, arm.radius()));
+    let mut c = f64::INFINITY;
+    for o in obstacles {
+        for cap in &caps {
+            c = c.min(capsule_obstacle(cap, o, t).signed_distance());
+        }
+    }
+    c
+}
 
 /// The diagonal scaling `z = S q`, `s_i = sqrt(K_D,i / K_D,1)` (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -301,7 +322,11 @@ impl ClearanceGrid {
                     let centre_inside = mean < level;
                     for k in 0..4 {
                         if is_exit(k) {
-                            let to = if centre_inside { (k + 1) % 4 } else { (k + 3) % 4 };
+                            let to = if centre_inside {
+                                (k + 1) % 4
+                            } else {
+                                (k + 3) % 4
+                            };
                             next[edges[k]] = edges[to];
                         }
                     }
@@ -446,8 +471,8 @@ mod tests {
     #[test]
     fn disk_contour_is_closed_counter_clockwise_with_outward_normals() {
         let c = Vec2::new(0.4, -0.2);
-        let grid = ClearanceGrid::sample(Domain::default(), [64, 64], |q| (q - c).norm() - 0.8)
-            .unwrap();
+        let grid =
+            ClearanceGrid::sample(Domain::default(), [64, 64], |q| (q - c).norm() - 0.8).unwrap();
         let loops = grid.contours(0.05);
         assert_eq!(loops.len(), 1);
         let poly = &loops[0];
@@ -472,7 +497,10 @@ mod tests {
         assert!(signed_area2(poly) > 0.0);
         let area = signed_area2(poly) / 2.0;
         let expected = (core::f64::consts::PI - 2.0) * 2.0 * core::f64::consts::PI;
-        assert!((area - expected).abs() < 0.05 * expected, "{area} vs {expected}");
+        assert!(
+            (area - expected).abs() < 0.05 * expected,
+            "{area} vs {expected}"
+        );
         let s = simplify_closed(poly, 1e-6, f64::INFINITY);
         assert_eq!(s.len(), 4, "{s:?}");
     }

@@ -217,7 +217,11 @@ impl PanelSet {
 
     /// `n_i . grad (J + j_e)` at midpoint `i`, as the one-sided limit from the free side
     /// (the panel's own term is `pi lambda_i`).
-    pub fn normal_flow_at_midpoint(&self, i: usize, external_gradient: impl Fn(Vec2) -> Vec2) -> f64 {
+    pub fn normal_flow_at_midpoint(
+        &self,
+        i: usize,
+        external_gradient: impl Fn(Vec2) -> Vec2,
+    ) -> f64 {
         let pi = &self.panels[i];
         let (m, n) = (pi.midpoint(), pi.normal());
         let mut flow = n.dot(&external_gradient(m)) + core::f64::consts::PI * pi.density;
