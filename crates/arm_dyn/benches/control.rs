@@ -1,0 +1,165 @@
+//! Cost of one full control tick, as the simulator and a firmware loop run it:
+//! `link_segments` + `proximity::sense` (both links vs 4 obstacles) + the controller's
+//! `torque` (for the fuzzy one: joint distances, both rule bases, `G`).
+//!
+//! ```text
+//! cargo bench -p arm_dyn --bench control -- --warm-up-time 1 --measurement-time 3
+//! ```
+//!
+//! Scene: SPEC.md section 5's Case 2 (box (1.3, 0.5) half (0.25, 0.08); disk (-1.3, 0.25)
+//! r 0.15; disk r 0.12 from (-0.5, -2.6) moving up at 0.3 m/s) plus a fourth obstacle, a
+//! box at (0.6, -1.2) half (0.15, 0.1) rotated 0.4 rad. States: a cycle of 512 states and
+//! times taken every 20 ms from a closed-loop run of the fuzzy controller through that
+//! scene, so that the obstacles are near, far, left and right as in a real run. Budget of
+//! the fuzzy tick: 200 ns median.
+
+use std::hint::black_box;
+
+use arm_dyn::arm::TwoLinkArm;
+use arm_dyn::controller::{ControlInput, Controller};
+use arm_dyn::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::khatib::Khatib;
+use arm_dyn::motion::Motion;
+use arm_dyn::obstacle::Obstacle;
+use arm_dyn::pd_gravity::PdGravity;
+use arm_dyn::proximity::{sense, Proximity};
+use arm_dyn::rk4::Rk4;
+use arm_dyn::{ArmState, Point, Vec2};
+use criterion::{criterion_group, criterion_main, Criterion};
+
+const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
+const SENSING_RANGE: f64 = 1.0;
+const STATES: usize = 512;
+
+fn scene() -> Vec<Obstacle> {
+    vec![
+        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
+        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
+        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
+            .unwrap()
+            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
+            .unwrap(),
+        Obstacle::boxed(Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap(),
+    ]
+}
+
+/// `(t, state)` every 20 ms of a 1 kHz closed-loop run of the fuzzy controller.
+fn states(arm: &TwoLinkArm, obstacles: &[Obstacle]) -> Vec<(f64, ArmState)> {
+    let c = FuzzyReactive::paper();
+    let mut state = ArmState::at_rest(Vec2::new(1.0, 0.3));
+    let mut out = Vec::with_capacity(STATES);
+    for k in 0..STATES * 20 {
+        let t = k as f64 * 1e-3;
+        if k % 20 == 0 {
+            out.push((t, state));
+        }
+        let segments = arm.link_segments(state.q);
+        let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
+        let tau = c
+            .torque(&ControlInput {
+                t,
+                state,
+                goal: GOAL,
+                segments,
+                proximity: &proximity,
+            })
+            .tau;
+        state = arm.step(&Rk4, &state, tau, 1e-3);
+    }
+    out
+}
+
+/// One full tick: kinematics, sensing, control law.
+#[inline(always)]
+fn tick<C: Controller>(
+    c: &C,
+    arm: &TwoLinkArm,
+    obstacles: &[Obstacle],
+    t: f64,
+    state: ArmState,
+) -> Vec2 {
+    let segments = arm.link_segments(state.q);
+    let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
+    c.torque(&ControlInput {
+        t,
+        state,
+        goal: GOAL,
+        segments,
+        proximity: &proximity,
+    })
+    .tau
+}
+
+fn bench_tick<C: Controller>(
+    cr: &mut Criterion,
+    c: &C,
+    arm: &TwoLinkArm,
+    obstacles: &[Obstacle],
+    cycle: &[(f64, ArmState)],
+) {
+    let mut i = 0;
+    cr.bench_function(&format!("control_tick/{}", c.name()), |b| {
+        b.iter(|| {
+            i = (i + 1) % cycle.len();
+            let (t, state) = black_box(cycle[i]);
+            tick(black_box(c), arm, black_box(obstacles), t, state)
+        })
+    });
+}
+
+fn control(cr: &mut Criterion) {
+    let arm = TwoLinkArm::paper();
+    let obstacles = scene();
+    let cycle = states(&arm, &obstacles);
+    bench_tick(cr, &FuzzyReactive::paper(), &arm, &obstacles, &cycle);
+    bench_tick(cr, &PdGravity::paper(), &arm, &obstacles, &cycle);
+    bench_tick(cr, &Khatib::paper(), &arm, &obstacles, &cycle);
+
+    // The parts of the fuzzy tick: sensing alone, and the control law on sensed input.
+    let mut i = 0;
+    cr.bench_function("control_parts/segments_and_sense", |b| {
+        b.iter(|| {
+            i = (i + 1) % cycle.len();
+            let (t, state) = black_box(cycle[i]);
+            let segments = arm.link_segments(state.q);
+            sense(
+                &segments,
+                arm.radius(),
+                black_box(&obstacles),
+                t,
+                SENSING_RANGE,
+            )
+        })
+    });
+    let sensed: Vec<([(Point, Point); 2], Proximity)> = cycle
+        .iter()
+        .map(|&(t, s)| {
+            let segments = arm.link_segments(s.q);
+            (
+                segments,
+                sense(&segments, arm.radius(), &obstacles, t, SENSING_RANGE),
+            )
+        })
+        .collect();
+    let fuzzy = FuzzyReactive::paper();
+    let mut i = 0;
+    cr.bench_function("control_parts/fuzzy_torque", |b| {
+        b.iter(|| {
+            i = (i + 1) % cycle.len();
+            let (t, state) = black_box(cycle[i]);
+            let (segments, proximity) = black_box(&sensed[i]);
+            black_box(&fuzzy)
+                .torque(&ControlInput {
+                    t,
+                    state,
+                    goal: GOAL,
+                    segments: *segments,
+                    proximity,
+                })
+                .tau
+        })
+    });
+}
+
+criterion_group!(benches, control);
+criterion_main!(benches);

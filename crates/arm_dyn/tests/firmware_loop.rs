@@ -1,0 +1,186 @@
+//! Zero allocations per control tick, for every controller of the crate: the loop of
+//! `examples/firmware_loop.rs` (read state, sense, torque, write; 1 kHz, RK4 plant of the
+//! paper's arm, SPEC.md section 5's Case 2 scene), re-implemented with the public API
+//! under this test binary's own counting allocator.
+//!
+//! The counter is per thread (the test harness runs tests on several threads), so only
+//! the allocations of the loop being measured are counted.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use arm_dyn::arm::TwoLinkArm;
+use arm_dyn::controller::{ControlInput, Controller};
+use arm_dyn::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::khatib::Khatib;
+use arm_dyn::motion::Motion;
+use arm_dyn::obstacle::Obstacle;
+use arm_dyn::pd_gravity::PdGravity;
+use arm_dyn::proximity::sense;
+use arm_dyn::rk4::Rk4;
+use arm_dyn::{ArmState, Point, Vec2};
+
+thread_local! {
+    // Const-initialised and without a destructor: no lazy registration, so reading it
+    // inside the allocator cannot allocate.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    // `try_with`: during thread teardown the slot may be gone; those calls are not ours.
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+struct Counting;
+
+// SAFETY: every method forwards to `System` with the caller's arguments unchanged; the
+// counter is a thread-local `Cell` update, which neither allocates nor unwinds.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: forwarded contract.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: forwarded contract.
+        unsafe { System.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        // SAFETY: forwarded contract.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: forwarded contract.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+const DT: f64 = 1e-3;
+const TICKS: usize = 3000;
+const SENSING_RANGE: f64 = 1.0;
+const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
+
+fn static_obstacles() -> Vec<Obstacle> {
+    vec![
+        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
+        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
+    ]
+}
+
+/// Case 2: Case 1b plus the disk moving up at 0.3 m/s.
+fn case2() -> Vec<Obstacle> {
+    let mut o = static_obstacles();
+    o.push(
+        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
+            .unwrap()
+            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
+            .unwrap(),
+    );
+    o
+}
+
+struct Run {
+    /// Allocations counted over all loop bodies.
+    allocations: usize,
+    /// Ticks whose body allocated.
+    ticks_allocating: usize,
+    final_state: ArmState,
+}
+
+/// The firmware loop: per tick read the plant, sense, compute the torque, write it, and
+/// let the plant advance one period under the held torque.
+fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
+    let arm = TwoLinkArm::paper();
+    let mut state = ArmState::at_rest(Vec2::new(1.0, 0.3));
+    let mut tau = Vec2::zeros();
+    let (mut total, mut ticks_allocating) = (0, 0);
+    for k in 0..TICKS {
+        let before = allocations();
+        let t = k as f64 * DT;
+        let read = state;
+        let segments = arm.link_segments(read.q);
+        let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
+        let out = controller.torque(&ControlInput {
+            t,
+            state: read,
+            goal: GOAL,
+            segments,
+            proximity: &proximity,
+        });
+        tau = if out.tau.iter().all(|v| v.is_finite()) {
+            out.tau
+        } else {
+            tau
+        };
+        state = arm.step(&Rk4, &state, tau, DT);
+        let n = allocations() - before;
+        total += n;
+        ticks_allocating += usize::from(n > 0);
+    }
+    Run {
+        allocations: total,
+        ticks_allocating,
+        final_state: state,
+    }
+}
+
+fn assert_no_allocation<C: Controller>(controller: &C, obstacles: &[Obstacle]) {
+    // The counter works: a deliberate allocation is seen.
+    let before = allocations();
+    drop(std::hint::black_box(vec![0u8; 16]));
+    assert_eq!(allocations() - before, 1, "the counting allocator counts");
+
+    let r = run(controller, obstacles);
+    assert_eq!(
+        (r.allocations, r.ticks_allocating),
+        (0, 0),
+        "{}: {} allocations in {} of {TICKS} ticks",
+        controller.name(),
+        r.allocations,
+        r.ticks_allocating
+    );
+    assert!(
+        r.final_state.is_finite(),
+        "{}: {:?}",
+        controller.name(),
+        r.final_state
+    );
+}
+
+#[test]
+fn fuzzy_tick_allocates_nothing() {
+    assert_no_allocation(&FuzzyReactive::paper(), &case2());
+}
+
+#[test]
+fn pd_gravity_tick_allocates_nothing() {
+    assert_no_allocation(&PdGravity::paper(), &case2());
+}
+
+#[test]
+fn khatib_tick_allocates_nothing() {
+    assert_no_allocation(&Khatib::paper(), &case2());
+}
+
+#[test]
+fn harmonic_tick_allocates_nothing() {
+    // The field is built from the static obstacles (setup, allocates); the tick only
+    // evaluates it.
+    let arm = TwoLinkArm::paper();
+    let c =
+        HarmonicController::new(arm, &static_obstacles(), GOAL, HarmonicParams::default()).unwrap();
+    assert_no_allocation(&c, &case2());
+}
