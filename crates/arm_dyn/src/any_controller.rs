@@ -1,0 +1,73 @@
+//! One type for the four controllers of the crate, so a scenario can pick one at run time
+//! while the simulation loop keeps static dispatch: [`AnyController`] implements
+//! [`Controller`] by a `match` (no trait object, no heap access per tick beyond what the
+//! controller itself reads).
+
+use crate::controller::{ControlInput, ControlOutput, Controller};
+use crate::fuzzy_reactive::FuzzyReactive;
+use crate::harmonic::HarmonicController;
+use crate::khatib::Khatib;
+use crate::pd_gravity::PdGravity;
+
+/// Any controller of the crate.
+///
+/// The variants differ in size (the fuzzy controller carries its two rule bases inline,
+/// about 1 KiB; the harmonic one holds its panels on the heap), and they are kept inline
+/// on purpose: one `AnyController` per simulation, no boxing, no indirection in `torque`.
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)]
+pub enum AnyController {
+    /// The paper's fuzzy reactive law, eq. (17).
+    Fuzzy(FuzzyReactive),
+    /// PD plus gravity, eq. (14).
+    PdGravity(PdGravity),
+    /// Khatib's FIRAS repulsion plus a quadratic goal well.
+    Khatib(Khatib),
+    /// The harmonic potential field, eq. (16).
+    Harmonic(HarmonicController),
+}
+
+impl Controller for AnyController {
+    #[inline]
+    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+        match self {
+            AnyController::Fuzzy(c) => c.torque(input),
+            AnyController::PdGravity(c) => c.torque(input),
+            AnyController::Khatib(c) => c.torque(input),
+            AnyController::Harmonic(c) => c.torque(input),
+        }
+    }
+
+    fn name(&self) -> &'static str {
+        match self {
+            AnyController::Fuzzy(c) => c.name(),
+            AnyController::PdGravity(c) => c.name(),
+            AnyController::Khatib(c) => c.name(),
+            AnyController::Harmonic(c) => c.name(),
+        }
+    }
+}
+
+impl From<FuzzyReactive> for AnyController {
+    fn from(c: FuzzyReactive) -> Self {
+        AnyController::Fuzzy(c)
+    }
+}
+
+impl From<PdGravity> for AnyController {
+    fn from(c: PdGravity) -> Self {
+        AnyController::PdGravity(c)
+    }
+}
+
+impl From<Khatib> for AnyController {
+    fn from(c: Khatib) -> Self {
+        AnyController::Khatib(c)
+    }
+}
+
+impl From<HarmonicController> for AnyController {
+    fn from(c: HarmonicController) -> Self {
+        AnyController::Harmonic(c)
+    }
+}
