@@ -1,5 +1,5 @@
 //! Uniform line-source panels and the Kim-Khosla density solve (paper section III.B,
-//! "obstacles of arbitrary shape ... represented by a number of panels", ref. [3]).
+//! "obstacles of arbitrary shape ... represented by a number of panels", ref. \[3\]).
 //!
 //! # One panel
 //!
@@ -114,15 +114,46 @@ fn unit_kernel(a: Vec2, b: Vec2, z: Vec2, log_ra: f64, log_rb: f64) -> (f64, Vec
     if len == 0.0 {
         return (0.0, Vec2::zeros());
     }
-    let t = d / len;
-    let nl = Vec2::new(-t.y, t.x);
     let za = z - a;
-    let u = za.dot(&t);
-    let v = za.dot(&nl);
-    let (pa, pb) = (a - z, b - z);
-    let beta = (pa.x * pb.y - pa.y * pb.x).atan2(pa.dot(&pb));
+    kernel(
+        &Geom { t: d / len, len },
+        za,
+        za.norm_squared(),
+        log_ra,
+        log_rb,
+    )
+}
+
+/// Per-panel constants of the kernel: unit tangent and length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Geom {
+    t: Vec2,
+    len: f64,
+}
+
+impl Geom {
+    fn of(p: &SourcePanel) -> Self {
+        let d = p.b - p.a;
+        let len = d.norm();
+        let t = if len > 0.0 { d / len } else { Vec2::zeros() };
+        Self { t, len }
+    }
+}
+
+/// The kernel from `za = z - a`, `|za|^2` and the two vertex logarithms. With
+/// `u = za . t`, `v = cross(t, za)`: `cross(a - z, b - z) = L v` and
+/// `dot(a - z, b - z) = |za|^2 - L u`, so `beta` needs no further vector.
+#[inline(always)]
+fn kernel(g: &Geom, za: Vec2, ra2: f64, log_ra: f64, log_rb: f64) -> (f64, Vec2) {
+    let t = g.t;
+    let len = g.len;
+    let u = za.x * t.x + za.y * t.y;
+    let v = t.x * za.y - t.y * za.x;
+    let beta = (len * v).atan2(ra2 - len * u);
     let phi = (len - u) * log_rb + u * log_ra - len + v * beta;
-    let grad = t * (log_ra - log_rb) + nl * beta;
+    let dl = log_ra - log_rb;
+    // t dl + n_l beta, n_l = (-t_y, t_x).
+    let grad = Vec2::new(t.x * dl - t.y * beta, t.y * dl + t.x * beta);
     (phi, grad)
 }
 
@@ -154,6 +185,7 @@ pub struct SolveReport {
 #[derive(Clone, Debug, Default)]
 pub struct PanelSet {
     panels: Vec<SourcePanel>,
+    geom: Vec<Geom>,
     loops: Vec<(usize, usize)>,
 }
 
@@ -170,8 +202,10 @@ impl PanelSet {
             }
             ranges.push((start, panels.len()));
         }
+        let geom = panels.iter().map(Geom::of).collect();
         Self {
             panels,
+            geom,
             loops: ranges,
         }
     }
@@ -197,19 +231,24 @@ impl PanelSet {
         let mut j = 0.0;
         let mut g = Vec2::zeros();
         for &(s, e) in &self.loops {
-            let log_first = 0.5 * (z - self.panels[s].a).norm_squared().max(R2_FLOOR).ln();
-            let mut log_a = log_first;
+            let za_first = z - self.panels[s].a;
+            let r2_first = za_first.norm_squared();
+            let log_first = 0.5 * r2_first.max(R2_FLOOR).ln();
+            let (mut za, mut r2_a, mut log_a) = (za_first, r2_first, log_first);
             for k in s..e {
-                let p = &self.panels[k];
-                let log_b = if k + 1 == e {
-                    log_first
+                let (p, geom) = (&self.panels[k], &self.geom[k]);
+                // The loop is closed: the last panel ends on the first one's start.
+                let (zb, r2_b, log_b) = if k + 1 == e {
+                    (za_first, r2_first, log_first)
                 } else {
-                    0.5 * (z - p.b).norm_squared().max(R2_FLOOR).ln()
+                    let zb = z - p.b;
+                    let r2 = zb.norm_squared();
+                    (zb, r2, 0.5 * r2.max(R2_FLOOR).ln())
                 };
-                let (phi, grad) = unit_kernel(p.a, p.b, z, log_a, log_b);
+                let (phi, grad) = kernel(geom, za, r2_a, log_a, log_b);
                 j += p.density * phi;
                 g += grad * p.density;
-                log_a = log_b;
+                (za, r2_a, log_a) = (zb, r2_b, log_b);
             }
         }
         (j, g)
