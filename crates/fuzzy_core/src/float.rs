@@ -55,3 +55,40 @@ pub(crate) fn check_finite<T: Float>(
         })
     }
 }
+
+/// `1 / width`, rounded up if needed so that `width * inv >= 1` in floating point.
+/// Interpolating with `t = min((x - lo) * inv, 1)` then reaches exactly 1 at
+/// `x = lo + width` (and beyond) without a separate saturation test. A width so
+/// large that `1 / width` is subnormal is stepped up by the smallest subnormal; one
+/// below `1 / MAX` gives `inf`.
+pub(crate) fn reaching_inverse<T: Float>(width: T) -> T {
+    let one = T::one();
+    let bump = one + T::epsilon();
+    let tiny = T::min_positive_value() * T::epsilon();
+    let mut inv = one / width;
+    for _ in 0..8 {
+        if width * inv >= one {
+            break;
+        }
+        inv = (inv * bump).max(inv + tiny);
+    }
+    inv
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reaching_inverse_reaches_one() {
+        for w in [3.0, 49.0, 0.05, 0.1, 1e-300, 1e300, f64::MAX, 0.15 - 0.05] {
+            let inv = reaching_inverse(w);
+            assert!(w * inv >= 1.0, "{w}");
+            assert!((w * inv - 1.0) <= 4.0 * f64::EPSILON, "{w}");
+        }
+        for w in [3.0f32, 49.0, 0.05, f32::MAX, 1e-30] {
+            assert!(w * reaching_inverse(w) >= 1.0, "{w}");
+        }
+        assert_eq!(reaching_inverse(1e-320), f64::INFINITY);
+    }
+}

@@ -11,7 +11,10 @@
 //!
 //! computed in the factorised form `y = sum_i mu_Ai (sum_j mu_Bj c_ij) / (S_A S_B)`
 //! with `S_A = sum_i mu_Ai`, `S_B = sum_j mu_Bj` (`A*B + A` multiplications, one
-//! division). The output has the unit of the consequents.
+//! division). The output has the unit of the consequents. The memberships are
+//! evaluated branch-free with precomputed reciprocal widths; they equal
+//! [`Membership::eval`] exactly at peaks, plateaus, feet, vertical edges and outside
+//! the support, and to a few ulp on the edges.
 //!
 //! # No rule fired, NaN, saturation
 //!
@@ -32,6 +35,7 @@
 use crate::error::FuzzyError;
 use crate::evaluation::GridEvaluation;
 use crate::float::{check_finite, fired, lerp};
+use crate::kernel::{compile, prepare, Kernel};
 use crate::membership::Membership;
 use crate::partition::Partition;
 use num_traits::Float;
@@ -44,6 +48,10 @@ use crate::evaluation::Evaluation;
 pub struct SugenoGrid<T, const A: usize, const B: usize> {
     sets_a: [Membership<T>; A],
     sets_b: [Membership<T>; B],
+    kernels_a: [Kernel<T>; A],
+    kernels_b: [Kernel<T>; B],
+    /// No Gaussian among the sets: the membership loops take the linear kernel.
+    linear: bool,
     table: [[T; B]; A],
     fallback: T,
     fast: Option<(Partition<T, A>, Partition<T, B>)>,
@@ -78,7 +86,13 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
             (Some(pa), Some(pb)) => Some((pa, pb)),
             _ => None,
         };
+        let kernels_a = compile(&sets_a);
+        let kernels_b = compile(&sets_b);
+        let linear = kernels_a.iter().chain(&kernels_b).all(Kernel::is_linear);
         Ok(SugenoGrid {
+            kernels_a,
+            kernels_b,
+            linear,
             sets_a,
             sets_b,
             table,
@@ -162,8 +176,9 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
     /// All memberships, every rule's firing strength and the output (full
     /// evaluation). `weights[i][j] = mu_Ai(a) mu_Bj(b)`.
     pub fn eval_with_weights(&self, a: T, b: T) -> GridEvaluation<T, A, B> {
-        let ma = self.sets_a.map(|m| m.eval(a));
-        let mb = self.sets_b.map(|m| m.eval(b));
+        let (ma, mb) = self
+            .memberships(a, b)
+            .unwrap_or(([T::zero(); A], [T::zero(); B]));
         let (output, weight_sum, fired) = match self.combine(&ma, &mb) {
             Ok((y, s)) => (y, s, true),
             Err(s) => (self.fallback, s, false),
@@ -192,9 +207,26 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
 
     #[inline]
     fn full_checked(&self, a: T, b: T) -> Option<T> {
-        let ma = self.sets_a.map(|m| m.eval(a));
-        let mb = self.sets_b.map(|m| m.eval(b));
+        let (ma, mb) = self.memberships(a, b)?;
         self.combine(&ma, &mb).ok().map(|(y, _)| y)
+    }
+
+    /// Memberships of `a` in every set of the first input, of `b` in the second;
+    /// `None` if an input is NaN (then no set, and no rule, fires).
+    #[inline(always)]
+    fn memberships(&self, a: T, b: T) -> Option<([T; A], [T; B])> {
+        let (a, b) = (prepare(a)?, prepare(b)?);
+        Some(if self.linear {
+            (
+                memberships(&self.kernels_a, a, Kernel::eval_linear),
+                memberships(&self.kernels_b, b, Kernel::eval_linear),
+            )
+        } else {
+            (
+                memberships(&self.kernels_a, a, Kernel::eval),
+                memberships(&self.kernels_b, b, Kernel::eval),
+            )
+        })
     }
 
     /// Eq. 20 in factorised form: `Ok((output, weight_sum))` or `Err(weight_sum)`.
@@ -216,6 +248,21 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
             Err(den)
         }
     }
+}
+
+/// `[mu_0(x), ..., mu_{N-1}(x)]` from the compiled sets (a loop into a local
+/// array: `<[_; N]>::map` would copy the sets first).
+#[inline(always)]
+fn memberships<T: Float, const N: usize>(
+    sets: &[Kernel<T>; N],
+    x: T,
+    eval: impl Fn(&Kernel<T>, T) -> T,
+) -> [T; N] {
+    let mut mu = [T::zero(); N];
+    for (m, set) in mu.iter_mut().zip(sets) {
+        *m = eval(set, x);
+    }
+    mu
 }
 
 /// Shared slice-length check of the batch evaluators.

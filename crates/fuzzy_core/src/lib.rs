@@ -45,6 +45,7 @@ pub mod error;
 pub mod evaluation;
 mod float;
 pub mod grid;
+mod kernel;
 pub mod membership;
 pub mod paper;
 pub mod partition;

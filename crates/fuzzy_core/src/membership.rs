@@ -215,83 +215,84 @@ impl<T: Float> Membership<T> {
     /// Degree of membership of `x`, in `[0, 1]`; 0 for NaN.
     ///
     /// See the [module docs](self) for vertical edges and the signed zero rule.
-    #[inline]
+    ///
+    /// Implementation: the piecewise-linear shapes pick the active edge with
+    /// selects instead of branches (inputs are data, branches on them mispredict),
+    /// divide once, `(x - foot) / (peak - foot)`, and clamp to `[0, 1]` (which maps
+    /// NaN, the outside of the support and the `-inf` of a vertical edge to 0); the
+    /// peak or plateau itself is selected as exactly 1, or 0 where the signed zero
+    /// rule excludes it.
+    #[inline(always)]
     pub fn eval(&self, x: T) -> T {
         let zero = T::zero();
         let one = T::one();
         match *self {
             Membership::Triangle { a, b, c } => {
-                if x < b {
-                    if x > a {
-                        (x - a) / (b - a)
-                    } else {
-                        zero
-                    }
-                } else if x > b {
-                    if x < c {
-                        (c - x) / (c - b)
-                    } else {
-                        zero
-                    }
-                } else if x == b {
-                    // At the peak; vertical edges at 0 consult the sign of zero.
-                    if excluded_at_zero(x, a == b && b == zero, b == c && b == zero) {
-                        zero
-                    } else {
-                        one
-                    }
+                let left = x <= b;
+                let num = if left { x - a } else { c - x };
+                let den = if left { b - a } else { c - b };
+                let ramp = clamp01(num / den);
+                let at_zero_edge = b == zero
+                    && ((a == b && x.is_sign_negative()) || (b == c && !x.is_sign_negative()));
+                let peak = if at_zero_edge { zero } else { one };
+                if x == b {
+                    peak
                 } else {
-                    zero // NaN
+                    ramp
                 }
             }
             Membership::Trapezoid { a, b, c, d } => {
-                if x < b {
-                    if x > a {
-                        (x - a) / (b - a)
-                    } else {
-                        zero
-                    }
-                } else if x > c {
-                    if x < d {
-                        (d - x) / (d - c)
-                    } else {
-                        zero
-                    }
-                } else if x >= b {
-                    // On the plateau [b, c].
-                    if excluded_at_zero(x, a == b && b == zero, c == d && c == zero) {
-                        zero
-                    } else {
-                        one
-                    }
+                let left = x < b;
+                let top = x <= c;
+                let num = if left {
+                    x - a
+                } else if top {
+                    one
                 } else {
-                    zero // NaN
+                    d - x
+                };
+                let den = if left {
+                    b - a
+                } else if top {
+                    one
+                } else {
+                    d - c
+                };
+                let m = clamp01(num / den);
+                // On the plateau (x in [b, c]) only a vertical edge at 0 can exclude x.
+                let excluded = x == zero
+                    && ((a == b && b == zero && x.is_sign_negative())
+                        || (c == d && c == zero && !x.is_sign_negative()));
+                if excluded {
+                    zero
+                } else {
+                    m
                 }
             }
             Membership::LeftShoulder { a, b } => {
-                if x <= a {
-                    if excluded_at_zero(x, false, a == b && a == zero) {
-                        zero
-                    } else {
-                        one
-                    }
-                } else if x < b {
-                    (b - x) / (b - a)
+                let plateau = x <= a;
+                let num = if plateau { one } else { b - x };
+                let den = if plateau { one } else { b - a };
+                let m = clamp01(num / den);
+                // A vertical edge at 0: +0.0 is right of it, outside.
+                let excluded = a == b && a == zero && x == zero && !x.is_sign_negative();
+                if excluded {
+                    zero
                 } else {
-                    zero // x >= b, or NaN
+                    m
                 }
             }
             Membership::RightShoulder { a, b } => {
-                if x >= b {
-                    if excluded_at_zero(x, a == b && b == zero, false) {
-                        zero
-                    } else {
-                        one
-                    }
-                } else if x > a {
-                    (x - a) / (b - a)
+                let plateau = x >= b;
+                let num = if plateau { one } else { x - a };
+                let den = if plateau { one } else { b - a };
+                let m = clamp01(num / den);
+                // A vertical edge at 0: -0.0 is left of it, outside.
+                let excluded = a == b && b == zero && x == zero && x.is_sign_negative();
+                if excluded {
+                    zero
                 } else {
-                    zero // x <= a, or NaN
+                    m
                 }
             }
             Membership::Singleton { x: p } => {
@@ -301,14 +302,7 @@ impl<T: Float> Membership<T> {
                     zero
                 }
             }
-            Membership::Gaussian { mean, sigma } => {
-                if x.is_nan() {
-                    zero
-                } else {
-                    let z = (x - mean) / sigma;
-                    (-(z * z) * cast_half::<T>()).exp()
-                }
-            }
+            Membership::Gaussian { mean, sigma } => gaussian(x, mean, sigma),
         }
     }
 
@@ -326,23 +320,21 @@ impl<T: Float> Membership<T> {
     }
 }
 
+/// `x` clamped to `[0, 1]`; NaN gives 0 (`max` returns its non-NaN operand).
 #[inline(always)]
-fn cast_half<T: Float>() -> T {
-    let one = T::one();
-    one / (one + one)
+fn clamp01<T: Float>(x: T) -> T {
+    x.max(T::zero()).min(T::one())
 }
 
-/// The signed zero rule at a point `x` that lies on a set's vertical edge(s).
-/// `left_edge_at_zero`: the set has a vertical *left* edge at 0 (it lies right of
-/// it), so `-0.0` (the limit from the left) is outside. `right_edge_at_zero`: a
-/// vertical right edge at 0, so `+0.0` is outside.
-#[inline(always)]
-fn excluded_at_zero<T: Float>(x: T, left_edge_at_zero: bool, right_edge_at_zero: bool) -> bool {
-    if x != T::zero() {
-        return false;
+/// `exp(-((x - mean)/sigma)^2 / 2)`, 0 for NaN.
+#[inline]
+fn gaussian<T: Float>(x: T, mean: T, sigma: T) -> T {
+    if x.is_nan() {
+        return T::zero();
     }
-    let negative = x.is_sign_negative();
-    (left_edge_at_zero && negative) || (right_edge_at_zero && !negative)
+    let z = (x - mean) / sigma;
+    let half = T::one() / (T::one() + T::one());
+    (-(z * z) * half).exp()
 }
 
 /// `value >= bound`, else `Unordered`.
@@ -392,11 +384,10 @@ mod tests {
     }
 
     #[test]
-    fn excluded_at_zero_only_reads_sign_at_zero() {
-        assert!(!excluded_at_zero(1.0, true, true));
-        assert!(excluded_at_zero(-0.0, true, false));
-        assert!(!excluded_at_zero(0.0, true, false));
-        assert!(excluded_at_zero(0.0, false, true));
-        assert!(!excluded_at_zero(-0.0, false, true));
+    fn clamp01_maps_nan_and_infinities() {
+        assert_eq!(clamp01(f64::NAN), 0.0);
+        assert_eq!(clamp01(f64::NEG_INFINITY), 0.0);
+        assert_eq!(clamp01(f64::INFINITY), 1.0);
+        assert_eq!(clamp01(0.25), 0.25);
     }
 }

@@ -45,7 +45,7 @@
 
 use crate::error::FuzzyError;
 use crate::evaluation::GridEvaluation;
-use crate::float::{abs, cast, check_finite, lerp, to_f64};
+use crate::float::{abs, cast, check_finite, lerp, reaching_inverse, to_f64};
 use crate::grid::{check_lengths, SugenoGrid};
 use crate::membership::Membership;
 use num_traits::Float;
@@ -88,12 +88,12 @@ pub const TABLE_2: [[f64; 6]; 5] = [
 pub struct PaperFis<T> {
     grid: SugenoGrid<T, 5, 6>,
     e_max: T,
-    half_e: T,
-    inv_half_e: T,
+    /// Location of `|e|` among its peaks `0, E/2, E`.
+    e_axis: Axis<T>,
     d_m: T,
     d_f: T,
-    inv_d_m: T,
-    inv_d_fm: T,
+    /// Location of `|d|` among its peaks `0, Dm, Df`.
+    d_axis: Axis<T>,
     /// `[2 * (e < 0) + (d < 0)][|e| peak 0, E/2, E][|d| peak 0, Dm, Df]`.
     folded: [[[T; 3]; 3]; 4],
     /// Mean of the FL and FR columns, `[(e < 0)][|e| peak 0, E/2, E]`.
@@ -130,17 +130,36 @@ fn col(negative: bool, k: usize) -> usize {
     }
 }
 
-/// Locates a magnitude `x >= 0` among peaks `0, mid, end`: the lower peak's index
-/// (0 or 1) and the fraction towards the next one, exactly 0 at a peak and exactly
-/// 1 from `end` on (saturation).
-#[inline(always)]
-fn locate3<T: Float>(x: T, mid: T, end: T, inv_lo: T, inv_hi: T) -> (usize, T) {
-    let upper = x >= mid;
-    let base = if upper { mid } else { T::zero() };
-    let inv = if upper { inv_hi } else { inv_lo };
-    let t = ((x - base) * inv).min(T::one());
-    let t = if x >= end { T::one() } else { t };
-    (usize::from(upper), t)
+/// Peaks `0, mid, end` of a magnitude `|x|`, with the start and reciprocal width
+/// of each of the two intervals (arrays, so that locating is address arithmetic
+/// rather than a select the compiler might turn into a jump).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Axis<T> {
+    mid: T,
+    base: [T; 2],
+    inv: [T; 2],
+}
+
+impl<T: Float> Axis<T> {
+    /// `inv[1]` is a [`reaching_inverse`] of `end - mid`, so that the fraction
+    /// reaches exactly 1 at `end` and saturates beyond it without another test.
+    fn new(mid: T, inv_lo: T, inv_hi: T) -> Self {
+        Axis {
+            mid,
+            base: [T::zero(), mid],
+            inv: [inv_lo, inv_hi],
+        }
+    }
+
+    /// Locates a magnitude `x >= 0`: the lower peak's index (0 or 1) and the
+    /// fraction towards the next peak, exactly 0 at a peak and exactly 1 from
+    /// `end` on. Branch-free: a comparison, two indexed loads, a `min`.
+    #[inline(always)]
+    fn locate(&self, x: T) -> (usize, T) {
+        let i = usize::from(x >= self.mid);
+        let t = ((x - self.base[i]) * self.inv[i]).min(T::one());
+        (i, t)
+    }
 }
 
 fn positive<T: Float>(param: &'static str, value: T) -> Result<(), FuzzyError> {
@@ -156,7 +175,7 @@ fn positive<T: Float>(param: &'static str, value: T) -> Result<(), FuzzyError> {
 }
 
 fn finite_inverse<T: Float>(param: &'static str, width: T) -> Result<T, FuzzyError> {
-    let inv = T::one() / width;
+    let inv = reaching_inverse(width);
     check_finite(param, inv)?;
     Ok(inv)
 }
@@ -220,12 +239,10 @@ impl<T: Float> PaperFis<T> {
         Ok(PaperFis {
             grid,
             e_max,
-            half_e,
-            inv_half_e,
+            e_axis: Axis::new(half_e, inv_half_e, inv_half_e),
             d_m,
             d_f,
-            inv_d_m,
-            inv_d_fm,
+            d_axis: Axis::new(d_m, inv_d_m, inv_d_fm),
             folded,
             unsensed,
         })
@@ -275,14 +292,8 @@ impl<T: Float> PaperFis<T> {
         if e.is_nan() || d.is_nan() {
             return self.grid.fallback();
         }
-        let (ie, te) = locate3(
-            abs(e),
-            self.half_e,
-            self.e_max,
-            self.inv_half_e,
-            self.inv_half_e,
-        );
-        let (jd, td) = locate3(abs(d), self.d_m, self.d_f, self.inv_d_m, self.inv_d_fm);
+        let (ie, te) = self.e_axis.locate(abs(e));
+        let (jd, td) = self.d_axis.locate(abs(d));
         let q =
             &self.folded[usize::from(e.is_sign_negative()) * 2 + usize::from(d.is_sign_negative())];
         let r0 = lerp(q[ie][jd], q[ie][jd + 1], td);
@@ -318,13 +329,7 @@ impl<T: Float> PaperFis<T> {
         if e.is_nan() {
             return self.grid.fallback();
         }
-        let (ie, te) = locate3(
-            abs(e),
-            self.half_e,
-            self.e_max,
-            self.inv_half_e,
-            self.inv_half_e,
-        );
+        let (ie, te) = self.e_axis.locate(abs(e));
         let u = &self.unsensed[usize::from(e.is_sign_negative())];
         lerp(u[ie], u[ie + 1], te)
     }

@@ -23,6 +23,7 @@
 use crate::error::FuzzyError;
 use crate::evaluation::RuleEvaluation;
 use crate::float::{check_finite, fired};
+use crate::kernel::{prepare, Kernel};
 use crate::membership::Membership;
 use crate::rule::{Consequent, Rule};
 use crate::tnorm::TNorm;
@@ -32,6 +33,7 @@ use num_traits::Float;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RuleList<T, const N: usize, const S: usize, const R: usize> {
     sets: [[Membership<T>; S]; N],
+    kernels: [[Kernel<T>; S]; N],
     set_counts: [usize; N],
     rules: [Rule<T, N>; R],
     rule_count: usize,
@@ -97,7 +99,14 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
             rule.consequent.validate()?;
             *slot = *rule;
         }
+        let mut kernels = [[Kernel::new(&filler); S]; N];
+        for (ks, ms) in kernels.iter_mut().zip(&stored) {
+            for (k, m) in ks.iter_mut().zip(ms) {
+                *k = Kernel::new(m);
+            }
+        }
         Ok(RuleList {
+            kernels,
             sets: stored,
             set_counts,
             rules: stored_rules,
@@ -171,11 +180,18 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
     #[inline]
     fn run(&self, x: &[T; N], mut on_weight: impl FnMut(usize, T)) -> Result<(T, T), T> {
         let zero = T::zero();
-        if x.iter().any(|v| v.is_nan()) {
-            return Err(zero);
+        // NaN anywhere: nothing fires. The kernels see inputs clamped to finite;
+        // the consequents see the inputs as given.
+        let mut xp = [zero; N];
+        for (p, &v) in xp.iter_mut().zip(x) {
+            *p = prepare(v).ok_or(zero)?;
         }
         let mut mu = [[zero; S]; N];
-        for (((m, sets), &count), &xn) in mu.iter_mut().zip(&self.sets).zip(&self.set_counts).zip(x)
+        for (((m, sets), &count), &xn) in mu
+            .iter_mut()
+            .zip(&self.kernels)
+            .zip(&self.set_counts)
+            .zip(&xp)
         {
             for (slot, set) in m[..count].iter_mut().zip(&sets[..count]) {
                 *slot = set.eval(xn);

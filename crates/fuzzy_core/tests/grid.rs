@@ -232,8 +232,14 @@ fn eval_with_weights_reports_products_of_memberships() {
         let mut sum = 0.0;
         for i in 0..4 {
             for j in 0..5 {
+                // The engine's compiled memberships agree with Membership::eval
+                // to a few ulp, and exactly where a membership is 0.
                 let want = g.sets_a()[i].eval(a) * g.sets_b()[j].eval(b);
-                assert_eq!(w.weights[i][j], want);
+                if want == 0.0 {
+                    assert_eq!(w.weights[i][j], 0.0);
+                } else {
+                    assert!((w.weights[i][j] - want).abs() <= 4.0 * f64::EPSILON);
+                }
                 sum += want;
             }
         }
