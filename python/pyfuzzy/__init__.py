@@ -1,3 +1,85 @@
-"""pyfuzzy: fuzzy reactive motion control of a two-link arm among moving obstacles."""
+"""pyfuzzy: fuzzy reactive motion control of a two-link arm among moving obstacles.
+
+A Python front to two Rust crates: ``fuzzy_core`` (Takagi-Sugeno inference) and
+``arm_dyn`` (arm dynamics, obstacles, link distances, controllers, simulator).
+
+Conventions (SPEC.md): the arm moves in a vertical plane, base at the origin, x right,
+y up, gravity along -y; joint angles from the downward vertical, counter-clockwise
+positive; SI units (m, rad, s, kg, N m). The fuzzy rule base is fed e_f = q - q_d (the
+paper's Table 2 as printed needs it) and d = side * max(clearance - d_a, 0) with d < 0
+when the nearest obstacle is on the left (the counter-clockwise side of the link).
+
+Quick tour::
+
+    import pyfuzzy as pf
+    fis = pf.paper_fis(1.5, 0.05, 0.15)
+    fis.evaluate(0.3, -0.02)                   # float in, float out; arrays broadcast
+    arm = pf.TwoLinkArm.paper()
+    arm.forward_dynamics(q, qdot, tau)         # numpy (2,) or batches (..., 2)
+    ctrl = pf.FuzzyController(arm)
+    ctrl.torque(q, qdot, q_goal, t, obstacles) # drive your own plant
+    result = pf.simulate(pf.paper_scenario("2"))
+    result.metrics["success"], result.q, result.tip_clearance
+"""
+
 from . import _native
-from ._native import *  # noqa: F401,F403
+from ._native import (
+    ArmError,
+    Box,
+    Controller,
+    ControlOutput,
+    Disk,
+    Evaluation,
+    FuzzyController,
+    FuzzyError,
+    FuzzyReactive,
+    Gaussian,
+    Harmonic,
+    InputError,
+    InputTypeError,
+    JointDistance,
+    Khatib,
+    LeftShoulder,
+    LinkDistances,
+    LinkProximity,
+    Membership,
+    Motion,
+    Obstacle,
+    PaperFis,
+    PdGravity,
+    Polygon,
+    PyfuzzyError,
+    RightShoulder,
+    RuleList,
+    Scenario,
+    ScenarioError,
+    Separation,
+    SimResult,
+    Singleton,
+    SugenoGrid,
+    Trapezoid,
+    Triangle,
+    TwoLinkArm,
+    paper_fis,
+    simulate,
+    simulate_batch,
+    GRID_MAX_SETS,
+    RULES_MAX_INPUTS,
+    RULES_MAX_RULES,
+    RULES_MAX_SETS,
+    PAPER_KD,
+    PAPER_GRAVITY,
+)
+from .scenario import (
+    PAPER_CASES,
+    load_scenario,
+    paper_scenario,
+    paper_scenario_path,
+    scenario_from_dict,
+    shipped_scenarios,
+    with_changes,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [name for name in dir() if not name.startswith("_")]

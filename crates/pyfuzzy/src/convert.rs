@@ -73,15 +73,6 @@ pub fn float_any(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
     )))
 }
 
-/// Optional finite float (`None` passes through).
-pub fn opt_float(name: &str, obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
-    match obj {
-        None => Ok(None),
-        Some(o) if o.is_none() => Ok(None),
-        Some(o) => float(name, o).map(Some),
-    }
-}
-
 /// A numpy float64 array view of `obj` (see the module docs for what is accepted).
 pub fn array<'py>(name: &str, obj: &Bound<'py, PyAny>) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
     let py = obj.py();

@@ -16,7 +16,8 @@
 //! Rust variant's name), `param` (the offending parameter, or `None`) and `value` (its
 //! value, or `None`).
 //!
-//! Each Rust error enum is mapped in exactly one `match` ([`fuzzy_err`], [`arm_err`]).
+//! Each Rust error enum is mapped in exactly one `match` ([`fuzzy_err`], [`arm_err`],
+//! `sim::scenario_err`).
 
 use pyo3::exceptions::{PyException, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -172,11 +173,6 @@ pub fn input_value_err(param: &str, value: f64, msg: impl Into<String>) -> PyErr
 /// A wrong type or dtype (`InputTypeError`, a `TypeError`).
 pub fn type_err(msg: impl Into<String>) -> PyErr {
     Python::attach(|py| raise(py, Class::InputType, msg.into(), "Type", None, None))
-}
-
-/// A scenario error (`ScenarioError`); `key` is the dotted TOML key when known.
-pub fn scenario_err(msg: impl Into<String>, key: Option<&str>) -> PyErr {
-    Python::attach(|py| raise(py, Class::Scenario, msg.into(), "Scenario", key, None))
 }
 
 /// `fuzzy_core::FuzzyError` -> `pyfuzzy.FuzzyError`. The single mapping of that enum.

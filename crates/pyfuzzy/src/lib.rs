@@ -7,11 +7,19 @@ use pyo3::prelude::*;
 
 mod convert;
 mod errors;
+mod arm;
+mod controllers;
 mod fis;
+mod geometry;
+mod sim;
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     fis::register(m)?;
+    arm::register(m)?;
+    geometry::register(m)?;
+    controllers::register(m)?;
+    sim::register(m)?;
     Ok(())
 }

@@ -1,0 +1,571 @@
+//! arm_dyn's controllers in Python, usable in the user's own simulation loop.
+//!
+//! Every controller is a subclass of `Controller` and has
+//! `torque(q, qdot, q_goal, t=0.0, obstacles=(), sensing_range=inf)` -> numpy (2,) (N m)
+//! and `control(...)` -> `ControlOutput` (torque plus what the controller observed).
+//! Each tick the obstacles are posed at `t`, each link's nearest obstacle is sensed with
+//! the controller's arm model, and arm_dyn's `Controller::torque` is called, exactly as
+//! the simulator does.
+
+use arm_dyn::any_controller::AnyController;
+use arm_dyn::arm::TwoLinkArm;
+use arm_dyn::controller::{ControlInput, ControlOutput, Controller};
+use arm_dyn::cspace::Domain;
+use arm_dyn::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
+use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::khatib::{Khatib, KhatibGains};
+use arm_dyn::pd_gravity::{PdGains, PdGravity};
+use arm_dyn::proximity;
+use arm_dyn::{ArmState, Vec2};
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::arm::PyArm;
+use crate::convert::{finite, float, pair, vec2, vec2_out};
+use crate::errors::{arm_err, input_err, type_err};
+use crate::fis::PyPaperFis;
+use crate::geometry::obstacle_list;
+
+/// The arm of a controller constructor (`None` = the paper's arm).
+fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
+    match arm {
+        None => Ok(TwoLinkArm::paper()),
+        Some(a) if a.is_none() => Ok(TwoLinkArm::paper()),
+        Some(a) => Ok(a
+            .cast::<PyArm>()
+            .map_err(|_| type_err("`arm` must be a TwoLinkArm"))?
+            .get()
+            .inner),
+    }
+}
+
+/// A per-joint gain: one number for both joints or a pair.
+fn per_joint(name: &str, obj: Option<&Bound<'_, PyAny>>, default: [f64; 2]) -> PyResult<[f64; 2]> {
+    match obj {
+        None => Ok(default),
+        Some(o) if o.is_none() => Ok(default),
+        Some(o) => {
+            if let Ok(v) = float(name, o) {
+                Ok([v, v])
+            } else {
+                pair(name, o)
+            }
+        }
+    }
+}
+
+fn scalar_or(name: &str, obj: Option<f64>, default: f64) -> PyResult<f64> {
+    match obj {
+        None => Ok(default),
+        Some(v) => finite(name, v),
+    }
+}
+
+fn controller_arm(c: &AnyController) -> &TwoLinkArm {
+    match c {
+        AnyController::Fuzzy(c) => c.arm(),
+        AnyController::PdGravity(c) => c.arm(),
+        AnyController::Khatib(c) => c.arm(),
+        AnyController::Harmonic(c) => c.arm(),
+    }
+}
+
+/// What a controller computed in one tick: `tau` (N m, before any limit or filter),
+/// `e` the error input it used (rad; the fuzzy controller reports e_f = q - q_d, the
+/// baselines e = q_d - q), `d` its distance input per joint (m; signed clipped for the
+/// fuzzy controller, inf where nothing is sensed), `potential` j_art(q) (J) or None.
+#[pyclass(frozen, module = "pyfuzzy", name = "ControlOutput")]
+pub struct PyControlOutput {
+    #[pyo3(get)]
+    tau: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    e: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    d: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    potential: Option<f64>,
+}
+
+#[pymethods]
+impl PyControlOutput {
+    fn __repr__(&self, py: Python<'_>) -> String {
+        format!(
+            "ControlOutput(tau={}, e={}, d={}, potential={:?})",
+            self.tau.bind(py),
+            self.e.bind(py),
+            self.d.bind(py),
+            self.potential
+        )
+    }
+}
+
+/// Base class of the controllers. Not constructible itself.
+#[pyclass(subclass, frozen, module = "pyfuzzy", name = "Controller")]
+pub struct PyController {
+    pub inner: AnyController,
+}
+
+impl PyController {
+    fn tick(
+        &self,
+        q: &Bound<'_, PyAny>,
+        qdot: &Bound<'_, PyAny>,
+        q_goal: &Bound<'_, PyAny>,
+        t: f64,
+        obstacles: Option<&Bound<'_, PyAny>>,
+        sensing_range: f64,
+    ) -> PyResult<ControlOutput> {
+        let state = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
+        let goal: Vec2 = vec2("q_goal", q_goal)?;
+        let t = finite("t", t)?;
+        if sensing_range.is_nan() || sensing_range < 0.0 {
+            return Err(input_err(format!(
+                "`sensing_range` must be >= 0 (inf = unlimited), got {sensing_range}"
+            )));
+        }
+        let obs = match obstacles {
+            None => Vec::new(),
+            Some(o) => obstacle_list(o)?,
+        };
+        let arm = controller_arm(&self.inner);
+        let segments = arm.link_segments(state.q);
+        let sensed = proximity::sense(&segments, arm.radius(), &obs, t, sensing_range);
+        let out = self.inner.torque(&ControlInput {
+            t,
+            state,
+            goal,
+            segments,
+            proximity: &sensed,
+        });
+        if !out.tau.iter().all(|v| v.is_finite()) {
+            return Err(input_err(format!(
+                "the controller returned a non-finite torque ({}, {})",
+                out.tau.x, out.tau.y
+            )));
+        }
+        Ok(out)
+    }
+}
+
+#[pymethods]
+impl PyController {
+    /// The joint torques (N m), numpy (2,), for state q (rad), qdot (rad/s), goal q_goal
+    /// (rad) at time t (s) among `obstacles` (posed at t; only those within
+    /// `sensing_range` m of a link are sensed). Drives an external plant: apply it with a
+    /// zero-order hold over your control period.
+    #[pyo3(signature = (q, qdot, q_goal, t = 0.0, obstacles = None, sensing_range = f64::INFINITY))]
+    fn torque<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qdot: &Bound<'py, PyAny>,
+        q_goal: &Bound<'py, PyAny>,
+        t: f64,
+        obstacles: Option<&Bound<'py, PyAny>>,
+        sensing_range: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self.tick(q, qdot, q_goal, t, obstacles, sensing_range)?;
+        Ok(vec2_out(py, out.tau))
+    }
+
+    /// Like `torque`, returning a `ControlOutput` with what the controller observed.
+    #[pyo3(signature = (q, qdot, q_goal, t = 0.0, obstacles = None, sensing_range = f64::INFINITY))]
+    fn control(
+        &self,
+        py: Python<'_>,
+        q: &Bound<'_, PyAny>,
+        qdot: &Bound<'_, PyAny>,
+        q_goal: &Bound<'_, PyAny>,
+        t: f64,
+        obstacles: Option<&Bound<'_, PyAny>>,
+        sensing_range: f64,
+    ) -> PyResult<PyControlOutput> {
+        let out = self.tick(q, qdot, q_goal, t, obstacles, sensing_range)?;
+        let o = out.observation;
+        Ok(PyControlOutput {
+            tau: vec2_out(py, out.tau).unbind(),
+            e: vec2_out(py, o.e).unbind(),
+            d: PyArray1::from_slice(py, &o.d).unbind(),
+            potential: o.potential,
+        })
+    }
+
+    /// 'fuzzy', 'pd_gravity', 'khatib' or 'harmonic'.
+    #[getter]
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+
+    /// The controller's model of the arm (also used for sensing in `torque`).
+    #[getter]
+    fn arm(&self) -> PyArm {
+        PyArm {
+            inner: *controller_arm(&self.inner),
+        }
+    }
+
+    /// The gains as a dict (keys as in the scenario files).
+    #[getter]
+    fn gains<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        match &self.inner {
+            AnyController::Fuzzy(c) => {
+                let g = c.gains();
+                d.set_item("E", g.e_range.to_vec())?;
+                d.set_item("K", g.torque_gain.to_vec())?;
+                d.set_item("Dm", g.d_mid.to_vec())?;
+                d.set_item("Df", g.d_far.to_vec())?;
+                d.set_item("d_a", g.approach.to_vec())?;
+                d.set_item("kd", g.kd.to_vec())?;
+                d.set_item("kp", g.kp_attract.to_vec())?;
+            }
+            AnyController::PdGravity(c) => {
+                let g = c.gains();
+                d.set_item("kp", g.kp.to_vec())?;
+                d.set_item("kd", g.kd.to_vec())?;
+            }
+            AnyController::Khatib(c) => {
+                let g = c.gains();
+                d.set_item("kp", g.kp.to_vec())?;
+                d.set_item("kd", g.kd.to_vec())?;
+                d.set_item("eta", g.eta)?;
+                d.set_item("rho0", g.rho0)?;
+                d.set_item("rho_min", g.rho_min)?;
+            }
+            AnyController::Harmonic(c) => {
+                let p = c.params();
+                d.set_item("kd", p.kd.to_vec())?;
+                d.set_item("sink_strength", p.sink_strength)?;
+                d.set_item("eps", p.eps)?;
+                d.set_item("grid", p.grid)?;
+                d.set_item("contour_level", p.contour_level)?;
+                d.set_item("simplify_tol", p.simplify_tol)?;
+                d.set_item("max_panel_len", p.max_panel_len)?;
+                d.set_item(
+                    "domain",
+                    (
+                        [p.domain.lo.x, p.domain.lo.y].to_vec(),
+                        [p.domain.hi.x, p.domain.hi.y].to_vec(),
+                    ),
+                )?;
+            }
+        }
+        Ok(d)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let cls = match &self.inner {
+            AnyController::Fuzzy(_) => "FuzzyController",
+            AnyController::PdGravity(_) => "PdGravity",
+            AnyController::Khatib(_) => "Khatib",
+            AnyController::Harmonic(_) => "Harmonic",
+        };
+        Ok(format!("{cls}({})", self.gains(py)?.str()?))
+    }
+}
+
+/// The paper's fuzzy reactive controller, eq. (17) with Table 2 (SPEC.md sections 1, 3):
+/// T = G(q) + K .* t(e_f, d) - K_D qdot + kp (q_d - q), with e_f = q - q_d (erratum) and
+/// d the signed clipped distance per joint (d < 0: obstacle on the left).
+///
+/// Keyword gains, per joint (a pair, or one number for both): E (rad, error range),
+/// K (N m per unit of consequent), Dm, Df (m, near and far distances, Df > Dm),
+/// d_a (m, minimum approach distance), kd (N m s, damping), kp (N m/rad, optional
+/// attractive P term, default 0). Defaults: E = (1.5, 3.0), K = (15, 70),
+/// Dm = (0.05, 0.20), Df = (0.15, 0.35), d_a = 0.15, kd = (8, 15), kp = 0.
+#[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "FuzzyController")]
+pub struct PyFuzzyController;
+
+#[allow(non_snake_case, clippy::too_many_arguments)]
+#[pymethods]
+impl PyFuzzyController {
+    #[new]
+    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None))]
+    fn new(
+        arm: Option<&Bound<'_, PyAny>>,
+        E: Option<&Bound<'_, PyAny>>,
+        K: Option<&Bound<'_, PyAny>>,
+        Dm: Option<&Bound<'_, PyAny>>,
+        Df: Option<&Bound<'_, PyAny>>,
+        d_a: Option<&Bound<'_, PyAny>>,
+        kd: Option<&Bound<'_, PyAny>>,
+        kp: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let d = FuzzyGains::paper_defaults();
+        let g = FuzzyGains {
+            e_range: per_joint("E", E, d.e_range)?,
+            torque_gain: per_joint("K", K, d.torque_gain)?,
+            d_mid: per_joint("Dm", Dm, d.d_mid)?,
+            d_far: per_joint("Df", Df, d.d_far)?,
+            approach: per_joint("d_a", d_a, d.approach)?,
+            kd: per_joint("kd", kd, d.kd)?,
+            kp_attract: per_joint("kp", kp, d.kp_attract)?,
+        };
+        let c = FuzzyReactive::new(arm_arg(arm)?, g).map_err(arm_err)?;
+        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+    }
+
+    /// The two joints' rule bases [PaperFis, PaperFis].
+    #[getter]
+    fn rule_bases(self_: PyRef<'_, Self>) -> PyResult<Vec<PyPaperFis>> {
+        let c = fuzzy(&self_.as_super().inner)?;
+        Ok(c.rule_bases().iter().map(|f| PyPaperFis { inner: *f }).collect())
+    }
+
+    /// The fuzzy part K .* t(e_f, d) (N m) for e_f = q - q_d (rad, pair) and d (m,
+    /// pair; None or inf for a joint that senses nothing).
+    fn fuzzy_torque<'py>(
+        self_: PyRef<'py, Self>,
+        e_f: &Bound<'py, PyAny>,
+        d: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = self_.py();
+        let c = fuzzy(&self_.as_super().inner)?;
+        let e: Vec2 = vec2("e_f", e_f)?;
+        let dv: Vec<Option<f64>> = d
+            .extract::<Vec<Option<f64>>>()
+            .map_err(|_| type_err("`d` must be a pair of floats or None"))?;
+        if dv.len() != 2 {
+            return Err(input_err(format!("`d` must have 2 entries, got {}", dv.len())));
+        }
+        let mut dd = [None; 2];
+        for i in 0..2 {
+            dd[i] = match dv[i] {
+                None => None,
+                Some(x) if x.is_infinite() => None,
+                Some(x) if x.is_nan() => {
+                    return Err(input_err(format!("`d[{i}]` must not be NaN")));
+                }
+                Some(x) => Some(x),
+            };
+        }
+        Ok(vec2_out(py, c.fuzzy_torque(e, dd)))
+    }
+}
+
+fn fuzzy(c: &AnyController) -> PyResult<&FuzzyReactive> {
+    match c {
+        AnyController::Fuzzy(f) => Ok(f),
+        _ => Err(type_err("not a fuzzy controller")),
+    }
+}
+
+/// PD plus gravity, eq. (14): T = G(q) + kp (q_d - q) - kd qdot. Ignores obstacles.
+/// Keyword gains per joint: kp (N m/rad, default (2, 5)), kd (N m s, default (8, 15)).
+#[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "PdGravity")]
+pub struct PyPdGravity;
+
+#[pymethods]
+impl PyPdGravity {
+    #[new]
+    #[pyo3(signature = (arm = None, *, kp = None, kd = None))]
+    fn new(
+        arm: Option<&Bound<'_, PyAny>>,
+        kp: Option<&Bound<'_, PyAny>>,
+        kd: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let d = PdGains::paper_defaults();
+        let g = PdGains {
+            kp: per_joint("kp", kp, d.kp)?,
+            kd: per_joint("kd", kd, d.kd)?,
+        };
+        let c = PdGravity::new(arm_arg(arm)?, g).map_err(arm_err)?;
+        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+    }
+
+    /// The goal well 1/2 e^T Kp e (J) at q for goal q_goal.
+    fn goal_potential(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>, q_goal: &Bound<'_, PyAny>) -> PyResult<f64> {
+        match &self_.as_super().inner {
+            AnyController::PdGravity(c) => Ok(c.goal_potential(vec2("q", q)?, vec2("q_goal", q_goal)?)),
+            _ => Err(type_err("not a PdGravity controller")),
+        }
+    }
+}
+
+/// Khatib's FIRAS repulsion plus a quadratic goal well:
+/// T = G(q) - kp (q - q_d) + sum_k J_pk^T F_k - kd qdot, F(rho) = eta (1/rho - 1/rho0)/rho^2.
+/// Keyword gains: kp (N m/rad, (2, 5)), kd (N m s, (8, 15)), eta (N m^3, 0.002),
+/// rho0 (m, influence distance, 0.25), rho_min (m, saturation distance, 0.02).
+#[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "Khatib")]
+pub struct PyKhatib;
+
+#[pymethods]
+impl PyKhatib {
+    #[new]
+    #[pyo3(signature = (arm = None, *, kp = None, kd = None, eta = None, rho0 = None, rho_min = None))]
+    fn new(
+        arm: Option<&Bound<'_, PyAny>>,
+        kp: Option<&Bound<'_, PyAny>>,
+        kd: Option<&Bound<'_, PyAny>>,
+        eta: Option<f64>,
+        rho0: Option<f64>,
+        rho_min: Option<f64>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let d = KhatibGains::defaults();
+        let g = KhatibGains {
+            kp: per_joint("kp", kp, d.kp)?,
+            kd: per_joint("kd", kd, d.kd)?,
+            eta: scalar_or("eta", eta, d.eta)?,
+            rho0: scalar_or("rho0", rho0, d.rho0)?,
+            rho_min: scalar_or("rho_min", rho_min, d.rho_min)?,
+        };
+        let c = Khatib::new(arm_arg(arm)?, g).map_err(arm_err)?;
+        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+    }
+
+    /// |F| (N) at signed clearance rho (m).
+    fn force_magnitude(self_: PyRef<'_, Self>, rho: f64) -> PyResult<f64> {
+        Ok(khatib(&self_.as_super().inner)?.force_magnitude(finite("rho", rho)?))
+    }
+
+    /// U_rep (J) at signed clearance rho (m).
+    fn repulsive_potential(self_: PyRef<'_, Self>, rho: f64) -> PyResult<f64> {
+        Ok(khatib(&self_.as_super().inner)?.repulsive_potential(finite("rho", rho)?))
+    }
+
+    /// The goal well j_goal (J) at q for goal q_goal.
+    fn goal_potential(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>, q_goal: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(khatib(&self_.as_super().inner)?.goal_potential(vec2("q", q)?, vec2("q_goal", q_goal)?))
+    }
+}
+
+fn khatib(c: &AnyController) -> PyResult<&Khatib> {
+    match c {
+        AnyController::Khatib(k) => Ok(k),
+        _ => Err(type_err("not a Khatib controller")),
+    }
+}
+
+/// The harmonic-potential controller, eq. (16): T = G(q) - grad j_art(q) - kd qdot, with
+/// j_art a regularised sink at the goal plus Kim-Khosla source panels on the C-obstacle
+/// boundaries (SPEC.md section 4). The field is built at construction for `goal` and the
+/// obstacles posed at time `t` (frozen there: static obstacles only); the controller
+/// steers to that goal whatever `q_goal` `torque` is given.
+///
+/// Keyword parameters: kd (N m s, (8, 15)), sink_strength (J, 4.0), eps (rad, goal-ball
+/// radius, 0.4), grid (samples per axis, 96), contour_level (m, 0.06), simplify_tol (rad,
+/// 0.01), max_panel_len (rad, 0.1), domain ((lo, hi) joint box, rad, [-pi, pi]^2).
+/// Construction costs a clearance grid and a dense solve (tens of ms).
+#[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "Harmonic")]
+pub struct PyHarmonic;
+
+#[allow(clippy::too_many_arguments)]
+#[pymethods]
+impl PyHarmonic {
+    #[new]
+    #[pyo3(signature = (obstacles, goal, arm = None, *, t = 0.0, kd = None, sink_strength = None, eps = None, grid = None, contour_level = None, simplify_tol = None, max_panel_len = None, domain = None))]
+    fn new(
+        py: Python<'_>,
+        obstacles: &Bound<'_, PyAny>,
+        goal: &Bound<'_, PyAny>,
+        arm: Option<&Bound<'_, PyAny>>,
+        t: f64,
+        kd: Option<&Bound<'_, PyAny>>,
+        sink_strength: Option<f64>,
+        eps: Option<f64>,
+        grid: Option<usize>,
+        contour_level: Option<f64>,
+        simplify_tol: Option<f64>,
+        max_panel_len: Option<f64>,
+        domain: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
+        let d = HarmonicParams::default();
+        let domain = match domain {
+            None => d.domain,
+            Some(o) if o.is_none() => d.domain,
+            Some(o) => {
+                let (lo, hi): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
+                    .extract()
+                    .map_err(|_| type_err("`domain` must be (lo, hi) with lo, hi pairs (rad)"))?;
+                Domain {
+                    lo: vec2("domain.lo", &lo)?,
+                    hi: vec2("domain.hi", &hi)?,
+                }
+            }
+        };
+        let p = HarmonicParams {
+            kd: per_joint("kd", kd, d.kd)?,
+            sink_strength: scalar_or("sink_strength", sink_strength, d.sink_strength)?,
+            eps: scalar_or("eps", eps, d.eps)?,
+            grid: grid.unwrap_or(d.grid),
+            contour_level: scalar_or("contour_level", contour_level, d.contour_level)?,
+            simplify_tol: scalar_or("simplify_tol", simplify_tol, d.simplify_tol)?,
+            max_panel_len: scalar_or("max_panel_len", max_panel_len, d.max_panel_len)?,
+            domain,
+        };
+        let arm = arm_arg(arm)?;
+        let obs = obstacle_list(obstacles)?;
+        let goal: Vec2 = vec2("goal", goal)?;
+        let t = finite("t", t)?;
+        let c = py
+            .detach(|| HarmonicController::with_obstacles_at(arm, &obs, t, goal, p))
+            .map_err(arm_err)?;
+        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+    }
+
+    /// The goal q_d (rad) the field was built for.
+    #[getter]
+    fn goal<'py>(self_: PyRef<'py, Self>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = self_.py();
+        Ok(vec2_out(py, harmonic(&self_.as_super().inner)?.goal()))
+    }
+
+    /// j_art(q) (J).
+    fn potential(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(harmonic(&self_.as_super().inner)?.potential(vec2("q", q)?))
+    }
+
+    /// grad_q j_art(q) (N m).
+    fn gradient<'py>(self_: PyRef<'py, Self>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = self_.py();
+        Ok(vec2_out(py, harmonic(&self_.as_super().inner)?.gradient(vec2("q", q)?)))
+    }
+
+    /// Appendix B's Lyapunov function V = j_art(q) + qdot^T M qdot / 2 (J).
+    fn lyapunov(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>, qdot: &Bound<'_, PyAny>) -> PyResult<f64> {
+        let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
+        Ok(harmonic(&self_.as_super().inner)?.lyapunov(&s))
+    }
+
+    /// Number of source panels of the field.
+    #[getter]
+    fn panel_count(self_: PyRef<'_, Self>) -> PyResult<usize> {
+        Ok(harmonic(&self_.as_super().inner)?.source_panels().len())
+    }
+}
+
+fn harmonic(c: &AnyController) -> PyResult<&HarmonicController> {
+    match c {
+        AnyController::Harmonic(h) => Ok(h),
+        _ => Err(type_err("not a Harmonic controller")),
+    }
+}
+
+/// A Python object of the right subclass for `c`.
+pub fn controller_object(py: Python<'_>, c: AnyController) -> PyResult<Py<PyAny>> {
+    let kind = match &c {
+        AnyController::Fuzzy(_) => 0,
+        AnyController::PdGravity(_) => 1,
+        AnyController::Khatib(_) => 2,
+        AnyController::Harmonic(_) => 3,
+    };
+    let base = PyClassInitializer::from(PyController { inner: c });
+    Ok(match kind {
+        0 => Py::new(py, base.add_subclass(PyFuzzyController))?.into_any(),
+        1 => Py::new(py, base.add_subclass(PyPdGravity))?.into_any(),
+        2 => Py::new(py, base.add_subclass(PyKhatib))?.into_any(),
+        _ => Py::new(py, base.add_subclass(PyHarmonic))?.into_any(),
+    })
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyControlOutput>()?;
+    m.add_class::<PyController>()?;
+    m.add_class::<PyFuzzyController>()?;
+    m.add_class::<PyPdGravity>()?;
+    m.add_class::<PyKhatib>()?;
+    m.add_class::<PyHarmonic>()?;
+    m.add("FuzzyReactive", m.getattr("FuzzyController")?)?;
+    Ok(())
+}

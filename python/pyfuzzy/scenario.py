@@ -1,0 +1,125 @@
+"""Scenario files: reading TOML, the shipped paper scenarios, and modified copies.
+
+A scenario file describes the arm, the controller and its gains, start, goal, obstacles,
+simulation settings and limits (SI units: m, rad, s, N m). The schema is arm_dyn's
+(``crates/arm_dyn/src/scenario.rs``); unknown keys are errors. Errors are
+:class:`pyfuzzy.ScenarioError` naming the file, the key and what was expected.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+import tomllib
+from importlib import resources
+from pathlib import Path
+from typing import Any, Mapping
+
+from . import _native
+from ._native import Scenario, ScenarioError
+
+__all__ = [
+    "load_scenario",
+    "scenario_from_dict",
+    "paper_scenario",
+    "paper_scenario_path",
+    "shipped_scenarios",
+    "with_changes",
+    "PAPER_CASES",
+]
+
+#: The paper's cases and the shipped files that describe them (SPEC.md section 5).
+PAPER_CASES: dict[str, str] = {
+    "1a": "paper_case1a.toml",
+    "1b": "paper_case1b.toml",
+    "2": "paper_case2.toml",
+}
+
+
+def _raise(msg: str, kind: str = "Parse", key: str | None = None) -> None:
+    err = ScenarioError(msg)
+    err.kind, err.param, err.value = kind, key, None
+    raise err
+
+
+def load_scenario(path: str | os.PathLike[str]) -> Scenario:
+    """Reads and validates a scenario TOML file (with :mod:`tomllib`).
+
+    Raises :class:`pyfuzzy.ScenarioError` (a ``ValueError``) whose message starts with the
+    file name and names the offending key, e.g.
+    ``case.toml: obstacles[0].radius: must be > 0, got -1``.
+    """
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except OSError as e:
+        _raise(f"{p}: cannot read the scenario file: {e.strerror or e}", kind="Io", key=str(p))
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError as e:
+        _raise(f"{p}: the file is not UTF-8 text ({e.reason} at byte {e.start})", kind="Syntax")
+    except tomllib.TOMLDecodeError as e:
+        _raise(f"{p}: invalid TOML: {e}", kind="Syntax")
+    return _native.Scenario.from_dict(data, source=str(p))
+
+
+def scenario_from_dict(data: Mapping[str, Any], source: str | None = None) -> Scenario:
+    """A scenario from a dict with the layout of a scenario file."""
+    return _native.Scenario.from_dict(dict(data), source=source)
+
+
+def _scenario_dir() -> Path:
+    return Path(str(resources.files("pyfuzzy").joinpath("scenarios")))
+
+
+def shipped_scenarios() -> dict[str, Path]:
+    """The scenario files shipped inside the package, by name (file stem)."""
+    return {p.stem: p for p in sorted(_scenario_dir().glob("*.toml"))}
+
+
+def paper_scenario_path(case: str) -> Path:
+    """The shipped file of one of the paper's cases: '1a', '1b' or '2'."""
+    try:
+        name = PAPER_CASES[str(case)]
+    except KeyError:
+        raise ValueError(f"unknown paper case {case!r}: expected one of {sorted(PAPER_CASES)}") from None
+    return _scenario_dir() / name
+
+
+def paper_scenario(case: str) -> Scenario:
+    """The paper's Case 1a, 1b or 2 (SPEC.md section 5) as a :class:`Scenario`."""
+    return load_scenario(paper_scenario_path(case))
+
+
+def _merge(base: dict[str, Any], changes: Mapping[str, Any]) -> dict[str, Any]:
+    out = copy.deepcopy(base)
+    for k, v in changes.items():
+        if v is None:
+            out.pop(k, None)
+        elif isinstance(v, Mapping) and isinstance(out.get(k), dict):
+            out[k] = _merge(out[k], v)
+        else:
+            out[k] = copy.deepcopy(v)
+    return out
+
+
+def with_changes(scenario: Scenario, replace: bool = False, **sections: Any) -> Scenario:
+    """A copy of ``scenario`` with sections changed, validated again.
+
+    Tables are merged key by key (a value ``None`` deletes the key); other values replace.
+    With ``replace=True`` every given section replaces the old one whole, which is what
+    a different controller needs::
+
+        pd = with_changes(case2, replace=True, controller={"kind": "pd_gravity"})
+        quick = with_changes(case2, sim={"duration": 5.0})
+    """
+    data = scenario.data
+    if replace:
+        for k, v in sections.items():
+            if v is None:
+                data.pop(k, None)
+            else:
+                data[k] = copy.deepcopy(v)
+    else:
+        data = _merge(data, sections)
+    return _native.Scenario.from_dict(data, source=scenario.source)
