@@ -23,5 +23,10 @@ pub mod motion;
 pub mod obstacle;
 pub mod proximity;
 
+pub mod controller;
+pub mod cspace;
+pub mod harmonic;
+pub mod panels;
+
 pub use error::ArmError;
 pub use state::{ArmState, Mat2, Point, Vec2};
