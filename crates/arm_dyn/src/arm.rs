@@ -111,11 +111,13 @@ impl Coefficients {
     };
 
     /// Checks that every coefficient is finite and that `M(q)` is positive definite for
-    /// every `q2`.
+    /// every `q2`, with a margin against numerical singularity.
     ///
     /// `det M = (a1 + 2 a2 c)(a4) - (a3 + a2 c)^2` with `c = cos q2` is a concave quadratic
     /// in `c`, so it is positive on `[-1, 1]` iff it is positive at `c = +-1`; together with
-    /// `a4 > 0` that makes `M` positive definite for all `q2` (Sylvester).
+    /// `a4 > 0` that makes `M` positive definite for all `q2` (Sylvester). Required at
+    /// `c = +-1`: `det M > 1e-12 M11 M22` (so `1 - M12^2 / (M11 M22) > 1e-12`); the paper's
+    /// arm has 0.61 at `q2 = 0` and 0.99 at `q2 = pi`.
     pub fn validate(&self) -> Result<(), ArmError> {
         finite("a1", self.a1)?;
         finite("a2", self.a2)?;
@@ -127,11 +129,13 @@ impl Coefficients {
             let m11 = self.a1 + 2.0 * self.a2 * c;
             let m12 = self.a3 + self.a2 * c;
             let det = m11 * self.a4 - m12 * m12;
-            if det.is_nan() || det <= 0.0 {
+            let margin = 1e-12 * m11 * self.a4;
+            if det.is_nan() || det <= 0.0 || det <= margin {
                 return Err(ArmError::OutOfRange {
                     name,
                     value: det,
-                    expected: "> 0 (the mass matrix must be positive definite for all q2)",
+                    expected:
+                        "> 1e-12 M11 M22 (the mass matrix must be positive definite for all q2)",
                 });
             }
         }
@@ -296,9 +300,12 @@ impl TwoLinkArm {
     /// An arm from physical parameters, by Euler-Lagrange (formulas in [`Coefficients`]).
     ///
     /// Every parameter is validated (see [`PhysicalParams::validate`]); the resulting mass
-    /// matrix must also be positive definite (it fails only for a massless-looking link 2:
-    /// `I2 = lc2 = Ir2 = 0`). Lengths, friction and gravity are taken from `p`; radius
-    /// 0.05 m, no torque limits.
+    /// matrix must also be positive definite for every `q2` ([`Coefficients::validate`]),
+    /// which fails only for degenerate mass distributions: link 2 without inertia about the
+    /// elbow (`I2 = lc2 = Ir2 = 0`, error on `a4`), or point masses on the joint axes with
+    /// no inertia, so that some motion at `q2 = 0` or `pi` has zero kinetic energy (error on
+    /// `det M`). Lengths, friction and gravity are taken from `p`; radius 0.05 m, no torque
+    /// limits.
     pub fn from_physical(p: PhysicalParams) -> Result<Self, ArmError> {
         p.validate()?;
         let c = p.coefficients();

@@ -210,6 +210,23 @@ fn bad_physical_parameters_are_rejected_naming_the_parameter() {
         matches!(e, ArmError::NotPositive { name: "a4", .. }),
         "{e:?}"
     );
+    // Point masses, link 1's on the base axis: with the arm straight (q2 = 0) a rotation of
+    // joint 1 balanced by joint 2 (l1 q1dot = -lc2 (q1dot + q2dot)) keeps both masses still.
+    let e = rejected(PhysicalParams {
+        com: [0.0, 0.4],
+        inertias: [0.0, 0.0],
+        ..ok
+    });
+    assert!(
+        matches!(
+            e,
+            ArmError::OutOfRange {
+                name: "det M(q2 = 0)",
+                ..
+            }
+        ),
+        "{e:?}"
+    );
 }
 
 #[test]
