@@ -65,6 +65,7 @@
 //! detect_self_collision = true
 //! self_collision_exclusion = 0.3       # (6 capsule radii)
 //! record = true
+//! replan_period = 0.5                  # harmonic only: rebuild the field (never)
 //!
 //! [limits]                             # (all off)
 //! q2 = { min = -2.6, max = 2.6, stop = "spring_damper", stiffness = 1e4, damping = 100 }
@@ -726,6 +727,9 @@ pub struct SimSpec {
     pub self_collision_exclusion: Option<f64>,
     /// See [`SimConfig::record`].
     pub record: Option<bool>,
+    /// See [`SimConfig::replan_period`]: the harmonic field is rebuilt for the
+    /// obstacles' current poses at this period (s); other controllers ignore it.
+    pub replan_period: Option<f64>,
 }
 
 impl SimSpec {
@@ -752,6 +756,7 @@ impl SimSpec {
                 .unwrap_or(d.detect_self_collision),
             self_collision_exclusion: self.self_collision_exclusion.or(d.self_collision_exclusion),
             record: self.record.unwrap_or(d.record),
+            replan_period: self.replan_period.or(d.replan_period),
         }
     }
 }
@@ -1129,8 +1134,15 @@ impl Scenario {
         .map_err(|e| arm_error("", &[], e))
     }
 
-    /// Builds the simulator and runs it.
+    /// Builds the simulator and runs it. With `sim.replan_period` set, a harmonic
+    /// controller's field is rebuilt at that period for the obstacles posed at the current
+    /// time ([`HarmonicController::rebuilt_at`]; a failed rebuild keeps the previous
+    /// field); the other controllers need no rebuild.
     pub fn run(&self) -> Result<SimResult, ScenarioError> {
-        Ok(self.simulator()?.run())
+        let sim = self.simulator()?;
+        Ok(sim.run_replanning(|c, obstacles, t| match c {
+            AnyController::Harmonic(h) => h.rebuilt_at(obstacles, t).ok().map(Into::into),
+            _ => None,
+        }))
     }
 }

@@ -117,6 +117,9 @@ pub struct SimConfig {
     pub self_collision_exclusion: Option<f64>,
     /// Record the trajectory. Default true. Metrics are computed either way.
     pub record: bool,
+    /// Period (s, > 0) at which [`Simulator::run_replanning`] offers to rebuild the
+    /// controller for the obstacles' current poses; `None` (default): never.
+    pub replan_period: Option<f64>,
 }
 
 impl Default for SimConfig {
@@ -139,6 +142,7 @@ impl Default for SimConfig {
             detect_self_collision: true,
             self_collision_exclusion: None,
             record: true,
+            replan_period: None,
         }
     }
 }
@@ -177,6 +181,9 @@ impl SimConfig {
         non_negative("near_distance", self.near_distance)?;
         if let Some(x) = self.self_collision_exclusion {
             non_negative("self_collision_exclusion", x)?;
+        }
+        if let Some(p) = self.replan_period {
+            positive("replan_period", p)?;
         }
         Ok(())
     }
@@ -531,13 +538,14 @@ impl<C: Controller> Simulator<C> {
 
     fn control(
         &self,
+        controller: &C,
         t: f64,
         state: ArmState,
         segments: [(Point, Point); 2],
         truth: &Proximity,
     ) -> ControlOutput {
         let sensed = self.sensed(truth);
-        self.controller.torque(&ControlInput {
+        controller.torque(&ControlInput {
             t,
             state,
             goal: self.goal,
@@ -566,9 +574,28 @@ impl<C: Controller> Simulator<C> {
     }
 
     /// Runs the simulation (module docs). Deterministic: the same setup gives
-    /// bit-identical results.
+    /// bit-identical results. Ignores [`SimConfig::replan_period`] (see
+    /// [`Simulator::run_replanning`]).
     pub fn run(&self) -> SimResult {
+        self.run_replanning(|_, _, _| None)
+    }
+
+    /// Runs the simulation, and every [`SimConfig::replan_period`] seconds (at the first
+    /// tick at or after each multiple of it, `t > 0`) offers the current controller, the
+    /// obstacles and the time to `replan`; a returned controller replaces the current one
+    /// from that tick on (e.g. a harmonic field rebuilt for the obstacles' poses at `t`,
+    /// SPEC.md section 4). The recorded potential and Lyapunov function are the current
+    /// controller's, so they jump at a replan. Replanning is the only place the loop may
+    /// allocate heavily; it is the caller's choice.
+    pub fn run_replanning<F>(&self, mut replan: F) -> SimResult
+    where
+        F: FnMut(&C, &[Obstacle], f64) -> Option<C>,
+    {
         let cfg = self.config;
+        let replan_ticks = cfg
+            .replan_period
+            .map(|p| ((p * cfg.control_rate).round() as usize).max(1));
+        let mut replanned: Option<C> = None;
         let dt = cfg.dt();
         let n_ticks = cfg.ticks();
         let substeps = cfg.substeps as usize;
@@ -615,7 +642,8 @@ impl<C: Controller> Simulator<C> {
 
         let ending = 'run: {
             if let (Some(reason), true) = (initial_contact, cfg.stop_on_collision) {
-                let out = self.control(0.0, state, segments, &truth);
+                let ctl = &self.controller;
+                let out = self.control(ctl, 0.0, state, segments, &truth);
                 let s = self.sample(
                     0.0,
                     &state,
@@ -633,7 +661,14 @@ impl<C: Controller> Simulator<C> {
             let mut k = 0usize;
             loop {
                 let t = k as f64 * dt;
-                let out = self.control(t, state, segments, &truth);
+                if replan_ticks.is_some_and(|n| k > 0 && k % n == 0) {
+                    let current = replanned.as_ref().unwrap_or(&self.controller);
+                    if let Some(c) = replan(current, &self.obstacles, t) {
+                        replanned = Some(c);
+                    }
+                }
+                let ctl = replanned.as_ref().unwrap_or(&self.controller);
+                let out = self.control(ctl, t, state, segments, &truth);
                 let tau = shaper.apply(out.tau, &self.arm);
                 let s = self.sample(
                     t,
@@ -729,7 +764,7 @@ impl<C: Controller> Simulator<C> {
                                 contacts.update(ti, &truth_i, self.self_sep(&seg_i, exclusion));
                             if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
                                 state = si;
-                                let out = self.control(ti, si, seg_i, &truth_i);
+                                let out = self.control(ctl, ti, si, seg_i, &truth_i);
                                 let s = self.sample(
                                     ti,
                                     &si,
@@ -751,7 +786,7 @@ impl<C: Controller> Simulator<C> {
                     acc.observe_clearance(min_gap(&truth));
                     let hit = contacts.update(t1, &truth, self.self_sep(&segments, exclusion));
                     if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
-                        let out = self.control(t1, state, segments, &truth);
+                        let out = self.control(ctl, t1, state, segments, &truth);
                         let s = self.sample(
                             t1,
                             &state,
