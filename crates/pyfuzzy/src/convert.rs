@@ -83,6 +83,15 @@ pub fn array<'py>(name: &str, obj: &Bound<'py, PyAny>) -> PyResult<PyReadonlyArr
             "`{name}` must have dtype float64, got {} (convert with .astype(numpy.float64))",
             a.dtype()
         )));
+    } else if obj.is_none()
+        || obj.is_instance_of::<pyo3::types::PyString>()
+        || obj.is_instance_of::<pyo3::types::PyBytes>()
+        || obj.is_instance_of::<pyo3::types::PyDict>()
+    {
+        return Err(type_err(format!(
+            "`{name}` must be a float or a float64 array, got {}",
+            type_name(obj)
+        )));
     } else {
         let np = py.import("numpy")?;
         let converted = np

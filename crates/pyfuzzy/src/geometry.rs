@@ -53,9 +53,9 @@ impl PyMotion {
     /// Piecewise-linear path through `points` (n, 2) (m) reached at `times` (n,) (s,
     /// strictly increasing).
     #[staticmethod]
-    fn waypoints(times: &Bound<'_, PyAny>, points_: &Bound<'_, PyAny>) -> PyResult<Self> {
+    fn waypoints(times: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(Self {
-            inner: Motion::waypoints(floats("times", times)?, points("points", points_)?)
+            inner: Motion::waypoints(floats("times", times)?, crate::convert::points("points", points)?)
                 .map_err(arm_err)?,
         })
     }

@@ -1,0 +1,270 @@
+"""Bad input gives a clear exception of the pyfuzzy tree, naming the offending value:
+never a panic, a crash or a silent NaN."""
+
+import numpy as np
+import pytest
+
+import pyfuzzy as pf
+
+
+def test_exception_tree():
+    assert issubclass(pf.FuzzyError, pf.PyfuzzyError) and issubclass(pf.FuzzyError, ValueError)
+    assert issubclass(pf.ArmError, pf.PyfuzzyError) and issubclass(pf.ArmError, ValueError)
+    assert issubclass(pf.ScenarioError, pf.PyfuzzyError) and issubclass(pf.ScenarioError, ValueError)
+    assert issubclass(pf.InputError, pf.PyfuzzyError) and issubclass(pf.InputError, ValueError)
+    assert issubclass(pf.InputTypeError, pf.PyfuzzyError) and issubclass(pf.InputTypeError, TypeError)
+    assert pf.FuzzyError.__module__ == "pyfuzzy"
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_fis_rejects_non_finite(fis, bad):
+    with pytest.raises(pf.InputError, match="`e` must be finite"):
+        fis.evaluate(bad, 0.1)
+    with pytest.raises(pf.InputError, match=r"`d\[1, 0\]`"):
+        fis.evaluate(0.1, np.array([[0.1], [bad]]))
+    with pytest.raises(pf.InputError):
+        fis.evaluate_full(0.2, bad)
+    with pytest.raises(pf.InputError):
+        fis.evaluate_unsensed(bad)
+    with pytest.raises(pf.InputError):
+        fis.firing_strengths(bad, 0.0)
+    with pytest.raises(pf.InputError):
+        pf.Triangle(-1, 0, 1)(np.array([0.0, bad]))
+
+
+def test_fis_error_attributes(fis):
+    with pytest.raises(pf.InputError) as info:
+        fis.evaluate(np.array([0.0, 1.0, np.nan]), 0.0)
+    assert info.value.param == "e" and np.isnan(info.value.value)
+    assert "e[2]" in str(info.value)
+
+
+def test_fis_rejects_wrong_dtypes_and_types(fis):
+    with pytest.raises(pf.InputTypeError, match="int64"):
+        fis.evaluate(np.array([1, 2]), 0.0)
+    with pytest.raises(pf.InputTypeError, match="float32"):
+        fis.evaluate(np.zeros(3, dtype=np.float32), 0.0)
+    with pytest.raises(TypeError):
+        fis.evaluate("abc", 0.0)
+    with pytest.raises(TypeError):
+        fis.evaluate(None, 0.0)
+    with pytest.raises(pf.InputError, match="broadcast"):
+        fis.evaluate(np.zeros(3), np.zeros(4))
+    with pytest.raises(pf.InputError):
+        fis.evaluate([[0.1, 0.2], [0.3]], 0.0)  # ragged
+
+
+@pytest.mark.parametrize(
+    "args, param",
+    [((0.0, 0.05, 0.15), "E"), ((-1.0, 0.05, 0.15), "E"), ((np.nan, 0.05, 0.15), "E"),
+     ((1.5, 0.0, 0.15), "Dm"), ((1.5, 0.2, 0.1), "Df"), ((1.5, 0.05, np.inf), "Df")],
+)
+def test_paper_fis_bad_parameters(args, param):
+    with pytest.raises(pf.FuzzyError) as info:
+        pf.paper_fis(*args)
+    assert info.value.param == param
+    assert param in str(info.value)
+
+
+def test_membership_bad_parameters():
+    with pytest.raises(pf.FuzzyError, match="`b`"):
+        pf.Triangle(0.0, -1.0, 1.0)  # unsorted breakpoints
+    with pytest.raises(pf.FuzzyError, match="zero-width"):
+        pf.Triangle(1.0, 1.0, 1.0)
+    with pytest.raises(pf.FuzzyError, match="`c`"):
+        pf.Trapezoid(0.0, 1.0, 3.0, 2.0)
+    with pytest.raises(pf.FuzzyError, match="sigma"):
+        pf.Gaussian(0.0, 0.0)
+    with pytest.raises(pf.FuzzyError, match="finite"):
+        pf.LeftShoulder(np.nan, 1.0)
+    with pytest.raises(pf.FuzzyError):
+        pf.Singleton(np.inf)
+
+
+def test_grid_bad_tables():
+    s = [pf.Triangle(-1, 0, 1), pf.Triangle(0, 1, 2)]
+    with pytest.raises(pf.InputError, match="shape"):
+        pf.SugenoGrid(s, s, [[1.0, 2.0, 3.0], [1.0, 2.0, 3.0]])
+    with pytest.raises(pf.InputError):
+        pf.SugenoGrid(s, s, [[1.0, 2.0], [3.0]])  # ragged
+    with pytest.raises(pf.InputError, match="empty"):
+        pf.SugenoGrid(s, s, np.zeros((0, 2)))
+    with pytest.raises(pf.InputError, match="finite"):
+        pf.SugenoGrid(s, s, [[1.0, np.nan], [0.0, 0.0]])
+    with pytest.raises((pf.FuzzyError, pf.InputError), match="empty"):
+        pf.SugenoGrid([], s, np.zeros((0, 2)))
+    with pytest.raises(pf.InputTypeError, match=r"sets_b\[1\]"):
+        pf.SugenoGrid(s, [s[0], 3.0], np.zeros((2, 2)))
+    ten = [pf.Gaussian(float(i), 1.0) for i in range(10)]
+    with pytest.raises(pf.FuzzyError, match="capacity"):
+        pf.SugenoGrid(ten, s, np.zeros((10, 2)))
+
+
+def test_rule_list_bad_rules():
+    sets = [[pf.Triangle(-1, 0, 1)], [pf.Triangle(-1, 0, 1)]]
+    with pytest.raises(pf.FuzzyError, match="rule 0"):
+        pf.RuleList(sets, [((0, 3), 1.0)])
+    with pytest.raises(pf.InputError, match="antecedent"):
+        pf.RuleList(sets, [((0,), 1.0)])
+    with pytest.raises(pf.FuzzyError, match="empty"):
+        pf.RuleList(sets, [])
+    with pytest.raises(pf.InputError, match="tnorm"):
+        pf.RuleList(sets, [((0, 0), 1.0)], tnorm="max")
+    with pytest.raises(pf.InputError, match="finite"):
+        pf.RuleList(sets, [((0, 0), np.nan)])
+    with pytest.raises(TypeError):
+        pf.RuleList(sets, [((0, 0), 1.0)]).evaluate(0.0)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_arm_rejects_non_finite_inputs(arm, bad):
+    with pytest.raises(pf.InputError, match=r"`q\[1\]`"):
+        arm.forward_dynamics((0.0, bad), (0.0, 0.0), (0.0, 0.0))
+    with pytest.raises(pf.InputError, match=r"`tau"):
+        arm.forward_dynamics(np.zeros((3, 2)), np.zeros((3, 2)), np.array([[0.0, 0.0], [bad, 0.0], [0.0, 0.0]]))
+    with pytest.raises(pf.InputError):
+        arm.mass_matrix(np.array([bad, 0.0]))
+
+
+def test_arm_rejects_wrong_shapes(arm):
+    with pytest.raises(pf.InputError, match=r"\(\.\.\., 2\)"):
+        arm.mass_matrix(np.zeros(3))
+    with pytest.raises(pf.InputError, match="broadcast"):
+        arm.forward_dynamics(np.zeros((3, 2)), np.zeros((4, 2)), np.zeros(2))
+    with pytest.raises(pf.InputTypeError):
+        arm.tip(np.zeros(2, dtype=np.int32))
+    with pytest.raises(TypeError):
+        arm.tip("q")
+
+
+@pytest.mark.parametrize(
+    "kwargs, param",
+    [(dict(masses=(-1.0, 1.0), lengths=(1.0, 1.0)), "masses[0]"),
+     (dict(masses=(1.0, 1.0), lengths=(1.0, 0.0)), "lengths[1]"),
+     (dict(masses=(1.0, 1.0), lengths=(1.0, 1.0), com=(0.5, 2.0)), "com[1]"),
+     (dict(masses=(1.0, 1.0), lengths=(1.0, 1.0), friction=(-0.1, 0.0)), "friction[0]"),
+     (dict(masses=(1.0, 1.0), lengths=(1.0, 1.0), gravity=np.nan), "gravity")],
+)
+def test_from_physical_bad_parameters(kwargs, param):
+    with pytest.raises(pf.ArmError) as info:
+        pf.TwoLinkArm.from_physical(**kwargs)
+    assert info.value.param == param and param in str(info.value)
+
+
+def test_arm_setters_reject(arm):
+    with pytest.raises(pf.ArmError, match="radius"):
+        arm.with_radius(-1.0)
+    with pytest.raises(pf.ArmError, match="torque_limits"):
+        arm.with_torque_limits((0.0, 1.0))
+    with pytest.raises(pf.ArmError, match="integrator"):
+        arm.step((0, 0), (0, 0), (0, 0), 1e-3, integrator="euler")
+    with pytest.raises(pf.InputError, match="`h`"):
+        arm.step((0, 0), (0, 0), (0, 0), -1e-3)
+
+
+def test_obstacles_reject():
+    with pytest.raises(pf.ArmError, match="radius"):
+        pf.Disk((0, 0), -0.1)
+    with pytest.raises(pf.InputError, match=r"center\[0\]"):
+        pf.Disk((np.nan, 0), 0.1)
+    with pytest.raises(pf.ArmError, match="convex"):
+        pf.Polygon([[0, 0], [0, 1], [1, 0]])  # clockwise
+    with pytest.raises(pf.ArmError, match="at least 3"):
+        pf.Polygon([[0, 0], [1, 0]])
+    with pytest.raises(pf.InputError, match=r"\(n, 2\)"):
+        pf.Polygon([[0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    with pytest.raises(pf.ArmError, match="increasing"):
+        pf.Motion.waypoints([0.0, 0.0], [[0, 0], [1, 1]])
+    with pytest.raises(pf.InputTypeError, match="Motion"):
+        pf.Disk((0, 0), 0.1, motion="fast")
+    with pytest.raises(pf.InputTypeError, match=r"obstacles\[1\]"):
+        pf.TwoLinkArm.paper().link_distances((0, 0), [pf.Disk((1, 1), 0.1), "rock"])
+
+
+def test_controllers_reject_bad_gains_and_inputs():
+    with pytest.raises(pf.ArmError, match="Df|d_far"):
+        pf.FuzzyController(Dm=0.3, Df=0.2)
+    with pytest.raises(pf.ArmError, match="kd"):
+        pf.PdGravity(kd=-1.0)
+    with pytest.raises(pf.ArmError, match="rho0"):
+        pf.Khatib(rho0=0.01, rho_min=0.02)
+    with pytest.raises(pf.InputError, match="`E`"):
+        pf.FuzzyController(E=np.nan)
+    c = pf.FuzzyController()
+    with pytest.raises(pf.InputError, match=r"`qdot\[0\]`"):
+        c.torque((0, 0), (np.nan, 0), (1, 1))
+    with pytest.raises(pf.InputError, match="`t`"):
+        c.torque((0, 0), (0, 0), (1, 1), t=np.inf)
+    with pytest.raises(pf.InputError, match="shape|entries"):
+        c.torque((0, 0, 0), (0, 0), (1, 1))
+
+
+def _write(tmp_path, text, name="bad.toml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+BASE = """
+[controller]
+kind = "fuzzy"
+[start]
+q = [1.0, 0.3]
+[goal]
+q = [-1.0, 0.3]
+"""
+
+
+def test_scenario_unknown_key_names_file_and_key(tmp_path):
+    p = _write(tmp_path, BASE + "[sim]\nduraton = 3.0\n")
+    with pytest.raises(pf.ScenarioError) as info:
+        pf.load_scenario(p)
+    msg = str(info.value)
+    assert str(p) in msg and "sim" in msg and "duraton" in msg
+
+
+def test_scenario_bad_value_names_key(tmp_path):
+    p = _write(tmp_path, BASE + '[[obstacles]]\nshape = "disk"\ncenter = [0.0, 2.0]\nradius = -1.0\n')
+    with pytest.raises(pf.ScenarioError) as info:
+        pf.load_scenario(p)
+    assert "obstacles[0].radius" in str(info.value) and info.value.param == "obstacles[0].radius"
+
+
+def test_scenario_wrong_type_and_missing_key(tmp_path):
+    with pytest.raises(pf.ScenarioError, match=r"start\.q"):
+        pf.load_scenario(_write(tmp_path, BASE.replace("q = [1.0, 0.3]", 'q = "up"')))
+    with pytest.raises(pf.ScenarioError, match="goal"):
+        pf.load_scenario(_write(tmp_path, BASE.replace("[goal]\nq = [-1.0, 0.3]\n", "")))
+    with pytest.raises(pf.ScenarioError, match="kind"):
+        pf.load_scenario(_write(tmp_path, BASE.replace('"fuzzy"', '"magic"')))
+
+
+def test_scenario_syntax_and_io_errors(tmp_path):
+    with pytest.raises(pf.ScenarioError, match="invalid TOML"):
+        pf.load_scenario(_write(tmp_path, "[controller\nkind = 1"))
+    with pytest.raises(pf.ScenarioError, match="cannot read"):
+        pf.load_scenario(tmp_path / "missing.toml")
+    with pytest.raises(pf.ScenarioError, match="line"):
+        pf.Scenario.from_toml("a = ", source="inline")
+
+
+def test_scenario_nan_and_overlap(tmp_path):
+    with pytest.raises(pf.ScenarioError, match="start.q"):
+        pf.scenario_from_dict({"controller": {"kind": "fuzzy"}, "start": {"q": [float("nan"), 0.0]},
+                               "goal": {"q": [0.0, 0.0]}})
+    with pytest.raises(pf.ScenarioError, match="overlaps"):
+        pf.scenario_from_dict({"controller": {"kind": "fuzzy"}, "start": {"q": [0.0, 0.0]},
+                               "goal": {"q": [1.0, 0.0]},
+                               "obstacles": [{"shape": "disk", "center": [0.0, -1.0], "radius": 0.2}]})
+    with pytest.raises(pf.ScenarioError, match="unsupported"):
+        pf.scenario_from_dict({"controller": {"kind": "fuzzy"}, "start": {"q": [0.0, object()]},
+                               "goal": {"q": [1.0, 0.0]}})
+
+
+def test_simulate_rejects_non_scenarios():
+    with pytest.raises(TypeError):
+        pf.simulate("paper_case1a.toml")
+    with pytest.raises(TypeError, match=r"scenarios\[1\]"):
+        pf.simulate_batch([pf.paper_scenario("1b"), 3], progress=False)
+    with pytest.raises(pf.InputError, match="threads"):
+        pf.simulate_batch([pf.paper_scenario("1b")], threads=0, progress=False)

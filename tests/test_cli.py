@@ -1,0 +1,72 @@
+"""The command line end to end (`pyfuzzy ...` and `python -m pyfuzzy ...`)."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+import pyfuzzy as pf
+from pyfuzzy.cli import main
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def test_reproduce_writes_figures_and_gifs(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["reproduce", "--out", str(out), "--quick"]) == 0
+    for case in ("1a", "1b", "2"):
+        for name in (f"case{case}_timeseries.png", f"case{case}_workspace.png"):
+            data = (out / name).read_bytes()
+            assert len(data) > 1000 and data.startswith(PNG), name
+        gif = (out / f"case{case}.gif").read_bytes()
+        assert len(gif) > 1000 and gif[:6] in (b"GIF89a", b"GIF87a")
+    text = capsys.readouterr().out
+    assert "success" in text and "pd_gravity" in text
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["1a"]["metrics"]["success"] is True
+    assert metrics["2_pd_gravity"]["metrics"]["collided"] is True
+
+
+def test_run_json_and_plots(tmp_path, capsys):
+    scn = pf.paper_scenario_path("1b")
+    png, gif = tmp_path / "r.png", tmp_path / "r.gif"
+    assert main(["run", str(scn), "--json", "--plot", str(png), "--gif", str(gif), "--frames", "5"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["metrics"]["success"] is True and data["controller"] == "fuzzy"
+    assert png.read_bytes().startswith(PNG) and gif.stat().st_size > 100
+    assert main(["run", str(scn), "--check"]) == 0
+    assert "final_err" in capsys.readouterr().out
+
+
+def test_run_bad_scenario_exit_status(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[controller]\nkind = "fuzzy"\ngain = 3\n[start]\nq = [0.0, 0.0]\n[goal]\nq = [1.0, 0.0]\n')
+    assert main(["run", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert str(bad) in err and "controller" in err and "gain" in err
+
+
+def test_surface(tmp_path, capsys):
+    png = tmp_path / "s.png"
+    assert main(["surface", "--png", str(png), "--rows", "5", "--cols", "4"]) == 0
+    out = capsys.readouterr().out
+    assert "BN" in out and "FR" in out
+    assert png.read_bytes().startswith(PNG)
+    assert main(["surface", "--Dm", "0.3", "--Df", "0.2"]) == 2
+
+
+def test_python_dash_m():
+    r = subprocess.run([sys.executable, "-m", "pyfuzzy", "surface", "--rows", "3", "--cols", "3"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "control surface" in r.stdout
+    r = subprocess.run([sys.executable, "-m", "pyfuzzy", "run", "no/such/file.toml"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "no/such/file.toml" in r.stderr
+
+
+def test_no_command_is_an_error():
+    with pytest.raises(SystemExit) as info:
+        main([])
+    assert info.value.code != 0
