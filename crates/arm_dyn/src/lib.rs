@@ -28,5 +28,9 @@ pub mod cspace;
 pub mod harmonic;
 pub mod panels;
 
+pub mod fuzzy_reactive;
+pub mod khatib;
+pub mod pd_gravity;
+
 pub use error::ArmError;
 pub use state::{ArmState, Mat2, Point, Vec2};
