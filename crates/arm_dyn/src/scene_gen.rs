@@ -1,0 +1,262 @@
+//! Seeded random scenes: obstacles, start and goal drawn from a tiny own PRNG, so a seed
+//! gives the same [`Scenario`] on every machine and every run (no dependency, no global
+//! state).
+//!
+//! [`random_scene`] draws, in this order: the start and goal configurations (uniform in
+//! [`SceneGenConfig::q_range`], redrawn until they are at least
+//! [`SceneGenConfig::min_goal_distance`] apart), the number of obstacles, then each
+//! obstacle (shape, size, position uniform in an annulus about the base, optional constant
+//! velocity). An obstacle is kept only if at `t = 0` both link capsules have at least
+//! [`SceneGenConfig::clearance`] to it at the start *and* at the goal configuration (so the
+//! scene never starts in contact and the goal is not inside an obstacle); otherwise it is
+//! redrawn, up to [`SceneGenConfig::max_attempts`] draws per obstacle, after which the scene
+//! simply has fewer obstacles. Moving obstacles may of course reach the arm later: that is
+//! the point of them.
+
+use crate::arm::TwoLinkArm;
+use crate::link_capsules::{capsule_obstacle, LinkCapsule};
+use crate::obstacle::Obstacle;
+use crate::scenario::{
+    ArmSpec, BoxSpec, ControllerSpec, DiskSpec, FuzzySpec, GoalSpec, LimitsSpec, MotionSpec,
+    ObstacleSpec, Scenario, SimSpec, StartSpec,
+};
+use crate::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
+use crate::state::Vec2;
+
+/// SplitMix64 (Steele, Lea and Flood, 2014; the seeding generator of the xoshiro family):
+/// a 64-bit state advanced by the golden-ratio increment and scrambled by two
+/// multiply-xorshift rounds. Period 2^64, passes BigCrush; plenty for drawing scenes, not
+/// for cryptography.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SplitMix64 {
+    state: u64,
+}
+
+impl SplitMix64 {
+    /// A generator seeded with `seed` (any value, 0 included).
+    pub fn new(seed: u64) -> Self {
+        Self { state: seed }
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[0, 1)`: the top 53 bits scaled by 2^-53.
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// Uniform in `[lo, hi)` (`lo` when `hi <= lo`).
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        if hi <= lo {
+            lo
+        } else {
+            lo + (hi - lo) * self.next_f64()
+        }
+    }
+
+    /// Uniform integer in `[lo, hi]` (inclusive; `lo` when `hi <= lo`). Modulo bias below
+    /// 2^-50 for the small ranges used here.
+    pub fn range_inclusive(&mut self, lo: usize, hi: usize) -> usize {
+        if hi <= lo {
+            lo
+        } else {
+            lo + (self.next_u64() % (hi - lo + 1) as u64) as usize
+        }
+    }
+}
+
+/// What [`random_scene`] draws from. Units: m, rad, m/s. `Default` in the field docs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneGenConfig {
+    /// Number of obstacles, inclusive range (1, 4).
+    pub obstacles: (usize, usize),
+    /// Probability that an obstacle is a box rather than a disk (0.5).
+    pub box_probability: f64,
+    /// Disk radius range (0.08, 0.2) m.
+    pub disk_radius: (f64, f64),
+    /// Box half side range (0.04, 0.25) m, per side; boxes get a uniform angle in [0, pi).
+    pub box_half_extent: (f64, f64),
+    /// Distance of obstacle centres from the base (0.5, 2.0) m.
+    pub center_distance: (f64, f64),
+    /// Probability that an obstacle moves (0.0).
+    pub moving_probability: f64,
+    /// Largest speed of a moving obstacle (0.3 m/s); direction uniform, speed uniform in
+    /// `[0, max_speed)`.
+    pub max_speed: f64,
+    /// Ranges of `q1` and `q2` for the start and the goal ((-1.5, 1.5) each, rad).
+    pub q_range: [(f64, f64); 2],
+    /// Smallest `|q_d - q_0|` (2-norm), 0.5 rad.
+    pub min_goal_distance: f64,
+    /// Smallest link clearance to every obstacle at the start and goal configurations at
+    /// `t = 0` (0.1 m).
+    pub clearance: f64,
+    /// Draws per obstacle before giving up on it (200).
+    pub max_attempts: usize,
+    /// The controller of the scene (fuzzy, paper gains).
+    pub controller: ControllerSpec,
+    /// Simulation settings of the scene (defaults).
+    pub sim: SimSpec,
+}
+
+impl Default for SceneGenConfig {
+    fn default() -> Self {
+        Self {
+            obstacles: (1, 4),
+            box_probability: 0.5,
+            disk_radius: (0.08, 0.2),
+            box_half_extent: (0.04, 0.25),
+            center_distance: (0.5, 2.0),
+            moving_probability: 0.0,
+            max_speed: 0.3,
+            q_range: [(-1.5, 1.5), (-1.5, 1.5)],
+            min_goal_distance: 0.5,
+            clearance: 0.1,
+            max_attempts: 200,
+            controller: ControllerSpec::Fuzzy(FuzzySpec::default()),
+            sim: SimSpec::default(),
+        }
+    }
+}
+
+/// The smallest signed distance (m) from either link at `q` to `obstacle` at `t = 0`.
+fn arm_gap(arm: &TwoLinkArm, q: Vec2, obstacle: &Obstacle) -> f64 {
+    arm.link_segments(q)
+        .iter()
+        .map(|s| capsule_obstacle(&LinkCapsule::from_segment(s, arm.radius()), obstacle, 0.0))
+        .map(|s| s.signed_distance())
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// A random scene for `seed` (module docs), on the paper's arm. Deterministic: the same
+/// seed and config give the same scenario. The result validates
+/// ([`Scenario::validate`]) when `config` is sensible (positive sizes within reach).
+pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
+    let mut rng = SplitMix64::new(seed);
+    let arm = TwoLinkArm::paper();
+    let exclusion = DEFAULT_EXCLUSION_RADII * arm.radius();
+    let [r1, r2] = config.q_range;
+    let draw_q = |rng: &mut SplitMix64| {
+        loop {
+            let q = Vec2::new(rng.uniform(r1.0, r1.1), rng.uniform(r2.0, r2.1));
+            // Never start or aim folded onto link 1.
+            if self_separation(&arm.link_segments(q), arm.radius(), exclusion) > 0.0 {
+                return q;
+            }
+        }
+    };
+    let start = draw_q(&mut rng);
+    let mut goal = draw_q(&mut rng);
+    for _ in 0..config.max_attempts {
+        if (goal - start).norm() >= config.min_goal_distance {
+            break;
+        }
+        goal = draw_q(&mut rng);
+    }
+
+    let n = rng.range_inclusive(config.obstacles.0, config.obstacles.1);
+    let mut obstacles = Vec::with_capacity(n);
+    for _ in 0..n {
+        for _ in 0..config.max_attempts {
+            let dist = rng.uniform(config.center_distance.0, config.center_distance.1);
+            let dir = rng.uniform(-std::f64::consts::PI, std::f64::consts::PI);
+            let center = [dist * dir.cos(), dist * dir.sin()];
+            let is_box = rng.next_f64() < config.box_probability;
+            let (lo, hi) = config.box_half_extent;
+            let size = if is_box {
+                [
+                    rng.uniform(lo, hi),
+                    rng.uniform(lo, hi),
+                    rng.uniform(0.0, std::f64::consts::PI),
+                ]
+            } else {
+                [
+                    rng.uniform(config.disk_radius.0, config.disk_radius.1),
+                    0.0,
+                    0.0,
+                ]
+            };
+            let motion = if rng.next_f64() < config.moving_probability {
+                let speed = rng.uniform(0.0, config.max_speed);
+                let heading = rng.uniform(-std::f64::consts::PI, std::f64::consts::PI);
+                Some(MotionSpec::ConstantVelocity {
+                    velocity: [speed * heading.cos(), speed * heading.sin()],
+                })
+            } else {
+                None
+            };
+            let spec = if is_box {
+                ObstacleSpec::Box(BoxSpec {
+                    center,
+                    half_extents: [size[0], size[1]],
+                    angle: Some(size[2]),
+                    motion,
+                    name: None,
+                })
+            } else {
+                ObstacleSpec::Disk(DiskSpec {
+                    center,
+                    radius: size[0],
+                    motion,
+                    name: None,
+                })
+            };
+            let Ok(built) = spec.build("obstacle") else {
+                continue;
+            };
+            if arm_gap(&arm, start, &built) >= config.clearance
+                && arm_gap(&arm, goal, &built) >= config.clearance
+            {
+                obstacles.push(spec);
+                break;
+            }
+        }
+    }
+
+    Scenario {
+        name: format!("random_{seed}"),
+        description: format!(
+            "Random scene from seed {seed} ({} obstacles), scene_gen::random_scene.",
+            obstacles.len()
+        ),
+        arm: ArmSpec::default(),
+        controller: config.controller.clone(),
+        start: StartSpec {
+            q: start.into(),
+            qdot: None,
+        },
+        goal: GoalSpec { q: goal.into() },
+        obstacles,
+        sim: config.sim,
+        limits: LimitsSpec::default(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splitmix64_reference_values() {
+        // First outputs for seed 0 (the published reference sequence).
+        let mut r = SplitMix64::new(0);
+        assert_eq!(r.next_u64(), 0xE220_A839_7B1D_CDAF);
+        assert_eq!(r.next_u64(), 0x6E78_9E6A_A1B9_65F4);
+        assert_eq!(r.next_u64(), 0x06C4_5D18_8009_454F);
+    }
+
+    #[test]
+    fn unit_interval() {
+        let mut r = SplitMix64::new(42);
+        for _ in 0..10_000 {
+            let x = r.next_f64();
+            assert!((0.0..1.0).contains(&x));
+        }
+    }
+}

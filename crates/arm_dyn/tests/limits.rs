@@ -1,0 +1,217 @@
+//! The known limits of the method (SPEC.md section 6), each with its scenario in
+//! `scenarios/limits/` (and the Khatib U trap in `scenarios/u_trap.toml`), tested *as
+//! limits*: each must show the failure it documents, never a success. Run with
+//! `cargo test -p arm_dyn --test limits -- --nocapture` to read the numbers.
+
+use arm_dyn::joint_limit::{JointLimit, StopModel};
+use arm_dyn::outcome::StopReason;
+use arm_dyn::scenario::{MotionSpec, ObstacleSpec, PerJoint, Q2LimitSpec, Scenario, StopKind};
+use arm_dyn::simulator::SimResult;
+use std::path::PathBuf;
+
+fn load(rel: &str) -> Scenario {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios")
+        .join(rel);
+    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn run(s: &Scenario) -> SimResult {
+    s.run().unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+fn report(label: &str, r: &SimResult) {
+    let m = &r.metrics;
+    let q2_max = r.trajectory.q.iter().fold(0.0f64, |a, q| a.max(q[1].abs()));
+    eprintln!(
+        "{label} [{}]: {:?}\n  success {} collided {} self {} final_error {:.4} rad final q {:.3?} \
+         |q2|max {q2_max:.3}\n  min_clearance {:.4} m joint_path {:.3} rad max_step {:.2} N m/tick \
+         peak_torque {:.1?} V rise {:?}",
+        r.controller,
+        m.stop_reason,
+        m.success,
+        m.collided,
+        m.self_collided,
+        m.final_error,
+        [r.final_state.q.x, r.final_state.q.y],
+        m.min_clearance,
+        m.joint_path_length,
+        m.max_torque_step,
+        m.peak_torque,
+        m.max_lyapunov_rise,
+    );
+}
+
+#[test]
+fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
+    let s = load("limits/stall_goal_near_obstacle.toml");
+    let r = run(&s);
+    report("stall near the goal", &r);
+    let m = &r.metrics;
+    assert!(
+        matches!(m.stop_reason, StopReason::Stalled { .. }),
+        "{:?}",
+        m.stop_reason
+    );
+    assert!(!m.success && !m.collided);
+    // SPEC.md: about 0.23 rad off for a goal 0.15 m from the obstacle.
+    assert!(
+        (0.1..0.4).contains(&m.final_error),
+        "final error {}",
+        m.final_error
+    );
+}
+
+#[test]
+fn local_minimum_with_the_obstacle_under_the_base_stays_folded() {
+    let s = load("limits/local_minimum_under_base.toml");
+    let r = run(&s);
+    report("local minimum", &r);
+    let m = &r.metrics;
+    assert!(
+        matches!(m.stop_reason, StopReason::Stalled { .. }),
+        "{:?}",
+        m.stop_reason
+    );
+    assert!(!m.success && !m.collided);
+    let fold = r.final_state.q.y - s.goal_q().y;
+    assert!(fold > 1.0, "q2 is only {fold} rad past its goal");
+}
+
+#[test]
+fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
+    let s = load("limits/self_collision_no_q2_limit.toml");
+    let r = run(&s);
+    report("no q2 limit", &r);
+    let m = &r.metrics;
+    assert!(
+        matches!(m.stop_reason, StopReason::SelfCollision { .. }),
+        "{:?}",
+        m.stop_reason
+    );
+    assert!(m.self_collided && !m.success && m.self_collision_count == 1);
+
+    // The remedy the simulator offers: a q2 stop. Both models keep link 2 off link 1.
+    for (stop, name) in [
+        (StopKind::SpringDamper, "spring-damper"),
+        (StopKind::Inelastic, "inelastic"),
+    ] {
+        let mut limited = s.clone();
+        limited.limits.q2 = Some(Q2LimitSpec {
+            min: -2.6,
+            max: 2.6,
+            stop: Some(stop),
+            stiffness: None,
+            damping: None,
+        });
+        let r = run(&limited);
+        report(&format!("q2 limited to +-2.6 rad ({name})"), &r);
+        assert!(
+            !r.metrics.self_collided,
+            "{name}: {:?}",
+            r.metrics.stop_reason
+        );
+        let q2_max = r.trajectory.q.iter().fold(0.0f64, |a, q| a.max(q[1].abs()));
+        assert!(q2_max <= 2.6 + 0.02, "{name}: |q2| reached {q2_max}");
+    }
+}
+
+#[test]
+fn the_torque_steps_when_the_nearest_obstacle_changes_side() {
+    let s = load("limits/torque_steps_side_change.toml");
+    let r = run(&s);
+    report("torque steps", &r);
+    // SPEC.md: up to 12 N m per 1 ms tick.
+    assert!(
+        r.metrics.max_torque_step >= 8.0,
+        "max step {}",
+        r.metrics.max_torque_step
+    );
+
+    // The simulator's rate limit bounds it (state in the simulator, not the controller).
+    let mut limited = s.clone();
+    limited.limits.torque_rate_limit = Some(PerJoint([2000.0, 2000.0]));
+    let rl = run(&limited);
+    report("torque steps, rate limit 2000 N m/s", &rl);
+    assert!(
+        rl.metrics.max_torque_step <= 2.0 + 1e-9,
+        "{}",
+        rl.metrics.max_torque_step
+    );
+    assert!(!rl.metrics.collided);
+
+    let mut filtered = s.clone();
+    filtered.limits.torque_filter_time_constant = Some(0.01);
+    let lp = run(&filtered);
+    report("torque steps, low-pass 10 ms", &lp);
+    assert!(lp.metrics.max_torque_step < 0.2 * r.metrics.max_torque_step);
+}
+
+#[test]
+fn a_fast_head_on_obstacle_still_hits_the_arm() {
+    let s = load("limits/fast_head_on_obstacle.toml");
+    let r = run(&s);
+    report("fast obstacle 0.8 m/s", &r);
+    let m = &r.metrics;
+    assert!(
+        matches!(m.stop_reason, StopReason::Collision { obstacle: 2, .. }),
+        "{:?}",
+        m.stop_reason
+    );
+    assert!(m.collided && !m.success);
+
+    // The same encounter (the disk reaches y = -1.4 m at t = 4 s) at lower speeds: the
+    // margin shrinks as the obstacle gets faster.
+    let mut margins = Vec::new();
+    for v in [0.3, 0.4, 0.5, 0.6] {
+        let mut slower = s.clone();
+        match &mut slower.obstacles[2] {
+            ObstacleSpec::Disk(d) => {
+                d.center = [-0.5, -1.4 - 4.0 * v];
+                d.motion = Some(MotionSpec::ConstantVelocity { velocity: [0.0, v] });
+            }
+            other => panic!("obstacle 2 is {other:?}"),
+        }
+        let r = run(&slower);
+        eprintln!(
+            "  {v} m/s: {:?}, min clearance {:.4} m",
+            r.metrics.stop_reason, r.metrics.min_clearance
+        );
+        margins.push(r.metrics.min_clearance);
+        assert!(!r.metrics.collided, "{v} m/s");
+    }
+    assert!(margins.windows(2).all(|w| w[1] < w[0]), "{margins:?}");
+}
+
+#[test]
+fn the_harmonic_lyapunov_function_rises_with_a_moving_obstacle() {
+    let s = load("limits/harmonic_moving_obstacle.toml");
+    let r = run(&s);
+    report("harmonic, moving obstacle, field rebuilt every 0.25 s", &r);
+    let rise = r
+        .metrics
+        .max_lyapunov_rise
+        .expect("harmonic has a potential");
+    assert!(rise > 0.1, "V rose by only {rise} J");
+}
+
+#[test]
+fn khatib_in_the_u_trap_is_reported_stuck_not_successful() {
+    let s = load("u_trap.toml");
+    let r = run(&s);
+    report("Khatib in the U trap", &r);
+    let m = &r.metrics;
+    assert!(
+        matches!(m.stop_reason, StopReason::Stalled { .. }),
+        "{:?}",
+        m.stop_reason
+    );
+    assert!(!m.success && !m.collided && m.time_to_goal.is_none());
+    assert!(m.final_error > 0.5);
+}
+
+#[test]
+fn joint_limit_models_validate() {
+    assert!(JointLimit::new(-1.0, 1.0, StopModel::Inelastic).is_ok());
+    assert!(JointLimit::new(1.0, -1.0, StopModel::default()).is_err());
+}
