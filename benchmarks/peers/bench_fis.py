@@ -11,19 +11,24 @@ from timing import Case
 
 BATCH = 1_000_000
 SCALAR_PAIRS = 1000      # distinct (e, d) pairs cycled through by the scalar-call timing
-SLOW_SCALAR_PAIRS = 20   # for simpful and scikit-fuzzy (ms per call)
+SLOW_SCALAR_PAIRS = 20   # for pyfuzzylite, simpful and scikit-fuzzy (ms per call)
+SLOW = ("pyfuzzylite", "simpful", "scikit-fuzzy (Mamdani)")
+# simpful and scikit-fuzzy take ms per point: they are checked on every other grid
+# point in each direction (51 x 50), the others on the whole 101 x 100 grid.
+SLOW_GRID = ("simpful", "scikit-fuzzy (Mamdani)")
 EXTRAPOLATE_FROM = 200   # simpful / scikit-fuzzy: N for the extrapolated 1M batch
 SKFUZZY = "scikit-fuzzy (Mamdani)"
 
 
-def agreement_grid():
+def agreement_grid(step=1):
     """101 x 100 grid: e in [-2E, 2E], d in [-2Df, 2Df] without d = 0 (CL and CR both
-    peak at 0, where pyfuzzy reads the sign bit: no peer can express that)."""
+    peak at 0, where pyfuzzy reads the sign bit: no peer can express that); ``step`` = 2
+    keeps every other point in each direction (51 x 50)."""
     e = np.linspace(-2 * E, 2 * E, 101)
     d = np.linspace(-2 * DF, 2 * DF, 101)
     d = np.delete(d, 50)
     assert not np.any(d == 0.0)
-    ee, dd = np.meshgrid(e, d, indexing="ij")
+    ee, dd = np.meshgrid(e[::step], d[::step], indexing="ij")
     return ee.ravel(), dd.ravel()
 
 
@@ -54,29 +59,31 @@ def build(pyfuzzy):
 def agreement(impls):
     """Max |peer - pyfuzzy| on the grid, through each peer's batch call where it has one
     (else scalar calls), plus pyfuzzy's own scalar call against its batch call."""
-    e, d = agreement_grid()
-    ref = np.asarray(impls["pyfuzzy"][1](e, d), dtype=np.float64)
+    e_full, d_full = agreement_grid()
+    pf_batch = impls["pyfuzzy"][1]
     rows = []
-    ref_scalar = np.array([impls["pyfuzzy"][0](float(x), float(y)) for x, y in zip(e, d)])
-    rows.append(("pyfuzzy scalar vs pyfuzzy batch", float(np.max(np.abs(ref_scalar - ref))), ""))
+    ref_scalar = np.array([impls["pyfuzzy"][0](float(x), float(y)) for x, y in zip(e_full, d_full)])
+    rows.append(("pyfuzzy scalar vs pyfuzzy batch", e_full.size,
+                 float(np.max(np.abs(ref_scalar - pf_batch(e_full, d_full)))), ""))
     for name, (scalar, batch) in impls.items():
         if name == "pyfuzzy":
             continue
+        e, d = agreement_grid(2 if name in SLOW_GRID else 1)
+        ref = np.asarray(pf_batch(e, d), dtype=np.float64)
         if batch is not None:
             out = np.asarray(batch(e, d), dtype=np.float64)
         else:
             out = np.array([scalar(float(x), float(y)) for x, y in zip(e, d)])
         note = "Mamdani (min implication, max aggregation, centroid): differs by design" \
             if name == SKFUZZY else ""
-        rows.append((name, float(np.max(np.abs(out - ref))), note))
+        rows.append((name, e.size, float(np.max(np.abs(out - ref))), note))
     # The signed zero: only pyfuzzy and the numpy reference read the sign bit of d.
     ez = np.linspace(-2 * E, 2 * E, 101)
-    zs = [float(np.max(np.abs(np.asarray(impls[n][1](ez, np.full_like(ez, z))) -
-                              np.asarray(impls["pyfuzzy"][1](ez, np.full_like(ez, z))))))
-          for n in ("numpy",) for z in (0.0, -0.0)]
-    rows.append(("numpy at d = +0.0 and -0.0 (101 e values)", max(zs),
-                 "sign bit decides CL/CR, as in pyfuzzy"))
-    return rows, e.size
+    diff = max(float(np.max(np.abs(impls["numpy"][1](ez, np.full_like(ez, z)) -
+                                   pf_batch(ez, np.full_like(ez, z))))) for z in (0.0, -0.0))
+    rows.append(("numpy at d = +0.0 and d = -0.0", 2 * ez.size, diff,
+                 "both read the sign bit of d (CL for -0.0, CR for +0.0)"))
+    return rows
 
 
 def scalar_cases(impls, rng):
@@ -85,7 +92,7 @@ def scalar_cases(impls, rng):
     pairs = [(float(x), float(y)) for x, y in zip(e, d)]
     cases = []
     for name, (scalar, _) in impls.items():
-        n = SLOW_SCALAR_PAIRS if name in ("simpful", SKFUZZY) else SCALAR_PAIRS
+        n = SLOW_SCALAR_PAIRS if name in SLOW else SCALAR_PAIRS
         chunk = pairs[:n]
 
         def fn(f=scalar, chunk=chunk):

@@ -67,8 +67,8 @@ def main(argv=None):
     log("FIS: building the six implementations")
     impls = bench_fis.build(pyfuzzy)
     log("FIS: agreement grid")
-    fis_agree, grid_n = bench_fis.agreement(impls)
-    for name, diff, _ in fis_agree:
+    fis_agree = bench_fis.agreement(impls)
+    for name, _, diff, _ in fis_agree:
         log(f"  {name}: max |diff| = {diff:.3e}")
     log("FIS: scalar call")
     groups["fis_scalar"] = ("paper FIS, one scalar call", "per call",
@@ -98,11 +98,11 @@ def main(argv=None):
     sim_agree = bench_simulate.agreement(result, sc)
     log(f"  trajectories: max |dq| = {sim_agree['max_dq']:.3e} rad at t = {sim_agree['at_t']:.3f} s")
     groups["simulate"] = (f"simulate Case 2 ({sim_agree['ticks'] * sc.dt:g} s at {1 / sc.dt:g} Hz)",
-                          "per run", run_group(bench_simulate.cases(pyfuzzy, scenario, sc),
+                          "per run", run_group(bench_simulate.cases(pyfuzzy, scenario, sc, sim_agree),
                                                args.rounds, args.target, log))
 
     elapsed = time.perf_counter() - t_start
-    body = render(info, groups, fis_agree, grid_n, dyn_agree, dyn_n, sim_agree, result,
+    body = render(info, groups, fis_agree, dyn_agree, dyn_n, sim_agree, result,
                   scenario_path, args, elapsed)
     report.write_section(out, body)
     log(f"bench-peers: wrote {out} ({elapsed:.0f} s)")
@@ -125,7 +125,7 @@ def goal_lines(groups):
     return lines
 
 
-def render(info, groups, fis_agree, grid_n, dyn_agree, dyn_n, sim_agree, result, scenario_path,
+def render(info, groups, fis_agree, dyn_agree, dyn_n, sim_agree, result, scenario_path,
            args, elapsed):
     import notes  # the prose of the section, kept apart from the numbers
 
@@ -150,12 +150,13 @@ def render(info, groups, fis_agree, grid_n, dyn_agree, dyn_n, sim_agree, result,
     md.append(report.timing_table([(t, u, c, "pyfuzzy") for t, u, c in groups.values()]))
     md.append("")
     md.append("### Agreement\n")
-    md.append(f"Paper FIS, max |peer - pyfuzzy| over a {grid_n}-point grid "
-              f"(101 e in [-2E, 2E] x 100 d in [-2Df, 2Df] without d = 0), E = 1.5, Dm = 0.05, Df = 0.15:\n")
-    md.append("| implementation | max abs difference | note |")
-    md.append("|---|---:|---|")
-    for name, diff, note in fis_agree:
-        md.append(f"| {name} | {report.fmt_diff(diff)} | {note} |")
+    md.append("Paper FIS (E = 1.5, Dm = 0.05, Df = 0.15), max |peer - pyfuzzy| on the grid "
+              "101 e in [-2E, 2E] x 100 d in [-2Df, 2Df] without d = 0 (10,100 points; "
+              "simpful and scikit-fuzzy, at ms per point, on every other point: 51 x 50):\n")
+    md.append("| implementation | points | max abs difference | note |")
+    md.append("|---|---:|---:|---|")
+    for name, points, diff, note in fis_agree:
+        md.append(f"| {name} | {points:,} | {report.fmt_diff(diff)} | {note} |")
     md.append("")
     md.append(f"Dynamics, pyfuzzy `TwoLinkArm.from_physical` vs Pinocchio, max abs difference over "
               f"{dyn_n:,} random states (q in [-pi, pi], qdot in [-3, 3], tau in [-20, 20]):\n")

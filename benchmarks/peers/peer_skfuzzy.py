@@ -58,7 +58,7 @@ class SkfuzzyMamdaniFis:
         ]
         self.system = ctrl.ControlSystem(rules)
         self.sim = ctrl.ControlSystemSimulation(self.system, cache=False)
-        self.batch_sim = ctrl.ControlSystemSimulation(self.system, cache=False)
+        self.batch_sims = {}  # one simulation per array shape (skfuzzy warns on a change)
 
     def evaluate(self, e, d):
         self.sim.input["e"] = e
@@ -67,7 +67,12 @@ class SkfuzzyMamdaniFis:
         return float(self.sim.output["u"])
 
     def evaluate_batch(self, e, d):
-        self.batch_sim.input["e"] = np.asarray(e, dtype=np.float64)
-        self.batch_sim.input["d"] = np.asarray(d, dtype=np.float64)
-        self.batch_sim.compute()
-        return np.asarray(self.batch_sim.output["u"], dtype=np.float64)
+        e = np.asarray(e, dtype=np.float64)
+        d = np.asarray(d, dtype=np.float64)
+        sim = self.batch_sims.get(e.shape)
+        if sim is None:
+            sim = self.batch_sims[e.shape] = ctrl.ControlSystemSimulation(self.system, cache=False)
+        sim.input["e"] = e
+        sim.input["d"] = d
+        sim.compute()
+        return np.asarray(sim.output["u"], dtype=np.float64)

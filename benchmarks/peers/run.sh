@@ -9,7 +9,7 @@
 # Extra arguments go to bench_peers.py (e.g. --rounds 3, --out /tmp/B.md).
 #
 # Environment: PYTHON (base interpreter, default python3; must match the wheel's ABI),
-# PEERS_VENV (venv path).
+# PEERS_VENV (venv path), WHEEL_DIR (where the pyfuzzy wheel is, default target/wheels).
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -31,9 +31,10 @@ if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$WANT" ]; then
 fi
 
 shopt -s nullglob
-wheels=("$ROOT"/target/wheels/pyfuzzy-*.whl)
+WHEEL_DIR="${WHEEL_DIR:-$ROOT/target/wheels}"
+wheels=("$WHEEL_DIR"/pyfuzzy-*.whl)
 if [ ${#wheels[@]} -eq 0 ]; then
-    echo "bench-peers: no pyfuzzy wheel in target/wheels/ (run 'make wheel' first)" >&2
+    echo "bench-peers: no pyfuzzy wheel in $WHEEL_DIR (run 'make wheel' first)" >&2
     exit 1
 fi
 WHEEL="$(ls -t "${wheels[@]}" | head -n1)"

@@ -53,17 +53,35 @@ def _obstacle(i, ob):
     raise ValueError(f"obstacles[{i}].kind: {kind!r} not supported by the numpy loop")
 
 
-def from_toml(path):
+def load_doc(path):
+    """The scenario file as a dict (tomllib)."""
     with open(path, "rb") as f:
-        doc = tomllib.load(f)
+        return tomllib.load(f)
+
+
+def from_toml(path):
+    return from_doc(load_doc(path))
+
+
+def from_doc(doc):
+    """A ``NumpyScenario`` from a scenario dict (the TOML layout of arm_dyn's scenario.rs)."""
+    limits = doc.get("limits", {})
+    if limits:
+        raise ValueError(f"limits.{next(iter(limits))}: not supported by the numpy loop")
     sim = _get(doc, "sim", "simulation", "simulator", default={})
     arm = _get(doc, "arm", default={})
     ctrl = _get(doc, "controller", default={})
+    start = _get(doc, "start", "q0", default={"q": [1.0, 0.3]})
+    goal = _get(doc, "goal", "q_d", default={"q": [-1.0, 0.3]})
+    start_q = start["q"] if isinstance(start, dict) else start
+    goal_q = goal["q"] if isinstance(goal, dict) else goal
     sc = NumpyScenario(
-        start=np.array(_get(doc, "start", "q0", default=_get(arm, "start", default=[1.0, 0.3])), dtype=np.float64),
-        goal=np.array(_get(doc, "goal", "q_d", default=_get(arm, "goal", default=[-1.0, 0.3])), dtype=np.float64),
+        start=np.array(start_q, dtype=np.float64),
+        goal=np.array(goal_q, dtype=np.float64),
         obstacles=[_obstacle(i, ob) for i, ob in enumerate(_get(doc, "obstacles", default=[]))],
     )
+    if isinstance(start, dict) and "qdot" in start:
+        sc.start_velocity = np.array(start["qdot"], dtype=np.float64)
     duration = _get(sim, "duration", default=_get(doc, "duration"))
     if duration is not None:
         sc.duration = float(duration)
@@ -103,9 +121,8 @@ def from_toml(path):
         sc.friction = _pair(arm["friction"])
     if "gravity" in arm:
         sc.gravity = float(arm["gravity"])
-    for key in ("torque_limits", "torque_rate_limit", "low_pass", "filter", "joint_limits"):
-        if key in arm or key in sim or key in doc:
-            raise ValueError(f"{key}: not supported by the numpy loop")
+    if "torque_limits" in arm:
+        raise ValueError("arm.torque_limits: not supported by the numpy loop")
     # Controller: the fuzzy one, with the SPEC defaults for what is not given.
     kind = _get(ctrl, "kind", default="fuzzy")
     if kind != "fuzzy":
@@ -113,7 +130,7 @@ def from_toml(path):
     for attr, names in (("e_range", ("E", "e_range")), ("torque_gain", ("K", "torque_gain")),
                         ("d_mid", ("Dm", "d_mid")), ("d_far", ("Df", "d_far")),
                         ("approach", ("d_a", "approach")), ("kd", ("K_D", "kd", "KD")),
-                        ("kp_attract", ("K_pa", "kp_attract"))):
+                        ("kp_attract", ("kp", "K_pa", "kp_attract"))):
         v = _get(ctrl, *names)
         if v is not None:
             setattr(sc, attr, _pair(v))
