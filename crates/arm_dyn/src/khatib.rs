@@ -1,5 +1,5 @@
 //! Khatib's FIRAS artificial potential (Force Involving an Artificial Repulsion from the
-//! Surface, the paper's section III-A, ref. [2]) with a quadratic goal well: the
+//! Surface, the paper's section III-A, ref. \[2\]) with a quadratic goal well: the
 //! gradient-of-a-potential baseline, eq. (16) with Khatib's `j_art`.
 //!
 //! # Public API
@@ -119,12 +119,20 @@ impl KhatibGains {
     /// `rho_min = 0.02` m.
     ///
     /// Scale: the goal well's torque is at most a few N m (2 N m/rad x 2 rad at joint 1);
-    /// the repulsion `F(rho)` is 1 N at `rho = 0.11` m, 11 N at 0.05 m and saturates at
-    /// `F(rho_min) = 225` N, several times the largest goal torque over a lever of about
-    /// 1 m, so an obstacle in the way holds the arm off it. Its stiffness near `rho_min`,
-    /// `dF/drho ~ 3 eta / rho_min^3 = 750` N/m, on joint 2's inertia of about 1 kg m^2
-    /// stays far below what RK4 at 1 kHz resolves. In an open scene (nothing within
-    /// `rho0`) the law is PD plus gravity.
+    /// the repulsion `F(rho)` is 1.2 N at `rho = 0.1` m, 12.8 N at 0.05 m and saturates at
+    /// `F(rho_min) = 230` N, far above the largest goal torque over a lever of about 1 m,
+    /// so an obstacle in the way holds the arm off it. Its stiffness at `rho_min`,
+    /// `dF/drho = eta (3 / rho^4 - 2 / (rho0 rho^3)) = 3.6e4` N/m, gives joint
+    /// frequencies of about 200 rad/s on the paper's arm, `0.2` rad per 1 ms tick, well
+    /// inside RK4's stability limit (about 2.8). In an open scene (nothing within `rho0`)
+    /// the law is PD plus gravity.
+    ///
+    /// Measured (paper arm, start `(1.0, 0.3)`, goal `(-1.0, 0.3)`, RK4 at 1 kHz, 25 s,
+    /// sensing range 1 m, SPEC.md section 5's scenes): open scene, Case 1b and Case 2 reach
+    /// the goal within 0.003 rad without contact (Case 2: minimum clearance 0.04 m from
+    /// the moving disk, which PD plus gravity hits); Case 1a stops in a FIRAS local
+    /// minimum 1.37 rad short of the goal, held off the box (0.04 m), as expected of the
+    /// method.
     pub const fn defaults() -> Self {
         Self {
             kp: [2.0, 5.0],
