@@ -171,7 +171,13 @@ def render(info, groups, fis_agree, dyn_agree, dyn_n, sim_agree, result, scenari
               f"(at t = {a['at_t']:.3f} s), max |qdot difference| = {a['max_dqdot']:.2e} rad/s, "
               f"at the end {a['final_dq']:.2e} rad; final q pyfuzzy "
               f"({a['final_q_pyfuzzy'][0]:.4f}, {a['final_q_pyfuzzy'][1]:.4f}), numpy "
-              f"({a['final_q_numpy'][0]:.4f}, {a['final_q_numpy'][1]:.4f}).\n")
+              f"({a['final_q_numpy'][0]:.4f}, {a['final_q_numpy'][1]:.4f}).")
+    m = a["metrics"]
+    md.append(f"pyfuzzy's run: stop reason {m.get('stop_reason')}, collided {m.get('collided')}, "
+              f"min link clearance {m.get('min_clearance', float('nan')):.3f} m, final error "
+              f"{m.get('final_error', float('nan')):.4f} rad. The horizon is fixed at "
+              f"{bench_simulate.DURATION:g} s (the file's sim.duration and its early stops on "
+              "settling and stalling are overridden), so both loops integrate the same ticks.\n")
     md.append(notes.text(a))
     return "\n".join(md)
 

@@ -1,17 +1,32 @@
 """The fixed prose of the Peers section: what is compared and the caveats."""
 
 
+ROUNDING = (
+    "floating-point evaluation order: pyfuzzy's FIS is the bilinear fast path of SPEC 3, "
+    "the numpy one evaluates all 30 rules; arm_dyn solves M qddot = r in closed form, the "
+    "numpy loop with np.linalg.solve; the distance formulas are the same closed forms "
+    "written in a different order"
+)
+
+
 def text(sim_agree):
-    why = (
-        "They agree to rounding for as long as both take the same branches; they drift "
-        "apart where a tiny difference flips a discrete decision (which obstacle is nearest, "
-        "the side of the nearest obstacle, a clearance crossing d_a) and, after that, as "
-        "any two integrations of a closed loop with a torque that jumps when the nearest "
-        "obstacle changes side do. Sources of the tiny differences: floating-point "
-        "evaluation order (pyfuzzy's FIS is the bilinear fast path of SPEC 3, the numpy one "
-        "evaluates all 30 rules; M^-1 in closed form vs np.linalg.solve), and arm_dyn's "
-        "closed-form box distance vs the numpy one."
-    )
+    if sim_agree["max_dq"] < 1e-9:
+        why = (
+            "The two loops agree to rounding over the whole run (max |q difference| "
+            f"{sim_agree['max_dq']:.1e} rad): both sense the same nearest obstacles and sides "
+            "at every tick, so no discrete decision flips. The last bits differ because of "
+            + ROUNDING + "."
+        )
+    else:
+        first = sim_agree["first_above"]
+        why = (
+            "The two loops agree to rounding until a tiny difference flips a discrete "
+            "decision (which obstacle is nearest, its side, a clearance crossing d_a); after "
+            "that they drift apart as any two integrations of a closed loop whose torque "
+            "jumps when the nearest obstacle changes side do (|q difference| first above "
+            f"1e-9 rad at t = {first[1e-9]} s, above 1e-3 rad at t = {first[1e-3]} s). The "
+            "tiny differences come from " + ROUNDING + "."
+        )
     return "\n".join([
         "### Notes\n",
         "- **d = 0 is excluded from the FIS grids.** The paper's CL and CR sets both peak at "
@@ -26,8 +41,14 @@ def text(sim_agree):
         "- **Extrapolated** rows (simpful, scikit-fuzzy batch) time N evaluations and scale to "
         "1M: simpful has no batch API; scikit-fuzzy accepts arrays but defuzzifies them one "
         "element at a time in Python.",
-        "- **Threads:** ferrifuzz's `compute_batch` runs on all cores; the core count is given "
-        "above. The other rows are single-threaded unless noted.",
+        "- **Threads:** pyfuzzy's array calls (from 65,536 elements: the 1M FIS batch and the "
+        "100,000-state dynamics batches) and ferrifuzz's `compute_batch` split the work over "
+        "all cores (the count is given above); numpy, pyfuzzylite, simpful, scikit-fuzzy, "
+        "Pinocchio's loops, both simulations and every scalar call run on one thread.",
+        "- **Scalar calls** are timed in a Python loop over 1,000 distinct (e, d) pairs (20 "
+        "for the ms-per-call peers), `for e, d in pairs: f(e, d)`: the loop's own ~30 ns per "
+        "iteration is included in every row. Dynamics calls take (2,) float64 arrays and "
+        "return new arrays, for pyfuzzy and Pinocchio alike.",
         "- **pyfuzzylite 8.0.6** declares `numpy<2`; it runs here on numpy 2.x (installed "
         "with `--no-deps`) and agrees with pyfuzzy to rounding on the grid. Its output "
         "aggregation is `None` (a plain sum): with `Maximum`, v8 would merge rules that share "
