@@ -10,7 +10,7 @@
 //!                         pub kd: [f64; 2], pub kp_attract: [f64; 2] }       // N m s, N m/rad
 //! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub fn validate(&self) -> Result<(), ArmError> }
 //! impl Default for FuzzyGains                                     // = paper_defaults()
-//! pub struct FuzzyReactive                                        // Copy, ~1 KiB
+//! pub struct FuzzyReactive                                        // Copy, 4.8 kB (two rule bases)
 //! impl FuzzyReactive {
 //!     pub fn new(arm: TwoLinkArm, gains: FuzzyGains) -> Result<Self, ArmError>;
 //!     pub fn paper() -> Self;                                     // paper arm, defaults
@@ -67,8 +67,8 @@
 //! # Cost, failure behaviour
 //!
 //! One [`crate::proximity::joint_distances`] (two cross products), two fuzzy evaluations
-//! (at most 4 of the 30 rules fire each), one `G` (two `sin_cos`): tens of ns, no
-//! allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
+//! (at most 4 of the 30 rules fire each), one `G` (two `sin_cos`, about 20 ns): about
+//! 50 ns, no allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
 //! propagates through `G` and the damping and P products; `fuzzy_core` itself returns
 //! its finite fallback 0 for a NaN input), which the simulator reports as divergence.
 

@@ -11,7 +11,7 @@
 //! impl Default for KhatibGains                                    // = defaults()
 //! pub struct Repulsion { pub torque: Vec2, pub force: Vec2, pub point: Point,
 //!                        pub rho: f64, pub potential: f64 }
-//! pub struct Khatib                                               // Copy
+//! pub struct Khatib                                               // Copy, 176 bytes
 //! impl Khatib {
 //!     pub fn new(arm: TwoLinkArm, gains: KhatibGains) -> Result<Self, ArmError>;
 //!     pub fn paper() -> Self;                                     // paper arm, defaults
@@ -83,7 +83,7 @@
 //! joints' forces came from (joint 1: the nearer of the two links, it is moved by both;
 //! joint 2: link 2), `INFINITY` when not sensed; `potential = Some(j_art(q))` (J).
 //!
-//! Cost: `G` (two `sin_cos`) plus about 15 flops per link within `rho0`, 20-30 ns; no
+//! Cost: `G` (two `sin_cos`) plus about 15 flops per link within `rho0`, about 40 ns; no
 //! allocation, no panic; a non-finite state gives a non-finite torque.
 //!
 //! [`Separation::signed_distance`]: crate::link_capsules::Separation::signed_distance

@@ -6,7 +6,7 @@
 //! pub struct PdGains { pub kp: [f64; 2], pub kd: [f64; 2] }     // N m/rad, N m s
 //! impl PdGains   { pub const fn paper_defaults() -> Self; pub fn validate(&self) -> Result<(), ArmError> }
 //! impl Default for PdGains                                      // = paper_defaults()
-//! pub struct PdGravity                                          // Copy, 20 f64
+//! pub struct PdGravity                                          // Copy, 152 bytes
 //! impl PdGravity {
 //!     pub fn new(arm: TwoLinkArm, gains: PdGains) -> Result<Self, ArmError>;
 //!     pub fn paper() -> Self;                                   // paper arm, default gains
@@ -35,8 +35,8 @@
 //! `potential = Some(1/2 e^T K_p e)` (J), the well whose negative gradient is `K_p e`
 //! (with the kinetic energy, the Lyapunov function of Appendix B).
 //!
-//! Cost: one evaluation of `G` (two `sin_cos`) plus a dozen flops, about 15 ns; no
-//! allocation, no panic. A non-finite state or goal gives a non-finite torque (IEEE
+//! Cost: one evaluation of `G` (two `sin_cos`) plus a dozen flops, about 20 ns (the trig
+//! dominates); no allocation, no panic. A non-finite state or goal gives a non-finite torque (IEEE
 //! propagation through `G` and the products), which the simulator reports as divergence.
 
 use crate::arm::{TwoLinkArm, PAPER_KD};
