@@ -43,7 +43,8 @@ def text(sim_agree):
         "element at a time in Python.",
         "- **Threads:** pyfuzzy's array calls (from 65,536 elements: the 1M FIS batch and the "
         "100,000-state dynamics batches) and ferrifuzz's `compute_batch` split the work over "
-        "all cores (the count is given above); numpy, pyfuzzylite, simpful, scikit-fuzzy, "
+        "all cores (the count is given above); the numpy FIS's one (6 x 5) @ (5 x N) product may "
+        "use OpenBLAS's threads, the rest of numpy, pyfuzzylite, simpful, scikit-fuzzy, "
         "Pinocchio's loops, both simulations and every scalar call run on one thread.",
         "- **Scalar calls** are timed in a Python loop over 1,000 distinct (e, d) pairs (20 "
         "for the ms-per-call peers), `for e, d in pairs: f(e, d)`: the loop's own ~30 ns per "
