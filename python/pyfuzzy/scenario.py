@@ -114,6 +114,11 @@ def with_changes(scenario: Scenario, replace: bool = False, **sections: Any) -> 
         quick = with_changes(case2, sim={"duration": 5.0})
     """
     data = scenario.data
+    if data is None:
+        raise ValueError(
+            f"{scenario.source or 'this scenario'} was generated in Rust and has no source dict; "
+            "pass controller=/sim= to random_scene instead"
+        )
     if replace:
         for k, v in sections.items():
             if v is None:

@@ -15,6 +15,12 @@ use crate::convert::{finite, float, map_vec2, pair, vec2, vec2_out};
 use crate::errors::{arm_err, input_err};
 use crate::geometry;
 
+/// Two numpy (2,) arrays.
+type ArrayPair<'py> = (
+    Bound<'py, numpy::PyArray1<f64>>,
+    Bound<'py, numpy::PyArray1<f64>>,
+);
+
 /// A planar two-link arm in a vertical plane (SPEC.md sections 1-2).
 ///
 /// Frames: base at the origin, x right, y up, gravity along -y; joint angles from the
@@ -106,7 +112,14 @@ impl PyArm {
         b2: f64,
         lengths: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let c = Coefficients { a1, a2, a3, a4, b1, b2 };
+        let c = Coefficients {
+            a1,
+            a2,
+            a3,
+            a4,
+            b1,
+            b2,
+        };
         Ok(Self {
             inner: TwoLinkArm::from_coefficients(c, pair("lengths", lengths)?).map_err(arm_err)?,
         })
@@ -115,7 +128,10 @@ impl PyArm {
     /// A copy with other link lengths (m; geometry only, the dynamics are unchanged).
     fn with_lengths(&self, lengths: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(Self {
-            inner: self.inner.with_lengths(pair("lengths", lengths)?).map_err(arm_err)?,
+            inner: self
+                .inner
+                .with_lengths(pair("lengths", lengths)?)
+                .map_err(arm_err)?,
         })
     }
 
@@ -129,7 +145,10 @@ impl PyArm {
     /// A copy with viscous friction F_d = diag(friction) (N m s, >= 0).
     fn with_friction(&self, friction: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(Self {
-            inner: self.inner.with_friction(pair("friction", friction)?).map_err(arm_err)?,
+            inner: self
+                .inner
+                .with_friction(pair("friction", friction)?)
+                .map_err(arm_err)?,
         })
     }
 
@@ -211,13 +230,21 @@ impl PyArm {
     }
 
     /// Mass matrix M(q) (kg m^2), shape (..., 2, 2).
-    fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn mass_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["q"], [q], &[2, 2], |[q]| mat(a.mass_matrix(q)))
     }
 
     /// M(q)^-1 (1/(kg m^2)), shape (..., 2, 2).
-    fn inverse_mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn inverse_mass_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["q"], [q], &[2, 2], |[q]| mat(a.inverse_mass_matrix(q)))
     }
@@ -231,7 +258,9 @@ impl PyArm {
         qdot: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["q", "qdot"], [q, qdot], &[2, 2], |[q, v]| mat(a.coriolis_matrix(q, v)))
+        map_vec2(py, ["q", "qdot"], [q, qdot], &[2, 2], |[q, v]| {
+            mat(a.coriolis_matrix(q, v))
+        })
     }
 
     /// dM/dt along qdot, shape (..., 2, 2).
@@ -267,7 +296,11 @@ impl PyArm {
     }
 
     /// Viscous friction torque F_d qdot (N m), (..., 2).
-    fn friction_torque<'py>(&self, py: Python<'py>, qdot: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn friction_torque<'py>(
+        &self,
+        py: Python<'py>,
+        qdot: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["qdot"], [qdot], &[2], |[v]| a.friction(v).into())
     }
@@ -281,9 +314,13 @@ impl PyArm {
         qddot: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["q", "qdot", "qddot"], [q, qdot, qddot], &[2], |[q, v, acc]| {
-            a.inverse_dynamics(q, v, acc).into()
-        })
+        map_vec2(
+            py,
+            ["q", "qdot", "qddot"],
+            [q, qdot, qddot],
+            &[2],
+            |[q, v, acc]| a.inverse_dynamics(q, v, acc).into(),
+        )
     }
 
     /// qddot = M^-1 (tau - C qdot - G - F_d qdot) (rad/s^2) under torque tau (N m,
@@ -296,9 +333,13 @@ impl PyArm {
         tau: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["q", "qdot", "tau"], [q, qdot, tau], &[2], |[q, v, t]| {
-            a.forward_dynamics(q, v, t).into()
-        })
+        map_vec2(
+            py,
+            ["q", "qdot", "tau"],
+            [q, qdot, tau],
+            &[2],
+            |[q, v, t]| a.forward_dynamics(q, v, t).into(),
+        )
     }
 
     /// Kinetic energy 1/2 qdot^T M qdot (J).
@@ -309,11 +350,17 @@ impl PyArm {
         qdot: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["q", "qdot"], [q, qdot], &[], |[q, v]| [a.kinetic_energy(q, v)])
+        map_vec2(py, ["q", "qdot"], [q, qdot], &[], |[q, v]| {
+            [a.kinetic_energy(q, v)]
+        })
     }
 
     /// Potential energy g (b1 (1 - cos q1) + b2 (1 - cos(q1+q2))) (J), 0 hanging down.
-    fn potential_energy<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn potential_energy<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["q"], [q], &[], |[q]| [a.potential_energy(q)])
     }
@@ -326,7 +373,9 @@ impl PyArm {
         qdot: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["q", "qdot"], [q, qdot], &[], |[q, v]| [a.total_energy(q, v)])
+        map_vec2(py, ["q", "qdot"], [q, qdot], &[], |[q, v]| {
+            [a.total_energy(q, v)]
+        })
     }
 
     /// (kinetic, potential, total) energies (J), shape (..., 3).
@@ -352,11 +401,17 @@ impl PyArm {
         tau: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["qdot", "tau"], [qdot, tau], &[], |[v, t]| [a.energy_rate(v, t)])
+        map_vec2(py, ["qdot", "tau"], [qdot, tau], &[], |[v, t]| {
+            [a.energy_rate(v, t)]
+        })
     }
 
     /// tau clamped to the torque limits (unchanged without limits), (..., 2).
-    fn saturate<'py>(&self, py: Python<'py>, tau: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn saturate<'py>(
+        &self,
+        py: Python<'py>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["tau"], [tau], &[2], |[t]| a.saturate(t).into())
     }
@@ -381,7 +436,11 @@ impl PyArm {
 
     /// The link centre lines [[base, elbow], [elbow, tip]] (m), shape (..., 2, 2, 2):
     /// link, end, xy. The links are capsules of `radius` around them.
-    fn link_segments<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn link_segments<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["q"], [q], &[2, 2, 2], |[q]| {
             let [(b, e), (e2, t)] = a.link_segments(q);
@@ -390,7 +449,11 @@ impl PyArm {
     }
 
     /// Tip Jacobian d tip / d q (m/rad), shape (..., 2, 2); det = l1 l2 sin q2.
-    fn tip_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn tip_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         map_vec2(py, ["q"], [q], &[2, 2], |[q]| mat(a.tip_jacobian(q)))
     }
@@ -403,7 +466,9 @@ impl PyArm {
         qdot: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
-        map_vec2(py, ["q", "qdot"], [q, qdot], &[2], |[q, v]| a.tip_velocity(q, v).into())
+        map_vec2(py, ["q", "qdot"], [q, qdot], &[2], |[q, v]| {
+            a.tip_velocity(q, v).into()
+        })
     }
 
     /// The point of `link` (0 or 1) at distance s (m) from its joint (m), (..., 2).
@@ -434,7 +499,13 @@ impl PyArm {
         let a = self.inner;
         let l = link_arg(link)?;
         let s = finite("s", s)?;
-        map_vec2(py, ["q"], [q], &[2, 2], |[q]| mat(a.point_jacobian(q, l, s)))
+        map_vec2(
+            py,
+            ["q"],
+            [q],
+            &[2, 2],
+            |[q]| mat(a.point_jacobian(q, l, s)),
+        )
     }
 
     /// One integrator step of h seconds under torque tau held constant (zero-order
@@ -449,7 +520,7 @@ impl PyArm {
         tau: &Bound<'py, PyAny>,
         h: &Bound<'py, PyAny>,
         integrator: &str,
-    ) -> PyResult<(Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray1<f64>>)> {
+    ) -> PyResult<ArrayPair<'py>> {
         let scheme: Scheme = integrator.parse().map_err(arm_err)?;
         let h = float("h", h)?;
         if h <= 0.0 {
@@ -510,7 +581,12 @@ impl PyArm {
     /// The end effector's distance (m) to the nearest obstacle at q, t (0 inside, inf
     /// without obstacles): the quantity plotted in the paper's figures 11-14.
     #[pyo3(signature = (q, obstacles, t = 0.0))]
-    fn tip_clearance(&self, q: &Bound<'_, PyAny>, obstacles: &Bound<'_, PyAny>, t: f64) -> PyResult<f64> {
+    fn tip_clearance(
+        &self,
+        q: &Bound<'_, PyAny>,
+        obstacles: &Bound<'_, PyAny>,
+        t: f64,
+    ) -> PyResult<f64> {
         geometry::tip_clearance(&self.inner, q, obstacles, t)
     }
 

@@ -148,6 +148,7 @@ impl PyController {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 #[pymethods]
 impl PyController {
     /// The joint torques (N m), numpy (2,), for state q (rad), qdot (rad/s), goal q_goal
@@ -310,7 +311,10 @@ impl PyFuzzyController {
     #[getter]
     fn rule_bases(self_: PyRef<'_, Self>) -> PyResult<Vec<PyPaperFis>> {
         let c = fuzzy(&self_.as_super().inner)?;
-        Ok(c.rule_bases().iter().map(|f| PyPaperFis { inner: *f }).collect())
+        Ok(c.rule_bases()
+            .iter()
+            .map(|f| PyPaperFis { inner: *f })
+            .collect())
     }
 
     /// The fuzzy part K .* t(e_f, d) (N m) for e_f = q - q_d (rad, pair) and d (m,
@@ -327,7 +331,10 @@ impl PyFuzzyController {
             .extract::<Vec<Option<f64>>>()
             .map_err(|_| type_err("`d` must be a pair of floats or None"))?;
         if dv.len() != 2 {
-            return Err(input_err(format!("`d` must have 2 entries, got {}", dv.len())));
+            return Err(input_err(format!(
+                "`d` must have 2 entries, got {}",
+                dv.len()
+            )));
         }
         let mut dd = [None; 2];
         for i in 0..2 {
@@ -375,9 +382,15 @@ impl PyPdGravity {
     }
 
     /// The goal well 1/2 e^T Kp e (J) at q for goal q_goal.
-    fn goal_potential(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>, q_goal: &Bound<'_, PyAny>) -> PyResult<f64> {
+    fn goal_potential(
+        self_: PyRef<'_, Self>,
+        q: &Bound<'_, PyAny>,
+        q_goal: &Bound<'_, PyAny>,
+    ) -> PyResult<f64> {
         match &self_.as_super().inner {
-            AnyController::PdGravity(c) => Ok(c.goal_potential(vec2("q", q)?, vec2("q_goal", q_goal)?)),
+            AnyController::PdGravity(c) => {
+                Ok(c.goal_potential(vec2("q", q)?, vec2("q_goal", q_goal)?))
+            }
             _ => Err(type_err("not a PdGravity controller")),
         }
     }
@@ -425,7 +438,11 @@ impl PyKhatib {
     }
 
     /// The goal well j_goal (J) at q for goal q_goal.
-    fn goal_potential(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>, q_goal: &Bound<'_, PyAny>) -> PyResult<f64> {
+    fn goal_potential(
+        self_: PyRef<'_, Self>,
+        q: &Bound<'_, PyAny>,
+        q_goal: &Bound<'_, PyAny>,
+    ) -> PyResult<f64> {
         Ok(khatib(&self_.as_super().inner)?.goal_potential(vec2("q", q)?, vec2("q_goal", q_goal)?))
     }
 }
@@ -517,13 +534,23 @@ impl PyHarmonic {
     }
 
     /// grad_q j_art(q) (N m).
-    fn gradient<'py>(self_: PyRef<'py, Self>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn gradient<'py>(
+        self_: PyRef<'py, Self>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let py = self_.py();
-        Ok(vec2_out(py, harmonic(&self_.as_super().inner)?.gradient(vec2("q", q)?)))
+        Ok(vec2_out(
+            py,
+            harmonic(&self_.as_super().inner)?.gradient(vec2("q", q)?),
+        ))
     }
 
     /// Appendix B's Lyapunov function V = j_art(q) + qdot^T M qdot / 2 (J).
-    fn lyapunov(self_: PyRef<'_, Self>, q: &Bound<'_, PyAny>, qdot: &Bound<'_, PyAny>) -> PyResult<f64> {
+    fn lyapunov(
+        self_: PyRef<'_, Self>,
+        q: &Bound<'_, PyAny>,
+        qdot: &Bound<'_, PyAny>,
+    ) -> PyResult<f64> {
         let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
         Ok(harmonic(&self_.as_super().inner)?.lyapunov(&s))
     }

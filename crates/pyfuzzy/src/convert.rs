@@ -136,11 +136,7 @@ pub fn index_string(shape: &[usize], mut k: usize) -> String {
 /// Error for a non-finite element `v` at flat position `k` of an array of `shape`.
 pub fn non_finite_at(name: &str, shape: &[usize], k: usize, v: f64) -> PyErr {
     let at = index_string(shape, k);
-    input_value_err(
-        name,
-        v,
-        format!("`{name}{at}` must be finite, got {v}"),
-    )
+    input_value_err(name, v, format!("`{name}{at}` must be finite, got {v}"))
 }
 
 /// Checks that every element of `view` is finite.
@@ -232,6 +228,26 @@ pub fn map_elementwise<'py, const N: usize, F>(
 where
     F: Fn([f64; N]) -> f64 + Sync,
 {
+    map_elementwise_kernel(py, names, objs, &f, |x: [&[f64]; N], out: &mut [f64]| {
+        for (j, y) in out.iter_mut().enumerate() {
+            *y = f(std::array::from_fn(|i| x[i][j]));
+        }
+    })
+}
+
+/// Like [`map_elementwise`], with a batch `kernel(inputs, out)` over contiguous chunks
+/// (all of `out`'s length) for the array case and `f` for the all-scalar case.
+pub fn map_elementwise_kernel<'py, const N: usize, F, K>(
+    py: Python<'py>,
+    names: [&str; N],
+    objs: [&Bound<'py, PyAny>; N],
+    f: &F,
+    kernel: K,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    F: Fn([f64; N]) -> f64 + Sync,
+    K: Fn([&[f64]; N], &mut [f64]) + Sync,
+{
     let mut args = Vec::with_capacity(N);
     for (name, obj) in names.iter().zip(objs) {
         args.push(arg(name, obj)?);
@@ -266,38 +282,68 @@ where
         .collect();
     let mut bcast = Vec::with_capacity(N);
     for (i, v) in bases.iter().enumerate() {
-        bcast.push(
-            v.broadcast(IxDyn(&shape))
-                .ok_or_else(|| input_err(format!("`{}` cannot be broadcast to {shape:?}", names[i])))?,
-        );
+        bcast.push(v.broadcast(IxDyn(&shape)).ok_or_else(|| {
+            input_err(format!("`{}` cannot be broadcast to {shape:?}", names[i]))
+        })?);
     }
     let views: Vec<_> = bcast.iter().map(|b| b.as_standard_layout()).collect();
-    let slices: Vec<&[f64]> = views
-        .iter()
-        .map(|v| v.as_slice().expect("standard layout is contiguous"))
-        .collect();
+    let slices: [&[f64]; N] =
+        std::array::from_fn(|i| views[i].as_slice().expect("standard layout is contiguous"));
     let mut out = vec![0.0f64; n];
-    let bad = py.detach(|| run_chunks(&slices, &mut out, &f));
-    if let Some(k) = bad {
-        for (i, s) in slices.iter().enumerate() {
-            if !s[k].is_finite() {
-                return Err(non_finite_at(names[i], &shape, k, s[k]));
-            }
-        }
+    let bad = if n >= PARALLEL_MIN {
+        py.detach(|| run_chunks(slices, &mut out, &kernel))
+    } else {
+        run_chunks(slices, &mut out, &kernel)
+    };
+    if let Some((i, k)) = bad {
+        return Err(non_finite_at(names[i], &shape, k, slices[i][k]));
+    }
+    if shape.is_empty() {
+        return Ok(PyFloat::new(py, out[0]).into_any());
     }
     let out = ArrayD::from_shape_vec(IxDyn(&shape), out).expect("shape matches");
-    if shape.is_empty() {
-        return Ok(PyFloat::new(py, out[IxDyn(&[])]).into_any());
-    }
     Ok(numpy::PyArray::from_owned_array(py, out).into_any())
 }
 
-/// Fills `out[k] = f(inputs[.][k])`; returns the first `k` with a non-finite input.
-fn run_chunks<const N: usize, F>(inputs: &[&[f64]], out: &mut [f64], f: &F) -> Option<usize>
+/// The first non-finite element of `s` (offset by `start`), if any. The common all-finite
+/// case is one branch-free pass.
+#[inline]
+fn first_non_finite(s: &[f64], start: usize) -> Option<usize> {
+    let all = s.iter().fold(true, |acc, v| acc & v.is_finite());
+    if all {
+        None
+    } else {
+        s.iter().position(|v| !v.is_finite()).map(|k| start + k)
+    }
+}
+
+/// Applies `kernel` to contiguous chunks (one per thread for large inputs) after checking
+/// that they are finite; returns `(input, flat index)` of the first non-finite element.
+fn run_chunks<const N: usize, K>(
+    inputs: [&[f64]; N],
+    out: &mut [f64],
+    kernel: &K,
+) -> Option<(usize, usize)>
 where
-    F: Fn([f64; N]) -> f64 + Sync,
+    K: Fn([&[f64]; N], &mut [f64]) + Sync,
 {
     let n = out.len();
+    let run = |start: usize, out: &mut [f64]| -> Option<(usize, usize)> {
+        let end = start + out.len();
+        let chunk: [&[f64]; N] = std::array::from_fn(|i| &inputs[i][start..end]);
+        let mut bad: Option<(usize, usize)> = None;
+        for (i, c) in chunk.iter().enumerate() {
+            if let Some(k) = first_non_finite(c, start) {
+                if bad.is_none_or(|(_, b)| k < b) {
+                    bad = Some((i, k));
+                }
+            }
+        }
+        if bad.is_none() {
+            kernel(chunk, out);
+        }
+        bad
+    };
     let threads = if n >= PARALLEL_MIN {
         std::thread::available_parallelism()
             .map(|p| p.get())
@@ -305,24 +351,6 @@ where
             .clamp(1, 8)
     } else {
         1
-    };
-    let run = |start: usize, out: &mut [f64]| -> Option<usize> {
-        let mut bad = None;
-        for (j, y) in out.iter_mut().enumerate() {
-            let k = start + j;
-            let mut x = [0.0; N];
-            let mut ok = true;
-            for (xi, s) in x.iter_mut().zip(inputs) {
-                let v = s[k];
-                ok &= v.is_finite();
-                *xi = v;
-            }
-            if !ok && bad.is_none() {
-                bad = Some(k);
-            }
-            *y = f(x);
-        }
-        bad
     };
     if threads <= 1 {
         return run(0, out);
@@ -340,7 +368,7 @@ where
         handles
             .into_iter()
             .filter_map(|h| h.join().ok().flatten())
-            .min()
+            .min_by_key(|&(_, k)| k)
     })
 }
 
@@ -492,7 +520,14 @@ pub fn point_out<'py>(py: Python<'py>, p: Point) -> Bound<'py, PyArray1<f64>> {
 }
 
 /// A float64 array of `shape` from row-major `data`.
-pub fn array_out<'py>(py: Python<'py>, shape: &[usize], data: Vec<f64>) -> PyResult<Bound<'py, PyAny>> {
+pub fn array_out<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    data: Vec<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    if shape.len() == 1 && shape[0] == data.len() {
+        return Ok(PyArray1::from_vec(py, data).into_any());
+    }
     let a = ArrayD::from_shape_vec(IxDyn(shape), data)
         .map_err(|e| input_err(format!("internal shape error: {e}")))?;
     Ok(numpy::PyArray::from_owned_array(py, a).into_any())
@@ -551,8 +586,9 @@ where
     let mut bcast = Vec::with_capacity(N);
     for (i, v) in bases.iter().enumerate() {
         bcast.push(
-            v.broadcast(IxDyn(&full))
-                .ok_or_else(|| input_err(format!("`{}` cannot be broadcast to {full:?}", names[i])))?,
+            v.broadcast(IxDyn(&full)).ok_or_else(|| {
+                input_err(format!("`{}` cannot be broadcast to {full:?}", names[i]))
+            })?,
         );
     }
     let views: Vec<_> = bcast.iter().map(|b| b.as_standard_layout()).collect();
@@ -580,9 +616,16 @@ where
 /// A single 2-vector if `obj` is a length-2 tuple/list of numbers or a (2,) float64 array.
 fn single_pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
     if let Ok(a) = obj.cast::<PyArray1<f64>>() {
-        let r = a.try_readonly().ok()?;
-        let s = r.as_slice().ok()?;
-        return (s.len() == 2).then(|| [s[0], s[1]]);
+        if a.len() != 2 {
+            return None;
+        }
+        // SAFETY: the two elements are copied out at once while this thread holds the
+        // GIL (the extension is built for the GIL-enabled abi3 interpreter), so no Python
+        // code can write to the array meanwhile; `as_slice` checks contiguity and
+        // alignment. This skips numpy's borrow tracking, which costs more than the
+        // computation for a single 2-vector.
+        let s = unsafe { a.as_slice() }.ok()?;
+        return Some([s[0], s[1]]);
     }
     if let Ok(t) = obj.cast::<PyTuple>() {
         if t.len() == 2 {

@@ -6,6 +6,7 @@
 //!   construction, then one virtual call per evaluation or batch);
 //! * `RuleList<f64, N, 16, 256>` for `N` in `1..=4`: up to 4 inputs, 16 sets per input
 //!   and 256 rules.
+//!
 //! Larger systems are rejected with a `FuzzyError` (kind `Capacity`).
 
 use fuzzy_core::{
@@ -16,7 +17,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyList, PyTuple};
 
-use crate::convert::{array_out, float, map_elementwise, table, type_name};
+use crate::convert::{array_out, float, map_elementwise, map_elementwise_kernel, table, type_name};
 use crate::errors::{fuzzy_err, input_err, type_err};
 
 // ---------------------------------------------------------------------------------------
@@ -64,7 +65,11 @@ membership_subclass!(
     "RightShoulder",
     "Right shoulder: 0 for x <= a, rising to 1 at b."
 );
-membership_subclass!(PySingleton, "Singleton", "Crisp singleton: 1 iff input == x.");
+membership_subclass!(
+    PySingleton,
+    "Singleton",
+    "Crisp singleton: 1 iff input == x."
+);
 membership_subclass!(
     PyGaussian,
     "Gaussian",
@@ -88,7 +93,9 @@ pub fn membership_object(py: Python<'_>, m: Membership<f64>) -> PyResult<Py<PyAn
     })
 }
 
-fn mf(r: Result<Membership<f64>, fuzzy_core::FuzzyError>) -> PyResult<PyClassInitializer<PyMembership>> {
+fn mf(
+    r: Result<Membership<f64>, fuzzy_core::FuzzyError>,
+) -> PyResult<PyClassInitializer<PyMembership>> {
     Ok(PyClassInitializer::from(PyMembership {
         inner: r.map_err(fuzzy_err)?,
     }))
@@ -97,10 +104,9 @@ fn mf(r: Result<Membership<f64>, fuzzy_core::FuzzyError>) -> PyResult<PyClassIni
 fn kind_and_params(m: &Membership<f64>) -> (&'static str, Vec<(&'static str, f64)>) {
     match *m {
         Membership::Triangle { a, b, c } => ("triangle", vec![("a", a), ("b", b), ("c", c)]),
-        Membership::Trapezoid { a, b, c, d } => (
-            "trapezoid",
-            vec![("a", a), ("b", b), ("c", c), ("d", d)],
-        ),
+        Membership::Trapezoid { a, b, c, d } => {
+            ("trapezoid", vec![("a", a), ("b", b), ("c", c), ("d", d)])
+        }
         Membership::LeftShoulder { a, b } => ("left_shoulder", vec![("a", a), ("b", b)]),
         Membership::RightShoulder { a, b } => ("right_shoulder", vec![("a", a), ("b", b)]),
         Membership::Singleton { x } => ("singleton", vec![("x", x)]),
@@ -219,7 +225,10 @@ impl PyMembership {
         format!("{name}({})", args.join(", "))
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let (k, p) = kind_and_params(&self.inner);
         let f = py.get_type::<PyMembership>().getattr(k)?;
         let args: Vec<f64> = p.into_iter().map(|(_, v)| v).collect();
@@ -278,9 +287,12 @@ impl PyGaussian {
 /// A list of `Membership` objects.
 fn membership_list(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<Membership<f64>>> {
     let mut out = Vec::new();
-    let iter = obj
-        .try_iter()
-        .map_err(|_| type_err(format!("`{name}` must be a list of Membership, got {}", type_name(obj))))?;
+    let iter = obj.try_iter().map_err(|_| {
+        type_err(format!(
+            "`{name}` must be a list of Membership, got {}",
+            type_name(obj)
+        ))
+    })?;
     for (i, item) in iter.enumerate() {
         let item = item?;
         let m = item.cast::<PyMembership>().map_err(|_| {
@@ -294,7 +306,10 @@ fn membership_list(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<Membershi
     Ok(out)
 }
 
-fn membership_pylist<'py>(py: Python<'py>, sets: &[Membership<f64>]) -> PyResult<Bound<'py, PyList>> {
+fn membership_pylist<'py>(
+    py: Python<'py>,
+    sets: &[Membership<f64>],
+) -> PyResult<Bound<'py, PyList>> {
     let objs: PyResult<Vec<Py<PyAny>>> = sets.iter().map(|m| membership_object(py, *m)).collect();
     PyList::new(py, objs?)
 }
@@ -484,7 +499,12 @@ pub struct PySugenoGrid {
     inner: Box<dyn DynGrid>,
 }
 
-fn grid_from(sets_a: &Bound<'_, PyAny>, sets_b: &Bound<'_, PyAny>, tab: &Bound<'_, PyAny>, fallback: f64) -> PyResult<Box<dyn DynGrid>> {
+fn grid_from(
+    sets_a: &Bound<'_, PyAny>,
+    sets_b: &Bound<'_, PyAny>,
+    tab: &Bound<'_, PyAny>,
+    fallback: f64,
+) -> PyResult<Box<dyn DynGrid>> {
     let sa = membership_list("sets_a", sets_a)?;
     let sb = membership_list("sets_b", sets_b)?;
     let (t, rows, cols) = table("table", tab)?;
@@ -543,7 +563,11 @@ impl PySugenoGrid {
     }
 
     /// Output for scalar inputs, or None when no rule fires.
-    fn evaluate_checked(&self, a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+    fn evaluate_checked(
+        &self,
+        a: &Bound<'_, PyAny>,
+        b: &Bound<'_, PyAny>,
+    ) -> PyResult<Option<f64>> {
         Ok(self.inner.eval_checked(float("a", a)?, float("b", b)?))
     }
 
@@ -619,7 +643,11 @@ impl PySugenoGrid {
         let (a, b) = self.inner.dims();
         format!(
             "SugenoGrid({a} x {b} rules, fast_path={}, fallback={})",
-            if self.inner.has_fast_path() { "True" } else { "False" },
+            if self.inner.has_fast_path() {
+                "True"
+            } else {
+                "False"
+            },
             self.inner.fallback()
         )
     }
@@ -679,7 +707,9 @@ impl<const N: usize> DynRules for RuleList<f64, N, RULES_MAX_SETS, RULES_MAX_RUL
         )
     }
     fn sets(&self, n: usize) -> Vec<Membership<f64>> {
-        RuleList::sets(self, n).map(|s| s.to_vec()).unwrap_or_default()
+        RuleList::sets(self, n)
+            .map(|s| s.to_vec())
+            .unwrap_or_default()
     }
     fn rules(&self) -> Vec<RuleSpec> {
         RuleList::rules(self)
@@ -746,7 +776,10 @@ fn parse_rule(i: usize, n_inputs: usize, obj: &Bound<'_, PyAny>) -> PyResult<Rul
     let ante_obj = t.get_item(0)?;
     let cons_obj = t.get_item(1)?;
     let mut antecedent = Vec::new();
-    for item in ante_obj.try_iter().map_err(|_| bad("antecedent is not a sequence"))? {
+    for item in ante_obj
+        .try_iter()
+        .map_err(|_| bad("antecedent is not a sequence"))?
+    {
         let item = item?;
         if item.is_none() {
             antecedent.push(None);
@@ -872,7 +905,11 @@ impl PyRuleList {
 
     /// Output at the inputs (one float or float64 array per input, broadcast).
     #[pyo3(signature = (*x))]
-    fn evaluate<'py>(&self, py: Python<'py>, x: &Bound<'py, PyTuple>) -> PyResult<Bound<'py, PyAny>> {
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyTuple>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let n = self.inner.n_inputs();
         if x.len() != n {
             return Err(type_err(format!(
@@ -909,7 +946,11 @@ impl PyRuleList {
 
     /// Every rule's firing strength (shape (rules,)) for scalar inputs.
     #[pyo3(signature = (*x))]
-    fn firing_strengths<'py>(&self, py: Python<'py>, x: &Bound<'py, PyTuple>) -> PyResult<Bound<'py, PyAny>> {
+    fn firing_strengths<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyTuple>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let v = self.scalars(x)?;
         let (_, w) = self.inner.eval_with_weights(&v);
         let n = w.len();
@@ -918,7 +959,11 @@ impl PyRuleList {
 
     /// Full evaluation with every rule's firing strength: an `Evaluation`.
     #[pyo3(signature = (*x))]
-    fn evaluate_with_weights(&self, py: Python<'_>, x: &Bound<'_, PyTuple>) -> PyResult<PyEvaluation> {
+    fn evaluate_with_weights(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyTuple>,
+    ) -> PyResult<PyEvaluation> {
         let v = self.scalars(x)?;
         let (e, w) = self.inner.eval_with_weights(&v);
         let n = w.len();
@@ -1041,7 +1086,16 @@ impl PyPaperFis {
             }
         }
         let f = &self.inner;
-        map_elementwise(py, ["e", "d"], [e, d], |[e, d]| f.eval(e, d))
+        map_elementwise_kernel(
+            py,
+            ["e", "d"],
+            [e, d],
+            &|[e, d]: [f64; 2]| f.eval(e, d),
+            |[es, ds]: [&[f64]; 2], out: &mut [f64]| {
+                // Equal lengths by construction: the only error eval_slice can report.
+                let _ = f.eval_slice(es, ds, out);
+            },
+        )
     }
 
     /// The output from all 30 rules (eq. 20 in full); equals `evaluate` to rounding.
@@ -1057,7 +1111,11 @@ impl PyPaperFis {
 
     /// The output when no obstacle is sensed: the mean of the FL and FR columns,
     /// interpolated over e (float or array).
-    fn evaluate_unsensed<'py>(&self, py: Python<'py>, e: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn evaluate_unsensed<'py>(
+        &self,
+        py: Python<'py>,
+        e: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let f = &self.inner;
         map_elementwise(py, ["e"], [e], |[e]| f.eval_unsensed(e))
     }
@@ -1151,7 +1209,10 @@ impl PyPaperFis {
     /// The peaks of the e sets (rad) and of the d sets (m): the grid the output
     /// interpolates bilinearly.
     #[getter]
-    fn peaks<'py>(&self, py: Python<'py>) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
+    fn peaks<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
         let (e, m, f) = (self.inner.e_max(), self.inner.d_m(), self.inner.d_f());
         (
             PyArray1::from_slice(py, &[-e, -e / 2.0, 0.0, e / 2.0, e]),
@@ -1168,7 +1229,7 @@ impl PyPaperFis {
         )
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64, f64))> {
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Reduced<'py>> {
         Ok((
             py.get_type::<PyPaperFis>().into_any(),
             (
@@ -1180,6 +1241,9 @@ impl PyPaperFis {
         ))
     }
 }
+
+/// What `PaperFis.__reduce__` returns: the class and its constructor arguments.
+type Reduced<'py> = (Bound<'py, PyAny>, (f64, f64, f64, f64));
 
 /// paper_fis(E, Dm, Df): the paper's rule base (Table 2) with error range E (rad),
 /// near distance Dm (m) and far distance Df (m). See `PaperFis`.

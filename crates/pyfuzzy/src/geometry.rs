@@ -10,9 +10,12 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use arm_dyn::arm::TwoLinkArm;
-use crate::convert::{array_out, finite, float, floats, map_elementwise, pair, point, point_out, points, type_name, vec2, vec2_out};
+use crate::convert::{
+    array_out, finite, float, floats, map_elementwise, pair, point, point_out, points, type_name,
+    vec2, vec2_out,
+};
 use crate::errors::{arm_err, input_err, type_err};
+use arm_dyn::arm::TwoLinkArm;
 
 // ---------------------------------------------------------------------------------------
 // Motion
@@ -55,8 +58,11 @@ impl PyMotion {
     #[staticmethod]
     fn waypoints(times: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(Self {
-            inner: Motion::waypoints(floats("times", times)?, crate::convert::points("points", points)?)
-                .map_err(arm_err)?,
+            inner: Motion::waypoints(
+                floats("times", times)?,
+                crate::convert::points("points", points)?,
+            )
+            .map_err(arm_err)?,
         })
     }
 
@@ -64,7 +70,12 @@ impl PyMotion {
     /// (rad/s, CCW positive) and phase (rad from +x at t = 0).
     #[staticmethod]
     #[pyo3(signature = (center, radius, angular_velocity, phase = 0.0))]
-    fn circular(center: &Bound<'_, PyAny>, radius: f64, angular_velocity: f64, phase: f64) -> PyResult<Self> {
+    fn circular(
+        center: &Bound<'_, PyAny>,
+        radius: f64,
+        angular_velocity: f64,
+        phase: f64,
+    ) -> PyResult<Self> {
         Ok(Self {
             inner: Motion::circular(point("center", center)?, radius, angular_velocity, phase)
                 .map_err(arm_err)?,
@@ -83,7 +94,9 @@ impl PyMotion {
         let d = PyDict::new(py);
         match &self.inner {
             Motion::Static => {}
-            Motion::ConstantVelocity { velocity } => d.set_item("velocity", vec2_out(py, *velocity))?,
+            Motion::ConstantVelocity { velocity } => {
+                d.set_item("velocity", vec2_out(py, *velocity))?
+            }
             Motion::Waypoints { times, points } => {
                 d.set_item("times", PyArray1::from_slice(py, times))?;
                 let flat: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y]).collect();
@@ -105,9 +118,17 @@ impl PyMotion {
     }
 
     /// Position (m) at time t (s) of a reference point that starts at `start`.
-    fn position_at<'py>(&self, py: Python<'py>, start: &Bound<'py, PyAny>, t: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn position_at<'py>(
+        &self,
+        py: Python<'py>,
+        start: &Bound<'py, PyAny>,
+        t: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let t = finite("t", t)?;
-        Ok(point_out(py, self.inner.position_at(point("start", start)?, t)))
+        Ok(point_out(
+            py,
+            self.inner.position_at(point("start", start)?, t),
+        ))
     }
 
     /// Velocity (m/s) at time t (s).
@@ -127,7 +148,10 @@ impl PyMotion {
         match &self.inner {
             Motion::Static => "Motion.static()".to_owned(),
             Motion::ConstantVelocity { velocity } => {
-                format!("Motion.constant_velocity(({:?}, {:?}))", velocity.x, velocity.y)
+                format!(
+                    "Motion.constant_velocity(({:?}, {:?}))",
+                    velocity.x, velocity.y
+                )
             }
             Motion::Waypoints { times, .. } => format!("Motion.waypoints({} points)", times.len()),
             Motion::Circular {
@@ -190,7 +214,10 @@ pub struct PyBox;
 #[pyclass(extends = PyObstacle, frozen, module = "pyfuzzy", name = "Polygon")]
 pub struct PyPolygon;
 
-fn obstacle_init(o: Result<Obstacle, arm_dyn::ArmError>, motion: Motion) -> PyResult<PyClassInitializer<PyObstacle>> {
+fn obstacle_init(
+    o: Result<Obstacle, arm_dyn::ArmError>,
+    motion: Motion,
+) -> PyResult<PyClassInitializer<PyObstacle>> {
     let o = o.map_err(arm_err)?.with_motion(motion).map_err(arm_err)?;
     Ok(PyClassInitializer::from(PyObstacle { inner: o }))
 }
@@ -210,7 +237,11 @@ pub fn obstacle_object(py: Python<'_>, o: Obstacle) -> PyResult<Py<PyAny>> {
 impl PyDisk {
     #[new]
     #[pyo3(signature = (center, radius, motion = None))]
-    fn new(center: &Bound<'_, PyAny>, radius: f64, motion: Option<&Bound<'_, PyAny>>) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        center: &Bound<'_, PyAny>,
+        radius: f64,
+        motion: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let c = point("center", center)?;
         Ok(obstacle_init(Obstacle::disk(c, radius), motion_arg(motion)?)?.add_subclass(PyDisk))
     }
@@ -326,7 +357,11 @@ impl PyObstacle {
     }
 
     /// Position (m) of the reference point at time t (s; float or array -> (..., 2)).
-    fn position_at<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn position_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let o = &self.inner;
         let x = map_elementwise(py, ["t"], [t], |[t]| o.position_at(t).x)?;
         let y = map_elementwise(py, ["t"], [t], |[t]| o.position_at(t).y)?;
@@ -334,7 +369,11 @@ impl PyObstacle {
     }
 
     /// Velocity (m/s) at time t (s; float or array -> (..., 2)).
-    fn velocity_at<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn velocity_at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let o = &self.inner;
         let x = map_elementwise(py, ["t"], [t], |[t]| o.velocity_at(t).x)?;
         let y = map_elementwise(py, ["t"], [t], |[t]| o.velocity_at(t).y)?;
@@ -343,16 +382,30 @@ impl PyObstacle {
 
     /// Separation of the capsule of axis a-b and radius (m) from the obstacle at t (s).
     #[pyo3(signature = (a, b, radius, t = 0.0))]
-    fn capsule_separation(&self, a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>, radius: f64, t: f64) -> PyResult<PySeparation> {
+    fn capsule_separation(
+        &self,
+        a: &Bound<'_, PyAny>,
+        b: &Bound<'_, PyAny>,
+        radius: f64,
+        t: f64,
+    ) -> PyResult<PySeparation> {
         let cap = LinkCapsule::try_new(point("a", a)?, point("b", b)?, radius).map_err(arm_err)?;
-        Ok(separation(capsule_obstacle(&cap, &self.inner, finite("t", t)?)))
+        Ok(separation(capsule_obstacle(
+            &cap,
+            &self.inner,
+            finite("t", t)?,
+        )))
     }
 
     /// Separation of the point p (m) from the obstacle at t (s): `distance` is its
     /// clearance (0 inside), `penetration` its depth inside.
     #[pyo3(signature = (p, t = 0.0))]
     fn point_separation(&self, p: &Bound<'_, PyAny>, t: f64) -> PyResult<PySeparation> {
-        Ok(separation(point_obstacle(point("p", p)?, &self.inner, finite("t", t)?)))
+        Ok(separation(point_obstacle(
+            point("p", p)?,
+            &self.inner,
+            finite("t", t)?,
+        )))
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
@@ -366,8 +419,14 @@ impl PyObstacle {
         let c = self.inner.center();
         let m = motion_kind(self.inner.motion());
         match self.inner.shape() {
-            Shape::Disk { radius } => format!("Disk(center=({:?}, {:?}), radius={radius:?}, motion={m})", c.x, c.y),
-            Shape::Box { half_extents, angle } => format!(
+            Shape::Disk { radius } => format!(
+                "Disk(center=({:?}, {:?}), radius={radius:?}, motion={m})",
+                c.x, c.y
+            ),
+            Shape::Box {
+                half_extents,
+                angle,
+            } => format!(
                 "Box(center=({:?}, {:?}), half_extents=({:?}, {:?}), angle={angle:?}, motion={m})",
                 c.x, c.y, half_extents.x, half_extents.y
             ),
@@ -381,7 +440,11 @@ impl PyObstacle {
     }
 }
 
-fn stack2<'py>(py: Python<'py>, x: &Bound<'py, PyAny>, y: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+fn stack2<'py>(
+    py: Python<'py>,
+    x: &Bound<'py, PyAny>,
+    y: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let np = py.import("numpy")?;
     np.getattr("stack")?.call1(((x, y), -1))
 }
@@ -394,9 +457,12 @@ pub fn obstacle_list(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Obstacle>> {
     if let Ok(o) = obj.cast::<PyObstacle>() {
         return Ok(vec![o.get().inner.clone()]);
     }
-    let iter = obj
-        .try_iter()
-        .map_err(|_| type_err(format!("`obstacles` must be a list of Obstacle, got {}", type_name(obj))))?;
+    let iter = obj.try_iter().map_err(|_| {
+        type_err(format!(
+            "`obstacles` must be a list of Obstacle, got {}",
+            type_name(obj)
+        ))
+    })?;
     let mut out = Vec::new();
     for (i, item) in iter.enumerate() {
         let item = item?;
@@ -620,9 +686,18 @@ pub fn sense<'py>(
     let q: Vec2 = vec2("q", q)?;
     let obs = obstacle_list(obstacles)?;
     let seg = arm.link_segments(q);
-    let p = proximity::sense(&seg, arm.radius(), &obs, finite("t", t)?, range_arg(sensing_range)?);
-    let items: PyResult<Vec<Option<PyLinkProximity>>> =
-        p.links.iter().map(|l| l.as_ref().map(|l| link_proximity(py, l)).transpose()).collect();
+    let p = proximity::sense(
+        &seg,
+        arm.radius(),
+        &obs,
+        finite("t", t)?,
+        range_arg(sensing_range)?,
+    );
+    let items: PyResult<Vec<Option<PyLinkProximity>>> = p
+        .links
+        .iter()
+        .map(|l| l.as_ref().map(|l| link_proximity(py, l)).transpose())
+        .collect();
     let objs: PyResult<Vec<Py<PyAny>>> = items?
         .into_iter()
         .map(|o| match o {
@@ -650,7 +725,13 @@ pub fn link_distances(
     let da = approach_pair(approach)?;
     let obs = obstacle_list(obstacles)?;
     let seg = arm.link_segments(q);
-    let p = proximity::sense(&seg, arm.radius(), &obs, finite("t", t)?, range_arg(sensing_range)?);
+    let p = proximity::sense(
+        &seg,
+        arm.radius(),
+        &obs,
+        finite("t", t)?,
+        range_arg(sensing_range)?,
+    );
     let jd = proximity::joint_distances(&seg, &p);
     let mut d = [f64::INFINITY; 2];
     let mut clearance = [f64::INFINITY; 2];
@@ -713,11 +794,18 @@ pub fn link_clearances<'py>(
 
 /// The end effector's distance (m) to the nearest obstacle at q, t (0 inside, inf
 /// without obstacles): the quantity of the paper's figures 11-14.
-pub fn tip_clearance(arm: &TwoLinkArm, q: &Bound<'_, PyAny>, obstacles: &Bound<'_, PyAny>, t: f64) -> PyResult<f64> {
+pub fn tip_clearance(
+    arm: &TwoLinkArm,
+    q: &Bound<'_, PyAny>,
+    obstacles: &Bound<'_, PyAny>,
+    t: f64,
+) -> PyResult<f64> {
     let q: Vec2 = vec2("q", q)?;
     let obs = obstacle_list(obstacles)?;
-    Ok(proximity::nearest_to_point(arm.tip(q), &obs, finite("t", t)?)
-        .map_or(f64::INFINITY, |l| l.separation.distance))
+    Ok(
+        proximity::nearest_to_point(arm.tip(q), &obs, finite("t", t)?)
+            .map_or(f64::INFINITY, |l| l.separation.distance),
+    )
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

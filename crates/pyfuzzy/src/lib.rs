@@ -5,10 +5,10 @@
 
 use pyo3::prelude::*;
 
-mod convert;
-mod errors;
 mod arm;
 mod controllers;
+mod convert;
+mod errors;
 mod fis;
 mod geometry;
 mod sim;

@@ -32,7 +32,14 @@ pub fn scenario_err(py: Python<'_>, e: &ScenarioError, source: Option<&str>) -> 
         Some(s) if !matches!(e, ScenarioError::Io { .. }) => format!("{s}: {e}"),
         _ => e.to_string(),
     };
-    raise(py, Class::Scenario, msg, kind, key.filter(|k| !k.is_empty()), None)
+    raise(
+        py,
+        Class::Scenario,
+        msg,
+        kind,
+        key.filter(|k| !k.is_empty()),
+        None,
+    )
 }
 
 fn scenario_msg(py: Python<'_>, msg: String, key: &str) -> PyErr {
@@ -41,7 +48,12 @@ fn scenario_msg(py: Python<'_>, msg: String, key: &str) -> PyErr {
 
 /// A Python value (as `tomllib` returns it) -> `toml::Value`; `path` is the key path for
 /// errors.
-fn to_toml(py: Python<'_>, obj: &Bound<'_, PyAny>, path: &str, source: &str) -> PyResult<toml::Value> {
+fn to_toml(
+    py: Python<'_>,
+    obj: &Bound<'_, PyAny>,
+    path: &str,
+    source: &str,
+) -> PyResult<toml::Value> {
     if let Ok(b) = obj.cast::<PyBool>() {
         return Ok(toml::Value::Boolean(b.is_true()));
     }
@@ -65,7 +77,11 @@ fn to_toml(py: Python<'_>, obj: &Bound<'_, PyAny>, path: &str, source: &str) -> 
         let mut t = toml::Table::new();
         for (k, v) in d.iter() {
             let k: String = k.extract().map_err(|_| {
-                scenario_msg(py, format!("{source}: {path}: table keys must be strings"), path)
+                scenario_msg(
+                    py,
+                    format!("{source}: {path}: table keys must be strings"),
+                    path,
+                )
             })?;
             let sub = if path.is_empty() {
                 k.clone()
@@ -109,8 +125,19 @@ fn to_toml(py: Python<'_>, obj: &Bound<'_, PyAny>, path: &str, source: &str) -> 
 #[pyclass(frozen, module = "pyfuzzy", name = "Scenario")]
 pub struct PyScenario {
     pub inner: Scenario,
-    data: Py<PyAny>,
+    data: Option<Py<PyAny>>,
     source: Option<String>,
+}
+
+impl PyScenario {
+    /// A scenario built in Rust (e.g. by the scene generator): no source dict.
+    pub fn generated(inner: Scenario, source: String) -> Self {
+        Self {
+            inner,
+            data: None,
+            source: Some(source),
+        }
+    }
 }
 
 #[pymethods]
@@ -119,7 +146,11 @@ impl PyScenario {
     /// error messages.
     #[staticmethod]
     #[pyo3(signature = (data, source = None))]
-    fn from_dict(py: Python<'_>, data: &Bound<'_, PyAny>, source: Option<String>) -> PyResult<Self> {
+    pub fn from_dict(
+        py: Python<'_>,
+        data: &Bound<'_, PyAny>,
+        source: Option<String>,
+    ) -> PyResult<Self> {
         let src = source.clone().unwrap_or_else(|| "<dict>".to_owned());
         if data.cast::<PyDict>().is_err() {
             return Err(scenario_msg(
@@ -133,7 +164,7 @@ impl PyScenario {
         let copy = py.import("copy")?.getattr("deepcopy")?.call1((data,))?;
         Ok(Self {
             inner,
-            data: copy.unbind(),
+            data: Some(copy.unbind()),
             source,
         })
     }
@@ -147,7 +178,7 @@ impl PyScenario {
         let data = py.import("tomllib")?.getattr("loads")?.call1((text,))?;
         Ok(Self {
             inner,
-            data: data.unbind(),
+            data: Some(data.unbind()),
             source,
         })
     }
@@ -170,10 +201,17 @@ impl PyScenario {
         self.source.as_deref()
     }
 
-    /// A deep copy of the dict the scenario was built from.
+    /// A deep copy of the dict the scenario was built from (None for generated scenes).
     #[getter]
-    fn data<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        py.import("copy")?.getattr("deepcopy")?.call1((self.data.bind(py),))
+    fn data<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        match &self.data {
+            None => Ok(None),
+            Some(d) => Ok(Some(
+                py.import("copy")?
+                    .getattr("deepcopy")?
+                    .call1((d.bind(py),))?,
+            )),
+        }
     }
 
     /// The controller kind: 'fuzzy', 'pd_gravity', 'khatib' or 'harmonic'.
@@ -207,7 +245,10 @@ impl PyScenario {
     #[getter]
     fn arm(&self, py: Python<'_>) -> PyResult<PyArm> {
         Ok(PyArm {
-            inner: self.inner.build_arm().map_err(|e| scenario_err(py, &e, self.source.as_deref()))?,
+            inner: self
+                .inner
+                .build_arm()
+                .map_err(|e| scenario_err(py, &e, self.source.as_deref()))?,
         })
     }
 
@@ -218,7 +259,8 @@ impl PyScenario {
             .inner
             .build_obstacles()
             .map_err(|e| scenario_err(py, &e, self.source.as_deref()))?;
-        let objs: PyResult<Vec<Py<PyAny>>> = obs.into_iter().map(|o| obstacle_object(py, o)).collect();
+        let objs: PyResult<Vec<Py<PyAny>>> =
+            obs.into_iter().map(|o| obstacle_object(py, o)).collect();
         PyList::new(py, objs?)
     }
 
@@ -236,8 +278,14 @@ impl PyScenario {
     /// controller this builds the field (tens of ms).
     fn controller(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let src = self.source.as_deref();
-        let arm = self.inner.build_arm().map_err(|e| scenario_err(py, &e, src))?;
-        let obs = self.inner.build_obstacles().map_err(|e| scenario_err(py, &e, src))?;
+        let arm = self
+            .inner
+            .build_arm()
+            .map_err(|e| scenario_err(py, &e, src))?;
+        let obs = self
+            .inner
+            .build_obstacles()
+            .map_err(|e| scenario_err(py, &e, src))?;
         let c = self
             .inner
             .build_controller(&arm, &obs)
@@ -256,7 +304,10 @@ impl PyScenario {
         d.set_item("duration", c.duration)?;
         d.set_item("control_rate", c.control_rate)?;
         d.set_item("substeps", c.substeps)?;
-        d.set_item("integrator", arm_dyn::integrator::Integrator::name(&c.integrator))?;
+        d.set_item(
+            "integrator",
+            arm_dyn::integrator::Integrator::name(&c.integrator),
+        )?;
         d.set_item("goal_tolerance", c.goal_tolerance)?;
         d.set_item("settle_speed", c.settle_speed)?;
         d.set_item("settle_time", c.settle_time)?;
@@ -356,19 +407,24 @@ impl PySimResult {
         Ok(format!(
             "SimResult(controller={:?}, stop_reason={}, success={}, rows={})",
             self.controller,
-            m.get_item("stop_reason")?.map(|v| v.to_string()).unwrap_or_default(),
-            m.get_item("success")?.map(|v| v.to_string()).unwrap_or_default(),
+            m.get_item("stop_reason")?
+                .map(|v| v.to_string())
+                .unwrap_or_default(),
+            m.get_item("success")?
+                .map(|v| v.to_string())
+                .unwrap_or_default(),
             self.t.bind(py).len()?
         ))
     }
 }
 
-fn col1(py: Python<'_>, v: &[f64]) -> Py<PyAny> {
-    PyArray1::from_slice(py, v).into_any().unbind()
+fn col1(py: Python<'_>, v: Vec<f64>) -> Py<PyAny> {
+    PyArray1::from_vec(py, v).into_any().unbind()
 }
 
-fn col2(py: Python<'_>, v: &[[f64; 2]]) -> PyResult<Py<PyAny>> {
-    Ok(array_out(py, &[v.len(), 2], v.as_flattened().to_vec())?.unbind())
+fn col2(py: Python<'_>, v: Vec<[f64; 2]>) -> PyResult<Py<PyAny>> {
+    let n = v.len();
+    Ok(array_out(py, &[n, 2], v.into_flattened())?.unbind())
 }
 
 fn stop_reason_dict<'py>(py: Python<'py>, r: &StopReason) -> PyResult<Bound<'py, PyDict>> {
@@ -452,27 +508,33 @@ pub fn metrics_dict<'py>(py: Python<'py>, m: &Metrics) -> PyResult<Bound<'py, Py
     Ok(d)
 }
 
-fn result_object(py: Python<'_>, r: SimResult, scenario: Option<Py<PyScenario>>) -> PyResult<PySimResult> {
-    let tr = &r.trajectory;
+fn result_object(
+    py: Python<'_>,
+    r: SimResult,
+    scenario: Option<Py<PyScenario>>,
+) -> PyResult<PySimResult> {
+    let metrics = metrics_dict(py, &r.metrics)?.unbind();
+    let fs = r.final_state;
+    let tr = r.trajectory;
     Ok(PySimResult {
-        t: col1(py, &tr.t),
-        q: col2(py, &tr.q)?,
-        qdot: col2(py, &tr.qdot)?,
-        tau: col2(py, &tr.tau)?,
-        tau_command: col2(py, &tr.tau_command)?,
-        e: col2(py, &tr.e)?,
-        observed_e: col2(py, &tr.observed_e)?,
-        d: col2(py, &tr.observed_d)?,
-        tip: col2(py, &tr.tip)?,
-        tip_speed: col1(py, &tr.tip_speed),
-        tip_clearance: col1(py, &tr.tip_clearance),
-        clearances: col2(py, &tr.link_clearance)?,
-        potential: col1(py, &tr.potential),
-        lyapunov: col1(py, &tr.lyapunov),
-        metrics: metrics_dict(py, &r.metrics)?.unbind(),
+        t: col1(py, tr.t),
+        q: col2(py, tr.q)?,
+        qdot: col2(py, tr.qdot)?,
+        tau: col2(py, tr.tau)?,
+        tau_command: col2(py, tr.tau_command)?,
+        e: col2(py, tr.e)?,
+        observed_e: col2(py, tr.observed_e)?,
+        d: col2(py, tr.observed_d)?,
+        tip: col2(py, tr.tip)?,
+        tip_speed: col1(py, tr.tip_speed),
+        tip_clearance: col1(py, tr.tip_clearance),
+        clearances: col2(py, tr.link_clearance)?,
+        potential: col1(py, tr.potential),
+        lyapunov: col1(py, tr.lyapunov),
+        metrics,
         controller: r.controller,
-        final_q: col1(py, &[r.final_state.q.x, r.final_state.q.y]),
-        final_qdot: col1(py, &[r.final_state.qdot.x, r.final_state.qdot.y]),
+        final_q: col1(py, vec![fs.q.x, fs.q.y]),
+        final_qdot: col1(py, vec![fs.qdot.x, fs.qdot.y]),
         scenario,
     })
 }
@@ -493,9 +555,12 @@ fn result_object(py: Python<'_>, r: SimResult, scenario: Option<Py<PyScenario>>)
 /// are None where the run never was near (far).
 #[pyfunction]
 pub fn simulate(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<PySimResult> {
-    let s = scenario
-        .cast::<PyScenario>()
-        .map_err(|_| crate::errors::type_err(format!("`scenario` must be a Scenario, got {}", type_name(scenario))))?;
+    let s = scenario.cast::<PyScenario>().map_err(|_| {
+        crate::errors::type_err(format!(
+            "`scenario` must be a Scenario, got {}",
+            type_name(scenario)
+        ))
+    })?;
     let sc = s.get();
     let inner = sc.inner.clone();
     let r = py.detach(move || inner.run());
@@ -538,7 +603,9 @@ pub fn simulate_batch(
             return Err(crate::errors::input_err("`threads` must be >= 1"));
         }
         Some(t) => t,
-        None => std::thread::available_parallelism().map(|p| p.get()).unwrap_or(1),
+        None => std::thread::available_parallelism()
+            .map(|p| p.get())
+            .unwrap_or(1),
     }
     .min(n.max(1));
     // progress: None/True -> bar, False -> none, callable -> callback.
@@ -567,7 +634,7 @@ pub fn simulate_batch(
                 cb.bind(py).call1((d, n))?;
             } else if bar {
                 let width = 30usize;
-                let filled = if n == 0 { width } else { d * width / n };
+                let filled = (d * width).checked_div(n).unwrap_or(width);
                 let line = format!(
                     "\r[{}{}] {d}/{n}",
                     "#".repeat(filled),
@@ -617,7 +684,9 @@ pub fn simulate_batch(
                 if Python::attach(|py| py.check_signals()).is_err() {
                     cancel.store(true, Ordering::Relaxed);
                     *interrupted.lock().expect("no poisoning") =
-                        Some(pyo3::exceptions::PyKeyboardInterrupt::new_err("simulate_batch interrupted"));
+                        Some(pyo3::exceptions::PyKeyboardInterrupt::new_err(
+                            "simulate_batch interrupted",
+                        ));
                     break;
                 }
             }
@@ -639,7 +708,11 @@ pub fn simulate_batch(
                     .unwrap_or_else(|| format!("scenarios[{i}]"));
                 return Err(scenario_err(py, &e, Some(&src)));
             }
-            None => return Err(crate::errors::input_err(format!("scenarios[{i}] did not run"))),
+            None => {
+                return Err(crate::errors::input_err(format!(
+                    "scenarios[{i}] did not run"
+                )))
+            }
         }
     }
     Ok(out)
