@@ -95,6 +95,13 @@ pub struct Metrics {
     pub ticks: usize,
 }
 
+/// `sqrt(x^2 + y^2)` without `hypot`'s overflow guard (the magnitudes here are far from
+/// overflow) and at a fraction of its cost.
+#[inline(always)]
+fn norm2(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
+}
+
 #[derive(Clone, Copy, Debug, Default)]
 struct ClassStats {
     rows: usize,
@@ -179,10 +186,10 @@ impl MetricsAccumulator {
         self.observe_clearance(clearance);
         self.min_tip_clearance = self.min_tip_clearance.min(s.tip_clearance);
         let near = clearance <= self.near_distance;
-        let error_norm = s.e[0].hypot(s.e[1]);
+        let error_norm = norm2(s.e[0], s.e[1]);
         if let Some(p) = self.prev {
-            self.joint_path += (s.q[0] - p.q[0]).hypot(s.q[1] - p.q[1]);
-            self.tip_path += (s.tip[0] - p.tip[0]).hypot(s.tip[1] - p.tip[1]);
+            self.joint_path += norm2(s.q[0] - p.q[0], s.q[1] - p.q[1]);
+            self.tip_path += norm2(s.tip[0] - p.tip[0], s.tip[1] - p.tip[1]);
             let class = if p.near {
                 &mut self.near
             } else {
@@ -191,7 +198,7 @@ impl MetricsAccumulator {
             class.time += s.t - p.t;
             class.progress += p.error_norm - error_norm;
         }
-        let speed = s.qdot[0].hypot(s.qdot[1]);
+        let speed = norm2(s.qdot[0], s.qdot[1]);
         let class = if near { &mut self.near } else { &mut self.far };
         class.rows += 1;
         class.peak_speed = class.peak_speed.max(speed);

@@ -469,11 +469,18 @@ impl<C: Controller> Simulator<C> {
     }
 
     fn self_sep(&self, segments: &[(Point, Point); 2], exclusion: f64) -> f64 {
-        if self.config.detect_self_collision {
-            self_separation(segments, self.arm.radius(), exclusion)
-        } else {
-            f64::INFINITY
+        if !self.config.detect_self_collision {
+            return f64::INFINITY;
         }
+        // Cheap exit: with |q2| <= 90 deg the nearest point of link 1 to any point of link 2
+        // is the elbow, so nothing beyond an exclusion longer than 2 r can overlap.
+        let (base, elbow) = segments[0];
+        let tip = segments[1].1;
+        let r = self.arm.radius();
+        if exclusion > 2.0 * r && (elbow - base).dot(&(tip - elbow)) >= 0.0 {
+            return f64::INFINITY;
+        }
+        self_separation(segments, r, exclusion)
     }
 
     /// One row from the state at `t`, the sensed truth, the controller's observation and
@@ -494,7 +501,19 @@ impl<C: Controller> Simulator<C> {
             .links
             .map(|l| l.map_or(f64::INFINITY, |l| l.separation.distance));
         let potential = observation.potential.unwrap_or(f64::NAN);
-        let lyapunov = potential + self.arm.kinetic_energy(state.q, state.qdot);
+        let lyapunov = if potential.is_nan() {
+            f64::NAN
+        } else {
+            potential + self.arm.kinetic_energy(state.q, state.qdot)
+        };
+        // Tip velocity J(q) qdot from the link geometry (no trigonometry): column i of J
+        // is rot90(tip - joint_i).
+        let (base, elbow) = segments[0];
+        let (r1, r2) = (tip - base, tip - elbow);
+        let v = Vec2::new(
+            -r1.y * state.qdot.x - r2.y * state.qdot.y,
+            r1.x * state.qdot.x + r2.x * state.qdot.y,
+        );
         let e = self.goal - state.q;
         Sample {
             t,
@@ -506,7 +525,7 @@ impl<C: Controller> Simulator<C> {
             observed_e: observation.e.into(),
             observed_d: observation.d,
             tip: [tip.x, tip.y],
-            tip_speed: self.arm.tip_velocity(state.q, state.qdot).norm(),
+            tip_speed: (v.x * v.x + v.y * v.y).sqrt(),
             tip_clearance,
             link_clearance,
             potential,
