@@ -2,8 +2,10 @@
 //! the fuzzy controller at 1 kHz, RK4, one substep: 20 000 control ticks, each with a
 //! `sense`, the controller, the torque post-processing, one RK4 step followed by the
 //! contact checks, the end-effector distance and the metrics. The run is fixed-length
-//! (`stop_on_settle = false`, `stop_on_stall = false`), once recording every tick and once
-//! with recording off (metrics only). Target: median <= 10 ms with recording.
+//! (`stop_on_settle = false`, `stop_on_stall = false`): recording every tick into a fresh
+//! trajectory (`record`, the plain `Simulator::run`), recording into a reused one
+//! (`record_reused_buffer`, `Simulator::run_reusing`), and with recording off (`no_record`,
+//! metrics only). Target: median <= 10 ms with recording.
 //!
 //! `cargo bench -p arm_dyn --bench simulation -- --warm-up-time 1 --measurement-time 5`
 //!
@@ -53,6 +55,18 @@ fn bench(c: &mut Criterion) {
             );
         }
         g.bench_function(label, |b| b.iter(|| black_box(sim.run())));
+        if record {
+            // The same run recording into the previous run's storage (Simulator::run_reusing):
+            // no allocation, no first-touch page faults.
+            let mut buffer = sim.run().trajectory;
+            g.bench_function("record_reused_buffer", |b| {
+                b.iter(|| {
+                    let r = sim.run_reusing(std::mem::take(&mut buffer));
+                    black_box(&r.metrics);
+                    buffer = r.trajectory;
+                })
+            });
+        }
     }
     g.finish();
 }

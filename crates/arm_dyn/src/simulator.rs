@@ -50,7 +50,7 @@
 //!
 //! Per tick: one `sense` (a few ns per disk, about 10 ns per box, hundreds per polygon, per
 //! link), the controller, one end-effector distance query, `substeps` integrator steps (4
-//! dynamics evaluations for RK4, ~15 ns each) each followed by a `sense`, and 15 column
+//! dynamics evaluations for RK4, ~15 ns each) each followed by a `sense`, and 14 column
 //! pushes into preallocated vectors. No allocation in the loop, except for a new entry
 //! in the contact list.
 
@@ -606,7 +606,23 @@ impl<C: Controller> Simulator<C> {
     /// SPEC.md section 4). The recorded potential and Lyapunov function are the current
     /// controller's, so they jump at a replan. Replanning is the only place the loop may
     /// allocate heavily; it is the caller's choice.
-    pub fn run_replanning<F>(&self, mut replan: F) -> SimResult
+    pub fn run_replanning<F>(&self, replan: F) -> SimResult
+    where
+        F: FnMut(&C, &[Obstacle], f64) -> Option<C>,
+    {
+        self.run_impl(replan, Trajectory::default())
+    }
+
+    /// [`Simulator::run`] recording into `buffer`'s storage: the buffer is cleared and its
+    /// columns reused (grown only if too small), so repeated runs (sweeps, benchmarks) skip
+    /// the allocation and the first-touch page faults of a fresh multi-megabyte trajectory
+    /// (20 s at 1 kHz is 20 001 rows, about 3.7 MB). Pass the previous result's
+    /// `trajectory` back in. Same results as [`Simulator::run`], bit for bit.
+    pub fn run_reusing(&self, buffer: Trajectory) -> SimResult {
+        self.run_impl(|_, _, _| None, buffer)
+    }
+
+    fn run_impl<F>(&self, mut replan: F, mut buffer: Trajectory) -> SimResult
     where
         F: FnMut(&C, &[Obstacle], f64) -> Option<C>,
     {
@@ -630,8 +646,10 @@ impl<C: Controller> Simulator<C> {
             .iter()
             .any(|o| *o.motion() != crate::motion::Motion::Static);
 
+        buffer.clear();
         let mut trajectory = if cfg.record {
-            Trajectory::with_capacity(n_ticks + 1)
+            buffer.reserve(n_ticks + 1);
+            buffer
         } else {
             Trajectory::default()
         };

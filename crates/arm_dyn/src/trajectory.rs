@@ -105,6 +105,47 @@ impl Trajectory {
         }
     }
 
+    /// Removes every row, keeping the storage.
+    pub fn clear(&mut self) {
+        self.for_each_column(|c| c.clear(), |c| c.clear());
+    }
+
+    /// Makes room for at least `rows` rows in total in every column (no-op when there is).
+    pub fn reserve(&mut self, rows: usize) {
+        let n = self.len();
+        let extra = rows.saturating_sub(n);
+        self.for_each_column(|c| c.reserve_exact(extra), |c| c.reserve_exact(extra));
+    }
+
+    fn for_each_column(
+        &mut self,
+        mut one: impl FnMut(&mut Vec<f64>),
+        mut two: impl FnMut(&mut Vec<[f64; 2]>),
+    ) {
+        for c in [
+            &mut self.t,
+            &mut self.tip_speed,
+            &mut self.tip_clearance,
+            &mut self.potential,
+            &mut self.lyapunov,
+        ] {
+            one(c);
+        }
+        for c in [
+            &mut self.q,
+            &mut self.qdot,
+            &mut self.tau,
+            &mut self.tau_command,
+            &mut self.e,
+            &mut self.observed_e,
+            &mut self.observed_d,
+            &mut self.tip,
+            &mut self.link_clearance,
+        ] {
+            two(c);
+        }
+    }
+
     /// Number of rows.
     #[inline]
     pub fn len(&self) -> usize {

@@ -71,6 +71,19 @@ fn recording_off_gives_the_same_metrics_and_no_rows() {
 }
 
 #[test]
+fn reusing_a_buffer_gives_the_same_run() {
+    let sim = load("paper_case2.toml").simulator().unwrap();
+    let fresh = sim.run();
+    let mut other = load("paper_case1b.toml").run().unwrap().trajectory;
+    other.q[0] = [9.0, 9.0];
+    let reused = sim.run_reusing(other);
+    assert!(fresh.trajectory.bitwise_eq(&reused.trajectory));
+    assert_eq!(fresh.metrics, reused.metrics);
+    let again = sim.run_reusing(reused.trajectory);
+    assert!(fresh.trajectory.bitwise_eq(&again.trajectory));
+}
+
+#[test]
 fn a_fixed_length_run_has_one_row_per_tick_preallocated() {
     let mut s = load("paper_case1b.toml");
     s.sim.duration = Some(12.0);
