@@ -61,6 +61,7 @@ from ._native import (
     Triangle,
     TwoLinkArm,
     paper_fis,
+    random_scene,
     simulate,
     simulate_batch,
     GRID_MAX_SETS,

@@ -508,3 +508,22 @@ def simulate_batch(
     threads: int | None = None,
     progress: bool | Callable[[int, int], Any] | None = None,
 ) -> list[SimResult]: ...
+
+def random_scene(
+    seed: int,
+    *,
+    obstacles: tuple[int, int] | None = None,
+    box_probability: float | None = None,
+    disk_radius: Vec2Like | None = None,
+    box_half_extent: Vec2Like | None = None,
+    center_distance: Vec2Like | None = None,
+    moving_probability: float | None = None,
+    max_speed: float | None = None,
+    q_range: tuple[Vec2Like, Vec2Like] | None = None,
+    min_goal_distance: float | None = None,
+    clearance: float | None = None,
+    max_attempts: int | None = None,
+    controller: str | dict[str, Any] | None = None,
+    sim: dict[str, Any] | None = None,
+) -> Scenario:
+    """A seeded random scene (arm_dyn's scene_gen); the same seed gives the same scene."""

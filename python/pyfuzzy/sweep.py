@@ -103,9 +103,10 @@ def run_sweep(
     controller: str = "fuzzy",
     progress: bool = True,
     duration: float | None = None,
-    out=sys.stdout,
+    out=None,
 ) -> int:
     """The ``pyfuzzy sweep`` command: run, print a summary table, write the CSV."""
+    out = sys.stdout if out is None else out
     sim = {"duration": float(duration)} if duration is not None else None
     t0 = time.perf_counter()
     seeds, scenes, results = sweep(count, seed, threads=threads, progress=progress,

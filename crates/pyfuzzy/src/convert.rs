@@ -229,14 +229,45 @@ where
     F: Fn([f64; N]) -> f64 + Sync,
 {
     map_elementwise_kernel(py, names, objs, &f, |x: [&[f64]; N], out: &mut [f64]| {
-        for (j, y) in out.iter_mut().enumerate() {
-            *y = f(std::array::from_fn(|i| x[i][j]));
-        }
+        apply(&x, out, &f)
     })
 }
 
-/// Like [`map_elementwise`], with a batch `kernel(inputs, out)` over contiguous chunks
-/// (all of `out`'s length) for the array case and `f` for the all-scalar case.
+/// `out[j] = f(x[.][j])` over equal-length chunks, returning whether every input was
+/// finite (one fused pass; zipped iterators for 1 and 2 inputs, so no bounds checks).
+#[inline]
+pub fn apply<const N: usize, F>(x: &[&[f64]; N], out: &mut [f64], f: &F) -> bool
+where
+    F: Fn([f64; N]) -> f64,
+{
+    let mut ok = true;
+    match N {
+        1 => {
+            for (y, &a) in out.iter_mut().zip(x[0]) {
+                ok &= a.is_finite();
+                *y = f(std::array::from_fn(|_| a));
+            }
+        }
+        2 => {
+            for ((y, &a), &b) in out.iter_mut().zip(x[0]).zip(x[1]) {
+                ok &= a.is_finite() & b.is_finite();
+                *y = f(std::array::from_fn(|i| if i == 0 { a } else { b }));
+            }
+        }
+        _ => {
+            for (j, y) in out.iter_mut().enumerate() {
+                let v: [f64; N] = std::array::from_fn(|i| x[i][j]);
+                ok &= v.iter().fold(true, |acc, t| acc & t.is_finite());
+                *y = f(v);
+            }
+        }
+    }
+    ok
+}
+
+/// Like [`map_elementwise`], with a batch `kernel(inputs, out) -> all finite` over
+/// contiguous chunks (all of `out`'s length) for the array case and `f` for the
+/// all-scalar case. The kernel must report whether every input element was finite.
 pub fn map_elementwise_kernel<'py, const N: usize, F, K>(
     py: Python<'py>,
     names: [&str; N],
@@ -246,7 +277,7 @@ pub fn map_elementwise_kernel<'py, const N: usize, F, K>(
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn([f64; N]) -> f64 + Sync,
-    K: Fn([&[f64]; N], &mut [f64]) + Sync,
+    K: Fn([&[f64]; N], &mut [f64]) -> bool + Sync,
 {
     let mut args = Vec::with_capacity(N);
     for (name, obj) in names.iter().zip(objs) {
@@ -305,42 +336,30 @@ where
     Ok(numpy::PyArray::from_owned_array(py, out).into_any())
 }
 
-/// The first non-finite element of `s` (offset by `start`), if any. The common all-finite
-/// case is one branch-free pass.
-#[inline]
-fn first_non_finite(s: &[f64], start: usize) -> Option<usize> {
-    let all = s.iter().fold(true, |acc, v| acc & v.is_finite());
-    if all {
-        None
-    } else {
-        s.iter().position(|v| !v.is_finite()).map(|k| start + k)
-    }
-}
-
-/// Applies `kernel` to contiguous chunks (one per thread for large inputs) after checking
-/// that they are finite; returns `(input, flat index)` of the first non-finite element.
+/// Applies `kernel` to contiguous chunks (one per thread for large inputs); when a chunk
+/// had a non-finite input, returns `(input, flat index)` of the first one.
 fn run_chunks<const N: usize, K>(
     inputs: [&[f64]; N],
     out: &mut [f64],
     kernel: &K,
 ) -> Option<(usize, usize)>
 where
-    K: Fn([&[f64]; N], &mut [f64]) + Sync,
+    K: Fn([&[f64]; N], &mut [f64]) -> bool + Sync,
 {
     let n = out.len();
     let run = |start: usize, out: &mut [f64]| -> Option<(usize, usize)> {
         let end = start + out.len();
         let chunk: [&[f64]; N] = std::array::from_fn(|i| &inputs[i][start..end]);
+        if kernel(chunk, out) {
+            return None;
+        }
         let mut bad: Option<(usize, usize)> = None;
         for (i, c) in chunk.iter().enumerate() {
-            if let Some(k) = first_non_finite(c, start) {
-                if bad.is_none_or(|(_, b)| k < b) {
-                    bad = Some((i, k));
+            if let Some(k) = c.iter().position(|v| !v.is_finite()) {
+                if bad.is_none_or(|(_, b)| start + k < b) {
+                    bad = Some((i, start + k));
                 }
             }
-        }
-        if bad.is_none() {
-            kernel(chunk, out);
         }
         bad
     };

@@ -17,7 +17,9 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyList, PyTuple};
 
-use crate::convert::{array_out, float, map_elementwise, map_elementwise_kernel, table, type_name};
+use crate::convert::{
+    apply, array_out, float, map_elementwise, map_elementwise_kernel, table, type_name,
+};
 use crate::errors::{fuzzy_err, input_err, type_err};
 
 // ---------------------------------------------------------------------------------------
@@ -1091,10 +1093,7 @@ impl PyPaperFis {
             ["e", "d"],
             [e, d],
             &|[e, d]: [f64; 2]| f.eval(e, d),
-            |[es, ds]: [&[f64]; 2], out: &mut [f64]| {
-                // Equal lengths by construction: the only error eval_slice can report.
-                let _ = f.eval_slice(es, ds, out);
-            },
+            |x: [&[f64]; 2], out: &mut [f64]| apply(&x, out, &|[e, d]: [f64; 2]| f.eval(e, d)),
         )
     }
 

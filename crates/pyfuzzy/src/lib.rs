@@ -11,6 +11,7 @@ mod convert;
 mod errors;
 mod fis;
 mod geometry;
+mod scenes;
 mod sim;
 
 #[pymodule]
@@ -21,5 +22,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     geometry::register(m)?;
     controllers::register(m)?;
     sim::register(m)?;
+    scenes::register(m)?;
     Ok(())
 }
