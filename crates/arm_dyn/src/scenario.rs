@@ -1146,3 +1146,305 @@ impl Scenario {
         }))
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// Writing scenarios back out (the inverse of `from_value`, e.g. to save a random scene).
+
+fn fv(x: f64) -> toml::Value {
+    toml::Value::Float(x)
+}
+
+fn pair(v: [f64; 2]) -> toml::Value {
+    toml::Value::Array(vec![fv(v[0]), fv(v[1])])
+}
+
+fn points(v: &[[f64; 2]]) -> toml::Value {
+    toml::Value::Array(v.iter().map(|p| pair(*p)).collect())
+}
+
+/// A table from `(key, value)` pairs, skipping the `None`s.
+fn table<const N: usize>(entries: [(&str, Option<toml::Value>); N]) -> toml::Table {
+    entries
+        .into_iter()
+        .filter_map(|(k, v)| v.map(|v| (k.to_owned(), v)))
+        .collect()
+}
+
+/// `Some(v)` unless `v` is an empty table.
+fn non_empty(v: toml::Value) -> Option<toml::Value> {
+    match &v {
+        toml::Value::Table(t) if t.is_empty() => None,
+        _ => Some(v),
+    }
+}
+
+fn str_value(s: &str) -> Option<toml::Value> {
+    Some(toml::Value::String(s.to_owned()))
+}
+
+impl MotionSpec {
+    fn to_value(&self) -> toml::Value {
+        let t = match self {
+            MotionSpec::Static => table([("kind", str_value("static"))]),
+            MotionSpec::ConstantVelocity { velocity } => table([
+                ("kind", str_value("constant_velocity")),
+                ("velocity", Some(pair(*velocity))),
+            ]),
+            MotionSpec::Waypoints { times, points: p } => table([
+                ("kind", str_value("waypoints")),
+                (
+                    "times",
+                    Some(toml::Value::Array(times.iter().map(|t| fv(*t)).collect())),
+                ),
+                ("points", Some(points(p))),
+            ]),
+            MotionSpec::Circular {
+                center,
+                radius,
+                angular_velocity,
+                phase,
+            } => table([
+                ("kind", str_value("circular")),
+                ("center", Some(pair(*center))),
+                ("radius", Some(fv(*radius))),
+                ("angular_velocity", Some(fv(*angular_velocity))),
+                ("phase", phase.map(fv)),
+            ]),
+        };
+        toml::Value::Table(t)
+    }
+}
+
+impl ObstacleSpec {
+    fn to_value(&self) -> toml::Value {
+        let t = match self {
+            ObstacleSpec::Disk(d) => table([
+                ("shape", str_value("disk")),
+                ("name", d.name.as_deref().and_then(str_value)),
+                ("center", Some(pair(d.center))),
+                ("radius", Some(fv(d.radius))),
+                ("motion", d.motion.as_ref().map(MotionSpec::to_value)),
+            ]),
+            ObstacleSpec::Box(b) => table([
+                ("shape", str_value("box")),
+                ("name", b.name.as_deref().and_then(str_value)),
+                ("center", Some(pair(b.center))),
+                ("half_extents", Some(pair(b.half_extents))),
+                ("angle", b.angle.map(fv)),
+                ("motion", b.motion.as_ref().map(MotionSpec::to_value)),
+            ]),
+            ObstacleSpec::Polygon(p) => table([
+                ("shape", str_value("polygon")),
+                ("name", p.name.as_deref().and_then(str_value)),
+                ("center", p.center.map(pair)),
+                ("vertices", Some(points(&p.vertices))),
+                ("motion", p.motion.as_ref().map(MotionSpec::to_value)),
+            ]),
+        };
+        toml::Value::Table(t)
+    }
+}
+
+impl ArmSpec {
+    fn to_value(&self) -> toml::Value {
+        let pj = |v: Option<PerJoint>| v.map(|p| pair(p.0));
+        let t = match self {
+            ArmSpec::Paper(p) => table([
+                ("preset", str_value("paper")),
+                ("lengths", p.lengths.map(pair)),
+                ("radius", p.radius.map(fv)),
+                ("friction", pj(p.friction)),
+                ("gravity", p.gravity.map(fv)),
+                ("torque_limits", pj(p.torque_limits)),
+            ]),
+            ArmSpec::Physical(p) => table([
+                ("preset", str_value("physical")),
+                ("masses", Some(pair(p.masses))),
+                ("lengths", Some(pair(p.lengths))),
+                ("com", Some(pair(p.com))),
+                ("inertias", Some(pair(p.inertias))),
+                ("rotor_inertias", p.rotor_inertias.map(pair)),
+                ("friction", pj(p.friction)),
+                ("gravity", p.gravity.map(fv)),
+                ("radius", p.radius.map(fv)),
+                ("torque_limits", pj(p.torque_limits)),
+            ]),
+        };
+        toml::Value::Table(t)
+    }
+}
+
+impl ControllerSpec {
+    fn to_value(&self) -> toml::Value {
+        let pj = |v: Option<PerJoint>| v.map(|p| pair(p.0));
+        let t = match self {
+            ControllerSpec::Fuzzy(f) => table([
+                ("kind", str_value("fuzzy")),
+                ("E", pj(f.e_range)),
+                ("K", pj(f.torque_gain)),
+                ("Dm", pj(f.d_mid)),
+                ("Df", pj(f.d_far)),
+                ("d_a", pj(f.d_a)),
+                ("kd", pj(f.kd)),
+                ("kp", pj(f.kp)),
+            ]),
+            ControllerSpec::PdGravity(p) => table([
+                ("kind", str_value("pd_gravity")),
+                ("kp", pj(p.kp)),
+                ("kd", pj(p.kd)),
+            ]),
+            ControllerSpec::Khatib(k) => table([
+                ("kind", str_value("khatib")),
+                ("kp", pj(k.kp)),
+                ("kd", pj(k.kd)),
+                ("eta", k.eta.map(fv)),
+                ("rho0", k.rho0.map(fv)),
+                ("rho_min", k.rho_min.map(fv)),
+            ]),
+            ControllerSpec::Harmonic(h) => table([
+                ("kind", str_value("harmonic")),
+                ("kd", pj(h.kd)),
+                ("sink_strength", h.sink_strength.map(fv)),
+                ("eps", h.eps.map(fv)),
+                ("grid", h.grid.map(|g| toml::Value::Integer(g as i64))),
+                ("contour_level", h.contour_level.map(fv)),
+                ("simplify_tol", h.simplify_tol.map(fv)),
+                ("max_panel_len", h.max_panel_len.map(fv)),
+                (
+                    "domain",
+                    h.domain.map(|d| {
+                        toml::Value::Table(table([
+                            ("lo", Some(pair(d.lo))),
+                            ("hi", Some(pair(d.hi))),
+                        ]))
+                    }),
+                ),
+            ]),
+        };
+        toml::Value::Table(t)
+    }
+}
+
+impl SimSpec {
+    fn to_value(&self) -> toml::Value {
+        let b = |v: Option<bool>| v.map(toml::Value::Boolean);
+        toml::Value::Table(table([
+            ("duration", self.duration.map(fv)),
+            ("control_rate", self.control_rate.map(fv)),
+            (
+                "substeps",
+                self.substeps.map(|n| toml::Value::Integer(n.into())),
+            ),
+            (
+                "integrator",
+                self.integrator.map(|i| {
+                    toml::Value::String(
+                        match i {
+                            Scheme::Rk4 => "rk4",
+                            Scheme::SemiImplicitEuler => "semi_implicit_euler",
+                        }
+                        .to_owned(),
+                    )
+                }),
+            ),
+            ("goal_tolerance", self.goal_tolerance.map(fv)),
+            ("settle_speed", self.settle_speed.map(fv)),
+            ("settle_time", self.settle_time.map(fv)),
+            ("stall_speed", self.stall_speed.map(fv)),
+            ("stall_time", self.stall_time.map(fv)),
+            ("sensing_range", self.sensing_range.map(fv)),
+            ("near_distance", self.near_distance.map(fv)),
+            ("stop_on_settle", b(self.stop_on_settle)),
+            ("stop_on_stall", b(self.stop_on_stall)),
+            ("stop_on_collision", b(self.stop_on_collision)),
+            ("detect_self_collision", b(self.detect_self_collision)),
+            (
+                "self_collision_exclusion",
+                self.self_collision_exclusion.map(fv),
+            ),
+            ("record", b(self.record)),
+            ("replan_period", self.replan_period.map(fv)),
+        ]))
+    }
+}
+
+impl LimitsSpec {
+    fn to_value(&self) -> toml::Value {
+        toml::Value::Table(table([
+            (
+                "q2",
+                self.q2.map(|l| {
+                    toml::Value::Table(table([
+                        ("min", Some(fv(l.min))),
+                        ("max", Some(fv(l.max))),
+                        (
+                            "stop",
+                            l.stop.and_then(|s| {
+                                str_value(match s {
+                                    StopKind::SpringDamper => "spring_damper",
+                                    StopKind::Inelastic => "inelastic",
+                                })
+                            }),
+                        ),
+                        ("stiffness", l.stiffness.map(fv)),
+                        ("damping", l.damping.map(fv)),
+                    ]))
+                }),
+            ),
+            (
+                "torque_rate_limit",
+                self.torque_rate_limit.map(|p| pair(p.0)),
+            ),
+            (
+                "torque_filter_time_constant",
+                self.torque_filter_time_constant.map(fv),
+            ),
+        ]))
+    }
+}
+
+impl Scenario {
+    /// The scenario as a TOML value, the inverse of [`Scenario::from_value`]: unset
+    /// optional keys are left out (so defaults stay defaults), every number is written as
+    /// a float except `substeps` and `grid`, and `from_value(&s.to_value())` gives `s`
+    /// back. Not validated.
+    pub fn to_value(&self) -> toml::Value {
+        let mut t = table([
+            ("name", str_value(&self.name)),
+            ("description", str_value(&self.description)),
+            ("arm", Some(self.arm.to_value())),
+            ("controller", Some(self.controller.to_value())),
+            (
+                "start",
+                Some(toml::Value::Table(table([
+                    ("q", Some(pair(self.start.q))),
+                    ("qdot", self.start.qdot.map(pair)),
+                ]))),
+            ),
+            (
+                "goal",
+                Some(toml::Value::Table(table([("q", Some(pair(self.goal.q)))]))),
+            ),
+            ("sim", non_empty(self.sim.to_value())),
+            ("limits", non_empty(self.limits.to_value())),
+        ]);
+        if !self.obstacles.is_empty() {
+            t.insert(
+                "obstacles".to_owned(),
+                toml::Value::Array(self.obstacles.iter().map(ObstacleSpec::to_value).collect()),
+            );
+        }
+        toml::Value::Table(t)
+    }
+
+    /// The scenario as TOML text ([`Scenario::to_value`], written by the `toml` crate:
+    /// tables as `[section]`, obstacles as `[[obstacles]]`; comments are not kept).
+    pub fn to_toml_string(&self) -> String {
+        let toml::Value::Table(t) = self.to_value() else {
+            unreachable!("to_value returns a table")
+        };
+        // Strings, numbers (inf and nan included), booleans, arrays and tables: always
+        // representable in TOML.
+        toml::to_string(&t).expect("a table of plain values serializes")
+    }
+}

@@ -391,3 +391,15 @@ torque_filter_time_constant = 0.002
     assert!(r.trajectory.is_empty());
     assert!(r.metrics.final_time > 0.0);
 }
+
+#[test]
+fn scenarios_round_trip_through_to_value_and_to_toml_string() {
+    for path in shipped() {
+        let s = Scenario::from_file(&path).unwrap();
+        let back = Scenario::from_value(&s.to_value()).unwrap();
+        assert_eq!(back, s, "{}", path.display());
+        let text = s.to_toml_string();
+        let again = Scenario::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert_eq!(again, s, "{}", path.display());
+    }
+}

@@ -88,3 +88,20 @@ fn boxes_and_disks_both_occur() {
     }
     assert!(disks > 20 && boxes > 20, "{disks} disks, {boxes} boxes");
 }
+
+#[test]
+fn random_scenes_can_be_saved_and_read_back() {
+    let cfg = SceneGenConfig {
+        moving_probability: 0.5,
+        ..SceneGenConfig::default()
+    };
+    for seed in 0..20 {
+        let s = random_scene(seed, &cfg);
+        let text = s.to_toml_string();
+        assert_eq!(
+            arm_dyn::scenario::Scenario::from_toml_str(&text).unwrap(),
+            s,
+            "{text}"
+        );
+    }
+}
