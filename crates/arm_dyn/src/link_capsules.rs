@@ -10,20 +10,24 @@
 //!
 //! # Implementation
 //!
-//! * Disk: closed form, point-segment distance (`~5 ns`).
-//! * Box: closed form in the box frame (`~10 ns`): when the separating axis theorem
+//! Costs: minimum times on the development machine (AMD EPYC, 2 cores), one call of
+//! [`capsule_obstacle`] including its per-capsule set-up.
+//!
+//! * Disk: closed form, point-segment distance (about 9 ns).
+//! * Box: closed form in the box frame (about 21 ns): when the separating axis theorem
 //!   (SAT, axes: the two box axes and the segment normal) finds a separating axis, the
-//!   distance is the smallest of the two endpoint-to-box distances and the four
-//!   corner-to-segment distances (the closest pair of two disjoint convex polygons always
-//!   involves a vertex of one of them); otherwise the penetration depth is the smallest SAT
-//!   overlap (exact for convex polygons in the plane).
+//!   distance is the smallest of the two endpoint-to-box distances and of the distances
+//!   from the two corners extreme across the segment to it (the closest pair of two
+//!   disjoint convex polygons always involves a vertex of one of them); otherwise the
+//!   penetration depth is the smallest SAT overlap (exact for convex polygons in the
+//!   plane).
 //! * Polygon: parry2d-f64 (`contact` between a `Segment` and a `ConvexPolygon`; GJK, and
-//!   EPA when they intersect), a few hundred ns.
+//!   EPA when they intersect), about 0.2 us separated, 1 us overlapping.
 //! * [`capsule_obstacle_parry`]: every shape through parry's `Capsule`, the reference the
 //!   fast paths are tested against.
 //!
 //! Every parry type and call of the crate lives in this file (and the precomputed
-//! [`Collider`] stored in each obstacle), so moving to another parry touches only this
+//! `Collider` stored in each obstacle), so moving to another parry touches only this
 //! file. parry2d-f64 0.25 is built on the same nalgebra as the crate: its `Point2`,
 //! `Vector2`, `Isometry2` are [`Point`], [`Vec2`] and nalgebra's `Isometry2<f64>`.
 //!
@@ -235,13 +239,109 @@ pub fn capsule_obstacle_at(
     obstacle: &Obstacle,
     position: Point,
 ) -> Separation {
+    separation_prepared(&Prepared::new(capsule), obstacle, position)
+}
+
+/// Per-capsule quantities shared by every obstacle of one query (computed once per link
+/// and tick by [`crate::proximity::sense`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Prepared {
+    pub(crate) cap: LinkCapsule,
+    /// `b - a`.
+    d: Vec2,
+    /// `1 / |b - a|^2`, 0 for a point.
+    inv_dd: f64,
+}
+
+impl Prepared {
+    #[inline(always)]
+    pub(crate) fn new(cap: &LinkCapsule) -> Self {
+        let d = cap.b - cap.a;
+        let dd = d.norm_squared();
+        let inv_dd = if dd > 0.0 { 1.0 / dd } else { 0.0 };
+        Self {
+            cap: *cap,
+            d,
+            inv_dd,
+        }
+    }
+
+    /// The point of the axis closest to `q`: `a + lambda d`,
+    /// `lambda = clamp((q - a).d / |d|^2, 0, 1)`; `lambda == 0` gives exactly `a`.
+    #[inline(always)]
+    fn closest(&self, q: Point) -> Point {
+        let lambda = fclamp((q - self.cap.a).dot(&self.d) * self.inv_dd, 0.0, 1.0);
+        self.cap.a + self.d * lambda
+    }
+}
+
+/// [`capsule_obstacle_at`] for a prepared capsule.
+#[inline(always)]
+pub(crate) fn separation_prepared(
+    prep: &Prepared,
+    obstacle: &Obstacle,
+    position: Point,
+) -> Separation {
     match &obstacle.collider().kind {
-        Kind::Disk { ball } => disk_separation(capsule, position, ball.radius),
+        Kind::Disk { ball } => disk_separation(prep, position, ball.radius),
         Kind::Box {
             cuboid, cos, sin, ..
-        } => box_separation(capsule, position, cuboid.half_extents, *cos, *sin),
-        Kind::Polygon { polygon } => polygon_separation(capsule, polygon, position),
+        } => box_separation(prep, position, cuboid.half_extents, *cos, *sin),
+        Kind::Polygon { polygon } => polygon_separation(&prep.cap, polygon, position),
     }
+}
+
+/// What [`crate::proximity::sense`] needs first: the signed distance only for the closed
+/// forms (inlined, so the compiler drops the witnesses and the normal), the whole
+/// separation for parry's polygons (too costly to compute twice), or nothing when a
+/// lower bound already exceeds the cutoff.
+pub(crate) enum Quick {
+    /// The signed distance (m).
+    Signed(f64),
+    /// The whole separation.
+    Full(Separation),
+    /// The signed distance exceeds the cutoff.
+    Beyond,
+}
+
+/// See [`Quick`]. Polygons whose bounding disk is farther than `cutoff` from the capsule
+/// (`|position - closest axis point| > cutoff + bounding radius + radius`, tested on
+/// squares) are not computed. Disks and boxes always are: their closed forms cost less
+/// than a mispredicted test would.
+#[inline(always)]
+pub(crate) fn quick(prep: &Prepared, obstacle: &Obstacle, position: Point, cutoff: f64) -> Quick {
+    match &obstacle.collider().kind {
+        Kind::Disk { ball } => {
+            Quick::Signed(disk_separation(prep, position, ball.radius).signed_distance())
+        }
+        Kind::Box {
+            cuboid, cos, sin, ..
+        } => Quick::Signed(
+            box_separation(prep, position, cuboid.half_extents, *cos, *sin).signed_distance(),
+        ),
+        Kind::Polygon { polygon } => {
+            let reach = cutoff + obstacle.bounding_radius() + prep.cap.radius;
+            let beyond =
+                reach < 0.0 || (position - prep.closest(position)).norm_squared() > reach * reach;
+            if beyond {
+                Quick::Beyond
+            } else {
+                Quick::Full(polygon_separation(&prep.cap, polygon, position))
+            }
+        }
+    }
+}
+
+/// True for disks, which [`crate::proximity::sense`] visits first (cheapest, exact) so
+/// that their distances cut costly polygons off.
+#[inline(always)]
+pub(crate) fn is_disk(obstacle: &Obstacle) -> bool {
+    matches!(obstacle.collider().kind, Kind::Disk { .. })
+}
+
+#[inline(always)]
+fn lower_bound(prep: &Prepared, obstacle: &Obstacle, position: Point) -> f64 {
+    (position - prep.closest(position)).norm() - obstacle.bounding_radius() - prep.cap.radius
 }
 
 /// Separation of the point `p` (m) from `obstacle` at time `t`: `distance` is the
@@ -262,15 +362,7 @@ pub fn signed_distance_lower_bound(
     obstacle: &Obstacle,
     position: Point,
 ) -> f64 {
-    let (p, _) = closest_on_segment(capsule.a, capsule.b, position);
-    (position - p).norm() - obstacle.bounding_radius() - capsule.radius
-}
-
-/// True when [`capsule_obstacle_at`] is a closed form (disk), so that a
-/// [`signed_distance_lower_bound`] test first would not save time.
-#[inline]
-pub(crate) fn is_cheapest(obstacle: &Obstacle) -> bool {
-    matches!(obstacle.collider().kind, Kind::Disk { .. })
+    lower_bound(&Prepared::new(capsule), obstacle, position)
 }
 
 /// The reference implementation: the same quantities as [`capsule_obstacle`], all
@@ -313,6 +405,33 @@ pub fn capsule_obstacle_parry(
             normal: c.normal1.into_inner(),
         })
     }
+}
+
+/// `min` of two finite numbers, without `f64::min`'s NaN handling (one `minsd`).
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// `max` of two finite numbers, without `f64::max`'s NaN handling (one `maxsd`).
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// `x` clamped to `[lo, hi]` (`lo <= hi`), without `f64::clamp`'s range assertion; a NaN
+/// `x` gives `lo`.
+#[inline(always)]
+fn fclamp(x: f64, lo: f64, hi: f64) -> f64 {
+    fmin(fmax(x, lo), hi)
 }
 
 /// Builds a [`Separation`] from the axis' signed distance `delta` (see module docs).
@@ -364,18 +483,18 @@ fn axis_left_normal(a: Point, b: Point) -> Vec2 {
 /// `q`, `delta = |q - p| - radius_o`, `normal = (q - p) / |q - p|`,
 /// `point_on_obstacle = q - radius_o normal`. When `q` lies on the axis the normal is
 /// the axis' left normal (+x for a point capsule): a deterministic choice.
-#[inline]
-fn disk_separation(capsule: &LinkCapsule, q: Point, radius_o: f64) -> Separation {
-    let (p, _) = closest_on_segment(capsule.a, capsule.b, q);
+#[inline(always)]
+fn disk_separation(prep: &Prepared, q: Point, radius_o: f64) -> Separation {
+    let p = prep.closest(q);
     let v = q - p;
     let len = v.norm();
     let normal = if len > 0.0 {
         v / len
     } else {
-        axis_left_normal(capsule.a, capsule.b)
+        axis_left_normal(prep.cap.a, prep.cap.b)
     };
     finish(
-        capsule.radius,
+        prep.cap.radius,
         len - radius_o,
         p,
         q - normal * radius_o,
@@ -386,18 +505,15 @@ fn disk_separation(capsule: &LinkCapsule, q: Point, radius_o: f64) -> Separation
 /// Oriented box centred at `c` with half extents `h`, rotated by the angle whose
 /// cosine and sine are `cos`, `sin`. Works in the box frame (`v_local = R^T (v - c)`),
 /// see [`segment_box_local`], and maps the result back (`v = c + R v_local`).
-#[inline]
-fn box_separation(capsule: &LinkCapsule, c: Point, h: Vec2, cos: f64, sin: f64) -> Separation {
-    let to_local = |p: Point| {
-        let d = p - c;
-        Vec2::new(cos * d.x + sin * d.y, cos * d.y - sin * d.x)
-    };
+#[inline(always)]
+fn box_separation(prep: &Prepared, c: Point, h: Vec2, cos: f64, sin: f64) -> Separation {
+    let to_local = |v: Vec2| Vec2::new(cos * v.x + sin * v.y, cos * v.y - sin * v.x);
     let to_world = |v: Vec2| Vec2::new(cos * v.x - sin * v.y, sin * v.x + cos * v.y);
-    let a = to_local(capsule.a);
-    let b = to_local(capsule.b);
-    let (delta, p, o, n) = segment_box_local(a, b, h);
+    let a = to_local(prep.cap.a - c);
+    let d = to_local(prep.d);
+    let (delta, p, o, n) = segment_box_local(a, d, h, prep.inv_dd);
     finish(
-        capsule.radius,
+        prep.cap.radius,
         delta,
         c + to_world(p),
         c + to_world(o),
@@ -405,19 +521,25 @@ fn box_separation(capsule: &LinkCapsule, c: Point, h: Vec2, cos: f64, sin: f64) 
     )
 }
 
-/// Segment `a`-`b` against the box `[-h.x, h.x] x [-h.y, h.y]`, all in the box frame.
+/// Segment `a`-`b` (`b = a + d`) against the box `[-h.x, h.x] x [-h.y, h.y]`, all in the
+/// box frame; `inv_dd = 1/|d|^2` (0 for a point).
 /// Returns `(delta, p, o, n)`: the axis' signed distance, the point on the segment, the
 /// point on the box boundary and the unit normal from segment to box (see [`Separation`]).
 ///
 /// SAT axes and overlaps, for escaping (moving the segment) along `+axis` / `-axis`:
-/// x: `h.x - min x`, `max x + h.x`; y alike; the segment normal `u = rot90(b - a)/|b - a|`:
+/// x: `h.x - min x`, `max x + h.x`; y alike; the segment normal `u = rot90(d)/|d|`:
 /// `e - u.a`, `u.a + e`, `e = h.x |u.x| + h.y |u.y|` the box's half-width along `u`.
 /// The segment and the box intersect iff all six are > 0; the depth is then the
 /// smallest (box axes win ties), and the normal is minus the escape direction.
+///
+/// When disjoint, the closest pair is an endpoint with its clamp onto the box, or a
+/// corner with its projection onto the segment; in the second case the corner is the
+/// box's extreme point along `+w` or `-w` (`w = rot90(d)`: the pair's difference is
+/// perpendicular to the segment), so two corners suffice: `k = +-(h.x sgn w.x, h.y sgn w.y)`.
 #[inline(always)]
-fn segment_box_local(a: Vec2, b: Vec2, h: Vec2) -> (f64, Vec2, Vec2, Vec2) {
-    let d = b - a;
-    let dd = d.norm_squared();
+fn segment_box_local(a: Vec2, d: Vec2, h: Vec2, inv_dd: f64) -> (f64, Vec2, Vec2, Vec2) {
+    let b = a + d;
+    let proper = inv_dd > 0.0;
     let (min_x, max_x) = if a.x <= b.x { (a.x, b.x) } else { (b.x, a.x) };
     let (min_y, max_y) = if a.y <= b.y { (a.y, b.y) } else { (b.y, a.y) };
     let sep = [h.x - min_x, max_x + h.x, h.y - min_y, max_y + h.y];
@@ -426,29 +548,24 @@ fn segment_box_local(a: Vec2, b: Vec2, h: Vec2) -> (f64, Vec2, Vec2, Vec2) {
     let w = Vec2::new(-d.y, d.x);
     let sw = w.dot(&a);
     let ew = h.x * w.x.abs() + h.y * w.y.abs();
-    let separated_box = sep.iter().any(|&s| s <= 0.0);
-    let separated_w = dd > 0.0 && sw.abs() >= ew;
+    let separated_box = fmin(fmin(sep[0], sep[1]), fmin(sep[2], sep[3])) <= 0.0;
+    let separated_w = proper && sw.abs() >= ew;
 
     if separated_box || separated_w {
-        // Disjoint or touching: closest pair among endpoint-box and corner-segment pairs.
-        let clamp = |p: Vec2| Vec2::new(p.x.clamp(-h.x, h.x), p.y.clamp(-h.y, h.y));
+        // Disjoint or touching.
+        let clamp = |p: Vec2| Vec2::new(fclamp(p.x, -h.x, h.x), fclamp(p.y, -h.y, h.y));
         let (qa, qb) = (clamp(a), clamp(b));
         let (mut best, mut p, mut o) = ((a - qa).norm_squared(), a, qa);
         let db = (b - qb).norm_squared();
         if db < best {
             (best, p, o) = (db, b, qb);
         }
-        for k in [
-            Vec2::new(h.x, h.y),
-            Vec2::new(-h.x, h.y),
-            Vec2::new(-h.x, -h.y),
-            Vec2::new(h.x, -h.y),
-        ] {
-            let lambda = if dd > 0.0 {
-                ((k - a).dot(&d) / dd).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+        let k_plus = Vec2::new(
+            if w.x >= 0.0 { h.x } else { -h.x },
+            if w.y >= 0.0 { h.y } else { -h.y },
+        );
+        for k in [k_plus, -k_plus] {
+            let lambda = fclamp((k - a).dot(&d) * inv_dd, 0.0, 1.0);
             let pk = a + d * lambda;
             let dk = (k - pk).norm_squared();
             if dk < best {
@@ -463,7 +580,7 @@ fn segment_box_local(a: Vec2, b: Vec2, h: Vec2) -> (f64, Vec2, Vec2, Vec2) {
             let i = (0..4).find(|&i| sep[i] <= 0.0).unwrap_or(0);
             [-Vec2::x(), Vec2::x(), -Vec2::y(), Vec2::y()][i]
         } else {
-            let u = w / dd.sqrt();
+            let u = w * inv_dd.sqrt();
             if sw > 0.0 {
                 -u
             } else {
@@ -481,10 +598,10 @@ fn segment_box_local(a: Vec2, b: Vec2, h: Vec2) -> (f64, Vec2, Vec2, Vec2) {
         }
     }
     let mut u_axis = None;
-    if dd > 0.0 {
-        let len = dd.sqrt();
-        let (su, e) = (sw / len, ew / len);
-        let u = w / len;
+    if proper {
+        let inv_len = inv_dd.sqrt();
+        let (su, e) = (sw * inv_len, ew * inv_len);
+        let u = w * inv_len;
         for (s, sign) in [(e - su, 1.0), (su + e, -1.0)] {
             if s < depth {
                 depth = s;
@@ -500,7 +617,7 @@ fn segment_box_local(a: Vec2, b: Vec2, h: Vec2) -> (f64, Vec2, Vec2, Vec2) {
                 if su.x >= 0.0 { h.x } else { -h.x },
                 if su.y >= 0.0 { h.y } else { -h.y },
             );
-            let lambda = ((k - a).dot(&d) / dd).clamp(0.0, 1.0);
+            let lambda = fclamp((k - a).dot(&d) * inv_dd, 0.0, 1.0);
             (a + d * lambda, k, -su)
         }
         None => {
@@ -520,15 +637,15 @@ fn segment_box_local(a: Vec2, b: Vec2, h: Vec2) -> (f64, Vec2, Vec2, Vec2) {
                 } else {
                     (b[j], a[j])
                 };
-                let m = 0.5 * (lo.max(-h[j]) + hi.min(h[j]));
-                ((m - a[j]) / d[j]).clamp(0.0, 1.0)
+                let m = 0.5 * (fmax(lo, -h[j]) + fmin(hi, h[j]));
+                fclamp((m - a[j]) / d[j], 0.0, 1.0)
             } else {
                 0.0
             };
             let p = a + d * lambda;
             let mut o = p;
             o[k] = s * h[k];
-            o[j] = p[j].clamp(-h[j], h[j]);
+            o[j] = fclamp(p[j], -h[j], h[j]);
             let mut n = Vec2::zeros();
             n[k] = -s;
             (p, o, n)

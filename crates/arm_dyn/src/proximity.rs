@@ -27,8 +27,7 @@
 //!   `side = +1`. Measure-zero, and it does not flip under mirroring.
 
 use crate::link_capsules::{
-    capsule_obstacle_at, cross, is_cheapest, point_obstacle, signed_distance_lower_bound,
-    LinkCapsule, Separation,
+    cross, is_disk, quick, separation_prepared, LinkCapsule, Prepared, Quick, Separation,
 };
 use crate::obstacle::Obstacle;
 use crate::state::{Point, Vec2};
@@ -51,38 +50,88 @@ pub struct Proximity {
     pub links: [Option<LinkProximity>; 2],
 }
 
-/// Running minimum of the signed distance among sensed obstacles.
+/// Running minimum of the signed distance among sensed obstacles for one link: only the
+/// index, pose and signed distance during the scan (updated with selects, not branches:
+/// which obstacle is nearest changes from tick to tick and would defeat the branch
+/// predictor); the winner's full separation is computed once at the end, or kept when
+/// parry already computed it (polygons).
 #[derive(Clone, Copy)]
 struct Nearest {
-    best: Option<LinkProximity>,
+    /// Index of the nearest so far; `usize::MAX` while none.
+    index: usize,
+    /// Its position.
+    position: Point,
+    /// Its signed distance (`INFINITY` while none).
     signed: f64,
+    /// A full separation already computed, valid for obstacle `full_index`.
+    full: Option<Separation>,
+    full_index: usize,
 }
 
 impl Nearest {
     const NONE: Self = Self {
-        best: None,
+        index: usize::MAX,
+        position: Point::new(0.0, 0.0),
         signed: f64::INFINITY,
+        full: None,
+        full_index: usize::MAX,
     };
 
-    /// True when an obstacle whose signed distance is at least `lower_bound` cannot
-    /// replace the current best or be sensed (so its exact separation is not needed).
+    /// Signed distance above which an obstacle can neither be sensed nor win.
     #[inline(always)]
-    fn rules_out(&self, lower_bound: f64, sensing_range: f64) -> bool {
-        lower_bound > sensing_range || (self.best.is_some() && lower_bound > self.signed)
+    fn cutoff(&self, sensing_range: f64) -> f64 {
+        sensing_range.min(self.signed)
     }
 
-    /// Keeps `separation` when sensed and strictly nearer (ties keep the lower index).
+    /// Keeps obstacle `i` (signed distance `s`, posed at `position`) when sensed (gap
+    /// `max(s, 0) <= sensing_range`) and nearer: a smaller signed distance, or an equal
+    /// one and a lower index (obstacles are not visited in index order). Returns whether
+    /// it was kept.
     #[inline(always)]
-    fn offer(&mut self, obstacle: usize, separation: Separation, sensing_range: f64) {
-        let s = separation.signed_distance();
-        if separation.distance <= sensing_range && (self.best.is_none() || s < self.signed) {
-            self.best = Some(LinkProximity {
-                obstacle,
-                separation,
-            });
-            self.signed = s;
+    fn offer(&mut self, i: usize, position: Point, s: f64, sensing_range: f64) -> bool {
+        let gap = if s > 0.0 { s } else { 0.0 };
+        let nearer = (s < self.signed) | ((s == self.signed) & (i < self.index));
+        let take = (gap <= sensing_range) & nearer;
+        self.index = if take { i } else { self.index };
+        self.position = if take { position } else { self.position };
+        self.signed = if take { s } else { self.signed };
+        take
+    }
+
+    #[inline(always)]
+    fn offer_quick(&mut self, i: usize, position: Point, q: Quick, sensing_range: f64) {
+        match q {
+            Quick::Signed(s) => {
+                self.offer(i, position, s, sensing_range);
+            }
+            Quick::Full(sep) => {
+                if self.offer(i, position, sep.signed_distance(), sensing_range) {
+                    self.full = Some(sep);
+                    self.full_index = i;
+                }
+            }
+            Quick::Beyond => {}
         }
     }
+
+    #[inline(always)]
+    fn result(&self, prep: &Prepared, obstacles: &[Obstacle]) -> Option<LinkProximity> {
+        let obstacle = obstacles.get(self.index)?;
+        let separation = match self.full {
+            Some(sep) if self.full_index == self.index => sep,
+            _ => full_separation(prep, obstacle, self.position),
+        };
+        Some(LinkProximity {
+            obstacle: self.index,
+            separation,
+        })
+    }
+}
+
+/// The winner's separation, out of line (called at most twice per [`sense`]).
+#[inline(never)]
+fn full_separation(prep: &Prepared, obstacle: &Obstacle, position: Point) -> Separation {
+    separation_prepared(prep, obstacle, position)
 }
 
 /// The nearest obstacle to each link at time `t` (s) among those whose gap
@@ -92,10 +141,13 @@ impl Nearest {
 /// "Nearest" = smallest signed distance (so the deepest of several overlapping
 /// obstacles); ties go to the lower obstacle index. `segments` = `[(base, elbow),
 /// (elbow, tip)]` (m, finite), `radius` the links' capsule radius (m, >= 0).
+/// The separations are exactly those of [`crate::link_capsules::capsule_obstacle`].
 ///
-/// Each obstacle is posed once per call; boxes and polygons that a cheap lower bound
-/// ([`signed_distance_lower_bound`]) rules out are skipped. No allocation. Cost: about
-/// 2 x (5 ns per disk, 10 ns per box) plus parry's cost per polygon.
+/// Cost: each obstacle is posed once. A first scan computes the disks' signed distances
+/// (closed form); a second the boxes' (closed form) and polygons' (parry) unless their
+/// bounding disk is already beyond the sensing range or the nearest so far; then the two
+/// winners' full separations. No allocation. About 130 ns for 2 links x 4 disks/boxes
+/// (benches/geometry.rs).
 pub fn sense(
     segments: &[(Point, Point); 2],
     radius: f64,
@@ -103,71 +155,58 @@ pub fn sense(
     t: f64,
     sensing_range: f64,
 ) -> Proximity {
-    let caps = [
-        LinkCapsule::from_segment(&segments[0], radius),
-        LinkCapsule::from_segment(&segments[1], radius),
+    let preps = [
+        Prepared::new(&LinkCapsule::from_segment(&segments[0], radius)),
+        Prepared::new(&LinkCapsule::from_segment(&segments[1], radius)),
     ];
     let mut nearest = [Nearest::NONE; 2];
-    for (i, obstacle) in obstacles.iter().enumerate() {
-        let position = obstacle.position_at(t);
-        let cheap = is_cheapest(obstacle);
-        for (cap, near) in caps.iter().zip(nearest.iter_mut()) {
-            if !cheap
-                && near.rules_out(
-                    signed_distance_lower_bound(cap, obstacle, position),
-                    sensing_range,
-                )
-            {
+    for disks in [true, false] {
+        for (i, obstacle) in obstacles.iter().enumerate() {
+            if is_disk(obstacle) != disks {
                 continue;
             }
-            near.offer(
-                i,
-                capsule_obstacle_at(cap, obstacle, position),
-                sensing_range,
-            );
+            let position = obstacle.position_at(t);
+            for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
+                let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
+                near.offer_quick(i, position, q, sensing_range);
+            }
         }
     }
     Proximity {
-        links: [nearest[0].best, nearest[1].best],
+        links: [
+            nearest[0].result(&preps[0], obstacles),
+            nearest[1].result(&preps[1], obstacles),
+        ],
     }
 }
 
-/// The nearest obstacle to one capsule at time `t` (same rules as [`sense`]).
+/// The nearest obstacle to one capsule at time `t` (same rules and method as [`sense`]).
 pub fn nearest_to_capsule(
     capsule: &LinkCapsule,
     obstacles: &[Obstacle],
     t: f64,
     sensing_range: f64,
 ) -> Option<LinkProximity> {
+    let prep = Prepared::new(capsule);
     let mut near = Nearest::NONE;
-    for (i, obstacle) in obstacles.iter().enumerate() {
-        let position = obstacle.position_at(t);
-        if !is_cheapest(obstacle)
-            && near.rules_out(
-                signed_distance_lower_bound(capsule, obstacle, position),
-                sensing_range,
-            )
-        {
-            continue;
+    for disks in [true, false] {
+        for (i, obstacle) in obstacles.iter().enumerate() {
+            if is_disk(obstacle) != disks {
+                continue;
+            }
+            let position = obstacle.position_at(t);
+            let q = quick(&prep, obstacle, position, near.cutoff(sensing_range));
+            near.offer_quick(i, position, q, sensing_range);
         }
-        near.offer(
-            i,
-            capsule_obstacle_at(capsule, obstacle, position),
-            sensing_range,
-        );
     }
-    near.best
+    near.result(&prep, obstacles)
 }
 
 /// The obstacle nearest to the point `p` (m) at time `t` and the separation
 /// (`distance` = the point's clearance, 0 inside; e.g. the end effector's distance to
 /// the nearest obstacle, SPEC section 5's figures). `None` without obstacles.
 pub fn nearest_to_point(p: Point, obstacles: &[Obstacle], t: f64) -> Option<LinkProximity> {
-    let mut near = Nearest::NONE;
-    for (i, obstacle) in obstacles.iter().enumerate() {
-        near.offer(i, point_obstacle(p, obstacle, t), f64::INFINITY);
-    }
-    near.best
+    nearest_to_capsule(&LinkCapsule::point(p), obstacles, t, f64::INFINITY)
 }
 
 /// Each link's clearance (m): the gap between its capsule and the nearest obstacle at
