@@ -1183,7 +1183,7 @@ fn str_value(s: &str) -> Option<toml::Value> {
 }
 
 impl MotionSpec {
-    fn to_value(&self) -> toml::Value {
+    fn toml_value(&self) -> toml::Value {
         let t = match self {
             MotionSpec::Static => table([("kind", str_value("static"))]),
             MotionSpec::ConstantVelocity { velocity } => table([
@@ -1216,14 +1216,14 @@ impl MotionSpec {
 }
 
 impl ObstacleSpec {
-    fn to_value(&self) -> toml::Value {
+    fn toml_value(&self) -> toml::Value {
         let t = match self {
             ObstacleSpec::Disk(d) => table([
                 ("shape", str_value("disk")),
                 ("name", d.name.as_deref().and_then(str_value)),
                 ("center", Some(pair(d.center))),
                 ("radius", Some(fv(d.radius))),
-                ("motion", d.motion.as_ref().map(MotionSpec::to_value)),
+                ("motion", d.motion.as_ref().map(MotionSpec::toml_value)),
             ]),
             ObstacleSpec::Box(b) => table([
                 ("shape", str_value("box")),
@@ -1231,14 +1231,14 @@ impl ObstacleSpec {
                 ("center", Some(pair(b.center))),
                 ("half_extents", Some(pair(b.half_extents))),
                 ("angle", b.angle.map(fv)),
-                ("motion", b.motion.as_ref().map(MotionSpec::to_value)),
+                ("motion", b.motion.as_ref().map(MotionSpec::toml_value)),
             ]),
             ObstacleSpec::Polygon(p) => table([
                 ("shape", str_value("polygon")),
                 ("name", p.name.as_deref().and_then(str_value)),
                 ("center", p.center.map(pair)),
                 ("vertices", Some(points(&p.vertices))),
-                ("motion", p.motion.as_ref().map(MotionSpec::to_value)),
+                ("motion", p.motion.as_ref().map(MotionSpec::toml_value)),
             ]),
         };
         toml::Value::Table(t)
@@ -1246,7 +1246,7 @@ impl ObstacleSpec {
 }
 
 impl ArmSpec {
-    fn to_value(&self) -> toml::Value {
+    fn toml_value(&self) -> toml::Value {
         let pj = |v: Option<PerJoint>| v.map(|p| pair(p.0));
         let t = match self {
             ArmSpec::Paper(p) => table([
@@ -1275,7 +1275,7 @@ impl ArmSpec {
 }
 
 impl ControllerSpec {
-    fn to_value(&self) -> toml::Value {
+    fn toml_value(&self) -> toml::Value {
         let pj = |v: Option<PerJoint>| v.map(|p| pair(p.0));
         let t = match self {
             ControllerSpec::Fuzzy(f) => table([
@@ -1326,7 +1326,7 @@ impl ControllerSpec {
 }
 
 impl SimSpec {
-    fn to_value(&self) -> toml::Value {
+    fn toml_value(&self) -> toml::Value {
         let b = |v: Option<bool>| v.map(toml::Value::Boolean);
         toml::Value::Table(table([
             ("duration", self.duration.map(fv)),
@@ -1369,7 +1369,7 @@ impl SimSpec {
 }
 
 impl LimitsSpec {
-    fn to_value(&self) -> toml::Value {
+    fn toml_value(&self) -> toml::Value {
         toml::Value::Table(table([
             (
                 "q2",
@@ -1412,8 +1412,8 @@ impl Scenario {
         let mut t = table([
             ("name", str_value(&self.name)),
             ("description", str_value(&self.description)),
-            ("arm", Some(self.arm.to_value())),
-            ("controller", Some(self.controller.to_value())),
+            ("arm", Some(self.arm.toml_value())),
+            ("controller", Some(self.controller.toml_value())),
             (
                 "start",
                 Some(toml::Value::Table(table([
@@ -1425,13 +1425,18 @@ impl Scenario {
                 "goal",
                 Some(toml::Value::Table(table([("q", Some(pair(self.goal.q)))]))),
             ),
-            ("sim", non_empty(self.sim.to_value())),
-            ("limits", non_empty(self.limits.to_value())),
+            ("sim", non_empty(self.sim.toml_value())),
+            ("limits", non_empty(self.limits.toml_value())),
         ]);
         if !self.obstacles.is_empty() {
             t.insert(
                 "obstacles".to_owned(),
-                toml::Value::Array(self.obstacles.iter().map(ObstacleSpec::to_value).collect()),
+                toml::Value::Array(
+                    self.obstacles
+                        .iter()
+                        .map(ObstacleSpec::toml_value)
+                        .collect(),
+                ),
             );
         }
         toml::Value::Table(t)
