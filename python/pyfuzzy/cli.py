@@ -80,8 +80,42 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     summary["2_pd_gravity"] = {"scenario": pd.name, "metrics": res.metrics}
     print()
     print(metrics_table(rows))
+    print()
+    for line in _notes(summary):
+        print(line)
     (out / "metrics.json").write_text(json.dumps(_json_safe(summary), indent=2))
     return 0
+
+
+def _notes(summary: dict[str, Any]) -> list[str]:
+    """What the table shows about the paper's claims (SPEC.md section 5)."""
+    m1a, m1b, m2 = (summary[c]["metrics"] for c in ("1a", "1b", "2"))
+    pd = summary["2_pd_gravity"]["metrics"]
+    f = format_value
+    notes = [
+        f"- Case 1a takes the long way round: joint path {f(m1a['joint_path_length'])} rad "
+        f"against {f(m1b['joint_path_length'])} rad in Case 1b.",
+    ]
+    if m1a["tip_speed_near"] is not None and m1a["tip_speed_far"] is not None:
+        slower = m1a["tip_speed_near"] < m1a["tip_speed_far"]
+        notes.append(
+            f"- Case 1a: the tip moves {'more slowly' if slower else 'faster'} near the obstacles "
+            f"({f(m1a['tip_speed_near'])} m/s) than far from them ({f(m1a['tip_speed_far'])} m/s)"
+            + (": the paper's 'the robot reduces its velocity'." if slower else ".")
+        )
+    if m2["approach_rate_near"] is not None:
+        notes.append(
+            f"- Case 2: progress toward the goal near the moving obstacle is "
+            f"{f(m2['approach_rate_near'])} rad/s (far: {f(m2['approach_rate_far'])} rad/s); the tip "
+            f"moves at {f(m2['tip_speed_near'])} m/s near it against {f(m2['tip_speed_far'])} m/s far "
+            "from it: near a moving obstacle the arm has to get out of its way, so the paper's "
+            "'reduces its velocity' holds for static obstacles only."
+        )
+    notes.append(
+        f"- PD plus gravity in Case 2: {pd['stop_reason']}"
+        + (" (it ignores obstacles)." if pd["collided"] else ".")
+    )
+    return notes
 
 
 def cmd_run(args: argparse.Namespace) -> int:

@@ -115,6 +115,8 @@ def _draw_obstacles(ax, obstacles, names, times, snapshot_times):
                 poly = obstacle_outline(o, ts)
                 alpha = 0.15 + 0.6 * (k + 1) / len(snapshot_times)
                 ax.fill(poly[:, 0], poly[:, 1], color=color, alpha=alpha * 0.5, lw=0)
+                c = np.asarray(o.position_at(float(ts)))
+                ax.annotate(f"{ts:.0f} s", c, fontsize=6, ha="center", va="center", color="0.2")
         poly = obstacle_outline(o, times[0] if not moving else times[-1])
         ax.fill(poly[:, 0], poly[:, 1], color=color, alpha=0.6, label=_obstacle_label(names, i))
         ax.plot(poly[:, 0], poly[:, 1], color=color, lw=1)
@@ -131,8 +133,9 @@ def plot_workspace(
     snapshots: int = 10,
     title: str | None = None,
 ):
-    """The workspace view: arm snapshots (fading from start to end), the tip's path, the
-    obstacles and the tracks of the moving ones. Returns the figure."""
+    """The workspace view: arm snapshots (fading from start to end, labelled with their
+    time), the tip's path, the obstacles, and for moving ones their track with snapshots
+    at the same times. Returns the figure."""
     _, plt = _mpl()
     scn = result.scenario
     if scn is None:
@@ -151,6 +154,7 @@ def plot_workspace(
         pts = _arm_points(arm, q[i])
         a = 0.15 + 0.85 * k / max(1, len(idx) - 1)
         ax.plot(pts[:, 0], pts[:, 1], "-o", color="C0", alpha=a, lw=2, ms=3)
+        ax.annotate(f"{t[i]:.0f} s", pts[-1], xytext=(3, 3), textcoords="offset points", fontsize=6, color="C0")
     goal_pts = _arm_points(arm, scn.goal)
     ax.plot(goal_pts[:, 0], goal_pts[:, 1], "--", color="C2", lw=1.5, label="goal")
     start_pts = _arm_points(arm, scn.start)

@@ -54,13 +54,17 @@ def metrics_table(
     rows: Iterable[tuple[str, Mapping[str, Any]]],
     columns: Sequence[tuple[str, str, str]] = METRIC_COLUMNS,
 ) -> str:
-    """A fixed-width table: one line per (label, metrics) pair, units in the header."""
+    """A fixed-width table with one column per (label, metrics) pair and one line per
+    metric (name and unit on the left); pairs of per-joint values as 'j1/j2'."""
     rows = list(rows)
-    header = ["case"] + [f"{h}" + (f" ({u})" if u else "") for _, h, u in columns]
-    body = [[label] + metrics_row(m, columns) for label, m in rows]
-    widths = [max(len(r[i]) for r in [header] + body) for i in range(len(header))]
-    lines = ["  ".join(c.ljust(w) for c, w in zip(header, widths))]
+    head = ["metric"] + [label for label, _ in rows]
+    body = []
+    for key, _, unit in columns:
+        name = key + (f" ({unit})" if unit else "")
+        body.append([name] + [format_value(m.get(key)) for _, m in rows])
+    widths = [max(len(r[i]) for r in [head] + body) for i in range(len(head))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(head, widths)).rstrip()]
     lines.append("  ".join("-" * w for w in widths))
     for r in body:
-        lines.append("  ".join(c.ljust(w) for c, w in zip(r, widths)))
+        lines.append("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
     return "\n".join(lines)
