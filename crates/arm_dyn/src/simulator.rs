@@ -22,7 +22,8 @@
 //!
 //! Contacts are never passed through silently: when a point of the arm or an obstacle can
 //! move more than one capsule radius within a substep (bound: `h (|q1dot| (l1 + l2) +
-//! |q2dot| l2 + max obstacle speed)`, the larger of the two end states), the substep is
+//! |q2dot| l2 + v_max)`, joint speeds the larger of the two end states, `v_max` the
+//! largest speed any obstacle's motion ever reaches), the substep is
 //! also checked at evenly spaced intermediate instants (linear interpolation of the
 //! state), at most [`MAX_SWEEP_CHECKS`] of them, so that every check is less than a
 //! radius apart. At the default 1 ms step this only triggers above about 28 rad/s or
@@ -60,7 +61,9 @@ use crate::error::{finite, non_negative, positive, ArmError};
 use crate::integrator::{Integrator, Scheme};
 use crate::joint_limit::{JointLimit, StopModel};
 use crate::kinematics::Link;
+use crate::link_capsules::point_obstacle;
 use crate::metrics::{Metrics, MetricsAccumulator};
+use crate::motion::Motion;
 use crate::obstacle::Obstacle;
 use crate::outcome::{CollisionEvent, Contact, StopReason};
 use crate::proximity::{self, Proximity};
@@ -495,8 +498,7 @@ impl<C: Controller> Simulator<C> {
         (tau_command, tau): (Vec2, Vec2),
     ) -> Sample {
         let tip = segments[1].1;
-        let tip_clearance = proximity::nearest_to_point(tip, &self.obstacles, t)
-            .map_or(f64::INFINITY, |n| n.separation.distance);
+        let tip_clearance = self.tip_clearance(tip, truth.links[1].map(|l| l.obstacle), t);
         let link_clearance = truth
             .links
             .map(|l| l.map_or(f64::INFINITY, |l| l.separation.distance));
@@ -531,6 +533,26 @@ impl<C: Controller> Simulator<C> {
             potential,
             lyapunov,
         }
+    }
+
+    /// The end effector's distance (m) to the nearest obstacle at `t`, 0 inside one,
+    /// `INFINITY` without obstacles; the same value as [`proximity::nearest_to_point`].
+    /// The obstacle nearest to link 2 (`hint`) is measured first, and any other obstacle
+    /// whose centre is farther than the best distance plus its bounding radius is skipped
+    /// without an exact query.
+    fn tip_clearance(&self, tip: Point, hint: Option<usize>, t: f64) -> f64 {
+        let exact = |o: &Obstacle| point_obstacle(tip, o, t).distance;
+        let mut best = hint.map_or(f64::INFINITY, |i| exact(&self.obstacles[i]));
+        for (i, o) in self.obstacles.iter().enumerate() {
+            if Some(i) == hint {
+                continue;
+            }
+            let bound = (tip - o.position_at(t)).norm() - o.bounding_radius();
+            if bound < best {
+                best = best.min(exact(o));
+            }
+        }
+        best
     }
 
     /// The row of a non-finite state: no geometric query is made on it.
@@ -573,23 +595,14 @@ impl<C: Controller> Simulator<C> {
         })
     }
 
-    /// Bound (m) on how far any point of the arm or an obstacle moves relative to the other
-    /// within the substep from `(a, t0)` to `(b, t1)`.
-    fn travel_bound(&self, a: &ArmState, b: &ArmState, t0: f64, t1: f64, moving: bool) -> f64 {
+    /// Bound (m) on how far any point of the arm moves relative to any obstacle within a
+    /// substep of `h` seconds from state `a` to state `b` (joint speeds: the larger of the
+    /// two ends), obstacles moving at most `obstacle_speed` (m/s).
+    fn travel_bound(&self, a: &ArmState, b: &ArmState, h: f64, obstacle_speed: f64) -> f64 {
         let [l1, l2] = self.arm.lengths();
         let w1 = a.qdot.x.abs().max(b.qdot.x.abs());
         let w2 = a.qdot.y.abs().max(b.qdot.y.abs());
-        let mut v = w1 * (l1 + l2) + w2 * l2;
-        if moving {
-            let mut vo: f64 = 0.0;
-            for o in &self.obstacles {
-                vo = vo
-                    .max(o.velocity_at(t0).norm())
-                    .max(o.velocity_at(t1).norm());
-            }
-            v += vo;
-        }
-        v * (t1 - t0)
+        (w1 * (l1 + l2) + w2 * l2 + obstacle_speed) * h
     }
 
     /// Runs the simulation (module docs). Deterministic: the same setup gives
@@ -641,10 +654,11 @@ impl<C: Controller> Simulator<C> {
             .unwrap_or(DEFAULT_EXCLUSION_RADII * radius);
         let settle_ticks = (cfg.settle_time * cfg.control_rate).round() as usize;
         let stall_ticks = ((cfg.stall_time * cfg.control_rate).round() as usize).max(1);
-        let moving = self
+        let obstacle_speed = self
             .obstacles
             .iter()
-            .any(|o| *o.motion() != crate::motion::Motion::Static);
+            .map(|o| max_speed(o.motion()))
+            .fold(0.0, f64::max);
 
         buffer.clear();
         let mut trajectory = if cfg.record {
@@ -784,7 +798,7 @@ impl<C: Controller> Simulator<C> {
                         };
                     }
                     // Intermediate checks when the substep is long compared to the radius.
-                    let travel = self.travel_bound(&prev, &state, t0, t1, moving);
+                    let travel = self.travel_bound(&prev, &state, h, obstacle_speed);
                     if travel > radius {
                         let n = ((travel / radius).ceil() as usize).min(MAX_SWEEP_CHECKS);
                         for i in 1..n {
@@ -857,6 +871,25 @@ impl<C: Controller> Simulator<C> {
             final_state: state,
             controller: self.controller.name(),
         }
+    }
+}
+
+/// The largest speed (m/s) an obstacle ever has under `motion`: 0, `|v|`, `radius |w|`,
+/// or the fastest waypoint segment.
+fn max_speed(motion: &Motion) -> f64 {
+    match motion {
+        Motion::Static => 0.0,
+        Motion::ConstantVelocity { velocity } => velocity.norm(),
+        Motion::Circular {
+            radius,
+            angular_velocity,
+            ..
+        } => radius * angular_velocity.abs(),
+        Motion::Waypoints { times, points } => times
+            .windows(2)
+            .zip(points.windows(2))
+            .map(|(t, p)| (p[1] - p[0]).norm() / (t[1] - t[0]))
+            .fold(0.0, f64::max),
     }
 }
 

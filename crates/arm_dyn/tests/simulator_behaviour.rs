@@ -361,3 +361,18 @@ fn simulator_rejects_bad_settings() {
     let bad_start = ArmState::at_rest(Vec2::new(f64::NAN, 0.0));
     assert!(Simulator::new(arm, PdGravity::paper(), vec![], bad_start, Vec2::zeros()).is_err());
 }
+
+#[test]
+fn the_recorded_tip_clearance_is_the_nearest_obstacle_distance() {
+    for file in ["paper_case2.toml", "two_moving.toml", "u_trap.toml"] {
+        let sim = load(file).simulator().unwrap();
+        let r = sim.run();
+        let tr = &r.trajectory;
+        for i in (0..tr.len()).step_by(7) {
+            let tip = Point::new(tr.tip[i][0], tr.tip[i][1]);
+            let expect = arm_dyn::proximity::nearest_to_point(tip, sim.obstacles(), tr.t[i])
+                .map_or(f64::INFINITY, |n| n.separation.distance);
+            assert_eq!(tr.tip_clearance[i], expect, "{file} row {i}");
+        }
+    }
+}
