@@ -47,6 +47,15 @@
 //! `stop_on_settle = false` and `stop_on_stall = false` run to the time limit (fixed-length
 //! runs for benchmarks and plots); success is then "settled at the end".
 //!
+//! # Variants
+//!
+//! [`Simulator::run`] is the plain run. [`Simulator::run_reusing`] records into a previous
+//! run's trajectory storage (sweeps: no allocation, no page faults).
+//! [`Simulator::run_replanning`] offers the controller to a closure every
+//! [`SimConfig::replan_period`] so that an obstacle-dependent controller (the harmonic
+//! field) can be rebuilt for the obstacles' current poses; the controller itself stays
+//! `&self` and never sees obstacle motion.
+//!
 //! # Cost
 //!
 //! Per tick: one `sense` (a few ns per disk, about 10 ns per box, hundreds per polygon, per
