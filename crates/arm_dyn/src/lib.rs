@@ -32,5 +32,18 @@ pub mod fuzzy_reactive;
 pub mod khatib;
 pub mod pd_gravity;
 
+pub mod joint_limit;
+pub mod metrics;
+pub mod outcome;
+pub mod self_collision;
+pub mod simulator;
+pub mod torque_shaping;
+pub mod trajectory;
+pub mod value_de;
+
+pub mod any_controller;
+pub mod scenario;
+pub mod scene_gen;
+
 pub use error::ArmError;
 pub use state::{ArmState, Mat2, Point, Vec2};
