@@ -6,9 +6,17 @@
 //! pass through `black_box`, so neither the inputs nor the branch pattern are
 //! constant.
 //!
+//! Single evaluations use flat sampling with many short samples (about 3 ms each
+//! for a 3 s measurement): on a shared machine a long sample nearly always
+//! includes time the benchmark was descheduled, which inflates every sample; with
+//! short ones the median is the cost of the evaluation itself.
+//!
 //! Run: `cargo bench -p fuzzy_core --bench inference -- --warm-up-time 1 --measurement-time 3`
 
-use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{
+    criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion, SamplingMode, Throughput,
+};
 use fuzzy_core::{paper_rule_base, PaperFis};
 use std::hint::black_box;
 
@@ -40,7 +48,7 @@ fn inputs(n: usize) -> (Vec<f64>, Vec<f64>) {
 }
 
 fn one_eval<T: num_traits::Float>(
-    c: &mut Criterion,
+    c: &mut BenchmarkGroup<'_, WallTime>,
     name: &str,
     fis: PaperFis<T>,
     e: &[T],
@@ -69,18 +77,20 @@ fn bench(c: &mut Criterion) {
     let fis = paper_rule_base(E, DM, DF).unwrap();
     let fis32 = paper_rule_base(E as f32, DM as f32, DF as f32).unwrap();
 
-    one_eval(c, "paper_fis/fast/f64", fis, &e, &d, false);
-    one_eval(c, "paper_fis/fast/f32", fis32, &e32, &d32, false);
-    one_eval(c, "paper_fis/full/f64", fis, &e, &d, true);
-    one_eval(c, "paper_fis/full/f32", fis32, &e32, &d32, true);
-
+    let mut single = c.benchmark_group("paper_fis");
+    single.sampling_mode(SamplingMode::Flat).sample_size(1000);
+    one_eval(&mut single, "fast/f64", fis, &e, &d, false);
+    one_eval(&mut single, "fast/f32", fis32, &e32, &d32, false);
+    one_eval(&mut single, "full/f64", fis, &e, &d, true);
+    one_eval(&mut single, "full/f32", fis32, &e32, &d32, true);
     let mut k = 0usize;
-    c.bench_function("paper_fis/grid_generic_fast/f64", |b| {
+    single.bench_function("grid_generic_fast/f64", |b| {
         b.iter(|| {
             k = (k + 1) & (N - 1);
             black_box(fis.grid()).eval(black_box(e[k]), black_box(d[k]))
         })
     });
+    single.finish();
 
     let m = 1_000_000;
     let (e, d) = inputs(m);
