@@ -295,31 +295,49 @@ where
     let shapes: Vec<&[usize]> = args.iter().map(|a| a.shape()).collect();
     let shape = broadcast_shape(&names, &shapes)?;
     let n: usize = shape.iter().product();
-    // Contiguous views of the broadcast shape (copies only where the layout requires).
-    let scalars: Vec<ArrayD<f64>> = args
-        .iter()
-        .map(|a| match a {
-            Arg::Scalar(v) => ArrayD::from_elem(IxDyn(&[]), *v),
-            Arg::Array(_) => ArrayD::zeros(IxDyn(&[])),
-        })
-        .collect();
-    let bases: Vec<ArrayViewD<'_, f64>> = args
-        .iter()
-        .enumerate()
-        .map(|(i, a)| match a {
-            Arg::Scalar(_) => scalars[i].view(),
-            Arg::Array(arr) => arr.as_array(),
-        })
-        .collect();
-    let mut bcast = Vec::with_capacity(N);
-    for (i, v) in bases.iter().enumerate() {
-        bcast.push(v.broadcast(IxDyn(&shape)).ok_or_else(|| {
-            input_err(format!("`{}` cannot be broadcast to {shape:?}", names[i]))
-        })?);
+    // C-contiguous float64 arrays of the broadcast shape: the inputs themselves when they
+    // already are, else numpy's broadcast copies (C loops, fast for strided views too).
+    let mut copies: Vec<Option<PyReadonlyArrayDyn<'py, f64>>> = Vec::with_capacity(N);
+    let needs_copy = |a: &Arg<'py>| match a {
+        Arg::Scalar(_) => true,
+        Arg::Array(arr) => arr.shape() != shape.as_slice() || !arr.as_array().is_standard_layout(),
+    };
+    if args.iter().any(needs_copy) {
+        let np = py.import("numpy")?;
+        let shape_t = pyo3::types::PyTuple::new(py, &shape)?;
+        for a in &args {
+            if !needs_copy(a) {
+                copies.push(None);
+                continue;
+            }
+            let c = match a {
+                Arg::Scalar(v) => np.call_method1("full", (&shape_t, *v))?,
+                Arg::Array(arr) => {
+                    let b = np.call_method1("broadcast_to", (arr.as_any(), &shape_t))?;
+                    np.call_method1("ascontiguousarray", (b,))?
+                }
+            };
+            let c = c
+                .cast_into::<PyArrayDyn<f64>>()
+                .map_err(|_| input_err("internal: numpy did not return a float64 array"))?;
+            copies.push(Some(
+                c.try_readonly().map_err(|e| input_err(format!("{e}")))?,
+            ));
+        }
+    } else {
+        copies.resize_with(N, || None);
     }
-    let views: Vec<_> = bcast.iter().map(|b| b.as_standard_layout()).collect();
-    let slices: [&[f64]; N] =
-        std::array::from_fn(|i| views[i].as_slice().expect("standard layout is contiguous"));
+    let mut slices: [&[f64]; N] = [&[]; N];
+    for (i, (a, c)) in args.iter().zip(&copies).enumerate() {
+        let arr = match (c, a) {
+            (Some(c), _) => c,
+            (None, Arg::Array(arr)) => arr,
+            (None, Arg::Scalar(_)) => return Err(input_err("internal: scalar not broadcast")),
+        };
+        slices[i] = arr
+            .as_slice()
+            .map_err(|e| input_err(format!("`{}`: {e}", names[i])))?;
+    }
     let mut out = vec![0.0f64; n];
     let bad = if n >= PARALLEL_MIN {
         py.detach(|| run_chunks(slices, &mut out, &kernel))
