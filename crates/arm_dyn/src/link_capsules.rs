@@ -332,13 +332,6 @@ pub(crate) fn quick(prep: &Prepared, obstacle: &Obstacle, position: Point, cutof
     }
 }
 
-/// True for disks, which [`crate::proximity::sense`] visits first (cheapest, exact) so
-/// that their distances cut costly polygons off.
-#[inline(always)]
-pub(crate) fn is_disk(obstacle: &Obstacle) -> bool {
-    matches!(obstacle.collider().kind, Kind::Disk { .. })
-}
-
 #[inline(always)]
 fn lower_bound(prep: &Prepared, obstacle: &Obstacle, position: Point) -> f64 {
     (position - prep.closest(position)).norm() - obstacle.bounding_radius() - prep.cap.radius
@@ -533,9 +526,14 @@ fn box_separation(prep: &Prepared, c: Point, h: Vec2, cos: f64, sin: f64) -> Sep
 /// smallest (box axes win ties), and the normal is minus the escape direction.
 ///
 /// When disjoint, the closest pair is an endpoint with its clamp onto the box, or a
-/// corner with its projection onto the segment; in the second case the corner is the
-/// box's extreme point along `+w` or `-w` (`w = rot90(d)`: the pair's difference is
-/// perpendicular to the segment), so two corners suffice: `k = +-(h.x sgn w.x, h.y sgn w.y)`.
+/// corner with its projection onto the segment. In the second case the pair's difference
+/// is perpendicular to the segment, so the corner is the box's extreme point toward the
+/// segment's line, `k = sgn(w.a) (h.x sgn w.x, h.y sgn w.y)` with `w = rot90(d)`; and if
+/// that line crosses the box the pair involves an endpoint anyway (the box then contains
+/// a chord of the line beyond an endpoint, and the triangle of that chord and the corner
+/// is nearer to the endpoint than the corner is to the segment). So the two endpoints and
+/// that corner suffice; the code tests both corners `+-(h.x sgn w.x, h.y sgn w.y)`, which
+/// do not wait for the sign of `w.a` (shorter dependency chain, measured faster).
 #[inline(always)]
 fn segment_box_local(a: Vec2, d: Vec2, h: Vec2, inv_dd: f64) -> (f64, Vec2, Vec2, Vec2) {
     let b = a + d;
@@ -560,6 +558,8 @@ fn segment_box_local(a: Vec2, d: Vec2, h: Vec2, inv_dd: f64) -> (f64, Vec2, Vec2
         if db < best {
             (best, p, o) = (db, b, qb);
         }
+        // The corners extreme along +w and -w (one of them is the one toward the line;
+        // testing both keeps them independent of w.a, which is shorter in latency).
         let k_plus = Vec2::new(
             if w.x >= 0.0 { h.x } else { -h.x },
             if w.y >= 0.0 { h.y } else { -h.y },

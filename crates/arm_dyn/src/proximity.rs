@@ -27,7 +27,7 @@
 //!   `side = +1`. Measure-zero, and it does not flip under mirroring.
 
 use crate::link_capsules::{
-    cross, is_disk, quick, separation_prepared, LinkCapsule, Prepared, Quick, Separation,
+    cross, quick, separation_prepared, LinkCapsule, Prepared, Quick, Separation,
 };
 use crate::obstacle::Obstacle;
 use crate::state::{Point, Vec2};
@@ -143,11 +143,11 @@ fn full_separation(prep: &Prepared, obstacle: &Obstacle, position: Point) -> Sep
 /// (elbow, tip)]` (m, finite), `radius` the links' capsule radius (m, >= 0).
 /// The separations are exactly those of [`crate::link_capsules::capsule_obstacle`].
 ///
-/// Cost: each obstacle is posed once. A first scan computes the disks' signed distances
-/// (closed form); a second the boxes' (closed form) and polygons' (parry) unless their
-/// bounding disk is already beyond the sensing range or the nearest so far; then the two
-/// winners' full separations. No allocation. About 130 ns for 2 links x 4 disks/boxes
-/// (benches/geometry.rs).
+/// Cost: each obstacle is posed once; one scan computes the signed distances (closed
+/// forms for disks and boxes; parry for polygons, skipped when their bounding disk is
+/// beyond the sensing range or the nearest obstacle found so far, so listing polygons
+/// last helps), then the two winners' full separations. No allocation. About 130 ns for
+/// 2 links x 4 disks/boxes (benches/geometry.rs).
 pub fn sense(
     segments: &[(Point, Point); 2],
     radius: f64,
@@ -160,16 +160,11 @@ pub fn sense(
         Prepared::new(&LinkCapsule::from_segment(&segments[1], radius)),
     ];
     let mut nearest = [Nearest::NONE; 2];
-    for disks in [true, false] {
-        for (i, obstacle) in obstacles.iter().enumerate() {
-            if is_disk(obstacle) != disks {
-                continue;
-            }
-            let position = obstacle.position_at(t);
-            for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
-                let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
-                near.offer_quick(i, position, q, sensing_range);
-            }
+    for (i, obstacle) in obstacles.iter().enumerate() {
+        let position = obstacle.position_at(t);
+        for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
+            let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
+            near.offer_quick(i, position, q, sensing_range);
         }
     }
     Proximity {
@@ -189,15 +184,10 @@ pub fn nearest_to_capsule(
 ) -> Option<LinkProximity> {
     let prep = Prepared::new(capsule);
     let mut near = Nearest::NONE;
-    for disks in [true, false] {
-        for (i, obstacle) in obstacles.iter().enumerate() {
-            if is_disk(obstacle) != disks {
-                continue;
-            }
-            let position = obstacle.position_at(t);
-            let q = quick(&prep, obstacle, position, near.cutoff(sensing_range));
-            near.offer_quick(i, position, q, sensing_range);
-        }
+    for (i, obstacle) in obstacles.iter().enumerate() {
+        let position = obstacle.position_at(t);
+        let q = quick(&prep, obstacle, position, near.cutoff(sensing_range));
+        near.offer_quick(i, position, q, sensing_range);
     }
     near.result(&prep, obstacles)
 }
