@@ -108,8 +108,11 @@ impl LinkCapsule {
 /// * Axis inside the obstacle: `normal` is the direction of the minimum translation
 ///   (moving the link by `-penetration * normal` makes it touch),
 ///   `point_on_obstacle` is the obstacle's extreme boundary point against `normal`,
-///   `point_on_link` an extreme point of the axis along `normal` (the middle of the
-///   contact when several tie), and `(point_on_link + radius normal - point_on_obstacle) . normal = penetration`.
+///   `point_on_link` a point of the axis (boxes and polygons: an extreme point along
+///   `normal`, for boxes the middle of the contact when several tie; disks: the axis
+///   point nearest the centre, and when the centre is on the axis the normal is the
+///   axis' left normal), and
+///   `(point_on_link + radius normal - point_on_obstacle) . normal = penetration`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Separation {
     /// Gap (m) between the capsule's surface and the obstacle, >= 0; 0 when touching or
