@@ -506,7 +506,7 @@ def simulate(scenario: Scenario) -> SimResult: ...
 def simulate_batch(
     scenarios: Iterable[Scenario],
     threads: int | None = None,
-    progress: bool | Callable[[int, int], Any] | None = None,
+    progress: bool | Callable[[int, int], Any] | None = True,
 ) -> list[SimResult]: ...
 
 def random_scene(

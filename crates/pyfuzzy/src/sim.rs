@@ -570,11 +570,12 @@ pub fn simulate(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<PySimRe
 
 /// simulate_batch(scenarios, threads=None, progress=True) -> list of SimResult, in input
 /// order. The runs execute on `threads` Rust threads (default: the number of CPUs) with
-/// the GIL released. `progress`: True draws a progress bar on stderr, False nothing, a
+/// the GIL released. `progress`: True (the default; None means the same) draws a
+/// progress bar on stderr, False nothing, a
 /// callable is called as progress(done, total) from the calling thread. Ctrl-C stops
 /// after the runs in progress. The first failing scenario raises its ScenarioError.
 #[pyfunction]
-#[pyo3(signature = (scenarios, threads = None, progress = None))]
+#[pyo3(signature = (scenarios, threads = None, progress = None), text_signature = "(scenarios, threads=None, progress=True)")]
 pub fn simulate_batch(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
