@@ -25,7 +25,10 @@ impl ArmState {
 
     /// At rest at `q`.
     pub fn at_rest(q: Vec2) -> Self {
-        Self { q, qdot: Vec2::zeros() }
+        Self {
+            q,
+            qdot: Vec2::zeros(),
+        }
     }
 
     /// True when every component is finite.
