@@ -18,7 +18,7 @@ def test_random_scene_is_seeded():
     assert [repr(o) for o in a.obstacles] == [repr(o) for o in b.obstacles]
     assert not np.array_equal(a.start, c.start)
     assert 1 <= len(a.obstacles) <= 4
-    assert a.data is None
+    assert a.data == a.to_dict() and a.data["name"] == "random_7"
     r1, r2 = pf.simulate(a), pf.simulate(b)
     np.testing.assert_array_equal(r1.q, r2.q)
 
@@ -34,8 +34,17 @@ def test_random_scene_settings():
         pf.random_scene(1, box_probability=2.0)
     with pytest.raises(pf.ScenarioError, match="kind"):
         pf.random_scene(1, controller="magic")
-    with pytest.raises(ValueError, match="no source dict"):
-        pf.with_changes(s, sim={"duration": 2.0})
+    longer = pf.with_changes(s, sim={"duration": 2.0})
+    assert longer.sim["duration"] == 2.0 and longer.controller_kind == "pd_gravity"
+
+
+def test_scenarios_round_trip_through_toml(tmp_path):
+    for s in (pf.random_scene(5, moving_probability=0.5), pf.paper_scenario("2")):
+        back = pf.Scenario.from_toml(s.to_toml())
+        assert back.name == s.name
+        np.testing.assert_array_equal(pf.simulate(back).q, pf.simulate(s).q)
+        p = pf.save_scenario(s, tmp_path / f"{s.name}.toml")
+        assert pf.load_scenario(p).to_dict() == s.to_dict()
 
 
 def test_sweep_summary_and_csv(tmp_path, capsys):

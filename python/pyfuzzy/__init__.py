@@ -76,6 +76,7 @@ from .scenario import (
     load_scenario,
     paper_scenario,
     paper_scenario_path,
+    save_scenario,
     scenario_from_dict,
     shipped_scenarios,
     with_changes,

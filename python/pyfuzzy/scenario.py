@@ -25,6 +25,7 @@ __all__ = [
     "paper_scenario_path",
     "shipped_scenarios",
     "with_changes",
+    "save_scenario",
     "PAPER_CASES",
 ]
 
@@ -128,3 +129,11 @@ def with_changes(scenario: Scenario, replace: bool = False, **sections: Any) -> 
     else:
         data = _merge(data, sections)
     return _native.Scenario.from_dict(data, source=scenario.source)
+
+
+def save_scenario(scenario: Scenario, path: str | os.PathLike[str]) -> Path:
+    """Writes ``scenario`` as a TOML file (arm_dyn's writer; comments are not kept) that
+    :func:`load_scenario` reads back to the same scenario. Returns the path."""
+    p = Path(path)
+    p.write_text(scenario.to_toml(), encoding="utf-8")
+    return p

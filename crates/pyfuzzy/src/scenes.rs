@@ -162,7 +162,7 @@ pub fn random_scene(
     scene
         .validate()
         .map_err(|e| scenario_err(py, &e, Some(&source)))?;
-    Ok(PyScenario::generated(scene, source))
+    PyScenario::generated(py, scene, source)
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -130,14 +130,39 @@ pub struct PyScenario {
 }
 
 impl PyScenario {
-    /// A scenario built in Rust (e.g. by the scene generator): no source dict.
-    pub fn generated(inner: Scenario, source: String) -> Self {
-        Self {
+    /// A scenario built in Rust (e.g. by the scene generator); its dict comes from
+    /// arm_dyn's `Scenario::to_value`.
+    pub fn generated(py: Python<'_>, inner: Scenario, source: String) -> PyResult<Self> {
+        let data = from_toml(py, &inner.to_value())?.unbind();
+        Ok(Self {
             inner,
-            data: None,
+            data: Some(data),
             source: Some(source),
-        }
+        })
     }
+}
+
+/// `toml::Value` -> the Python value `tomllib` would give (datetimes as strings).
+fn from_toml<'py>(py: Python<'py>, v: &toml::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        toml::Value::String(s) => PyString::new(py, s).into_any(),
+        toml::Value::Integer(i) => i.into_pyobject(py)?.into_any(),
+        toml::Value::Float(f) => PyFloat::new(py, *f).into_any(),
+        toml::Value::Boolean(b) => PyBool::new(py, *b).to_owned().into_any(),
+        toml::Value::Datetime(d) => PyString::new(py, &d.to_string()).into_any(),
+        toml::Value::Array(a) => {
+            let items: PyResult<Vec<Bound<'py, PyAny>>> =
+                a.iter().map(|x| from_toml(py, x)).collect();
+            PyList::new(py, items?)?.into_any()
+        }
+        toml::Value::Table(t) => {
+            let d = PyDict::new(py);
+            for (k, x) in t {
+                d.set_item(k, from_toml(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
 }
 
 #[pymethods]
@@ -183,6 +208,17 @@ impl PyScenario {
         })
     }
 
+    /// The scenario as TOML text (arm_dyn's writer: unset keys left out, comments not
+    /// kept); `Scenario.from_toml(s.to_toml())` gives the same scenario back.
+    fn to_toml(&self) -> String {
+        self.inner.to_toml_string()
+    }
+
+    /// The scenario as a dict with the layout of a scenario file (from arm_dyn's writer).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        from_toml(py, &self.inner.to_value())
+    }
+
     /// The scenario's name ("" when unset).
     #[getter]
     fn name(&self) -> &str {
@@ -201,7 +237,8 @@ impl PyScenario {
         self.source.as_deref()
     }
 
-    /// A deep copy of the dict the scenario was built from (None for generated scenes).
+    /// A deep copy of the dict the scenario was built from (for generated scenes, the
+    /// dict of `to_dict()`).
     #[getter]
     fn data<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
         match &self.data {
