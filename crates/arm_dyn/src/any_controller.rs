@@ -27,6 +27,18 @@ pub enum AnyController {
     Harmonic(HarmonicController),
 }
 
+impl AnyController {
+    /// The arm model the controller was built for (its G(q) and geometry).
+    pub fn arm(&self) -> &crate::arm::TwoLinkArm {
+        match self {
+            AnyController::Fuzzy(c) => c.arm(),
+            AnyController::PdGravity(c) => c.arm(),
+            AnyController::Khatib(c) => c.arm(),
+            AnyController::Harmonic(c) => c.arm(),
+        }
+    }
+}
+
 impl Controller for AnyController {
     #[inline]
     fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {

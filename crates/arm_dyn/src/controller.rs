@@ -67,3 +67,31 @@ pub trait Controller {
     /// A short name for logs and tables, e.g. `"fuzzy"`.
     fn name(&self) -> &'static str;
 }
+
+/// One control tick outside the simulator, for a user's own loop (an external plant, a
+/// real robot): poses the link segments of `arm` at `state.q`, senses each link's nearest
+/// obstacle among `obstacles` at time `t` within `sensing_range` m (`f64::INFINITY` =
+/// unlimited; overlapping obstacles always count), and asks `controller` for torques.
+///
+/// This is exactly what [`crate::simulator::Simulator`] does each tick before torque
+/// shaping. Cost: one `link_segments`, one [`crate::proximity::sense`] (linear in the
+/// number of obstacles), one `torque`; no allocation.
+pub fn control_tick<C: Controller + ?Sized>(
+    controller: &C,
+    arm: &crate::arm::TwoLinkArm,
+    state: ArmState,
+    goal: Vec2,
+    obstacles: &[crate::obstacle::Obstacle],
+    t: f64,
+    sensing_range: f64,
+) -> ControlOutput {
+    let segments = arm.link_segments(state.q);
+    let sensed = crate::proximity::sense(&segments, arm.radius(), obstacles, t, sensing_range);
+    controller.torque(&ControlInput {
+        t,
+        state,
+        goal,
+        segments,
+        proximity: &sensed,
+    })
+}

@@ -9,13 +9,12 @@
 
 use arm_dyn::any_controller::AnyController;
 use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{ControlInput, ControlOutput, Controller};
+use arm_dyn::controller::{control_tick, ControlOutput, Controller};
 use arm_dyn::cspace::Domain;
 use arm_dyn::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::khatib::{Khatib, KhatibGains};
 use arm_dyn::pd_gravity::{PdGains, PdGravity};
-use arm_dyn::proximity;
 use arm_dyn::{ArmState, Vec2};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -59,15 +58,6 @@ fn scalar_or(name: &str, obj: Option<f64>, default: f64) -> PyResult<f64> {
     match obj {
         None => Ok(default),
         Some(v) => finite(name, v),
-    }
-}
-
-fn controller_arm(c: &AnyController) -> &TwoLinkArm {
-    match c {
-        AnyController::Fuzzy(c) => c.arm(),
-        AnyController::PdGravity(c) => c.arm(),
-        AnyController::Khatib(c) => c.arm(),
-        AnyController::Harmonic(c) => c.arm(),
     }
 }
 
@@ -128,16 +118,15 @@ impl PyController {
             None => Vec::new(),
             Some(o) => obstacle_list(o)?,
         };
-        let arm = controller_arm(&self.inner);
-        let segments = arm.link_segments(state.q);
-        let sensed = proximity::sense(&segments, arm.radius(), &obs, t, sensing_range);
-        let out = self.inner.torque(&ControlInput {
-            t,
+        let out = control_tick(
+            &self.inner,
+            self.inner.arm(),
             state,
             goal,
-            segments,
-            proximity: &sensed,
-        });
+            &obs,
+            t,
+            sensing_range,
+        );
         if !out.tau.iter().all(|v| v.is_finite()) {
             return Err(input_err(format!(
                 "the controller returned a non-finite torque ({}, {})",
@@ -202,7 +191,7 @@ impl PyController {
     #[getter]
     fn arm(&self) -> PyArm {
         PyArm {
-            inner: *controller_arm(&self.inner),
+            inner: *self.inner.arm(),
         }
     }
 
