@@ -143,13 +143,17 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
     let exclusion = DEFAULT_EXCLUSION_RADII * arm.radius();
     let [r1, r2] = config.q_range;
     let draw_q = |rng: &mut SplitMix64| {
-        loop {
-            let q = Vec2::new(rng.uniform(r1.0, r1.1), rng.uniform(r2.0, r2.1));
-            // Never start or aim folded onto link 1.
+        let mut q = Vec2::new(rng.uniform(r1.0, r1.1), rng.uniform(r2.0, r2.1));
+        // Never start or aim folded onto link 1; after `max_attempts` draws (a `q_range`
+        // with only folded configurations) the last draw stands, and the scenario fails
+        // validation (self-collision at the start) instead of looping forever.
+        for _ in 0..config.max_attempts {
             if self_separation(&arm.link_segments(q), arm.radius(), exclusion) > 0.0 {
-                return q;
+                break;
             }
+            q = Vec2::new(rng.uniform(r1.0, r1.1), rng.uniform(r2.0, r2.1));
         }
+        q
     };
     let start = draw_q(&mut rng);
     let mut goal = draw_q(&mut rng);

@@ -88,6 +88,11 @@ pub const MAX_SWEEP_CHECKS: usize = 1024;
 /// the preallocated trajectory within reason.
 pub const MAX_TICKS: f64 = 1.0e8;
 
+/// Most plant steps of one run (`duration * control_rate * substeps`), 10^9: with
+/// [`MAX_TICKS`] this bounds the work of any accepted configuration (a `substeps` of
+/// `u32::MAX` would otherwise make a run of 4e12 steps per simulated second).
+pub const MAX_PLANT_STEPS: f64 = 1.0e9;
+
 /// Simulation settings. `Default` gives the documented defaults (module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimConfig {
@@ -176,6 +181,13 @@ impl SimConfig {
             return Err(ArmError::NotPositive {
                 name: "substeps",
                 value: 0.0,
+            });
+        }
+        if ticks * f64::from(self.substeps) > MAX_PLANT_STEPS {
+            return Err(ArmError::OutOfRange {
+                name: "substeps",
+                value: f64::from(self.substeps),
+                expected: "<= 1e9 plant steps per run (duration * control_rate * substeps)",
             });
         }
         positive("goal_tolerance", self.goal_tolerance)?;
