@@ -17,6 +17,7 @@
 //!
 //! Case count: `PROPTEST_CASES` (default modest, for CI).
 
+use arm_dyn::any_controller::AnyController;
 use arm_dyn::arm::TwoLinkArm;
 use arm_dyn::fuzzy_reactive::FuzzyReactive;
 use arm_dyn::kinematics::Link;
@@ -101,7 +102,7 @@ fn throw() -> impl Strategy<Value = Throw> {
         )
 }
 
-fn build(th: &Throw) -> Option<(Simulator<Controllers>, Obstacle)> {
+fn build(th: &Throw) -> Option<(Simulator<AnyController>, Obstacle)> {
     let arm = TwoLinkArm::paper();
     let q0 = Vec2::from(th.q0);
     let segs = arm.link_segments(q0);
@@ -131,9 +132,9 @@ fn build(th: &Throw) -> Option<(Simulator<Controllers>, Obstacle)> {
         }
     }
     let controller = if th.fuzzy {
-        Controllers::Fuzzy(FuzzyReactive::paper())
+        AnyController::Fuzzy(FuzzyReactive::paper())
     } else {
-        Controllers::Pd(PdGravity::paper())
+        AnyController::PdGravity(PdGravity::paper())
     };
     let cfg = SimConfig {
         duration: 1.5,
@@ -155,32 +156,6 @@ fn build(th: &Throw) -> Option<(Simulator<Controllers>, Obstacle)> {
     .with_config(cfg)
     .ok()?;
     Some((sim, obstacle))
-}
-
-/// The fuzzy law or PD plus gravity (which ignores obstacles and gets hit more often).
-#[derive(Clone, Debug)]
-enum Controllers {
-    Fuzzy(FuzzyReactive),
-    Pd(PdGravity),
-}
-
-impl arm_dyn::controller::Controller for Controllers {
-    fn torque(
-        &self,
-        input: &arm_dyn::controller::ControlInput<'_>,
-    ) -> arm_dyn::controller::ControlOutput {
-        match self {
-            Controllers::Fuzzy(c) => c.torque(input),
-            Controllers::Pd(c) => c.torque(input),
-        }
-    }
-
-    fn name(&self) -> &'static str {
-        match self {
-            Controllers::Fuzzy(c) => c.name(),
-            Controllers::Pd(c) => c.name(),
-        }
-    }
 }
 
 /// Signed distances of both capsules to the obstacle at `q`, `t`.

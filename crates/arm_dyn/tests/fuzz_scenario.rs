@@ -184,7 +184,7 @@ const FLOATS: &[f64] = &[
     1e300,
     -1e300,
     1e-12,
-    3.14159,
+    std::f64::consts::PI,
 ];
 
 const INTS: &[i64] = &[
@@ -267,11 +267,11 @@ enum Mutation {
 fn mutation() -> impl Strategy<Value = Mutation> {
     let at = any::<usize>();
     prop_oneof![
-        4 => (at.clone(), leaf()).prop_map(|(at, with)| Mutation::Replace { at, with }),
-        2 => at.clone().prop_map(|at| Mutation::Delete { at }),
-        2 => (at.clone(), proptest::sample::select(KEYS), leaf())
+        4 => (at, leaf()).prop_map(|(at, with)| Mutation::Replace { at, with }),
+        2 => at.prop_map(|at| Mutation::Delete { at }),
+        2 => (at, proptest::sample::select(KEYS), leaf())
             .prop_map(|(at, key, with)| Mutation::Insert { at, key, with }),
-        3 => (at.clone(), float()).prop_map(|(at, by)| Mutation::Scale { at, by }),
+        3 => (at, float()).prop_map(|(at, by)| Mutation::Scale { at, by }),
         1 => at.prop_map(|at| Mutation::Duplicate { at }),
     ]
 }

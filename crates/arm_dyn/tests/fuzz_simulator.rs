@@ -1,0 +1,313 @@
+//! The whole simulator tick, not only the controller, allocates nothing, and random
+//! simulations never panic or put a NaN where a number is promised.
+//!
+//! * **Zero allocations per tick** (extends `firmware_loop.rs`, which counts the
+//!   controller's tick in a hand-written loop): `Simulator::run` with recording off,
+//!   torque shaping (rate limit and low-pass) and the `q2` joint limit on (both stop
+//!   models), two substeps, a finite sensing range, for every controller. The count of a
+//!   run of `2n` ticks must equal that of a run of `n` ticks: whatever the run allocates
+//!   is set-up, none of it scales with the ticks. (A new contact episode is the one
+//!   documented exception, so the scenes here are contact-free; the test checks it.)
+//! * **Random simulations** (proptest, `PROPTEST_CASES`, default modest): random scenes
+//!   (`scene_gen`, moving obstacles up to 3 m/s) under random settings, controllers and
+//!   limits, start velocities up to 50 rad/s: no panic, the run stops by its duration,
+//!   a finite state and finite metrics unless it reports `Diverged`.
+//!
+//! The counter is per thread, like `firmware_loop.rs`'s.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use arm_dyn::arm::TwoLinkArm;
+use arm_dyn::controller::Controller;
+use arm_dyn::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::integrator::Scheme;
+use arm_dyn::joint_limit::{JointLimit, StopModel};
+use arm_dyn::khatib::Khatib;
+use arm_dyn::motion::Motion;
+use arm_dyn::obstacle::Obstacle;
+use arm_dyn::outcome::StopReason;
+use arm_dyn::pd_gravity::PdGravity;
+use arm_dyn::scenario::{
+    ControllerSpec, LimitsSpec, PerJoint, Q2LimitSpec, Scenario, SimSpec, StopKind,
+};
+use arm_dyn::scene_gen::{random_scene, SceneGenConfig};
+use arm_dyn::simulator::{Limits, SimConfig, Simulator};
+use arm_dyn::torque_shaping::TorqueShaping;
+use arm_dyn::{ArmState, Point, Vec2};
+use proptest::prelude::*;
+use proptest::test_runner::Config;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+struct Counting;
+
+// SAFETY: every method forwards to `System` with the caller's arguments unchanged; the
+// counter is a const-initialised thread-local `Cell` (no lazy registration, no
+// destructor), which neither allocates nor unwinds.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: forwarded contract.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: forwarded contract.
+        unsafe { System.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: forwarded contract.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: forwarded contract.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
+
+/// Case 2 (SPEC.md section 5): the fuzzy arm avoids all three obstacles.
+fn case2() -> Vec<Obstacle> {
+    vec![
+        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
+        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
+        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
+            .unwrap()
+            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
+            .unwrap(),
+    ]
+}
+
+/// Out of reach (the arm reaches 1.794 m) but sensed: for the baselines, which would hit
+/// Case 2's obstacles. One moves (on a circle), one is a polygon.
+fn far_scene() -> Vec<Obstacle> {
+    vec![
+        Obstacle::boxed(Point::new(2.4, 0.5), Vec2::new(0.25, 0.08), 0.3).unwrap(),
+        Obstacle::disk(Point::new(-2.3, 0.25), 0.15).unwrap(),
+        Obstacle::disk(Point::new(0.0, -2.6), 0.12)
+            .unwrap()
+            .with_motion(Motion::circular(Point::new(0.0, -2.6), 0.2, 1.0, 0.0).unwrap())
+            .unwrap(),
+        Obstacle::polygon(
+            Point::new(0.0, 2.5),
+            vec![
+                Point::new(-0.2, -0.1),
+                Point::new(0.2, -0.1),
+                Point::new(0.0, 0.2),
+            ],
+        )
+        .unwrap(),
+    ]
+}
+
+fn limits(model: StopModel) -> Limits {
+    Limits {
+        q2: Some(JointLimit::new(-2.6, 2.6, model).unwrap()),
+        torque: TorqueShaping {
+            rate_limit: Some([2000.0, 2000.0]),
+            filter_time_constant: Some(0.005),
+        },
+    }
+}
+
+/// Allocations of one run of `duration` s (recording off, stops off) and its stop reason.
+fn run_counted<C: Controller + Clone>(
+    controller: &C,
+    obstacles: &[Obstacle],
+    duration: f64,
+    model: StopModel,
+    scheme: Scheme,
+) -> (usize, StopReason, usize) {
+    let cfg = SimConfig {
+        duration,
+        substeps: 2,
+        integrator: scheme,
+        sensing_range: 1.0,
+        record: false,
+        stop_on_settle: false,
+        stop_on_stall: false,
+        ..SimConfig::default()
+    };
+    let sim = Simulator::new(
+        TwoLinkArm::paper(),
+        controller.clone(),
+        obstacles.to_vec(),
+        ArmState::at_rest(Vec2::new(1.0, 0.3)),
+        GOAL,
+    )
+    .unwrap()
+    .with_config(cfg)
+    .unwrap()
+    .with_limits(limits(model))
+    .unwrap();
+    let before = allocations();
+    let r = sim.run();
+    let n = allocations() - before;
+    assert!(r.trajectory.is_empty());
+    assert!(r.final_state.is_finite());
+    (n, r.metrics.stop_reason, r.metrics.collisions.len())
+}
+
+fn assert_ticks_allocate_nothing<C: Controller + Clone>(controller: &C, obstacles: &[Obstacle]) {
+    let before = allocations();
+    drop(std::hint::black_box(vec![0u8; 16]));
+    assert_eq!(allocations() - before, 1, "the counting allocator counts");
+    for (model, scheme) in [
+        (StopModel::default(), Scheme::Rk4),
+        (StopModel::Inelastic, Scheme::SemiImplicitEuler),
+    ] {
+        let (short, r1, c1) = run_counted(controller, obstacles, 3.0, model, scheme);
+        let (long, r2, c2) = run_counted(controller, obstacles, 6.0, model, scheme);
+        let name = controller.name();
+        assert!(
+            matches!(r1, StopReason::TimeLimit { .. })
+                && matches!(r2, StopReason::TimeLimit { .. }),
+            "{name}: {r1:?} {r2:?}"
+        );
+        assert_eq!((c1, c2), (0, 0), "{name}: contact-free scene");
+        assert_eq!(
+            short, long,
+            "{name} ({model:?}, {scheme:?}): {short} allocations in 3000 ticks, {long} in 6000"
+        );
+    }
+}
+
+#[test]
+fn simulator_tick_allocates_nothing_fuzzy() {
+    assert_ticks_allocate_nothing(&FuzzyReactive::paper(), &case2());
+}
+
+#[test]
+fn simulator_tick_allocates_nothing_pd_gravity() {
+    assert_ticks_allocate_nothing(&PdGravity::paper(), &far_scene());
+}
+
+#[test]
+fn simulator_tick_allocates_nothing_khatib() {
+    assert_ticks_allocate_nothing(&Khatib::paper(), &far_scene());
+}
+
+#[test]
+fn simulator_tick_allocates_nothing_harmonic() {
+    let statics: Vec<Obstacle> = far_scene().into_iter().take(2).collect();
+    let c = HarmonicController::new(
+        TwoLinkArm::paper(),
+        &statics,
+        GOAL,
+        HarmonicParams::default(),
+    )
+    .unwrap();
+    assert_ticks_allocate_nothing(&c, &far_scene());
+}
+
+fn config(default: u32) -> Config {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default);
+    Config {
+        cases,
+        max_shrink_iters: 256,
+        ..Config::default()
+    }
+}
+
+fn controller_spec(k: usize) -> ControllerSpec {
+    let controller = match k {
+        0 => toml::toml! { kind = "fuzzy" },
+        1 => toml::toml! { kind = "fuzzy"
+        kp = [1.0, 10.0] },
+        2 => toml::toml! { kind = "pd_gravity" },
+        _ => toml::toml! { kind = "khatib" },
+    };
+    let mut doc = toml::Table::new();
+    doc.insert("controller".into(), controller.into());
+    doc.insert("start".into(), toml::toml! { q = [0.0, 0.3] }.into());
+    doc.insert("goal".into(), toml::toml! { q = [0.0, 0.5] }.into());
+    Scenario::from_value(&toml::Value::Table(doc))
+        .unwrap()
+        .controller
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+
+    #[test]
+    fn random_simulations_are_total(
+        seed in any::<u64>(),
+        k in 0usize..4,
+        moving in 0.0..1.0f64,
+        max_speed in 0.0..3.0f64,
+        qdot in proptest::array::uniform2(prop_oneof![3 => -2.0..2.0f64, 1 => -50.0..50.0f64]),
+        rate in prop_oneof![Just(1000.0), 50.0..5000.0f64],
+        substeps in 1u32..4,
+        euler in any::<bool>(),
+        range in prop_oneof![Just(f64::INFINITY), 0.0..1.0f64],
+        q2_limit in any::<bool>(),
+        shaping in any::<bool>(),
+        stop_on_collision in any::<bool>(),
+    ) {
+        let gen = SceneGenConfig {
+            moving_probability: moving,
+            max_speed,
+            controller: controller_spec(k),
+            sim: SimSpec {
+                duration: Some(1.0),
+                control_rate: Some(rate),
+                substeps: Some(substeps),
+                integrator: Some(if euler { Scheme::SemiImplicitEuler } else { Scheme::Rk4 }),
+                sensing_range: Some(range),
+                stop_on_collision: Some(stop_on_collision),
+                ..SimSpec::default()
+            },
+            ..SceneGenConfig::default()
+        };
+        let mut s = random_scene(seed, &gen);
+        s.start.qdot = Some(qdot);
+        if q2_limit {
+            s.limits = LimitsSpec {
+                q2: Some(Q2LimitSpec { min: -2.6, max: 2.6, stop: Some(StopKind::Inelastic), stiffness: None, damping: None }),
+                torque_rate_limit: shaping.then_some(PerJoint([500.0, 500.0])),
+                torque_filter_time_constant: shaping.then_some(0.01),
+            };
+        }
+        let r = match s.run() {
+            Ok(r) => r,
+            Err(e) => {
+                prop_assert!(!e.to_string().is_empty());
+                return Ok(());
+            }
+        };
+        let m = &r.metrics;
+        prop_assert!(m.stop_reason.time() <= 1.0 + 1.0 / rate + 1e-9);
+        if !matches!(m.stop_reason, StopReason::Diverged { .. }) {
+            prop_assert!(r.final_state.is_finite());
+            let traj = &r.trajectory;
+            for k in 0..traj.len() {
+                let row = traj.q[k].iter().chain(&traj.qdot[k]).chain(&traj.tau[k]).chain(&traj.tip[k]);
+                prop_assert!(row.clone().all(|v| v.is_finite()), "row {k}");
+                prop_assert!(!traj.tip_clearance[k].is_nan() && !traj.tip_speed[k].is_nan());
+                prop_assert!(traj.link_clearance[k].iter().all(|v| !v.is_nan()));
+            }
+            for x in m.peak_torque.iter().chain(&m.rms_torque).chain([&m.joint_path_length, &m.tip_path_length]) {
+                prop_assert!(x.is_finite(), "{m:?}");
+            }
+        }
+    }
+}
