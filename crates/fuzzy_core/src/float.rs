@@ -75,6 +75,29 @@ pub(crate) fn reaching_inverse<T: Float>(width: T) -> T {
     inv
 }
 
+/// The largest power of two `s <= max_abs`, or 1 if `max_abs < 2`. Dividing the
+/// consequents by it is exact (barring subnormal results) and brings them into
+/// `(-2, 2)`, so weighted sums of up to millions of terms cannot overflow even
+/// when the consequents are near `MAX`.
+pub(crate) fn pow2_scale<T: Float>(max_abs: T) -> T {
+    let mut s = T::one();
+    while s + s <= max_abs {
+        s = s + s;
+    }
+    s
+}
+
+/// `y` clamped to `[lo, hi]` (selects; `y` is never NaN here).
+#[inline(always)]
+pub(crate) fn clamp<T: Float>(y: T, lo: T, hi: T) -> T {
+    let y = if y < lo { lo } else { y };
+    if y > hi {
+        hi
+    } else {
+        y
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,5 +113,15 @@ mod tests {
             assert!(w * reaching_inverse(w) >= 1.0, "{w}");
         }
         assert_eq!(reaching_inverse(1e-320), f64::INFINITY);
+    }
+
+    #[test]
+    fn pow2_scale_brackets_the_magnitude() {
+        assert_eq!(pow2_scale(0.5), 1.0);
+        assert_eq!(pow2_scale(1.99), 1.0);
+        assert_eq!(pow2_scale(2.0), 2.0);
+        assert_eq!(pow2_scale(1000.0), 512.0);
+        assert_eq!(pow2_scale(f64::MAX), 2f64.powi(1023));
+        assert_eq!(pow2_scale(f32::MAX), 2f32.powi(127));
     }
 }

@@ -16,6 +16,10 @@
 //! [`Membership::eval`] exactly at peaks, plateaus, feet, vertical edges and outside
 //! the support, and to a few ulp on the edges.
 //!
+//! The sums run over the table divided by a power of two (exact) that brings the
+//! consequents into `(-2, 2)`, and the result is clamped into the consequents'
+//! range, so consequents up to `MAX` neither overflow nor leave the range.
+//!
 //! # No rule fired, NaN, saturation
 //!
 //! If the weight sum `S_A S_B` is not a positive normal number (no rule fires: a
@@ -34,7 +38,7 @@
 
 use crate::error::FuzzyError;
 use crate::evaluation::GridEvaluation;
-use crate::float::{check_finite, fired, lerp};
+use crate::float::{check_finite, clamp, fired, lerp, pow2_scale};
 use crate::kernel::{compile, prepare, Kernel};
 use crate::membership::Membership;
 use crate::partition::Partition;
@@ -53,6 +57,12 @@ pub struct SugenoGrid<T, const A: usize, const B: usize> {
     /// No Gaussian among the sets: the membership loops take the linear kernel.
     linear: bool,
     table: [[T; B]; A],
+    /// `table / scale`, what the evaluation sums (see [`pow2_scale`]).
+    scaled: [[T; B]; A],
+    scale: T,
+    /// Smallest and largest consequent: the output is clamped into them.
+    lo: T,
+    hi: T,
     fallback: T,
     fast: Option<(Partition<T, A>, Partition<T, B>)>,
 }
@@ -82,6 +92,14 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
         for &c in table.iter().flatten() {
             check_finite("table", c)?;
         }
+        let (lo, hi) = table
+            .iter()
+            .flatten()
+            .fold((T::infinity(), T::neg_infinity()), |(l, h), &c| {
+                (l.min(c), h.max(c))
+            });
+        let scale = pow2_scale(hi.max(-lo));
+        let scaled = table.map(|r| r.map(|c| c / scale));
         let fast = match (Partition::detect(&sets_a), Partition::detect(&sets_b)) {
             (Some(pa), Some(pb)) => Some((pa, pb)),
             _ => None,
@@ -96,6 +114,10 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
             sets_a,
             sets_b,
             table,
+            scaled,
+            scale,
+            lo,
+            hi,
             fallback: T::zero(),
             fast,
         })
@@ -158,9 +180,10 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
                 let (i0, j0) = (la.index, lb.index);
                 let i1 = if i0 + 1 < A { i0 + 1 } else { i0 };
                 let j1 = if j0 + 1 < B { j0 + 1 } else { j0 };
-                let r0 = lerp(self.table[i0][j0], self.table[i0][j1], lb.frac);
-                let r1 = lerp(self.table[i1][j0], self.table[i1][j1], lb.frac);
-                Some(lerp(r0, r1, la.frac))
+                let t = &self.scaled;
+                let r0 = lerp(t[i0][j0], t[i0][j1], lb.frac);
+                let r1 = lerp(t[i1][j0], t[i1][j1], lb.frac);
+                Some(self.unscale(lerp(r0, r1, la.frac)))
             }
             None => self.full_checked(a, b),
         }
@@ -236,17 +259,24 @@ impl<T: Float, const A: usize, const B: usize> SugenoGrid<T, A, B> {
         let sb = mb.iter().fold(zero, |s, &m| s + m);
         let mut sa = zero;
         let mut num = zero;
-        for (&m, row) in ma.iter().zip(&self.table) {
+        for (&m, row) in ma.iter().zip(&self.scaled) {
             let r = mb.iter().zip(row).fold(zero, |s, (&w, &c)| s + w * c);
             num = num + m * r;
             sa = sa + m;
         }
         let den = sa * sb;
         if fired(den) {
-            Ok((num / den, den))
+            Ok((self.unscale(num / den), den))
         } else {
             Err(den)
         }
+    }
+
+    /// Back from the scaled table; clamped into the consequents' range, which a
+    /// weighted average cannot leave but rounding near `MAX` could.
+    #[inline(always)]
+    fn unscale(&self, y: T) -> T {
+        clamp(y * self.scale, self.lo, self.hi)
     }
 }
 

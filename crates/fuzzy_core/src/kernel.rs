@@ -25,7 +25,8 @@
 //! (signed zero included), outside the support and for NaN/inf; on the edges within
 //! a few ulp (multiplication by a rounded reciprocal instead of a division). An
 //! edge narrower than `1 / MAX` (about `5.6e-309` in `f64`) has an infinite
-//! reciprocal and is treated as vertical.
+//! reciprocal and is treated as vertical at the plateau (its ramp, one subnormal
+//! step wide, is dropped). Gaussians divide by `sigma` (any positive `sigma`).
 
 use crate::float::reaching_inverse;
 use crate::membership::Membership;
@@ -45,7 +46,7 @@ pub(crate) struct Kernel<T> {
     at_zero: [T; 2],
     /// A vertical side or a singleton: test the plateau explicitly.
     special: bool,
-    /// Gaussian: `lo` = mean, `s_lo` = 1 / sigma.
+    /// Gaussian: `lo` = mean, `s_lo` = sigma.
     gaussian: bool,
 }
 
@@ -85,9 +86,10 @@ impl<T: Float> Kernel<T> {
             Membership::RightShoulder { a, b } => (a, b, inf, inf),
             Membership::Singleton { x } => (x, x, x, x),
             Membership::Gaussian { mean, sigma } => {
+                // sigma itself, not 1 / sigma: that is inf for a subnormal sigma.
                 return Kernel {
                     lo: mean,
-                    s_lo: one / sigma,
+                    s_lo: sigma,
                     hi: zero,
                     s_hi: zero,
                     top_lo: zero,
@@ -98,20 +100,25 @@ impl<T: Float> Kernel<T> {
                 };
             }
         };
+        let singleton = matches!(m, Membership::Singleton { .. });
+        // A vertical rising edge at 0 excludes -0.0, a vertical falling one +0.0
+        // (decided on the parameters as given).
+        let excl_neg = !singleton && lo == top_lo && top_lo == zero;
+        let excl_pos = !singleton && hi == top_hi && top_hi == zero;
+        // An edge too narrow for a finite reciprocal (< 1 / MAX) becomes vertical at
+        // the plateau: with its foot kept, `(foot - foot) * inf` would be NaN there.
         let (lo, s_lo) = if lo == -inf {
             (-inf, one)
         } else {
-            (lo, slope(top_lo - lo))
+            let s = slope(top_lo - lo);
+            (if s == inf { top_lo } else { lo }, s)
         };
         let (hi, s_hi) = if hi == inf {
             (inf, one)
         } else {
-            (hi, slope(hi - top_hi))
+            let s = slope(hi - top_hi);
+            (if s == inf { top_hi } else { hi }, s)
         };
-        let singleton = matches!(m, Membership::Singleton { .. });
-        // A vertical rising edge at 0 excludes -0.0, a vertical falling one +0.0.
-        let excl_neg = !singleton && lo == top_lo && top_lo == zero;
-        let excl_pos = !singleton && hi == top_hi && top_hi == zero;
         let keep = |excluded: bool| if excluded { zero } else { one };
         Kernel {
             lo,
@@ -172,13 +179,13 @@ impl<T: Float> Kernel<T> {
     }
 }
 
-/// `exp(-((x - mean) * inv_sigma)^2 / 2)`, 0 for NaN.
+/// `exp(-((x - mean) / sigma)^2 / 2)`, 0 for NaN.
 #[inline]
-fn gaussian<T: Float>(x: T, mean: T, inv_sigma: T) -> T {
+fn gaussian<T: Float>(x: T, mean: T, sigma: T) -> T {
     if x.is_nan() {
         return T::zero();
     }
-    let z = (x - mean) * inv_sigma;
+    let z = (x - mean) / sigma;
     let half = T::one() / (T::one() + T::one());
     (-(z * z) * half).exp()
 }
@@ -264,6 +271,47 @@ mod tests {
                 assert!((0.0..=1.0).contains(&got));
             }
         }
+    }
+
+    #[test]
+    fn subnormal_widths_and_sigmas_never_give_nan() {
+        let tiny = 5e-324;
+        for m in [
+            Membership::triangle(-tiny, 0.0, 1.0).unwrap(),
+            Membership::triangle(-1.0, 0.0, tiny).unwrap(),
+            Membership::triangle(1.0, 1.0 + 2.3e-16, 2.0).unwrap(),
+            Membership::trapezoid(-1e-310, 0.0, 1.0, 1.0 + 1e-300).unwrap(),
+            Membership::gaussian(0.0, tiny).unwrap(),
+            Membership::gaussian(1.0, 1e-310).unwrap(),
+        ] {
+            let k = Kernel::new(&m);
+            for x in [
+                -1.0,
+                -tiny,
+                -0.0,
+                0.0,
+                tiny,
+                1e-310,
+                1.0,
+                1.0 + 2.3e-16,
+                2.0,
+                f64::MAX,
+            ] {
+                let (want, got) = (m.eval(x), eval(&k, x));
+                assert!((0.0..=1.0).contains(&got), "{m:?} at {x}: {got}");
+                // Equal except inside a ramp narrower than 1 / MAX.
+                let narrow = want > 0.0 && want < 1.0 && x.abs() < 1e-300;
+                if !narrow {
+                    assert!(
+                        (want - got).abs() <= 4.0 * f64::EPSILON,
+                        "{m:?} at {x}: {want} vs {got}"
+                    );
+                }
+            }
+        }
+        let g = Kernel::new(&Membership::gaussian(0.0, tiny).unwrap());
+        assert_eq!(eval(&g, 0.0), 1.0);
+        assert_eq!(eval(&g, 1e-300), 0.0);
     }
 
     #[test]

@@ -40,6 +40,27 @@ impl<T: Float, const N: usize> Consequent<T, N> {
         }
     }
 
+    /// Largest magnitude among the coefficients.
+    pub(crate) fn max_abs(&self) -> T {
+        match *self {
+            Consequent::Constant(c) => c.abs(),
+            Consequent::Affine { bias, ref coeffs } => {
+                coeffs.iter().fold(bias.abs(), |m, c| m.max(c.abs()))
+            }
+        }
+    }
+
+    /// Every coefficient divided by `s`.
+    pub(crate) fn scaled(&self, s: T) -> Self {
+        match *self {
+            Consequent::Constant(c) => Consequent::Constant(c / s),
+            Consequent::Affine { bias, coeffs } => Consequent::Affine {
+                bias: bias / s,
+                coeffs: coeffs.map(|c| c / s),
+            },
+        }
+    }
+
     /// # Errors
     /// `NonFinite { param: "consequent" }` for a NaN or infinite coefficient.
     pub fn validate(&self) -> Result<(), FuzzyError> {

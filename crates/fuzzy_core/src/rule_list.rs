@@ -12,6 +12,10 @@
 //! Cost: `N*S` membership evaluations, `R*N` t-norm operations, `R` consequent
 //! evaluations (`N` multiply-adds each for first order), one division.
 //!
+//! The sums run over the consequents divided by a power of two (exact) that brings
+//! their coefficients into `(-2, 2)`; zero-order outputs are clamped into the
+//! constants' range. Constants up to `MAX` therefore neither overflow nor leave it.
+//!
 //! # No rule fired, NaN
 //!
 //! A NaN in any input, or a weight sum that is not a positive normal number, gives
@@ -22,7 +26,7 @@
 
 use crate::error::FuzzyError;
 use crate::evaluation::RuleEvaluation;
-use crate::float::{check_finite, fired};
+use crate::float::{check_finite, clamp, fired, pow2_scale};
 use crate::kernel::{prepare, Kernel};
 use crate::membership::Membership;
 use crate::rule::{Consequent, Rule};
@@ -36,6 +40,11 @@ pub struct RuleList<T, const N: usize, const S: usize, const R: usize> {
     kernels: [[Kernel<T>; S]; N],
     set_counts: [usize; N],
     rules: [Rule<T, N>; R],
+    /// The consequents divided by `scale` (a power of two), what `run` sums.
+    scaled: [Consequent<T, N>; R],
+    scale: T,
+    /// Range of the consequents if all are constant: the output is clamped into it.
+    bounds: Option<(T, T)>,
     rule_count: usize,
     tnorm: TNorm,
     fallback: T,
@@ -105,7 +114,27 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
                 *k = Kernel::new(m);
             }
         }
+        let active = &stored_rules[..rules.len()];
+        let max_abs = active
+            .iter()
+            .fold(T::zero(), |m, r| m.max(r.consequent.max_abs()));
+        let scale = pow2_scale(max_abs);
+        let mut scaled = [Consequent::Constant(T::zero()); R];
+        for (s, r) in scaled.iter_mut().zip(active) {
+            *s = r.consequent.scaled(scale);
+        }
+        let bounds = active
+            .iter()
+            .try_fold((T::infinity(), T::neg_infinity()), |(lo, hi), r| {
+                match r.consequent {
+                    Consequent::Constant(c) => Some((lo.min(c), hi.max(c))),
+                    Consequent::Affine { .. } => None,
+                }
+            });
         Ok(RuleList {
+            scaled,
+            scale,
+            bounds,
             kernels,
             sets: stored,
             set_counts,
@@ -199,7 +228,8 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
         }
         let mut num = zero;
         let mut den = zero;
-        for (r, rule) in self.rules[..self.rule_count].iter().enumerate() {
+        let active = self.rules[..self.rule_count].iter().zip(&self.scaled);
+        for (r, (rule, consequent)) in active.enumerate() {
             let w = rule
                 .antecedent
                 .iter()
@@ -210,7 +240,7 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
                 });
             on_weight(r, w);
             if w > zero {
-                let y = match rule.consequent {
+                let y = match *consequent {
                     Consequent::Constant(c) => c,
                     ref affine => affine.eval(x),
                 };
@@ -219,11 +249,11 @@ impl<T: Float, const N: usize, const S: usize, const R: usize> RuleList<T, N, S,
             }
         }
         if fired(den) {
-            let y = num / den;
-            if y.is_nan() {
-                Err(den)
-            } else {
-                Ok((y, den))
+            let y = num / den * self.scale;
+            match self.bounds {
+                _ if y.is_nan() => Err(den),
+                Some((lo, hi)) => Ok((clamp(y, lo, hi), den)),
+                None => Ok((y, den)),
             }
         } else {
             Err(den)

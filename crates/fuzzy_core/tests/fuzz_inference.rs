@@ -459,14 +459,11 @@ fn check_paper(fis: &PaperFis<f64>, inputs: &[(f64, f64)]) -> Result<(), TestCas
     Ok(())
 }
 
-/// Known bug (reported to fuzzy_core's owner): a `SugenoGrid` whose consequents are near
-/// `MAX` and whose sets overlap (weights summing to more than 1 per input) overflows in
-/// the weighted sum: the output is `inf`, or NaN when rows of opposite signs both
-/// overflow, although the documentation promises "never NaN" and a weighted average of
-/// finite consequents. The properties above fuzz consequents up to `1e300`; this is the
-/// minimal reproducer, to be un-ignored once the engine rejects or rescales such tables.
+/// Regression (was a bug): a `SugenoGrid` whose consequents are near `MAX` and whose
+/// sets overlap (weights summing to more than 1 per input) overflowed in the weighted
+/// sum: `inf`, or NaN when rows of opposite signs both overflowed. Fixed by summing a
+/// table scaled by a power of two and clamping into the consequents' range.
 #[test]
-#[ignore = "bug in fuzzy_core::SugenoGrid: overflow with consequents near f64::MAX"]
 fn huge_consequents_overflow() {
     let t = Membership::triangle(-1.0, 0.0, 1.0).unwrap();
     let g = SugenoGrid::new([t, t], [t, t], [[f64::MAX, f64::MAX], [f64::MIN, f64::MIN]]).unwrap();
@@ -477,13 +474,10 @@ fn huge_consequents_overflow() {
     assert!(y <= f64::MAX, "{y}: outside the consequents' range");
 }
 
-/// Known bug (reported to fuzzy_core's owner): `Membership::gaussian` accepts any
-/// positive `sigma`, but the engines' compiled kernel stores `1 / sigma`, which is `inf`
-/// for `sigma < 1 / MAX` (about 5.6e-309, subnormals). At `x == mean` the kernel then
-/// computes `0 * inf = NaN`: `eval_with_weights` reports NaN weights and the output is
-/// the fallback although the rule fires fully (`Membership::eval` gives 1 there).
+/// Regression (was a bug): the engines' compiled kernel stored `1 / sigma`, `inf` for a
+/// subnormal `sigma`, and computed `0 * inf = NaN` at `x == mean`. It now divides by
+/// `sigma`, as `Membership::eval` does.
 #[test]
-#[ignore = "bug in fuzzy_core kernel: Gaussian with subnormal sigma gives NaN weights"]
 fn tiny_sigma_gaussian_in_engine() {
     let g = Membership::gaussian(0.0_f64, 5e-324).unwrap();
     assert_eq!(g.eval(0.0), 1.0);

@@ -289,6 +289,36 @@ fn grid_rejects_bad_tables_and_sets() {
 }
 
 #[test]
+fn huge_consequents_neither_overflow_nor_leave_their_range() {
+    // Overlapping sets (weights sum to 2 per input) and consequents at +-MAX.
+    let t = tri::<f64>(-1.0, 0.0, 1.0);
+    let g = SugenoGrid::new([t, t], [t, t], [[f64::MAX, f64::MAX], [f64::MIN, f64::MIN]]).unwrap();
+    for x in [-0.7, 0.0, 0.2] {
+        let y = g.eval(x, 0.1);
+        assert!(y.is_finite(), "{y}");
+        assert!(y.abs() <= 1e-300 * f64::MAX, "{y}: the rows cancel");
+    }
+    let g = SugenoGrid::new([t], [t, t], [[f64::MAX, f64::MAX]]).unwrap();
+    assert_eq!(g.eval(0.0, 0.0), f64::MAX);
+    assert_eq!(g.eval_with_weights(0.3, -0.2).output, f64::MAX);
+    // On the fast path, interpolating between MAX and MAX must not round up to inf.
+    let g = SugenoGrid::new(sets_a(), sets_b(), [[f64::MAX; 5]; 4]).unwrap();
+    assert!(g.has_fast_path());
+    for k in 0..1000 {
+        let (a, b) = (-2.5 + 0.006 * k as f64, -1.2 + 0.0037 * k as f64);
+        assert_eq!(g.eval(a, b), f64::MAX, "({a}, {b})");
+        assert_eq!(g.eval_full(a, b), f64::MAX, "({a}, {b})");
+    }
+    let t32 = tri::<f32>(-1.0, 0.0, 1.0);
+    let g = SugenoGrid::new([t32, t32], [t32], [[f32::MAX], [f32::MAX]]).unwrap();
+    assert_eq!(g.eval(0.0, 0.0), f32::MAX);
+    // Scaling is by a power of two: exact, so peaks stay exact for ordinary tables.
+    let g = SugenoGrid::new(sets_a(), sets_b(), TABLE.map(|r| r.map(|c| c * 1e300))).unwrap();
+    assert_eq!(g.eval(0.7, 0.2), TABLE[2][2] * 1e300);
+    assert_eq!(g.eval_full(0.7, 0.2), TABLE[2][2] * 1e300);
+}
+
+#[test]
 fn eval_slice_matches_eval() {
     let g = grid::<f32>();
     let a = [-3.0, 0.0, 0.5, f32::NAN];

@@ -281,6 +281,42 @@ fn accessors_return_what_was_given() {
     assert_eq!(list64.sets(0).unwrap(), &xs);
 }
 
+#[test]
+fn huge_consequents_neither_overflow_nor_leave_their_range() {
+    // Overlapping sets: the raw weight sum is 2, the raw weighted sum 2 * MAX = inf.
+    let t = tri(-1.0, 0.0, 1.0);
+    let big = [
+        Rule::constant([Some(0)], f64::MAX),
+        Rule::constant([Some(1)], f64::MAX),
+    ];
+    let list = RuleList::<f64, 1, 2, 2>::new([&[t, t]], &big, TNorm::Product).unwrap();
+    assert_eq!(list.eval([0.0]), f64::MAX);
+    let mixed = [
+        Rule::constant([Some(0)], f64::MAX),
+        Rule::constant([Some(1)], f64::MAX),
+        Rule::constant([Some(0)], f64::MIN),
+        Rule::constant([Some(1)], f64::MIN),
+    ];
+    let list = RuleList::<f64, 1, 2, 4>::new([&[t, t]], &mixed, TNorm::Min).unwrap();
+    let y = list.eval([0.3]);
+    assert!(y.is_finite() && y.abs() <= 1e-300 * f64::MAX, "{y}");
+    // Affine consequents with huge coefficients stay a number.
+    let affine = [
+        Rule::affine([Some(0)], f64::MAX, [f64::MAX]),
+        Rule::affine([Some(1)], f64::MIN, [f64::MIN]),
+    ];
+    let list = RuleList::<f64, 1, 2, 2>::new([&[t, t]], &affine, TNorm::Product).unwrap();
+    assert!(!list.eval([0.0]).is_nan());
+    // f32 too.
+    let t32 = Membership::triangle(-1.0f32, 0.0, 1.0).unwrap();
+    let big32 = [
+        Rule::constant([Some(0)], f32::MAX),
+        Rule::constant([Some(1)], f32::MAX),
+    ];
+    let list = RuleList::<f32, 1, 2, 2>::new([&[t32, t32]], &big32, TNorm::Product).unwrap();
+    assert_eq!(list.eval([0.0]), f32::MAX);
+}
+
 proptest! {
     #[test]
     fn rule_list_agrees_with_the_grid_for_the_same_rules(e in paper_input(1.5), d in paper_input(0.15)) {
