@@ -47,3 +47,8 @@ pub mod scene_gen;
 
 pub use error::ArmError;
 pub use state::{ArmState, Mat2, Point, Vec2};
+
+/// The README's Rust examples, compiled and run as doctests so they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;
