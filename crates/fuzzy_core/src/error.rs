@@ -12,7 +12,6 @@ use core::fmt;
 /// `param` names the offending parameter exactly as the constructor's documentation
 /// spells it (`"a"`, `"b"`, `"sigma"`, `"E"`, `"Dm"`, `"table"`, ...).
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[non_exhaustive]
 pub enum FuzzyError {
     /// A parameter is NaN or infinite (or a width computed from two parameters
     /// overflows, then `param` names the width, e.g. `"c - a"`).

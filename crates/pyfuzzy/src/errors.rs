@@ -188,9 +188,6 @@ pub fn fuzzy_err(e: fuzzy_core::FuzzyError) -> PyErr {
         F::Capacity { param, len, .. } => ("Capacity", Some(param), Some(len as f64)),
         F::SetIndex { index, .. } => ("SetIndex", Some("rules"), Some(index as f64)),
         F::LengthMismatch { param, len, .. } => ("LengthMismatch", Some(param), Some(len as f64)),
-        // `FuzzyError` is `#[non_exhaustive]`: a variant added later still maps to
-        // `FuzzyError` with its Display message.
-        _ => ("Other", None, None),
     };
     Python::attach(|py| raise(py, Class::Fuzzy, msg, kind, param, value))
 }
