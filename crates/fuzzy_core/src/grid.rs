@@ -14,7 +14,8 @@
 //! division). The output has the unit of the consequents. The memberships are
 //! evaluated branch-free with precomputed reciprocal widths; they equal
 //! [`Membership::eval`] exactly at peaks, plateaus, feet, vertical edges and outside
-//! the support, and to a few ulp on the edges.
+//! the support, and to a few ulp on the edges (an edge narrower than `1 / MAX`,
+//! about `5.6e-309` in `f64`, is evaluated as vertical).
 //!
 //! The sums run over the table divided by a power of two (exact) that brings the
 //! consequents into `(-2, 2)`, and the result is clamped into the consequents'

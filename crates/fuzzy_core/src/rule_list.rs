@@ -9,7 +9,8 @@
 //! w_r = AND_{n : antecedent[n] = Some(k)} mu_{n,k}(x_n),   y = sum_r w_r y_r(x) / sum_r w_r
 //! ```
 //!
-//! Cost: `N*S` membership evaluations, `R*N` t-norm operations, `R` consequent
+//! Memberships are evaluated as in [`crate::SugenoGrid`] (branch-free, equal to
+//! [`Membership::eval`] to a few ulp). Cost: `N*S` membership evaluations, `R*N` t-norm operations, `R` consequent
 //! evaluations (`N` multiply-adds each for first order), one division.
 //!
 //! The sums run over the consequents divided by a power of two (exact) that brings
