@@ -47,6 +47,7 @@ demo: wheel
 
 bench: wheel
 	cargo bench -p fuzzy_core -p arm_dyn
+	$(PY) benchmarks/criterion_summary.py
 	$(PY) benchmarks/bench_python.py
 
 # Peers (ferrifuzz, pyfuzzylite, simpful, scikit-fuzzy, Pinocchio) go into their own venv.
