@@ -1,6 +1,8 @@
 """Bad input gives a clear exception of the pyfuzzy tree, naming the offending value:
 never a panic, a crash or a silent NaN."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -268,3 +270,18 @@ def test_simulate_rejects_non_scenarios():
         pf.simulate_batch([pf.paper_scenario("1b"), 3], progress=False)
     with pytest.raises(pf.InputError, match="threads"):
         pf.simulate_batch([pf.paper_scenario("1b")], threads=0, progress=False)
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        ({"box_probability": 1.5}, "box_probability"),
+        ({"moving_probability": float("nan")}, "moving_probability"),
+        ({"obstacles": (3, 2)}, "obstacles[0]"),
+        ({"disk_radius": (0.3, 0.1)}, "disk_radius[0]"),
+        ({"max_speed": -1.0}, "max_speed"),
+    ],
+)
+def test_random_scene_rejects_bad_settings_naming_them(kwargs, name):
+    with pytest.raises(pf.ArmError, match=re.escape(name)):
+        pf.random_scene(1, **kwargs)

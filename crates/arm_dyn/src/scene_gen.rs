@@ -14,6 +14,7 @@
 //! the point of them.
 
 use crate::arm::TwoLinkArm;
+use crate::error::{finite, non_negative, positive, ArmError};
 use crate::link_capsules::{capsule_obstacle, LinkCapsule};
 use crate::obstacle::Obstacle;
 use crate::scenario::{
@@ -122,6 +123,63 @@ impl Default for SceneGenConfig {
             controller: ControllerSpec::Fuzzy(FuzzySpec::default()),
             sim: SimSpec::default(),
         }
+    }
+}
+
+impl SceneGenConfig {
+    /// Checks the settings: finite values, ranges with `lo <= hi`, positive sizes,
+    /// probabilities in [0, 1], non-negative speed, distances and clearance, and
+    /// `obstacles.0 <= obstacles.1`. The error names the field (`"disk_radius[0]"`, ...).
+    pub fn validate(&self) -> Result<(), ArmError> {
+        fn ordered(name: [&'static str; 2], (lo, hi): (f64, f64)) -> Result<(), ArmError> {
+            finite(name[0], lo)?;
+            finite(name[1], hi)?;
+            if lo > hi {
+                return Err(ArmError::OutOfRange {
+                    name: name[0],
+                    value: lo,
+                    expected: "<= the upper end of its range",
+                });
+            }
+            Ok(())
+        }
+        fn probability(name: &'static str, p: f64) -> Result<(), ArmError> {
+            if !(0.0..=1.0).contains(&finite(name, p)?) {
+                return Err(ArmError::OutOfRange {
+                    name,
+                    value: p,
+                    expected: "in [0, 1]",
+                });
+            }
+            Ok(())
+        }
+        if self.obstacles.0 > self.obstacles.1 {
+            return Err(ArmError::OutOfRange {
+                name: "obstacles[0]",
+                value: self.obstacles.0 as f64,
+                expected: "<= obstacles[1]",
+            });
+        }
+        probability("box_probability", self.box_probability)?;
+        probability("moving_probability", self.moving_probability)?;
+        ordered(["disk_radius[0]", "disk_radius[1]"], self.disk_radius)?;
+        positive("disk_radius[0]", self.disk_radius.0)?;
+        ordered(
+            ["box_half_extent[0]", "box_half_extent[1]"],
+            self.box_half_extent,
+        )?;
+        positive("box_half_extent[0]", self.box_half_extent.0)?;
+        ordered(
+            ["center_distance[0]", "center_distance[1]"],
+            self.center_distance,
+        )?;
+        non_negative("center_distance[0]", self.center_distance.0)?;
+        ordered(["q_range[0][0]", "q_range[0][1]"], self.q_range[0])?;
+        ordered(["q_range[1][0]", "q_range[1][1]"], self.q_range[1])?;
+        non_negative("max_speed", self.max_speed)?;
+        non_negative("min_goal_distance", self.min_goal_distance)?;
+        non_negative("clearance", self.clearance)?;
+        Ok(())
     }
 }
 

@@ -105,3 +105,74 @@ fn random_scenes_can_be_saved_and_read_back() {
         );
     }
 }
+
+#[test]
+fn scene_gen_config_rejects_bad_settings_naming_the_field() {
+    use arm_dyn::scene_gen::SceneGenConfig;
+    use arm_dyn::ArmError;
+    assert_eq!(SceneGenConfig::default().validate(), Ok(()));
+    let name_of = |c: SceneGenConfig| match c.validate() {
+        Err(ArmError::OutOfRange { name, .. })
+        | Err(ArmError::NonFinite { name, .. })
+        | Err(ArmError::NotPositive { name, .. })
+        | Err(ArmError::Negative { name, .. }) => name,
+        other => panic!("expected a named rejection, got {other:?}"),
+    };
+    let d = SceneGenConfig::default;
+    assert_eq!(
+        name_of(SceneGenConfig {
+            box_probability: 1.5,
+            ..d()
+        }),
+        "box_probability"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            moving_probability: f64::NAN,
+            ..d()
+        }),
+        "moving_probability"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            obstacles: (3, 2),
+            ..d()
+        }),
+        "obstacles[0]"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            disk_radius: (0.3, 0.1),
+            ..d()
+        }),
+        "disk_radius[0]"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            disk_radius: (0.0, 0.1),
+            ..d()
+        }),
+        "disk_radius[0]"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            q_range: [(-1.0, 1.0), (1.0, f64::INFINITY)],
+            ..d()
+        }),
+        "q_range[1][1]"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            max_speed: -0.1,
+            ..d()
+        }),
+        "max_speed"
+    );
+    assert_eq!(
+        name_of(SceneGenConfig {
+            clearance: -1.0,
+            ..d()
+        }),
+        "clearance"
+    );
+}

@@ -5,32 +5,20 @@ use arm_dyn::scene_gen::{random_scene as rust_random_scene, SceneGenConfig};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{finite, pair};
-use crate::errors::{input_err, type_err};
+use crate::convert::pair;
+use crate::errors::{arm_err, type_err};
 use crate::sim::{scenario_err, PyScenario};
 
+/// A `(lo, hi)` pair argument, or `default` when absent (checked by `SceneGenConfig::validate`).
 fn range(name: &str, obj: Option<&Bound<'_, PyAny>>, default: (f64, f64)) -> PyResult<(f64, f64)> {
     match obj {
         None => Ok(default),
         Some(o) if o.is_none() => Ok(default),
         Some(o) => {
             let [a, b] = pair(name, o)?;
-            if a > b {
-                return Err(input_err(format!(
-                    "`{name}` must be (lo, hi) with lo <= hi, got ({a}, {b})"
-                )));
-            }
             Ok((a, b))
         }
     }
-}
-
-fn probability(name: &str, v: Option<f64>, default: f64) -> PyResult<f64> {
-    let p = finite(name, v.unwrap_or(default))?;
-    if !(0.0..=1.0).contains(&p) {
-        return Err(input_err(format!("`{name}` must be in [0, 1], got {p}")));
-    }
-    Ok(p)
 }
 
 /// The `controller` and `sim` tables of a scenario, parsed and validated by arm_dyn's
@@ -107,11 +95,6 @@ pub fn random_scene(
 ) -> PyResult<PyScenario> {
     let d = SceneGenConfig::default();
     let obstacles = obstacles.unwrap_or(d.obstacles);
-    if obstacles.0 > obstacles.1 {
-        return Err(input_err(format!(
-            "`obstacles` must be (min, max) with min <= max, got {obstacles:?}"
-        )));
-    }
     let q_range = match q_range {
         None => d.q_range,
         Some(o) if o.is_none() => d.q_range,
@@ -125,34 +108,22 @@ pub fn random_scene(
             ]
         }
     };
-    let max_speed = finite("max_speed", max_speed.unwrap_or(d.max_speed))?;
-    if max_speed < 0.0 {
-        return Err(input_err(format!(
-            "`max_speed` must be >= 0, got {max_speed}"
-        )));
-    }
     let mut config = SceneGenConfig {
         obstacles,
-        box_probability: probability("box_probability", box_probability, d.box_probability)?,
+        box_probability: box_probability.unwrap_or(d.box_probability),
         disk_radius: range("disk_radius", disk_radius, d.disk_radius)?,
         box_half_extent: range("box_half_extent", box_half_extent, d.box_half_extent)?,
         center_distance: range("center_distance", center_distance, d.center_distance)?,
-        moving_probability: probability(
-            "moving_probability",
-            moving_probability,
-            d.moving_probability,
-        )?,
-        max_speed,
+        moving_probability: moving_probability.unwrap_or(d.moving_probability),
+        max_speed: max_speed.unwrap_or(d.max_speed),
         q_range,
-        min_goal_distance: finite(
-            "min_goal_distance",
-            min_goal_distance.unwrap_or(d.min_goal_distance),
-        )?,
-        clearance: finite("clearance", clearance.unwrap_or(d.clearance))?,
+        min_goal_distance: min_goal_distance.unwrap_or(d.min_goal_distance),
+        clearance: clearance.unwrap_or(d.clearance),
         max_attempts: max_attempts.unwrap_or(d.max_attempts),
         controller: d.controller.clone(),
         sim: d.sim,
     };
+    config.validate().map_err(arm_err)?;
     if let Some(s) = specs(py, controller, sim)? {
         config.controller = s.controller;
         config.sim = s.sim;
