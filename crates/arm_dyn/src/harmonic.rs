@@ -113,8 +113,14 @@ impl Default for HarmonicParams {
     }
 }
 
+/// Largest clearance grid per axis accepted by [`HarmonicParams::validate`].
+pub const MAX_GRID: usize = 512;
+/// Smallest `max_panel_len` (rad) accepted by [`HarmonicParams::validate`].
+pub const MIN_PANEL_LEN: f64 = 0.01;
+
 impl HarmonicParams {
-    /// Checks every parameter (finite, signs, counts).
+    /// Checks every parameter (finite, signs, counts, and the bounds [`MAX_GRID`] and
+    /// [`MIN_PANEL_LEN`] that keep construction within milliseconds to seconds).
     pub fn validate(&self) -> Result<(), ArmError> {
         positive("kd[0]", self.kd[0])?;
         positive("kd[1]", self.kd[1])?;
@@ -127,9 +133,25 @@ impl HarmonicParams {
                 min: 8,
             });
         }
+        // Bounds that keep construction finite: the clearance grid is grid^2 samples and
+        // the density solve is dense in the panel count (about perimeter / max_panel_len).
+        if self.grid > MAX_GRID {
+            return Err(ArmError::OutOfRange {
+                name: "grid",
+                value: self.grid as f64,
+                expected: "<= 512 samples per axis",
+            });
+        }
         non_negative("contour_level", self.contour_level)?;
         non_negative("simplify_tol", self.simplify_tol)?;
         positive("max_panel_len", self.max_panel_len)?;
+        if self.max_panel_len < MIN_PANEL_LEN {
+            return Err(ArmError::OutOfRange {
+                name: "max_panel_len",
+                value: self.max_panel_len,
+                expected: ">= 0.01 rad",
+            });
+        }
         self.domain.validate()
     }
 }

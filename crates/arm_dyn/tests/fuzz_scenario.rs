@@ -549,12 +549,9 @@ fn random_scene_with_only_folded_configurations_terminates() {
         .unwrap();
 }
 
-/// Not fixed (reported to the harmonic controller's owner): `grid` has no upper bound and
-/// `max_panel_len` no lower bound, so `grid = 1000000` (1e12 clearance samples) or
-/// `max_panel_len = 1e-300` validate, and building the field then exhausts memory or
-/// time instead of returning a typed error.
+/// `grid = 1000000` (1e12 clearance samples) or `max_panel_len = 1e-300` once validated
+/// and then exhausted memory or time; they are now typed errors (MAX_GRID, MIN_PANEL_LEN).
 #[test]
-#[ignore = "harmonic parameters without upper bounds: unbounded field construction"]
 fn unbounded_harmonic_field_is_rejected() {
     for extra in ["grid = 1000000", "max_panel_len = 1e-300"] {
         let text = MINIMAL.replace("kind = \"fuzzy\"", &format!("kind = \"harmonic\"\n{extra}"));
