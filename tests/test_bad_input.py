@@ -285,3 +285,11 @@ def test_simulate_rejects_non_scenarios():
 def test_random_scene_rejects_bad_settings_naming_them(kwargs, name):
     with pytest.raises(pf.ArmError, match=re.escape(name)):
         pf.random_scene(1, **kwargs)
+
+
+def test_arm_results_that_overflow_raise_instead_of_returning_inf():
+    arm = pf.TwoLinkArm.paper()
+    with pytest.raises(pf.InputError, match="not finite"):
+        arm.forward_dynamics((0.1, 0.2), (1e200, 0.0), (0.0, 0.0))
+    with pytest.raises(pf.InputError, match="not finite"):
+        arm.kinetic_energy(np.array([[0.1, 0.2]] * 3), np.array([[1e200, 0.0]] * 3))

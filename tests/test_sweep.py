@@ -30,7 +30,7 @@ def test_random_scene_settings():
     assert all(o.kind == "disk" for o in s.obstacles) and len(s.obstacles) <= 2
     moving = pf.random_scene(3, moving_probability=1.0)
     assert all(o.motion.kind == "constant_velocity" for o in moving.obstacles)
-    with pytest.raises(pf.InputError, match="box_probability"):
+    with pytest.raises(pf.ArmError, match="box_probability"):
         pf.random_scene(1, box_probability=2.0)
     with pytest.raises(pf.ScenarioError, match="kind"):
         pf.random_scene(1, controller="magic")

@@ -598,6 +598,7 @@ where
     }
     if all_single {
         let y = f(single);
+        check_finite_result(&names, &y)?;
         if tail.is_empty() {
             return Ok(PyFloat::new(py, y[0]).into_any());
         }
@@ -642,12 +643,25 @@ where
         }
         out.extend_from_slice(&f(x));
     }
+    check_finite_result(&names, &out)?;
     let mut shape = lead;
     shape.extend_from_slice(tail);
     if shape.is_empty() {
         return Ok(PyFloat::new(py, out[0]).into_any());
     }
     array_out(py, &shape, out)
+}
+
+/// Finite inputs can still overflow (e.g. `qdot = 1e200` squares to inf): such a result is
+/// an `InputError`, never an inf or NaN handed back silently.
+fn check_finite_result(names: &[&str], out: &[f64]) -> PyResult<()> {
+    if out.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    Err(input_err(format!(
+        "the result is not finite for finite {}: the inputs are beyond the model's numeric range",
+        names.join(", ")
+    )))
 }
 
 /// A single 2-vector if `obj` is a length-2 tuple/list of numbers or a (2,) float64 array.
