@@ -168,6 +168,13 @@ enum Kind {
 }
 
 impl Collider {
+    /// True for a disk: the cheapest exact query, visited first by [`crate::proximity::sense`]
+    /// so that its distance can cull boxes and polygons.
+    #[inline(always)]
+    pub(crate) fn is_disk(&self) -> bool {
+        matches!(self.kind, Kind::Disk { .. })
+    }
+
     /// Collision data of a validated shape. Errors only if parry rejects a polygon that
     /// passed [`Shape::validate`] (a zero-length edge), reported as `NotConvex`.
     pub(crate) fn new(shape: &Shape) -> Result<Self, ArmError> {
@@ -319,20 +326,33 @@ pub(crate) fn quick(prep: &Prepared, obstacle: &Obstacle, position: Point, cutof
         }
         Kind::Box {
             cuboid, cos, sin, ..
-        } => Quick::Signed(
-            box_separation(prep, position, cuboid.half_extents, *cos, *sin).signed_distance(),
-        ),
+        } => {
+            if beyond_cutoff(prep, obstacle, position, cutoff) {
+                Quick::Beyond
+            } else {
+                Quick::Signed(
+                    box_separation(prep, position, cuboid.half_extents, *cos, *sin)
+                        .signed_distance(),
+                )
+            }
+        }
         Kind::Polygon { polygon } => {
-            let reach = cutoff + obstacle.bounding_radius() + prep.cap.radius;
-            let beyond =
-                reach < 0.0 || (position - prep.closest(position)).norm_squared() > reach * reach;
-            if beyond {
+            if beyond_cutoff(prep, obstacle, position, cutoff) {
                 Quick::Beyond
             } else {
                 Quick::Full(polygon_separation(&prep.cap, polygon, position))
             }
         }
     }
+}
+
+/// True when the bounding circle of `obstacle` (posed at `position`) proves its signed
+/// distance to the capsule exceeds `cutoff` (strictly: an obstacle at exactly `cutoff` is
+/// still evaluated, so ties keep their lower-index rule). One point-segment distance.
+#[inline(always)]
+fn beyond_cutoff(prep: &Prepared, obstacle: &Obstacle, position: Point, cutoff: f64) -> bool {
+    let reach = cutoff + obstacle.bounding_radius() + prep.cap.radius;
+    reach < 0.0 || (position - prep.closest(position)).norm_squared() > reach * reach
 }
 
 #[inline(always)]

@@ -160,11 +160,18 @@ pub fn sense(
         Prepared::new(&LinkCapsule::from_segment(&segments[1], radius)),
     ];
     let mut nearest = [Nearest::NONE; 2];
-    for (i, obstacle) in obstacles.iter().enumerate() {
-        let position = obstacle.position_at(t);
-        for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
-            let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
-            near.offer_quick(i, position, q, sensing_range);
+    // Disks first (exact in ~10 ns), then boxes and polygons, which their distance may
+    // cull by bounding circle; ties still go to the lower index (`Nearest::offer`).
+    for disks in [true, false] {
+        for (i, obstacle) in obstacles.iter().enumerate() {
+            if obstacle.collider().is_disk() != disks {
+                continue;
+            }
+            let position = obstacle.position_at(t);
+            for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
+                let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
+                near.offer_quick(i, position, q, sensing_range);
+            }
         }
     }
     Proximity {
