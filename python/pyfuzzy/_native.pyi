@@ -2,7 +2,9 @@
 fuzzy_core and arm_dyn). Units SI; frames and signs as in SPEC.md section 1.
 
 Array arguments accept floats, tuples/lists or numpy float64 arrays of any layout;
-other dtypes raise InputTypeError, NaN/inf raise InputError.
+other dtypes raise InputTypeError, NaN/inf raise InputError, and so does a result that
+overflows for finite inputs (e.g. qdot = 1e200). Bad random_scene settings raise ArmError
+naming the setting.
 """
 
 from typing import Any, Callable, Iterable, Sequence, overload
