@@ -24,12 +24,26 @@ use arm_dyn::obstacle::Obstacle;
 use arm_dyn::pd_gravity::PdGravity;
 use arm_dyn::proximity::{sense, Proximity};
 use arm_dyn::rk4::Rk4;
+use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};
 
 const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
 const SENSING_RANGE: f64 = 1.0;
 const STATES: usize = 512;
+
+/// One tick's trigonometry, link segments and sensing, precomputed.
+type Sensed = (Trig, [(Point, Point); 2], Proximity);
+/// The next index of a cycle of `len` items: a compare, not `%` (whose integer division
+/// would add about 10 ns to every measured iteration).
+#[inline(always)]
+fn next(i: usize, len: usize) -> usize {
+    if i + 1 >= len {
+        0
+    } else {
+        i + 1
+    }
+}
 
 fn scene() -> Vec<Obstacle> {
     vec![
@@ -53,13 +67,15 @@ fn states(arm: &TwoLinkArm, obstacles: &[Obstacle]) -> Vec<(f64, ArmState)> {
         if k % 20 == 0 {
             out.push((t, state));
         }
-        let segments = arm.link_segments(state.q);
+        let trig = Trig::new(state.q);
+        let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
         let tau = c
             .torque(&ControlInput {
                 t,
                 state,
                 goal: GOAL,
+                trig,
                 segments,
                 proximity: &proximity,
             })
@@ -78,12 +94,14 @@ fn tick<C: Controller>(
     t: f64,
     state: ArmState,
 ) -> Vec2 {
-    let segments = arm.link_segments(state.q);
+    let trig = Trig::new(state.q);
+    let segments = arm.link_segments_at(&trig);
     let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
     c.torque(&ControlInput {
         t,
         state,
         goal: GOAL,
+        trig,
         segments,
         proximity: &proximity,
     })
@@ -100,7 +118,7 @@ fn bench_tick<C: Controller>(
     let mut i = 0;
     cr.bench_function(&format!("control_tick/{}", c.name()), |b| {
         b.iter(|| {
-            i = (i + 1) % cycle.len();
+            i = next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
             tick(black_box(c), arm, black_box(obstacles), t, state)
         })
@@ -119,9 +137,10 @@ fn control(cr: &mut Criterion) {
     let mut i = 0;
     cr.bench_function("control_parts/segments_and_sense", |b| {
         b.iter(|| {
-            i = (i + 1) % cycle.len();
+            i = next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
-            let segments = arm.link_segments(state.q);
+            let trig = Trig::new(state.q);
+            let segments = arm.link_segments_at(&trig);
             sense(
                 &segments,
                 arm.radius(),
@@ -131,11 +150,13 @@ fn control(cr: &mut Criterion) {
             )
         })
     });
-    let sensed: Vec<([(Point, Point); 2], Proximity)> = cycle
+    let sensed: Vec<Sensed> = cycle
         .iter()
         .map(|&(t, s)| {
-            let segments = arm.link_segments(s.q);
+            let trig = Trig::new(s.q);
+            let segments = arm.link_segments_at(&trig);
             (
+                trig,
                 segments,
                 sense(&segments, arm.radius(), &obstacles, t, SENSING_RANGE),
             )
@@ -145,14 +166,15 @@ fn control(cr: &mut Criterion) {
     let mut i = 0;
     cr.bench_function("control_parts/fuzzy_torque", |b| {
         b.iter(|| {
-            i = (i + 1) % cycle.len();
+            i = next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
-            let (segments, proximity) = black_box(&sensed[i]);
+            let (trig, segments, proximity) = black_box(&sensed[i]);
             black_box(&fuzzy)
                 .torque(&ControlInput {
                     t,
                     state,
                     goal: GOAL,
+                    trig: *trig,
                     segments: *segments,
                     proximity,
                 })

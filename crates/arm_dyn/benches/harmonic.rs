@@ -11,6 +11,7 @@ use arm_dyn::controller::{ControlInput, Controller};
 use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::proximity::sense;
+use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -34,12 +35,14 @@ fn bench_harmonic(c: &mut Criterion) {
         let ctrl =
             HarmonicController::new(arm, &obstacles, goal, HarmonicParams::default()).unwrap();
         let state = ArmState::new(Vec2::new(0.4, 0.9), Vec2::new(-0.3, 0.2));
-        let segments = arm.link_segments(state.q);
+        let trig = Trig::new(state.q);
+        let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), &obstacles, 0.0, f64::INFINITY);
         let input = ControlInput {
             t: 0.0,
             state,
             goal,
+            trig,
             segments,
             proximity: &proximity,
         };

@@ -34,6 +34,7 @@ use arm_dyn::motion::Motion;
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::proximity::{self, sense};
 use arm_dyn::rk4::Rk4;
+use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 
 /// Counts allocation calls, then delegates to the system allocator.
@@ -136,12 +137,14 @@ fn main() -> ExitCode {
         let t = k as f64 * DT;
         let start = Instant::now();
         let state = plant.read();
-        let segments = arm.link_segments(state.q);
+        let trig = Trig::new(state.q);
+        let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), &obstacles, t, SENSING_RANGE);
         let out = controller.torque(&ControlInput {
             t,
             state,
             goal,
+            trig,
             segments,
             proximity: &proximity,
         });

@@ -8,6 +8,7 @@
 
 use crate::proximity::Proximity;
 use crate::state::{ArmState, Point, Vec2};
+use crate::trig::Trig;
 
 /// What a controller is given each control tick.
 #[derive(Clone, Copy, Debug)]
@@ -19,7 +20,13 @@ pub struct ControlInput<'a> {
     pub state: ArmState,
     /// Goal configuration q_d (rad).
     pub goal: Vec2,
-    /// Link segments at `state.q`: `[(base, elbow), (elbow, tip)]` (m, base frame).
+    /// Sines and cosines of `state.q` ([`Trig::new`]). The segments are computed from
+    /// them and controllers take `G(q)` from them
+    /// ([`crate::arm::TwoLinkArm::gravity_at`]), so a tick pays for the trigonometry
+    /// once (it is about a quarter of the fuzzy tick). Must be `Trig::new(state.q)`.
+    pub trig: Trig,
+    /// Link segments at `state.q`: `[(base, elbow), (elbow, tip)]` (m, base frame), e.g.
+    /// [`crate::arm::TwoLinkArm::link_segments_at`]`(&trig)`.
     pub segments: [(Point, Point); 2],
     /// Nearest obstacle to each link at time `t`, as sensed.
     pub proximity: &'a Proximity,
@@ -74,7 +81,7 @@ pub trait Controller {
 /// unlimited; overlapping obstacles always count), and asks `controller` for torques.
 ///
 /// This is exactly what [`crate::simulator::Simulator`] does each tick before torque
-/// shaping. Cost: one `link_segments`, one [`crate::proximity::sense`] (linear in the
+/// shaping. Cost: one [`Trig::new`] (shared by the segments and the controller's `G`), one [`crate::proximity::sense`] (linear in the
 /// number of obstacles), one `torque`; no allocation.
 pub fn control_tick<C: Controller + ?Sized>(
     controller: &C,
@@ -85,12 +92,14 @@ pub fn control_tick<C: Controller + ?Sized>(
     t: f64,
     sensing_range: f64,
 ) -> ControlOutput {
-    let segments = arm.link_segments(state.q);
+    let trig = Trig::new(state.q);
+    let segments = arm.link_segments_at(&trig);
     let sensed = crate::proximity::sense(&segments, arm.radius(), obstacles, t, sensing_range);
     controller.torque(&ControlInput {
         t,
         state,
         goal,
+        trig,
         segments,
         proximity: &sensed,
     })

@@ -30,40 +30,7 @@
 
 use crate::arm::{Coefficients, TwoLinkArm};
 use crate::state::{Mat2, Vec2};
-
-/// The sines and cosines one configuration needs, each computed once.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Trig {
-    /// `sin q1`.
-    pub s1: f64,
-    /// `cos q1`.
-    pub c1: f64,
-    /// `sin q2`.
-    pub s2: f64,
-    /// `cos q2`.
-    pub c2: f64,
-    /// `sin(q1 + q2)`, the absolute angle of link 2.
-    pub s12: f64,
-    /// `cos(q1 + q2)`.
-    pub c12: f64,
-}
-
-impl Trig {
-    /// Two `sin_cos` calls and the angle-addition formulas (error a few ulp).
-    #[inline(always)]
-    pub fn new(q: Vec2) -> Self {
-        let (s1, c1) = q.x.sin_cos();
-        let (s2, c2) = q.y.sin_cos();
-        Self {
-            s1,
-            c1,
-            s2,
-            c2,
-            s12: s1 * c2 + c1 * s2,
-            c12: c1 * c2 - s1 * s2,
-        }
-    }
-}
+use crate::trig::Trig;
 
 impl TwoLinkArm {
     /// `M11, M12, M22` at `cos q2 = c2`.
@@ -123,9 +90,16 @@ impl TwoLinkArm {
     /// `P` = [`TwoLinkArm::potential_energy`]. Cost: two `sin_cos`.
     #[inline]
     pub fn gravity(&self, q: Vec2) -> Vec2 {
-        let t = Trig::new(q);
-        let g2 = self.gravity * self.c.b2 * t.s12;
-        Vec2::new(self.gravity * self.c.b1 * t.s1 + g2, g2)
+        self.gravity_at(&Trig::new(q))
+    }
+
+    /// [`TwoLinkArm::gravity`] from precomputed sines and cosines of `q` (bit-identical
+    /// to `gravity(q)` for `trig = Trig::new(q)`). Cost: four multiplications and an
+    /// addition, no trigonometry.
+    #[inline]
+    pub fn gravity_at(&self, trig: &Trig) -> Vec2 {
+        let g2 = self.gravity * self.c.b2 * trig.s12;
+        Vec2::new(self.gravity * self.c.b1 * trig.s1 + g2, g2)
     }
 
     /// The viscous friction torque `F_d qdot = [f1 q1dot; f2 q2dot]` (N m), eq. (2).

@@ -67,8 +67,8 @@
 //! # Cost, failure behaviour
 //!
 //! One [`crate::proximity::joint_distances`] (two cross products), two fuzzy evaluations
-//! (at most 4 of the 30 rules fire each), one `G` (two `sin_cos`, about 20 ns): about
-//! 50 ns, no allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
+//! (at most 4 of the 30 rules fire each), one `G` from the tick's shared
+//! [`crate::trig::Trig`] (no trigonometry of its own): about 30 ns, no allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
 //! propagates through `G` and the damping and P products; `fuzzy_core` itself returns
 //! its finite fallback 0 for a NaN input), which the simulator reports as divergence.
 
@@ -298,7 +298,7 @@ impl Controller for FuzzyReactive {
         let tau_fuzzy = self.fuzzy_torque(e_f, d);
         let [kd1, kd2] = self.gains.kd;
         let [kp1, kp2] = self.gains.kp_attract;
-        let tau = self.arm.gravity(q)
+        let tau = self.arm.gravity_at(&input.trig)
             + tau_fuzzy
             + Vec2::new(-kd1 * qdot.x - kp1 * e_f.x, -kd2 * qdot.y - kp2 * e_f.y);
         ControlOutput {

@@ -527,7 +527,9 @@ impl Controller for HarmonicController {
     fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
         let q = input.state.q;
         let (j, grad) = self.field.potential_gradient(q);
-        let tau = self.arm.gravity(q) - grad - self.field.kd.component_mul(&input.state.qdot);
+        let tau = self.arm.gravity_at(&input.trig)
+            - grad
+            - self.field.kd.component_mul(&input.state.qdot);
         ControlOutput {
             tau,
             observation: Observation {

@@ -83,8 +83,8 @@
 //! joints' forces came from (joint 1: the nearer of the two links, it is moved by both;
 //! joint 2: link 2), `INFINITY` when not sensed; `potential = Some(j_art(q))` (J).
 //!
-//! Cost: `G` (two `sin_cos`) plus about 15 flops per link within `rho0`, about 40 ns; no
-//! allocation, no panic; a non-finite state gives a non-finite torque.
+//! Cost: `G` from the tick's shared [`crate::trig::Trig`] plus about 15 flops per link
+//! within `rho0`, about 20 ns; no allocation, no panic; a non-finite state gives a non-finite torque.
 //!
 //! [`Separation::signed_distance`]: crate::link_capsules::Separation::signed_distance
 //! [`Separation::normal`]: crate::link_capsules::Separation::normal
@@ -302,8 +302,8 @@ impl Controller for Khatib {
         let e = input.goal - q;
         let [kp1, kp2] = self.gains.kp;
         let [kd1, kd2] = self.gains.kd;
-        let mut tau =
-            self.arm.gravity(q) + Vec2::new(kp1 * e.x - kd1 * qdot.x, kp2 * e.y - kd2 * qdot.y);
+        let mut tau = self.arm.gravity_at(&input.trig)
+            + Vec2::new(kp1 * e.x - kd1 * qdot.x, kp2 * e.y - kd2 * qdot.y);
         let mut potential = self.goal_potential(q, input.goal);
         let mut clearance = [f64::INFINITY; 2];
         for (link, lp) in Link::ALL.iter().zip(input.proximity.links.iter()) {

@@ -20,9 +20,9 @@
 //! Every function costs at most two `sin_cos` and allocates nothing.
 
 use crate::arm::TwoLinkArm;
-use crate::dynamics::Trig;
 use crate::error::ArmError;
 use crate::state::{Mat2, Point, Vec2};
+use crate::trig::Trig;
 
 /// One of the two links.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -84,7 +84,13 @@ impl TwoLinkArm {
     /// capsules of [`TwoLinkArm::radius`] around them.
     #[inline]
     pub fn link_segments(&self, q: Vec2) -> [(Point, Point); 2] {
-        let t = Trig::new(q);
+        self.link_segments_at(&Trig::new(q))
+    }
+
+    /// [`TwoLinkArm::link_segments`] from precomputed sines and cosines of `q`
+    /// (bit-identical to `link_segments(q)` for `trig = Trig::new(q)`): no trigonometry.
+    #[inline]
+    pub fn link_segments_at(&self, t: &Trig) -> [(Point, Point); 2] {
         let [l1, l2] = self.lengths;
         let elbow = Point::new(l1 * t.s1, -l1 * t.c1);
         let tip = Point::new(elbow.x + l2 * t.s12, elbow.y - l2 * t.c12);

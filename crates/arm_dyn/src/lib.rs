@@ -17,6 +17,7 @@ pub mod integrator;
 pub mod kinematics;
 pub mod rk4;
 pub mod semi_implicit_euler;
+pub mod trig;
 
 pub mod link_capsules;
 pub mod motion;
@@ -47,6 +48,7 @@ pub mod scene_gen;
 
 pub use error::ArmError;
 pub use state::{ArmState, Mat2, Point, Vec2};
+pub use trig::Trig;
 
 /// The README's Rust examples, compiled and run as doctests so they stay true.
 #[cfg(doctest)]

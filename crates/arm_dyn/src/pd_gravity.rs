@@ -35,8 +35,8 @@
 //! `potential = Some(1/2 e^T K_p e)` (J), the well whose negative gradient is `K_p e`
 //! (with the kinetic energy, the Lyapunov function of Appendix B).
 //!
-//! Cost: one evaluation of `G` (two `sin_cos`) plus a dozen flops, about 20 ns (the trig
-//! dominates); no allocation, no panic. A non-finite state or goal gives a non-finite torque (IEEE
+//! Cost: `G` from the tick's shared [`crate::trig::Trig`] plus a dozen flops, a few ns;
+//! no allocation, no panic. A non-finite state or goal gives a non-finite torque (IEEE
 //! propagation through `G` and the products), which the simulator reports as divergence.
 
 use crate::arm::{TwoLinkArm, PAPER_KD};
@@ -136,8 +136,8 @@ impl Controller for PdGravity {
         let e = input.goal - q;
         let [kp1, kp2] = self.gains.kp;
         let [kd1, kd2] = self.gains.kd;
-        let tau =
-            self.arm.gravity(q) + Vec2::new(kp1 * e.x - kd1 * qdot.x, kp2 * e.y - kd2 * qdot.y);
+        let tau = self.arm.gravity_at(&input.trig)
+            + Vec2::new(kp1 * e.x - kd1 * qdot.x, kp2 * e.y - kd2 * qdot.y);
         ControlOutput {
             tau,
             observation: Observation {

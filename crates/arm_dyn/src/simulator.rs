@@ -80,6 +80,7 @@ use crate::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::state::{ArmState, Point, Vec2};
 use crate::torque_shaping::{TorqueShaper, TorqueShaping};
 use crate::trajectory::{Sample, Trajectory};
+use crate::trig::Trig;
 
 /// Most intermediate contact checks within one substep (module docs).
 pub const MAX_SWEEP_CHECKS: usize = 1024;
@@ -603,6 +604,7 @@ impl<C: Controller> Simulator<C> {
         controller: &C,
         t: f64,
         state: ArmState,
+        trig: Trig,
         segments: [(Point, Point); 2],
         truth: &Proximity,
     ) -> ControlOutput {
@@ -611,6 +613,7 @@ impl<C: Controller> Simulator<C> {
             t,
             state,
             goal: self.goal,
+            trig,
             segments,
             proximity: &sensed,
         })
@@ -693,7 +696,8 @@ impl<C: Controller> Simulator<C> {
         let mut shaper = TorqueShaper::new(&self.limits.torque, dt);
 
         let mut state = self.start;
-        let mut segments = self.arm.link_segments(state.q);
+        let mut trig = Trig::new(state.q);
+        let mut segments = self.arm.link_segments_at(&trig);
         let mut truth = self.sense_all(&segments, 0.0);
         let mut settle_start: Option<usize> = None;
         let mut stall_start: Option<usize> = None;
@@ -715,7 +719,7 @@ impl<C: Controller> Simulator<C> {
         let ending = 'run: {
             if let (Some(reason), true) = (initial_contact, cfg.stop_on_collision) {
                 let ctl = &self.controller;
-                let out = self.control(ctl, 0.0, state, segments, &truth);
+                let out = self.control(ctl, 0.0, state, trig, segments, &truth);
                 let s = self.sample(
                     0.0,
                     &state,
@@ -740,7 +744,7 @@ impl<C: Controller> Simulator<C> {
                     }
                 }
                 let ctl = replanned.as_ref().unwrap_or(&self.controller);
-                let out = self.control(ctl, t, state, segments, &truth);
+                let out = self.control(ctl, t, state, trig, segments, &truth);
                 let tau = shaper.apply(out.tau, &self.arm);
                 let s = self.sample(
                     t,
@@ -829,14 +833,15 @@ impl<C: Controller> Simulator<C> {
                                 prev.q + (state.q - prev.q) * f,
                                 prev.qdot + (state.qdot - prev.qdot) * f,
                             );
-                            let seg_i = self.arm.link_segments(si.q);
+                            let trig_i = Trig::new(si.q);
+                            let seg_i = self.arm.link_segments_at(&trig_i);
                             let truth_i = self.sense_all(&seg_i, ti);
                             acc.observe_clearance(min_gap(&truth_i));
                             let hit =
                                 contacts.update(ti, &truth_i, self.self_sep(&seg_i, exclusion));
                             if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
                                 state = si;
-                                let out = self.control(ctl, ti, si, seg_i, &truth_i);
+                                let out = self.control(ctl, ti, si, trig_i, seg_i, &truth_i);
                                 let s = self.sample(
                                     ti,
                                     &si,
@@ -853,12 +858,13 @@ impl<C: Controller> Simulator<C> {
                             }
                         }
                     }
-                    segments = self.arm.link_segments(state.q);
+                    trig = Trig::new(state.q);
+                    segments = self.arm.link_segments_at(&trig);
                     truth = self.sense_all(&segments, t1);
                     acc.observe_clearance(min_gap(&truth));
                     let hit = contacts.update(t1, &truth, self.self_sep(&segments, exclusion));
                     if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
-                        let out = self.control(ctl, t1, state, segments, &truth);
+                        let out = self.control(ctl, t1, state, trig, segments, &truth);
                         let s = self.sample(
                             t1,
                             &state,

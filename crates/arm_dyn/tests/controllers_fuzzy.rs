@@ -8,6 +8,7 @@ use arm_dyn::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::motion::Motion;
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::proximity::{sense, Proximity};
+use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Point, Vec2};
 use fuzzy_core::paper_rule_base;
 use proptest::prelude::*;
@@ -29,6 +30,7 @@ fn tick<C: Controller>(
         t,
         state: ArmState::new(q, qdot),
         goal,
+        trig: Trig::new(q),
         segments,
         proximity: &proximity,
     });
@@ -97,6 +99,7 @@ fn fuzzy_torque_equals_gravity_at_goal_at_rest_without_obstacles() {
         t: 0.0,
         state: ArmState::at_rest(q),
         goal: q,
+        trig: Trig::new(q),
         segments,
         proximity: &proximity,
     });
@@ -544,6 +547,7 @@ fn fuzzy_non_finite_state_gives_non_finite_torque_without_panic() {
                 t: 0.0,
                 state: ArmState::new(q, qdot),
                 goal,
+                trig: Trig::new(q),
                 segments,
                 proximity: &proximity,
             });

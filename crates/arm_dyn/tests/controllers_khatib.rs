@@ -8,6 +8,7 @@ use arm_dyn::kinematics::Link;
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::pd_gravity::{PdGains, PdGravity};
 use arm_dyn::proximity::{sense, Proximity};
+use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Point, Vec2};
 
 fn tick<C: Controller>(
@@ -23,6 +24,7 @@ fn tick<C: Controller>(
         t: 0.0,
         state,
         goal,
+        trig: Trig::new(state.q),
         segments,
         proximity: &proximity,
     });
@@ -315,6 +317,7 @@ fn khatib_defaults_validation_and_observation() {
         t: 0.0,
         state: ArmState::new(Vec2::new(f64::NAN, 0.3), Vec2::zeros()),
         goal,
+        trig: Trig::new(Vec2::new(f64::NAN, 0.3)),
         segments,
         proximity: &prox,
     });

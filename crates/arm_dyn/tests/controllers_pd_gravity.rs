@@ -5,6 +5,7 @@ use arm_dyn::controller::{ControlInput, Controller};
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::pd_gravity::{PdGains, PdGravity};
 use arm_dyn::proximity::sense;
+use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Vec2};
 use proptest::prelude::*;
 
@@ -33,6 +34,7 @@ proptest! {
             t: 0.0,
             state: ArmState::new(q, qdot),
             goal,
+            trig: Trig::new(q),
             segments,
             proximity: &proximity,
         });
@@ -87,6 +89,7 @@ fn pd_gravity_defaults_and_validation() {
         t: 0.0,
         state: ArmState::at_rest(q),
         goal: q,
+        trig: Trig::new(q),
         segments,
         proximity: &proximity,
     });

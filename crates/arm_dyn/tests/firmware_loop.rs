@@ -19,6 +19,7 @@ use arm_dyn::obstacle::Obstacle;
 use arm_dyn::pd_gravity::PdGravity;
 use arm_dyn::proximity::sense;
 use arm_dyn::rk4::Rk4;
+use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 
 thread_local! {
@@ -111,12 +112,14 @@ fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
         let before = allocations();
         let t = k as f64 * DT;
         let read = state;
-        let segments = arm.link_segments(read.q);
+        let trig = Trig::new(read.q);
+        let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
         let out = controller.torque(&ControlInput {
             t,
             state: read,
             goal: GOAL,
+            trig,
             segments,
             proximity: &proximity,
         });

@@ -10,6 +10,7 @@ use arm_dyn::controller::{ControlInput, Controller};
 use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::proximity::sense;
+use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 
 struct Counting;
@@ -59,6 +60,7 @@ fn torque_does_not_allocate() {
             t: 0.0,
             state: *state,
             goal,
+            trig: Trig::new(state.q),
             segments: *segments,
             proximity,
         };

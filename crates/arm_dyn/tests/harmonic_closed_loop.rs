@@ -28,6 +28,7 @@ use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::proximity::sense;
 use arm_dyn::rk4::Rk4;
+use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 
 const START: Vec2 = Vec2::new(1.0, 0.3);
@@ -102,6 +103,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
             t,
             state,
             goal: GOAL,
+            trig: Trig::new(state.q),
             segments,
             proximity: &proximity,
         };
@@ -252,6 +254,7 @@ fn torque_is_eq_16_for_its_own_goal() {
         t: 0.0,
         state,
         goal,
+        trig: Trig::new(state.q),
         segments,
         proximity: &proximity,
     };
