@@ -355,8 +355,10 @@ fn beyond_cutoff(prep: &Prepared, obstacle: &Obstacle, position: Point, cutoff: 
     reach < 0.0 || (position - prep.closest(position)).norm_squared() > reach * reach
 }
 
+/// `|position - closest axis point| - bounding radius - capsule radius` (m): a lower
+/// bound on the signed distance, exact for disks. One point-segment distance.
 #[inline(always)]
-fn lower_bound(prep: &Prepared, obstacle: &Obstacle, position: Point) -> f64 {
+pub(crate) fn lower_bound(prep: &Prepared, obstacle: &Obstacle, position: Point) -> f64 {
     (position - prep.closest(position)).norm() - obstacle.bounding_radius() - prep.cap.radius
 }
 

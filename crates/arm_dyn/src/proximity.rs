@@ -27,7 +27,7 @@
 //!   `side = +1`. Measure-zero, and it does not flip under mirroring.
 
 use crate::link_capsules::{
-    cross, quick, separation_prepared, LinkCapsule, Prepared, Quick, Separation,
+    cross, lower_bound, quick, separation_prepared, LinkCapsule, Prepared, Quick, Separation,
 };
 use crate::obstacle::Obstacle;
 use crate::state::{Point, Vec2};
@@ -134,6 +134,118 @@ fn full_separation(prep: &Prepared, obstacle: &Obstacle, position: Point) -> Sep
     separation_prepared(prep, obstacle, position)
 }
 
+/// The non-disk obstacle with the smallest lower bound for one link, visited first in
+/// full by [`scan`].
+#[derive(Clone, Copy)]
+struct Likely {
+    /// Index; `usize::MAX` while none.
+    index: usize,
+    position: Point,
+    /// Its lower bound (m; `INFINITY` while none).
+    bound: f64,
+}
+
+impl Likely {
+    const NONE: Self = Self {
+        index: usize::MAX,
+        position: Point::new(0.0, 0.0),
+        bound: f64::INFINITY,
+    };
+}
+
+/// The nearest sensed obstacle to each of `N` prepared capsules at time `t`, in three
+/// passes over the obstacles (every choice below changes only the work, never the
+/// result, which is the nearest by [`Nearest::offer`]'s rule):
+///
+/// 1. Pose every obstacle once. Disks: their exact signed distance (~5 ns, closed form).
+///    Boxes and polygons: only the bounding-circle lower bound, remembering per capsule
+///    the one with the smallest bound, the likely winner.
+/// 2. Per capsule, the likely winner's whole separation (kept, so the usual winner is
+///    computed once, not once to rank it and again for its witnesses), unless its
+///    bound already exceeds the best disk or the sensing range.
+/// 3. Only when there are two or more boxes/polygons: the others, posed again, each
+///    skipped when its bounding circle is beyond the best distance so far (usually the
+///    likely winner's) and else ranked by signed distance alone.
+///
+/// Then the winners' whole separations where not kept (a disk, or a winner of pass 3).
+#[inline(always)]
+fn scan<const N: usize>(
+    preps: &[Prepared; N],
+    obstacles: &[Obstacle],
+    t: f64,
+    sensing_range: f64,
+) -> [Option<LinkProximity>; N] {
+    let mut nearest = [Nearest::NONE; N];
+    let mut likely = [Likely::NONE; N];
+    let mut others = 0usize;
+    for (i, obstacle) in obstacles.iter().enumerate() {
+        let position = obstacle.position_at(t);
+        if obstacle.collider().is_disk() {
+            for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
+                let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
+                near.offer_quick(i, position, q, sensing_range);
+            }
+        } else {
+            others += 1;
+            for (prep, l) in preps.iter().zip(likely.iter_mut()) {
+                let bound = lower_bound(prep, obstacle, position);
+                if bound < l.bound {
+                    *l = Likely {
+                        index: i,
+                        position,
+                        bound,
+                    };
+                }
+            }
+        }
+    }
+    let mut likely_sep = [None; N];
+    for (((prep, near), l), ls) in preps
+        .iter()
+        .zip(nearest.iter_mut())
+        .zip(likely.iter())
+        .zip(likely_sep.iter_mut())
+    {
+        if let Some(obstacle) = obstacles.get(l.index) {
+            if l.bound <= near.cutoff(sensing_range) {
+                let sep = full_separation(prep, obstacle, l.position);
+                near.offer(l.index, l.position, sep.signed_distance(), sensing_range);
+                *ls = Some(sep);
+            }
+        }
+    }
+    if others > 1 {
+        for (i, obstacle) in obstacles.iter().enumerate() {
+            if obstacle.collider().is_disk() {
+                continue;
+            }
+            let position = obstacle.position_at(t);
+            for ((prep, near), l) in preps.iter().zip(nearest.iter_mut()).zip(likely.iter()) {
+                if i != l.index {
+                    let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
+                    near.offer_quick(i, position, q, sensing_range);
+                }
+            }
+        }
+    }
+    let mut out = [None; N];
+    for (((o, near), prep), (l, ls)) in out
+        .iter_mut()
+        .zip(nearest.iter())
+        .zip(preps.iter())
+        .zip(likely.iter().zip(likely_sep.iter()))
+    {
+        *o = match ls {
+            Some(sep) if near.index == l.index => Some(LinkProximity {
+                obstacle: l.index,
+                separation: *sep,
+            }),
+            _ => near.result(prep, obstacles),
+        };
+    }
+    out
+}
+
 /// The nearest obstacle to each link at time `t` (s) among those whose gap
 /// ([`Separation::distance`]) is `<= sensing_range` (m; `f64::INFINITY` = unlimited,
 /// overlapping obstacles are always sensed; NaN senses nothing).
@@ -143,11 +255,12 @@ fn full_separation(prep: &Prepared, obstacle: &Obstacle, position: Point) -> Sep
 /// (elbow, tip)]` (m, finite), `radius` the links' capsule radius (m, >= 0).
 /// The separations are exactly those of [`crate::link_capsules::capsule_obstacle`].
 ///
-/// Cost: each obstacle is posed once; one scan computes the signed distances (closed
-/// forms for disks and boxes; parry for polygons, skipped when their bounding disk is
-/// beyond the sensing range or the nearest obstacle found so far, so listing polygons
-/// last helps), then the two winners' full separations. No allocation. About 130 ns for
-/// 2 links x 4 disks/boxes (benches/geometry.rs).
+/// Cost: disks exactly (closed form, ~5 ns per link); per link the box or polygon with
+/// the nearest bounding circle in full (closed form for boxes, parry for polygons); the
+/// other boxes and polygons only when their bounding circle is nearer than the best so
+/// far (then posed a second time: keep motions cheap, and list the obstacles that matter
+/// most as disks or boxes). No allocation. About 100 ns for 2 links x 4 disks/boxes
+/// (benches/geometry.rs).
 pub fn sense(
     segments: &[(Point, Point); 2],
     radius: f64,
@@ -159,26 +272,8 @@ pub fn sense(
         Prepared::new(&LinkCapsule::from_segment(&segments[0], radius)),
         Prepared::new(&LinkCapsule::from_segment(&segments[1], radius)),
     ];
-    let mut nearest = [Nearest::NONE; 2];
-    // Disks first (exact in ~10 ns), then boxes and polygons, which their distance may
-    // cull by bounding circle; ties still go to the lower index (`Nearest::offer`).
-    for disks in [true, false] {
-        for (i, obstacle) in obstacles.iter().enumerate() {
-            if obstacle.collider().is_disk() != disks {
-                continue;
-            }
-            let position = obstacle.position_at(t);
-            for (prep, near) in preps.iter().zip(nearest.iter_mut()) {
-                let q = quick(prep, obstacle, position, near.cutoff(sensing_range));
-                near.offer_quick(i, position, q, sensing_range);
-            }
-        }
-    }
     Proximity {
-        links: [
-            nearest[0].result(&preps[0], obstacles),
-            nearest[1].result(&preps[1], obstacles),
-        ],
+        links: scan(&preps, obstacles, t, sensing_range),
     }
 }
 
@@ -189,14 +284,8 @@ pub fn nearest_to_capsule(
     t: f64,
     sensing_range: f64,
 ) -> Option<LinkProximity> {
-    let prep = Prepared::new(capsule);
-    let mut near = Nearest::NONE;
-    for (i, obstacle) in obstacles.iter().enumerate() {
-        let position = obstacle.position_at(t);
-        let q = quick(&prep, obstacle, position, near.cutoff(sensing_range));
-        near.offer_quick(i, position, q, sensing_range);
-    }
-    near.result(&prep, obstacles)
+    let [near] = scan(&[Prepared::new(capsule)], obstacles, t, sensing_range);
+    near
 }
 
 /// The obstacle nearest to the point `p` (m) at time `t` and the separation

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use arm_dyn::link_capsules::{capsule_obstacle, LinkCapsule};
+use arm_dyn::link_capsules::{capsule_obstacle, LinkCapsule, Separation};
 use arm_dyn::motion::Motion;
 use arm_dyn::obstacle::{Obstacle, Shape};
 use arm_dyn::proximity::{
@@ -241,35 +241,50 @@ proptest! {
         }
     }
 
-    /// `sense` (poses each obstacle once, skips what a lower bound rules out) finds the
-    /// same nearest obstacle as the plain loop over all obstacles, with or without a
-    /// sensing range; and `nearest_to_capsule` agrees with it.
+    /// `sense` (ranks boxes and polygons by bounding circle, skips what a lower bound rules
+    /// out, computes the likely winner in full once) finds the same nearest obstacle, with
+    /// the same whole separation, as the plain loop over all obstacles in index order,
+    /// with or without a sensing range, under every kind of motion and with exact ties
+    /// (a repeated obstacle: the lower index wins); and `nearest_to_capsule` agrees.
     #[test]
     fn sense_matches_brute_force(
-        q1 in -PI..PI, q2 in -2.5..2.5f64, obstacles in prop::collection::vec(arb_obstacle(), 0..6),
+        q1 in -PI..PI, q2 in -2.5..2.5f64, obstacles in prop::collection::vec(arb_obstacle(), 0..8),
         range in prop_oneof![Just(f64::INFINITY), 0.0..1.0f64], t in 0.0..3.0f64,
+        repeat in prop::option::of(0usize..8),
     ) {
-        let obstacles: Vec<Obstacle> = obstacles
+        let mut obstacles: Vec<Obstacle> = obstacles
             .into_iter()
             .enumerate()
-            .map(|(i, o)| if i % 2 == 1 {
-                o.with_motion(Motion::constant_velocity(Vec2::new(0.1, 0.2)).unwrap()).unwrap()
-            } else {
-                o
+            .map(|(i, o)| {
+                let c = o.position_at(0.0);
+                let motion = match i % 4 {
+                    0 => Motion::Static,
+                    1 => Motion::constant_velocity(Vec2::new(0.1, 0.2)).unwrap(),
+                    2 => Motion::circular(c, 0.2, 1.5, 0.3).unwrap(),
+                    _ => Motion::waypoints(vec![0.0, 1.0, 2.5], vec![c, c + Vec2::new(0.3, -0.2), c])
+                        .unwrap(),
+                };
+                o.with_motion(motion).unwrap()
             })
             .collect();
+        if let Some(r) = repeat.filter(|&r| r < obstacles.len()) {
+            let o = obstacles[r].clone();
+            obstacles.push(o);
+        }
         let segs = segments(q1, q2);
         let got = sense(&segs, R, &obstacles, t, range);
         for (k, s) in segs.iter().enumerate() {
             let cap = LinkCapsule::from_segment(s, R);
-            let mut best: Option<(usize, f64)> = None;
+            let mut best: Option<(usize, Separation)> = None;
             for (i, o) in obstacles.iter().enumerate() {
                 let sep = capsule_obstacle(&cap, o, t);
-                if sep.distance <= range && best.is_none_or(|(_, b)| sep.signed_distance() < b) {
-                    best = Some((i, sep.signed_distance()));
+                if sep.distance <= range
+                    && best.is_none_or(|(_, b)| sep.signed_distance() < b.signed_distance())
+                {
+                    best = Some((i, sep));
                 }
             }
-            let got_k = got.links[k].map(|l| (l.obstacle, l.separation.signed_distance()));
+            let got_k = got.links[k].map(|l| (l.obstacle, l.separation));
             prop_assert_eq!(got_k, best);
             prop_assert_eq!(nearest_to_capsule(&cap, &obstacles, t, range), got.links[k]);
         }
