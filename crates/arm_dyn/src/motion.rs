@@ -157,8 +157,21 @@ impl Motion {
     ///
     /// `t` should be finite; a NaN `t` yields NaN coordinates (or, for `Waypoints`,
     /// the first point) but never panics. No allocation.
-    #[inline]
+    #[inline(always)]
     pub fn position_at(&self, start: Point, t: f64) -> Point {
+        // The two O(1) motions inline (sensing poses every obstacle every tick), the
+        // others out of line.
+        match self {
+            Motion::Static => start,
+            Motion::ConstantVelocity { velocity } => start + velocity * t,
+            _ => self.position_at_out_of_line(start, t),
+        }
+    }
+
+    /// [`Motion::position_at`], every variant, not inlined (called for `Waypoints` and
+    /// `Circular`).
+    #[inline(never)]
+    fn position_at_out_of_line(&self, start: Point, t: f64) -> Point {
         match self {
             Motion::Static => start,
             Motion::ConstantVelocity { velocity } => start + velocity * t,
