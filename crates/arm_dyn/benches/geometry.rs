@@ -19,6 +19,17 @@ const L2: f64 = 0.9;
 const RADIUS: f64 = 0.05;
 const D_A: f64 = 0.15;
 
+/// The next index of a cycle of `len` items: a compare, not `%` (whose integer division
+/// would add about 10 ns to every measured iteration).
+#[inline(always)]
+fn next(i: usize, len: usize) -> usize {
+    if i + 1 >= len {
+        0
+    } else {
+        i + 1
+    }
+}
+
 /// SPEC section 5, Case 2 (box, disk, the moving disk) plus a rotated box.
 fn scene() -> Vec<Obstacle> {
     vec![
@@ -53,7 +64,7 @@ fn bench_tick(c: &mut Criterion) {
     let mut i = 0usize;
     c.bench_function("sense_joint_distances_2links_4obstacles", |b| {
         b.iter(|| {
-            i = (i + 1) % configs.len();
+            i = next(i, configs.len());
             let segs = black_box(&configs[i]);
             let t = black_box(i as f64 * 0.5);
             let p = sense(segs, RADIUS, black_box(&obstacles), t, f64::INFINITY);
@@ -64,7 +75,7 @@ fn bench_tick(c: &mut Criterion) {
     let mut i = 0usize;
     c.bench_function("sense_only_2links_4obstacles", |b| {
         b.iter(|| {
-            i = (i + 1) % configs.len();
+            i = next(i, configs.len());
             sense(
                 black_box(&configs[i]),
                 RADIUS,
