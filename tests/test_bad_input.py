@@ -287,6 +287,28 @@ def test_random_scene_rejects_bad_settings_naming_them(kwargs, name):
         pf.random_scene(1, **kwargs)
 
 
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: pf.random_scene(1, obstacles=(-1, 3)), "obstacles[0]"),
+        (lambda: pf.random_scene(1, obstacles=(1, 2**70)), "obstacles[1]"),
+        (lambda: pf.random_scene(1, max_attempts=-5), "max_attempts"),
+        (lambda: pf.Harmonic([], (0.0, 0.0), grid=-3), "grid"),
+    ],
+)
+def test_negative_or_huge_counts_are_input_errors_naming_them(call, name):
+    with pytest.raises(pf.InputError, match=re.escape(f"`{name}` must be an integer in [0, ")):
+        call()
+
+
+def test_counts_accept_numpy_integers_and_reject_floats():
+    a = pf.random_scene(np.int64(4), obstacles=(np.int32(1), 2), max_attempts=np.uint16(50))
+    b = pf.random_scene(4, obstacles=(1, 2), max_attempts=50)
+    assert a.to_dict() == b.to_dict()
+    with pytest.raises(pf.InputTypeError, match="`max_attempts` must be an integer, got float"):
+        pf.random_scene(1, max_attempts=50.0)
+
+
 def test_arm_results_that_overflow_raise_instead_of_returning_inf():
     arm = pf.TwoLinkArm.paper()
     with pytest.raises(pf.InputError, match="not finite"):

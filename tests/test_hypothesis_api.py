@@ -8,6 +8,7 @@ Examples per test: the ``ci`` profile (default, modest); ``HYPOTHESIS_PROFILE=lo
 20x more.
 """
 
+import re
 import math
 import os
 
@@ -306,9 +307,13 @@ def test_random_scene(seed, moving, speed, lo, extra):
     assert r.metrics["final_time"] <= 0.2 + 1e-9
 
 
-@pytest.mark.parametrize("bad", [-1, 2**64, 1.5, "1", None])
-def test_random_scene_bad_seed_is_an_error(bad):
-    # Negative or too large seeds are rejected; OverflowError (not in pyfuzzy's tree)
-    # is what the binding raises today for ints out of range.
-    with pytest.raises((TypeError, ValueError, OverflowError)):
+@pytest.mark.parametrize(
+    "bad, error",
+    [(-1, pf.InputError), (2**64, pf.InputError), (1.5, pf.InputTypeError),
+     ("1", pf.InputTypeError), (None, pf.InputTypeError), (True, pf.InputTypeError)],
+)
+def test_random_scene_bad_seed_is_an_error_naming_it(bad, error):
+    # Inside pyfuzzy's exception tree (not Python's bare OverflowError), naming the value.
+    with pytest.raises(error, match=re.escape(f"`seed` must be an integer") + ".*" + re.escape(
+            str(bad) if error is pf.InputError else type(bad).__name__)):
         pf.random_scene(bad)

@@ -530,4 +530,8 @@ def random_scene(
     controller: str | dict[str, Any] | None = None,
     sim: dict[str, Any] | None = None,
 ) -> Scenario:
-    """A seeded random scene (arm_dyn's scene_gen); the same seed gives the same scene."""
+    """A seeded random scene (arm_dyn's scene_gen); the same seed gives the same scene.
+
+    ``seed`` (in ``[0, 2**64)``), ``obstacles`` and ``max_attempts`` are integers (numpy
+    integers too): a negative or too-large one raises InputError naming it, a float or
+    bool InputTypeError. Inconsistent settings raise ArmError naming the setting."""

@@ -21,7 +21,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::arm::PyArm;
-use crate::convert::{finite, float, pair, vec2, vec2_out};
+use crate::convert::{count_arg, finite, float, pair, vec2, vec2_out};
 use crate::errors::{arm_err, input_err, type_err};
 use crate::fis::PyPaperFis;
 use crate::geometry::obstacle_list;
@@ -470,7 +470,7 @@ impl PyHarmonic {
         kd: Option<&Bound<'_, PyAny>>,
         sink_strength: Option<f64>,
         eps: Option<f64>,
-        grid: Option<usize>,
+        grid: Option<&Bound<'_, PyAny>>,
         contour_level: Option<f64>,
         simplify_tol: Option<f64>,
         max_panel_len: Option<f64>,
@@ -494,7 +494,10 @@ impl PyHarmonic {
             kd: per_joint("kd", kd, d.kd)?,
             sink_strength: scalar_or("sink_strength", sink_strength, d.sink_strength)?,
             eps: scalar_or("eps", eps, d.eps)?,
-            grid: grid.unwrap_or(d.grid),
+            grid: match grid {
+                Some(g) if !g.is_none() => count_arg("grid", g)?,
+                _ => d.grid,
+            },
             contour_level: scalar_or("contour_level", contour_level, d.contour_level)?,
             simplify_tol: scalar_or("simplify_tol", simplify_tol, d.simplify_tol)?,
             max_panel_len: scalar_or("max_panel_len", max_panel_len, d.max_panel_len)?,

@@ -15,7 +15,7 @@ use numpy::prelude::*;
 use numpy::{PyArray1, PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArray};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyFloat, PyInt, PyList, PyTuple};
+use pyo3::types::{PyBool, PyFloat, PyInt, PyList, PyTuple};
 
 use crate::errors::{input_err, input_value_err, type_err};
 
@@ -42,6 +42,42 @@ pub fn finite(name: &str, v: f64) -> PyResult<f64> {
             format!("`{name}` must be finite, got {v}"),
         ))
     }
+}
+
+/// A non-negative integer argument of at most `max` (a seed, a count, a grid size):
+/// a Python `int` or anything with `__index__` (numpy integers), not `bool` or `float`.
+/// A negative or too-large value is an `InputError` naming the argument and the value
+/// (rather than Python's bare `OverflowError`); a non-integer an `InputTypeError`.
+pub fn index_arg(name: &str, obj: &Bound<'_, PyAny>, max: u64) -> PyResult<u64> {
+    let integer = !obj.is_instance_of::<PyBool>()
+        && !obj.is_instance_of::<PyFloat>()
+        && (obj.is_instance_of::<PyInt>() || obj.hasattr("__index__").unwrap_or(false));
+    if !integer {
+        return Err(type_err(format!(
+            "`{name}` must be an integer, got {}",
+            type_name(obj)
+        )));
+    }
+    let out_of_range = |shown: String| {
+        input_err(format!(
+            "`{name}` must be an integer in [0, {max}], got {shown}"
+        ))
+    };
+    match obj.extract::<u64>() {
+        Ok(v) if v <= max => Ok(v),
+        Ok(v) => Err(out_of_range(v.to_string())),
+        Err(_) => Err(out_of_range(
+            obj.str()
+                .map(|s| s.to_string())
+                .unwrap_or_else(|_| "?".to_owned()),
+        )),
+    }
+}
+
+/// `index_arg` for a `usize` count.
+pub fn count_arg(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<usize> {
+    // usize is 64-bit on every supported target; the bound keeps the cast lossless.
+    index_arg(name, obj, usize::MAX as u64).map(|v| v as usize)
 }
 
 /// A finite float from a Python number.

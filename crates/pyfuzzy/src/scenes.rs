@@ -5,7 +5,7 @@ use arm_dyn::scene_gen::{random_scene as rust_random_scene, SceneGenConfig};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::pair;
+use crate::convert::{count_arg, index_arg, pair};
 use crate::errors::{arm_err, type_err};
 use crate::sim::{scenario_err, PyScenario};
 
@@ -78,8 +78,8 @@ fn specs(
 #[allow(clippy::too_many_arguments)]
 pub fn random_scene(
     py: Python<'_>,
-    seed: u64,
-    obstacles: Option<(usize, usize)>,
+    seed: &Bound<'_, PyAny>,
+    obstacles: Option<&Bound<'_, PyAny>>,
     box_probability: Option<f64>,
     disk_radius: Option<&Bound<'_, PyAny>>,
     box_half_extent: Option<&Bound<'_, PyAny>>,
@@ -89,12 +89,30 @@ pub fn random_scene(
     q_range: Option<&Bound<'_, PyAny>>,
     min_goal_distance: Option<f64>,
     clearance: Option<f64>,
-    max_attempts: Option<usize>,
+    max_attempts: Option<&Bound<'_, PyAny>>,
     controller: Option<&Bound<'_, PyAny>>,
     sim: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyScenario> {
     let d = SceneGenConfig::default();
-    let obstacles = obstacles.unwrap_or(d.obstacles);
+    let seed = index_arg("seed", seed, u64::MAX)?;
+    let obstacles = match obstacles {
+        None => d.obstacles,
+        Some(o) if o.is_none() => d.obstacles,
+        Some(o) => {
+            let (lo, hi): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
+                .extract()
+                .map_err(|_| type_err("`obstacles` must be a (min, max) pair of integers"))?;
+            (
+                count_arg("obstacles[0]", &lo)?,
+                count_arg("obstacles[1]", &hi)?,
+            )
+        }
+    };
+    let max_attempts = match max_attempts {
+        None => d.max_attempts,
+        Some(o) if o.is_none() => d.max_attempts,
+        Some(o) => count_arg("max_attempts", o)?,
+    };
     let q_range = match q_range {
         None => d.q_range,
         Some(o) if o.is_none() => d.q_range,
@@ -119,7 +137,7 @@ pub fn random_scene(
         q_range,
         min_goal_distance: min_goal_distance.unwrap_or(d.min_goal_distance),
         clearance: clearance.unwrap_or(d.clearance),
-        max_attempts: max_attempts.unwrap_or(d.max_attempts),
+        max_attempts,
         controller: d.controller.clone(),
         sim: d.sim,
     };
