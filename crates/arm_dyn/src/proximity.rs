@@ -259,7 +259,7 @@ fn scan<const N: usize>(
 /// the nearest bounding circle in full (closed form for boxes, parry for polygons); the
 /// other boxes and polygons only when their bounding circle is nearer than the best so
 /// far (then posed a second time: keep motions cheap, and list the obstacles that matter
-/// most as disks or boxes). No allocation. About 100 ns for 2 links x 4 disks/boxes
+/// most as disks or boxes). No allocation. About 120 ns for 2 links x 4 disks/boxes
 /// (benches/geometry.rs).
 pub fn sense(
     segments: &[(Point, Point); 2],
