@@ -53,8 +53,9 @@ pub struct Proximity {
 /// Running minimum of the signed distance among sensed obstacles for one link: only the
 /// index, pose and signed distance during the scan (updated with selects, not branches:
 /// which obstacle is nearest changes from tick to tick and would defeat the branch
-/// predictor); the winner's full separation is computed once at the end, or kept when
-/// parry already computed it (polygons).
+/// predictor); the winner's full separation is computed once at the end unless it was
+/// already computed: the likely winner's by [`scan`]'s pass 2 (kept by `scan`), or a
+/// polygon's by parry in pass 3 (kept here).
 #[derive(Clone, Copy)]
 struct Nearest {
     /// Index of the nearest so far; `usize::MAX` while none.
