@@ -54,8 +54,8 @@ pub struct Proximity {
 /// index, pose and signed distance during the scan (updated with selects, not branches:
 /// which obstacle is nearest changes from tick to tick and would defeat the branch
 /// predictor); the winner's full separation is computed once at the end unless it was
-/// already computed: the likely winner's by [`scan`]'s pass 2 (kept by `scan`), or a
-/// polygon's by parry in pass 3 (kept here).
+/// already computed and kept here: the likely winner's by [`scan`]'s pass 2, or a
+/// polygon's by parry in pass 3.
 #[derive(Clone, Copy)]
 struct Nearest {
     /// Index of the nearest so far; `usize::MAX` while none.
@@ -200,18 +200,11 @@ fn scan<const N: usize>(
             }
         }
     }
-    let mut likely_sep = [None; N];
-    for (((prep, near), l), ls) in preps
-        .iter()
-        .zip(nearest.iter_mut())
-        .zip(likely.iter())
-        .zip(likely_sep.iter_mut())
-    {
+    for ((prep, near), l) in preps.iter().zip(nearest.iter_mut()).zip(likely.iter()) {
         if let Some(obstacle) = obstacles.get(l.index) {
             if l.bound <= near.cutoff(sensing_range) {
                 let sep = full_separation(prep, obstacle, l.position);
-                near.offer(l.index, l.position, sep.signed_distance(), sensing_range);
-                *ls = Some(sep);
+                near.offer_quick(l.index, l.position, Quick::Full(sep), sensing_range);
             }
         }
     }
@@ -230,19 +223,8 @@ fn scan<const N: usize>(
         }
     }
     let mut out = [None; N];
-    for (((o, near), prep), (l, ls)) in out
-        .iter_mut()
-        .zip(nearest.iter())
-        .zip(preps.iter())
-        .zip(likely.iter().zip(likely_sep.iter()))
-    {
-        *o = match ls {
-            Some(sep) if near.index == l.index => Some(LinkProximity {
-                obstacle: l.index,
-                separation: *sep,
-            }),
-            _ => near.result(prep, obstacles),
-        };
+    for ((o, near), prep) in out.iter_mut().zip(nearest.iter()).zip(preps.iter()) {
+        *o = near.result(prep, obstacles);
     }
     out
 }
