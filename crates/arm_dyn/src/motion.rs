@@ -168,13 +168,12 @@ impl Motion {
         }
     }
 
-    /// [`Motion::position_at`], every variant, not inlined (called for `Waypoints` and
-    /// `Circular`).
+    /// [`Motion::position_at`] for `Waypoints` and `Circular`, not inlined (the O(1)
+    /// variants are handled there).
     #[inline(never)]
     fn position_at_out_of_line(&self, start: Point, t: f64) -> Point {
         match self {
-            Motion::Static => start,
-            Motion::ConstantVelocity { velocity } => start + velocity * t,
+            Motion::Static | Motion::ConstantVelocity { .. } => self.position_at(start, t),
             Motion::Waypoints { times, points } => {
                 let (i, s) = segment_at(times, t);
                 match s {
