@@ -19,7 +19,6 @@ use arm_dyn::arm::TwoLinkArm;
 use arm_dyn::controller::{ControlInput, Controller};
 use arm_dyn::fuzzy_reactive::FuzzyReactive;
 use arm_dyn::khatib::Khatib;
-use arm_dyn::motion::Motion;
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::pd_gravity::PdGravity;
 use arm_dyn::proximity::{sense, Proximity};
@@ -28,33 +27,20 @@ use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};
 
+mod common;
+
 const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
 const SENSING_RANGE: f64 = 1.0;
 const STATES: usize = 512;
 
 /// One tick's trigonometry, link segments and sensing, precomputed.
 type Sensed = (Trig, [(Point, Point); 2], Proximity);
-/// The next index of a cycle of `len` items: a compare, not `%` (whose integer division
-/// would add about 10 ns to every measured iteration).
-#[inline(always)]
-fn next(i: usize, len: usize) -> usize {
-    if i + 1 >= len {
-        0
-    } else {
-        i + 1
-    }
-}
 
+/// Case 2 plus the rotated box of the module docs.
 fn scene() -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
-            .unwrap()
-            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
-            .unwrap(),
-        Obstacle::boxed(Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap(),
-    ]
+    let mut obstacles = common::case2_obstacles();
+    obstacles.push(Obstacle::boxed(Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap());
+    obstacles
 }
 
 /// `(t, state)` every 20 ms of a 1 kHz closed-loop run of the fuzzy controller.
@@ -118,7 +104,7 @@ fn bench_tick<C: Controller>(
     let mut i = 0;
     cr.bench_function(&format!("control_tick/{}", c.name()), |b| {
         b.iter(|| {
-            i = next(i, cycle.len());
+            i = common::next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
             tick(black_box(c), arm, black_box(obstacles), t, state)
         })
@@ -137,7 +123,7 @@ fn control(cr: &mut Criterion) {
     let mut i = 0;
     cr.bench_function("control_parts/segments_and_sense", |b| {
         b.iter(|| {
-            i = next(i, cycle.len());
+            i = common::next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
             let trig = Trig::new(state.q);
             let segments = arm.link_segments_at(&trig);
@@ -166,7 +152,7 @@ fn control(cr: &mut Criterion) {
     let mut i = 0;
     cr.bench_function("control_parts/fuzzy_torque", |b| {
         b.iter(|| {
-            i = next(i, cycle.len());
+            i = common::next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
             let (trig, segments, proximity) = black_box(&sensed[i]);
             black_box(&fuzzy)

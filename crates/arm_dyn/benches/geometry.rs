@@ -8,39 +8,23 @@
 use std::hint::black_box;
 
 use arm_dyn::link_capsules::{capsule_obstacle, capsule_obstacle_parry, LinkCapsule};
-use arm_dyn::motion::Motion;
 use arm_dyn::obstacle::Obstacle;
 use arm_dyn::proximity::{joint_distances, sense, signed_clipped_distance};
 use arm_dyn::{Point, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};
+
+mod common;
 
 const L1: f64 = 0.8938;
 const L2: f64 = 0.9;
 const RADIUS: f64 = 0.05;
 const D_A: f64 = 0.15;
 
-/// The next index of a cycle of `len` items: a compare, not `%` (whose integer division
-/// would add about 10 ns to every measured iteration).
-#[inline(always)]
-fn next(i: usize, len: usize) -> usize {
-    if i + 1 >= len {
-        0
-    } else {
-        i + 1
-    }
-}
-
 /// SPEC section 5, Case 2 (box, disk, the moving disk) plus a rotated box.
 fn scene() -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
-            .unwrap()
-            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
-            .unwrap(),
-        Obstacle::boxed(Point::new(0.739, -1.531), Vec2::new(0.25, 0.08), 0.5).unwrap(),
-    ]
+    let mut obstacles = common::case2_obstacles();
+    obstacles.push(Obstacle::boxed(Point::new(0.739, -1.531), Vec2::new(0.25, 0.08), 0.5).unwrap());
+    obstacles
 }
 
 /// Link segments for a few configurations along the Case 2 path and some folded ones:
@@ -64,7 +48,7 @@ fn bench_tick(c: &mut Criterion) {
     let mut i = 0usize;
     c.bench_function("sense_joint_distances_2links_4obstacles", |b| {
         b.iter(|| {
-            i = next(i, configs.len());
+            i = common::next(i, configs.len());
             let segs = black_box(&configs[i]);
             let t = black_box(i as f64 * 0.5);
             let p = sense(segs, RADIUS, black_box(&obstacles), t, f64::INFINITY);
@@ -75,7 +59,7 @@ fn bench_tick(c: &mut Criterion) {
     let mut i = 0usize;
     c.bench_function("sense_only_2links_4obstacles", |b| {
         b.iter(|| {
-            i = next(i, configs.len());
+            i = common::next(i, configs.len());
             sense(
                 black_box(&configs[i]),
                 RADIUS,
