@@ -5,10 +5,10 @@
 
 use std::hint::black_box;
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::integrator::Integrator;
-use arm_dyn::rk4::Rk4;
-use arm_dyn::semi_implicit_euler::SemiImplicitEuler;
+use arm_dyn::integrate::rk4::Rk4;
+use arm_dyn::integrate::semi_implicit_euler::SemiImplicitEuler;
+use arm_dyn::integrate::Integrator;
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::{ArmState, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};
 

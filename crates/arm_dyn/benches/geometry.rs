@@ -7,9 +7,9 @@
 
 use std::hint::black_box;
 
-use arm_dyn::link_capsules::{capsule_obstacle, capsule_obstacle_parry, LinkCapsule};
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::proximity::{joint_distances, sense, signed_clipped_distance};
+use arm_dyn::geometry::link_capsules::{capsule_obstacle, capsule_obstacle_parry, LinkCapsule};
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::{joint_distances, sense, signed_clipped_distance};
 use arm_dyn::{Point, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};
 

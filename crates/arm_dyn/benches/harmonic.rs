@@ -6,11 +6,11 @@
 
 use std::hint::black_box;
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{ControlInput, Controller};
-use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::proximity::sense;
+use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::sense;
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 use criterion::{criterion_group, criterion_main, Criterion};

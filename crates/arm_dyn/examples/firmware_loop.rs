@@ -27,13 +27,13 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{ControlInput, Controller};
-use arm_dyn::fuzzy_reactive::FuzzyReactive;
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::proximity::{self, sense};
-use arm_dyn::rk4::Rk4;
+use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::{self, sense};
+use arm_dyn::integrate::rk4::Rk4;
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 

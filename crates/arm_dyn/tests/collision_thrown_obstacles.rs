@@ -17,16 +17,16 @@
 //!
 //! Case count: `PROPTEST_CASES` (default modest, for CI).
 
-use arm_dyn::any_controller::AnyController;
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::fuzzy_reactive::FuzzyReactive;
-use arm_dyn::kinematics::Link;
-use arm_dyn::link_capsules::{capsule_obstacle, LinkCapsule};
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::outcome::Contact;
-use arm_dyn::pd_gravity::PdGravity;
-use arm_dyn::simulator::{SimConfig, SimResult, Simulator};
+use arm_dyn::control::any_controller::AnyController;
+use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::pd_gravity::PdGravity;
+use arm_dyn::geometry::link_capsules::{capsule_obstacle, LinkCapsule};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::model::kinematics::Link;
+use arm_dyn::sim::outcome::Contact;
+use arm_dyn::sim::simulator::{SimConfig, SimResult, Simulator};
 use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
 use proptest::test_runner::Config;

@@ -1,7 +1,7 @@
 //! `controller::control_tick` (the one-tick entry point for a user's own loop) must
 //! command exactly what the simulator's controller commanded at the same state and time.
 
-use arm_dyn::controller::{control_tick, Controller};
+use arm_dyn::control::{control_tick, Controller};
 use arm_dyn::scenario::Scenario;
 use arm_dyn::{ArmState, Vec2};
 

@@ -2,12 +2,12 @@
 //! obey. Each test is named after the law it guards. Scenes are built from real
 //! obstacles and sensed with `proximity::sense`, as the simulator does.
 
-use arm_dyn::arm::{TwoLinkArm, PAPER_KD};
-use arm_dyn::controller::{ControlInput, ControlOutput, Controller};
-use arm_dyn::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::proximity::{sense, Proximity};
+use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
+use arm_dyn::control::{ControlInput, ControlOutput, Controller};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::{sense, Proximity};
+use arm_dyn::model::arm::{TwoLinkArm, PAPER_KD};
 use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Point, Vec2};
 use fuzzy_core::paper_rule_base;

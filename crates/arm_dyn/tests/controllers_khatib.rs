@@ -1,13 +1,13 @@
 //! Laws Khatib's FIRAS controller with a quadratic goal well must obey (eq. 16 with
 //! Khatib's potential). Each test is named after the law it guards.
 
-use arm_dyn::arm::{TwoLinkArm, PAPER_KD};
-use arm_dyn::controller::{ControlInput, ControlOutput, Controller};
-use arm_dyn::khatib::{Khatib, KhatibGains};
-use arm_dyn::kinematics::Link;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::pd_gravity::{PdGains, PdGravity};
-use arm_dyn::proximity::{sense, Proximity};
+use arm_dyn::control::khatib::{Khatib, KhatibGains};
+use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
+use arm_dyn::control::{ControlInput, ControlOutput, Controller};
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::{sense, Proximity};
+use arm_dyn::model::arm::{TwoLinkArm, PAPER_KD};
+use arm_dyn::model::kinematics::Link;
 use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Point, Vec2};
 

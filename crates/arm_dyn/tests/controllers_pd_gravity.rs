@@ -1,10 +1,10 @@
 //! Laws the PD-plus-gravity baseline (eq. 14) must obey.
 
-use arm_dyn::arm::{TwoLinkArm, PAPER_KD};
-use arm_dyn::controller::{ControlInput, Controller};
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::pd_gravity::{PdGains, PdGravity};
-use arm_dyn::proximity::sense;
+use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
+use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::sense;
+use arm_dyn::model::arm::{TwoLinkArm, PAPER_KD};
 use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Vec2};
 use proptest::prelude::*;

@@ -1,10 +1,10 @@
 //! Laws the arm's dynamics and integrators must obey (paper eq. 1-3, section V; SPEC.md
 //! section 2). Each test is named after the law it guards.
 
-use arm_dyn::arm::{PhysicalParams, TwoLinkArm};
-use arm_dyn::integrator::{Integrator, Scheme};
-use arm_dyn::rk4::Rk4;
-use arm_dyn::semi_implicit_euler::SemiImplicitEuler;
+use arm_dyn::integrate::rk4::Rk4;
+use arm_dyn::integrate::semi_implicit_euler::SemiImplicitEuler;
+use arm_dyn::integrate::{Integrator, Scheme};
+use arm_dyn::model::arm::{PhysicalParams, TwoLinkArm};
 use arm_dyn::{ArmState, Mat2, Vec2};
 use proptest::prelude::*;
 

@@ -1,7 +1,7 @@
 //! Construction of the arm: the paper preset, the physical constructor, and rejection of
 //! bad parameters naming the parameter.
 
-use arm_dyn::arm::{Coefficients, PhysicalParams, TwoLinkArm, PAPER_KD};
+use arm_dyn::model::arm::{Coefficients, PhysicalParams, TwoLinkArm, PAPER_KD};
 use arm_dyn::{ArmError, Vec2};
 
 #[test]

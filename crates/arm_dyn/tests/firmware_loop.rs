@@ -9,16 +9,16 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{ControlInput, Controller};
-use arm_dyn::fuzzy_reactive::FuzzyReactive;
-use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
-use arm_dyn::khatib::Khatib;
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::pd_gravity::PdGravity;
-use arm_dyn::proximity::sense;
-use arm_dyn::rk4::Rk4;
+use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::control::khatib::Khatib;
+use arm_dyn::control::pd_gravity::PdGravity;
+use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::sense;
+use arm_dyn::integrate::rk4::Rk4;
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 

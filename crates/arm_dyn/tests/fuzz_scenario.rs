@@ -15,8 +15,8 @@
 
 use std::path::PathBuf;
 
-use arm_dyn::outcome::StopReason;
 use arm_dyn::scenario::{ControllerSpec, Scenario, ScenarioError};
+use arm_dyn::sim::outcome::StopReason;
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use toml::Value;
@@ -528,7 +528,7 @@ fn unbounded_plant_work_is_rejected() {
 /// scene fails validation instead.
 #[test]
 fn random_scene_with_only_folded_configurations_terminates() {
-    use arm_dyn::scene_gen::{random_scene, SceneGenConfig};
+    use arm_dyn::scenario::scene_gen::{random_scene, SceneGenConfig};
     let pi = std::f64::consts::PI;
     let config = SceneGenConfig {
         q_range: [(0.0, 0.0), (pi, pi)],

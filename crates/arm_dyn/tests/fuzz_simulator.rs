@@ -18,23 +18,23 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::Controller;
-use arm_dyn::fuzzy_reactive::FuzzyReactive;
-use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
-use arm_dyn::integrator::Scheme;
-use arm_dyn::joint_limit::{JointLimit, StopModel};
-use arm_dyn::khatib::Khatib;
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::outcome::StopReason;
-use arm_dyn::pd_gravity::PdGravity;
+use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::control::khatib::Khatib;
+use arm_dyn::control::pd_gravity::PdGravity;
+use arm_dyn::control::Controller;
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::integrate::Scheme;
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::model::joint_limit::{JointLimit, StopModel};
+use arm_dyn::scenario::scene_gen::{random_scene, SceneGenConfig};
 use arm_dyn::scenario::{
     ControllerSpec, LimitsSpec, PerJoint, Q2LimitSpec, Scenario, SimSpec, StopKind,
 };
-use arm_dyn::scene_gen::{random_scene, SceneGenConfig};
-use arm_dyn::simulator::{Limits, SimConfig, Simulator};
-use arm_dyn::torque_shaping::TorqueShaping;
+use arm_dyn::sim::outcome::StopReason;
+use arm_dyn::sim::simulator::{Limits, SimConfig, Simulator};
+use arm_dyn::sim::torque_shaping::TorqueShaping;
 use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
 use proptest::test_runner::Config;

@@ -3,10 +3,10 @@
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
-use arm_dyn::link_capsules::{
+use arm_dyn::geometry::link_capsules::{
     capsule_obstacle, capsule_obstacle_parry, point_obstacle, LinkCapsule, Separation,
 };
-use arm_dyn::obstacle::{Obstacle, Shape};
+use arm_dyn::geometry::obstacle::{Obstacle, Shape};
 use arm_dyn::{Point, Vec2};
 use proptest::prelude::*;
 
@@ -480,7 +480,7 @@ proptest! {
             // The stretch made it non-convex: not a polygon case.
             return Ok(());
         };
-        let o = o.with_motion(arm_dyn::motion::Motion::constant_velocity(Vec2::new(-0.2, 0.1)).unwrap()).unwrap();
+        let o = o.with_motion(arm_dyn::geometry::motion::Motion::constant_velocity(Vec2::new(-0.2, 0.1)).unwrap()).unwrap();
         let cap = LinkCapsule::new(pt(ax, ay), pt(bx, by), r);
         let s = capsule_obstacle(&cap, &o, t);
         check_invariants(&cap, &o, t, &s, 1e-7).map_err(TestCaseError::fail)?;
@@ -497,7 +497,9 @@ fn moving_obstacle_is_posed_at_query_time() {
     // Case 2's moving disk: r = 0.12 from (-0.5, -2.6) up at 0.3 m/s.
     let o = Obstacle::disk(pt(-0.5, -2.6), 0.12)
         .unwrap()
-        .with_motion(arm_dyn::motion::Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
+        .with_motion(
+            arm_dyn::geometry::motion::Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap(),
+        )
         .unwrap();
     let cap = LinkCapsule::new(pt(-2.0, -1.1), pt(2.0, -1.1), 0.05);
     assert!(close(

@@ -3,8 +3,8 @@
 
 use std::f64::consts::PI;
 
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::{Obstacle, Shape};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::{Obstacle, Shape};
 use arm_dyn::{ArmError, Point, Vec2};
 use proptest::prelude::*;
 

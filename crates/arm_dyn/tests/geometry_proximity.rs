@@ -3,10 +3,10 @@
 
 use std::f64::consts::PI;
 
-use arm_dyn::link_capsules::{capsule_obstacle, LinkCapsule, Separation};
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::{Obstacle, Shape};
-use arm_dyn::proximity::{
+use arm_dyn::geometry::link_capsules::{capsule_obstacle, LinkCapsule, Separation};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::{Obstacle, Shape};
+use arm_dyn::geometry::proximity::{
     joint_distances, link_clearances, nearest_to_capsule, nearest_to_point, sense, side,
     signed_clipped_distance, JointDistance, Proximity,
 };

@@ -21,13 +21,13 @@
 //! ~1e-13 J), taken as 1e-12 J. RK4's own local error is O(h^5) and far below both.
 //! The measured rises are reported next to this bound.
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{ControlInput, Controller};
-use arm_dyn::cspace::arm_clearance;
-use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::proximity::sense;
-use arm_dyn::rk4::Rk4;
+use arm_dyn::control::harmonic::cspace::arm_clearance;
+use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::sense;
+use arm_dyn::integrate::rk4::Rk4;
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 

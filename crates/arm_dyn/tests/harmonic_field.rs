@@ -2,13 +2,15 @@
 //! closed-form panel gradients, a C1 regularised sink, a streamline boundary after the
 //! density solve, and a potential whose minimum over free space is the goal.
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::cspace::{arm_clearance, point_segment_distance, Domain};
-use arm_dyn::harmonic::{
+use arm_dyn::control::harmonic::cspace::{arm_clearance, point_segment_distance, Domain};
+use arm_dyn::control::harmonic::panels::{
+    line_source_gradient, line_source_potential, SourcePanel,
+};
+use arm_dyn::control::harmonic::{
     sink_gradient, sink_potential, HarmonicController, HarmonicField, HarmonicParams,
 };
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::panels::{line_source_gradient, line_source_potential, SourcePanel};
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::{ArmError, Point, Vec2};
 use proptest::prelude::*;
 

@@ -2,8 +2,8 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::kinematics::Link;
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::model::kinematics::Link;
 use arm_dyn::{Mat2, Point, Vec2};
 use proptest::prelude::*;
 

@@ -3,10 +3,10 @@
 //! limits*: each must show the failure it documents, never a success. Run with
 //! `cargo test -p arm_dyn --test limits -- --nocapture` to read the numbers.
 
-use arm_dyn::joint_limit::{JointLimit, StopModel};
-use arm_dyn::outcome::StopReason;
+use arm_dyn::model::joint_limit::{JointLimit, StopModel};
 use arm_dyn::scenario::{MotionSpec, ObstacleSpec, PerJoint, Q2LimitSpec, Scenario, StopKind};
-use arm_dyn::simulator::SimResult;
+use arm_dyn::sim::outcome::StopReason;
+use arm_dyn::sim::simulator::SimResult;
 use std::path::PathBuf;
 
 fn load(rel: &str) -> Scenario {

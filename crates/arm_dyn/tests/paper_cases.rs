@@ -3,9 +3,9 @@
 //! same scenes. Run with `cargo test -p arm_dyn --test paper_cases -- --nocapture` to read
 //! the measured metrics.
 
-use arm_dyn::outcome::StopReason;
 use arm_dyn::scenario::{ControllerSpec, HarmonicSpec, PdGravitySpec, Scenario};
-use arm_dyn::simulator::SimResult;
+use arm_dyn::sim::outcome::StopReason;
+use arm_dyn::sim::simulator::SimResult;
 use std::path::PathBuf;
 
 fn scenarios_dir() -> PathBuf {

@@ -1,11 +1,11 @@
 //! Scenario files: every shipped file parses from text and from a `toml::Value` to the same
 //! result; malformed and invalid input is rejected with the key path and what was expected.
 
-use arm_dyn::integrator::Scheme;
+use arm_dyn::integrate::Scheme;
 use arm_dyn::scenario::{
     ArmSpec, ControllerSpec, MotionSpec, ObstacleSpec, Scenario, ScenarioError,
 };
-use arm_dyn::simulator::SimConfig;
+use arm_dyn::sim::simulator::SimConfig;
 use std::path::{Path, PathBuf};
 
 fn scenarios_dir() -> PathBuf {
@@ -101,7 +101,7 @@ fn the_minimal_scenario_takes_the_documented_defaults() {
     };
     assert_eq!(
         f.gains(),
-        arm_dyn::fuzzy_reactive::FuzzyGains::paper_defaults()
+        arm_dyn::control::fuzzy_reactive::FuzzyGains::paper_defaults()
     );
     assert!(s.plant_limits().unwrap().q2.is_none());
 }

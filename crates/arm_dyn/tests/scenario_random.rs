@@ -1,8 +1,8 @@
 //! The seeded random-scene generator: deterministic per seed, valid scenes (no contact at
 //! the start, goal clear of obstacles), runnable.
 
+use arm_dyn::scenario::scene_gen::{random_scene, SceneGenConfig, SplitMix64};
 use arm_dyn::scenario::{ObstacleSpec, SimSpec};
-use arm_dyn::scene_gen::{random_scene, SceneGenConfig, SplitMix64};
 
 #[test]
 fn the_same_seed_gives_the_same_scene_and_seeds_differ() {
@@ -32,7 +32,7 @@ fn random_scenes_are_valid_and_clear_at_start_and_goal() {
         // The goal configuration is clear too.
         let arm = s.build_arm().unwrap();
         let obstacles = s.build_obstacles().unwrap();
-        let p = arm_dyn::proximity::sense(
+        let p = arm_dyn::geometry::proximity::sense(
             &arm.link_segments(s.goal_q()),
             arm.radius(),
             &obstacles,
@@ -108,7 +108,7 @@ fn random_scenes_can_be_saved_and_read_back() {
 
 #[test]
 fn scene_gen_config_rejects_bad_settings_naming_the_field() {
-    use arm_dyn::scene_gen::SceneGenConfig;
+    use arm_dyn::scenario::scene_gen::SceneGenConfig;
     use arm_dyn::ArmError;
     assert_eq!(SceneGenConfig::default().validate(), Ok(()));
     let name_of = |c: SceneGenConfig| match c.validate() {

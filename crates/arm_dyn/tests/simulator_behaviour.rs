@@ -2,17 +2,17 @@
 //! divergence, sensing range, replanning. Scenes are small and built in code (plus the
 //! shipped Case 1b / Case 2 files where a realistic run is needed).
 
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{ControlInput, ControlOutput, Controller, Observation};
-use arm_dyn::fuzzy_reactive::FuzzyReactive;
-use arm_dyn::integrator::Scheme;
-use arm_dyn::kinematics::Link;
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
-use arm_dyn::outcome::{Contact, StopReason};
-use arm_dyn::pd_gravity::PdGravity;
+use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::pd_gravity::PdGravity;
+use arm_dyn::control::{ControlInput, ControlOutput, Controller, Observation};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::integrate::Scheme;
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::model::kinematics::Link;
 use arm_dyn::scenario::{ControllerSpec, PdGravitySpec, Scenario};
-use arm_dyn::simulator::{SimConfig, Simulator};
+use arm_dyn::sim::outcome::{Contact, StopReason};
+use arm_dyn::sim::simulator::{SimConfig, Simulator};
 use arm_dyn::{ArmState, Point, Vec2};
 use std::cell::Cell;
 use std::path::PathBuf;
@@ -370,8 +370,9 @@ fn the_recorded_tip_clearance_is_the_nearest_obstacle_distance() {
         let tr = &r.trajectory;
         for i in (0..tr.len()).step_by(7) {
             let tip = Point::new(tr.tip[i][0], tr.tip[i][1]);
-            let expect = arm_dyn::proximity::nearest_to_point(tip, sim.obstacles(), tr.t[i])
-                .map_or(f64::INFINITY, |n| n.separation.distance);
+            let expect =
+                arm_dyn::geometry::proximity::nearest_to_point(tip, sim.obstacles(), tr.t[i])
+                    .map_or(f64::INFINITY, |n| n.separation.distance);
             assert_eq!(tr.tip_clearance[i], expect, "{file} row {i}");
         }
     }

@@ -4,9 +4,9 @@
 //! shape (2,)) or batches of shape (..., 2) whose leading dimensions broadcast, and
 //! returns numpy arrays (a float for scalar quantities of one configuration).
 
-use arm_dyn::arm::{Coefficients, PhysicalParams, TwoLinkArm};
-use arm_dyn::integrator::Scheme;
-use arm_dyn::kinematics::Link;
+use arm_dyn::integrate::Scheme;
+use arm_dyn::model::arm::{Coefficients, PhysicalParams, TwoLinkArm};
+use arm_dyn::model::kinematics::Link;
 use arm_dyn::{ArmState, Vec2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -616,7 +616,7 @@ impl PyArm {
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyArm>()?;
-    m.add("PAPER_KD", arm_dyn::arm::PAPER_KD.to_vec())?;
-    m.add("PAPER_GRAVITY", arm_dyn::arm::PAPER_GRAVITY)?;
+    m.add("PAPER_KD", arm_dyn::model::arm::PAPER_KD.to_vec())?;
+    m.add("PAPER_GRAVITY", arm_dyn::model::arm::PAPER_GRAVITY)?;
     Ok(())
 }

@@ -7,24 +7,24 @@
 //! the controller's arm model, and arm_dyn's `Controller::torque` is called, exactly as
 //! the simulator does.
 
-use arm_dyn::any_controller::AnyController;
-use arm_dyn::arm::TwoLinkArm;
-use arm_dyn::controller::{control_tick, ControlOutput, Controller};
-use arm_dyn::cspace::Domain;
-use arm_dyn::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
-use arm_dyn::harmonic::{HarmonicController, HarmonicParams};
-use arm_dyn::khatib::{Khatib, KhatibGains};
-use arm_dyn::pd_gravity::{PdGains, PdGravity};
+use arm_dyn::control::any_controller::AnyController;
+use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
+use arm_dyn::control::harmonic::cspace::Domain;
+use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
+use arm_dyn::control::khatib::{Khatib, KhatibGains};
+use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
+use arm_dyn::control::{control_tick, ControlOutput, Controller};
+use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::{ArmState, Vec2};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::arm::PyArm;
 use crate::convert::{count_arg, finite, float, pair, vec2, vec2_out};
 use crate::errors::{arm_err, input_err, type_err};
 use crate::fis::PyPaperFis;
 use crate::geometry::obstacle_list;
+use crate::arm::PyArm;
 
 /// The arm of a controller constructor (`None` = the paper's arm).
 fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {

@@ -1,10 +1,10 @@
 //! Obstacles, their motions and the link distances (arm_dyn's obstacle, motion,
 //! link_capsules and proximity modules) in Python.
 
-use arm_dyn::link_capsules::{capsule_obstacle, point_obstacle, LinkCapsule, Separation};
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::{Obstacle, Shape};
-use arm_dyn::proximity::{self, JointDistance, LinkProximity};
+use arm_dyn::geometry::link_capsules::{capsule_obstacle, point_obstacle, LinkCapsule, Separation};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::{Obstacle, Shape};
+use arm_dyn::geometry::proximity::{self, JointDistance, LinkProximity};
 use arm_dyn::{Point, Vec2};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -15,7 +15,7 @@ use crate::convert::{
     vec2, vec2_out,
 };
 use crate::errors::{arm_err, input_err, type_err};
-use arm_dyn::arm::TwoLinkArm;
+use arm_dyn::model::arm::TwoLinkArm;
 
 // ---------------------------------------------------------------------------------------
 // Motion

@@ -1,7 +1,7 @@
 //! arm_dyn's seeded random-scene generator (`scene_gen::random_scene`) in Python.
 
+use arm_dyn::scenario::scene_gen::{random_scene as rust_random_scene, SceneGenConfig};
 use arm_dyn::scenario::Scenario;
-use arm_dyn::scene_gen::{random_scene as rust_random_scene, SceneGenConfig};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 

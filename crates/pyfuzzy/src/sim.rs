@@ -5,19 +5,19 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Duration;
 
-use arm_dyn::metrics::Metrics;
-use arm_dyn::outcome::{CollisionEvent, Contact, StopReason};
 use arm_dyn::scenario::{Scenario, ScenarioError};
-use arm_dyn::simulator::SimResult;
+use arm_dyn::sim::metrics::Metrics;
+use arm_dyn::sim::outcome::{CollisionEvent, Contact, StopReason};
+use arm_dyn::sim::simulator::SimResult;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString};
 
-use crate::arm::PyArm;
 use crate::controllers::controller_object;
 use crate::convert::{array_out, type_name};
 use crate::errors::{raise, Class};
 use crate::geometry::obstacle_object;
+use crate::arm::PyArm;
 
 /// `arm_dyn::scenario::ScenarioError` -> `pyfuzzy.ScenarioError`, the message prefixed
 /// with the file (or other source) when known. The single mapping of that enum.
@@ -343,7 +343,7 @@ impl PyScenario {
         d.set_item("substeps", c.substeps)?;
         d.set_item(
             "integrator",
-            arm_dyn::integrator::Integrator::name(&c.integrator),
+            arm_dyn::integrate::Integrator::name(&c.integrator),
         )?;
         d.set_item("goal_tolerance", c.goal_tolerance)?;
         d.set_item("settle_speed", c.settle_speed)?;

@@ -2,8 +2,8 @@
 //! includes this module with `mod common;` (a subdirectory, so cargo does not take it for
 //! a bench target).
 
-use arm_dyn::motion::Motion;
-use arm_dyn::obstacle::Obstacle;
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::{Point, Vec2};
 
 /// SPEC.md section 5's Case 2 obstacles (m, base frame): box at (1.3, 0.5) with half

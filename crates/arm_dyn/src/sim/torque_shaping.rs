@@ -19,9 +19,9 @@
 //! The state lives here, in the simulator, never in the controller (whose `torque` is
 //! `&self`). Everything is off by default; the cost is a handful of flops per tick.
 
-use crate::arm::TwoLinkArm;
 use crate::error::{positive, ArmError};
-use crate::state::Vec2;
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::Vec2;
 
 /// Configuration of the post-processing (module docs). `Default`: all off.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

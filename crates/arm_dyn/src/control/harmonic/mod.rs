@@ -3,14 +3,14 @@
 //!
 //! # The field
 //!
-//! In the configuration plane `z = S q` of [`crate::cspace`] (rad), with `r = |z - z_d|`,
+//! In the configuration plane `z = S q` of [`crate::control::harmonic::cspace`] (rad), with `r = |z - z_d|`,
 //! `rho = r / eps`:
 //!
 //! ```text
 //! j_art(z) = j_g(r) + w(rho) (J(z) - J(z_d))
 //! j_g(r)   = c_g (ln(r / eps) + 1/2)      r >= eps   (the sink of eq. 9, shifted)
 //!          = c_g rho^2 / 2                r <  eps   (quadratic well: a linear spring)
-//! J(z)     = sum_k lambda_k int_{panel k} ln|z - s| ds            (crate::panels)
+//! J(z)     = sum_k lambda_k int_{panel k} ln|z - s| ds            (crate::control::harmonic::panels)
 //! w(rho)   = 3 rho^2 - 2 rho^3 (rho < 1),  1 (rho >= 1)           (C1 bump, 1 - w)
 //! ```
 //!
@@ -60,15 +60,18 @@
 //!   in 13-18 s on the SPEC scenes.
 //! * Angles are not wrapped and only C-obstacles inside the domain are represented.
 
-use crate::arm::{TwoLinkArm, PAPER_KD};
-use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
-use crate::cspace::{
+pub mod cspace;
+pub mod panels;
+
+use crate::control::harmonic::cspace::{
     arm_clearance, point_segment_distance, simplify_closed, CSpaceScale, ClearanceGrid, Domain,
 };
+use crate::control::harmonic::panels::{PanelSet, SolveReport, SourcePanel};
+use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
-use crate::obstacle::Obstacle;
-use crate::panels::{PanelSet, SolveReport, SourcePanel};
-use crate::state::{ArmState, Vec2};
+use crate::geometry::obstacle::Obstacle;
+use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::state::{ArmState, Vec2};
 
 /// Parameters of the harmonic field and controller.
 #[derive(Clone, Copy, Debug, PartialEq)]

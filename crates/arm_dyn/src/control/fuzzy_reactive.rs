@@ -39,8 +39,8 @@
 //!   bit of `d` picks the side, also at zero (`-0.0` = left = CL column, `+0.0` = right = CR).
 //!   Output: a dimensionless consequent in `[-0.5, 0.5]`, scaled by `K_i` (N m per unit).
 //! * Joint 1 sees the nearer of the two links' nearest obstacles, joint 2 link 2's, the
-//!   side judged from the joint's axis ([`crate::proximity::joint_distances`]); the clipped
-//!   signed distance is [`crate::proximity::signed_clipped_distance`] with `d_a,i`.
+//!   side judged from the joint's axis ([`crate::geometry::proximity::joint_distances`]); the clipped
+//!   signed distance is [`crate::geometry::proximity::signed_clipped_distance`] with `d_a,i`.
 //! * A joint that senses nothing (no obstacle, or all beyond the simulator's sensing
 //!   range) gets the mean of the FL and FR columns (`eval_unsensed`): no side favoured.
 //! * `K_D qdot` is the paper's damping (section V: `K_D = diag(8, 15)` N m s).
@@ -66,19 +66,19 @@
 //!
 //! # Cost, failure behaviour
 //!
-//! One [`crate::proximity::joint_distances`] (two cross products), two fuzzy evaluations
+//! One [`crate::geometry::proximity::joint_distances`] (two cross products), two fuzzy evaluations
 //! (at most 4 of the 30 rules fire each), one `G` from the tick's shared
-//! [`crate::trig::Trig`] (no trigonometry of its own): about 30 ns, no allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
+//! [`crate::model::trig::Trig`] (no trigonometry of its own): about 30 ns, no allocation. Never panics: a non-finite state or goal gives a non-finite torque (NaN
 //! propagates through `G` and the damping and P products; `fuzzy_core` itself returns
 //! its finite fallback 0 for a NaN input), which the simulator reports as divergence.
 
 use fuzzy_core::{paper_rule_base, FuzzyError, PaperFis};
 
-use crate::arm::{TwoLinkArm, PAPER_KD};
-use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
+use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
-use crate::proximity::{joint_distances, signed_clipped_distance, Proximity};
-use crate::state::{ArmState, Point, Vec2};
+use crate::geometry::proximity::{joint_distances, signed_clipped_distance, Proximity};
+use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::state::{ArmState, Point, Vec2};
 
 /// Configuration of [`FuzzyReactive`], one entry per joint (module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]

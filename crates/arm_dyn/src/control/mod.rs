@@ -2,13 +2,19 @@
 //!
 //! A controller is fixed configuration (`&self`): every tick it is handed the joint
 //! state, the goal and what the sensors saw *at this instant* (the nearest obstacle to
-//! each link with closest points, see [`crate::proximity`]), and returns joint torques.
+//! each link with closest points, see [`crate::geometry::proximity`]), and returns joint torques.
 //! It never sees obstacle motion. `torque` must not allocate (checked by a counting
 //! allocator in the firmware-loop example and tests).
 
-use crate::proximity::Proximity;
-use crate::state::{ArmState, Point, Vec2};
-use crate::trig::Trig;
+pub mod any_controller;
+pub mod fuzzy_reactive;
+pub mod harmonic;
+pub mod khatib;
+pub mod pd_gravity;
+
+use crate::geometry::proximity::Proximity;
+use crate::model::state::{ArmState, Point, Vec2};
+use crate::model::trig::Trig;
 
 /// What a controller is given each control tick.
 #[derive(Clone, Copy, Debug)]
@@ -22,11 +28,11 @@ pub struct ControlInput<'a> {
     pub goal: Vec2,
     /// Sines and cosines of `state.q` ([`Trig::new`]). The segments are computed from
     /// them and controllers take `G(q)` from them
-    /// ([`crate::arm::TwoLinkArm::gravity_at`]), so a tick pays for the trigonometry
+    /// ([`crate::model::arm::TwoLinkArm::gravity_at`]), so a tick pays for the trigonometry
     /// once (it is about a quarter of the fuzzy tick). Must be `Trig::new(state.q)`.
     pub trig: Trig,
     /// Link segments at `state.q`: `[(base, elbow), (elbow, tip)]` (m, base frame), e.g.
-    /// [`crate::arm::TwoLinkArm::link_segments_at`]`(&trig)`.
+    /// [`crate::model::arm::TwoLinkArm::link_segments_at`]`(&trig)`.
     pub segments: [(Point, Point); 2],
     /// Nearest obstacle to each link at time `t`, as sensed.
     pub proximity: &'a Proximity,
@@ -80,21 +86,22 @@ pub trait Controller {
 /// obstacle among `obstacles` at time `t` within `sensing_range` m (`f64::INFINITY` =
 /// unlimited; overlapping obstacles always count), and asks `controller` for torques.
 ///
-/// This is exactly what [`crate::simulator::Simulator`] does each tick before torque
-/// shaping. Cost: one [`Trig::new`] (shared by the segments and the controller's `G`), one [`crate::proximity::sense`] (linear in the
+/// This is exactly what [`crate::sim::simulator::Simulator`] does each tick before torque
+/// shaping. Cost: one [`Trig::new`] (shared by the segments and the controller's `G`), one [`crate::geometry::proximity::sense`] (linear in the
 /// number of obstacles), one `torque`; no allocation.
 pub fn control_tick<C: Controller + ?Sized>(
     controller: &C,
-    arm: &crate::arm::TwoLinkArm,
+    arm: &crate::model::arm::TwoLinkArm,
     state: ArmState,
     goal: Vec2,
-    obstacles: &[crate::obstacle::Obstacle],
+    obstacles: &[crate::geometry::obstacle::Obstacle],
     t: f64,
     sensing_range: f64,
 ) -> ControlOutput {
     let trig = Trig::new(state.q);
     let segments = arm.link_segments_at(&trig);
-    let sensed = crate::proximity::sense(&segments, arm.radius(), obstacles, t, sensing_range);
+    let sensed =
+        crate::geometry::proximity::sense(&segments, arm.radius(), obstacles, t, sensing_range);
     controller.torque(&ControlInput {
         t,
         state,

@@ -1,7 +1,7 @@
 //! The classic fourth-order Runge-Kutta scheme for `qddot = f(q, qdot)`.
 
-use crate::integrator::Integrator;
-use crate::state::{ArmState, Vec2};
+use crate::integrate::Integrator;
+use crate::model::state::{ArmState, Vec2};
 
 /// Classic RK4 on the first-order form `x = (q, qdot)`, `xdot = (qdot, f(x))`:
 ///

@@ -19,10 +19,10 @@
 //!
 //! Every function costs at most two `sin_cos` and allocates nothing.
 
-use crate::arm::TwoLinkArm;
 use crate::error::ArmError;
-use crate::state::{Mat2, Point, Vec2};
-use crate::trig::Trig;
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::{Mat2, Point, Vec2};
+use crate::model::trig::Trig;
 
 /// One of the two links.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

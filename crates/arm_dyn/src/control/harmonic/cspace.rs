@@ -35,11 +35,11 @@
 //! linear in the number of cells and loop vertices. Everything here runs once, at
 //! construction of the controller, and allocates.
 
-use crate::arm::TwoLinkArm;
 use crate::error::{finite, positive, ArmError};
-use crate::link_capsules::{capsule_obstacle, LinkCapsule};
-use crate::obstacle::Obstacle;
-use crate::state::Vec2;
+use crate::geometry::link_capsules::{capsule_obstacle, LinkCapsule};
+use crate::geometry::obstacle::Obstacle;
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::Vec2;
 
 /// The arm's signed clearance to the scene at joint angles `q` (rad) with the obstacles
 /// posed at time `t` (s): the smallest signed distance (m) between either link capsule

@@ -18,7 +18,7 @@
 //!    [`Scheme`] (RK4 by default), with the optional `q2` stop ([`JointLimit`]) inside the
 //!    dynamics or as a projection. After every substep: divergence (non-finite state),
 //!    then contacts with the obstacles posed at that substep's time (penetration of a link
-//!    capsule) and self-collision ([`crate::self_collision`]).
+//!    capsule) and self-collision ([`crate::geometry::self_collision`]).
 //!
 //! Contacts are never passed through silently: when a point of the arm or an obstacle can
 //! move more than one capsule radius within a substep (bound: `h (|q1dot| (l1 + l2) +
@@ -64,23 +64,23 @@
 //! pushes into preallocated vectors. No allocation in the loop, except for a new entry
 //! in the contact list.
 
-use crate::arm::TwoLinkArm;
-use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
+use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{finite, non_negative, positive, ArmError};
-use crate::integrator::{Integrator, Scheme};
-use crate::joint_limit::{JointLimit, StopModel};
-use crate::kinematics::Link;
-use crate::link_capsules::point_obstacle;
-use crate::metrics::{Metrics, MetricsAccumulator};
-use crate::motion::Motion;
-use crate::obstacle::Obstacle;
-use crate::outcome::{CollisionEvent, Contact, StopReason};
-use crate::proximity::{self, Proximity};
-use crate::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
-use crate::state::{ArmState, Point, Vec2};
-use crate::torque_shaping::{TorqueShaper, TorqueShaping};
-use crate::trajectory::{Sample, Trajectory};
-use crate::trig::Trig;
+use crate::geometry::link_capsules::point_obstacle;
+use crate::geometry::motion::Motion;
+use crate::geometry::obstacle::Obstacle;
+use crate::geometry::proximity::{self, Proximity};
+use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
+use crate::integrate::{Integrator, Scheme};
+use crate::model::arm::TwoLinkArm;
+use crate::model::joint_limit::{JointLimit, StopModel};
+use crate::model::kinematics::Link;
+use crate::model::state::{ArmState, Point, Vec2};
+use crate::model::trig::Trig;
+use crate::sim::metrics::{Metrics, MetricsAccumulator};
+use crate::sim::outcome::{CollisionEvent, Contact, StopReason};
+use crate::sim::torque_shaping::{TorqueShaper, TorqueShaping};
+use crate::sim::trajectory::{Sample, Trajectory};
 
 /// Most intermediate contact checks within one substep (module docs).
 pub const MAX_SWEEP_CHECKS: usize = 1024;

@@ -10,11 +10,14 @@
 //! [`SemiImplicitEuler`] (first order, 1 evaluation, symplectic for separable
 //! Hamiltonians). [`Scheme`] selects one at run time (scenario files).
 
-use crate::arm::TwoLinkArm;
+pub mod rk4;
+pub mod semi_implicit_euler;
+
 use crate::error::ArmError;
-use crate::rk4::Rk4;
-use crate::semi_implicit_euler::SemiImplicitEuler;
-use crate::state::{ArmState, Vec2};
+use crate::integrate::rk4::Rk4;
+use crate::integrate::semi_implicit_euler::SemiImplicitEuler;
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::{ArmState, Vec2};
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 

@@ -5,7 +5,7 @@
 //! tau = M(q) qddot + C(q, qdot) qdot + G(q) + F_d qdot            (eq. 2, 3)
 //! ```
 //!
-//! with `M, C, G` of section V in the general form of [`crate::arm`]:
+//! with `M, C, G` of section V in the general form of [`crate::model::arm`]:
 //!
 //! ```text
 //! M(q)       = [ a1 + 2 a2 c2    a3 + a2 c2 ]          c2 = cos q2, s2 = sin q2
@@ -28,9 +28,9 @@
 //! `#[inline]`; trigonometric functions are evaluated once per call: `sin_cos(q1)` and
 //! `sin_cos(q2)`, with `sin(q1 + q2)`, `cos(q1 + q2)` by the addition formulas.
 
-use crate::arm::{Coefficients, TwoLinkArm};
-use crate::state::{Mat2, Vec2};
-use crate::trig::Trig;
+use crate::model::arm::{Coefficients, TwoLinkArm};
+use crate::model::state::{Mat2, Vec2};
+use crate::model::trig::Trig;
 
 impl TwoLinkArm {
     /// `M11, M12, M22` at `cos q2 = c2`.

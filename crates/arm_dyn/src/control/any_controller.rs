@@ -3,11 +3,11 @@
 //! [`Controller`] by a `match` (no trait object, no heap access per tick beyond what the
 //! controller itself reads).
 
-use crate::controller::{ControlInput, ControlOutput, Controller};
-use crate::fuzzy_reactive::FuzzyReactive;
-use crate::harmonic::HarmonicController;
-use crate::khatib::Khatib;
-use crate::pd_gravity::PdGravity;
+use crate::control::fuzzy_reactive::FuzzyReactive;
+use crate::control::harmonic::HarmonicController;
+use crate::control::khatib::Khatib;
+use crate::control::pd_gravity::PdGravity;
+use crate::control::{ControlInput, ControlOutput, Controller};
 
 /// Any controller of the crate.
 ///
@@ -29,7 +29,7 @@ pub enum AnyController {
 
 impl AnyController {
     /// The arm model the controller was built for (its G(q) and geometry).
-    pub fn arm(&self) -> &crate::arm::TwoLinkArm {
+    pub fn arm(&self) -> &crate::model::arm::TwoLinkArm {
         match self {
             AnyController::Fuzzy(c) => c.arm(),
             AnyController::PdGravity(c) => c.arm(),

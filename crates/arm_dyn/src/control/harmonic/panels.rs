@@ -4,7 +4,7 @@
 //! # One panel
 //!
 //! A panel is a segment `[a, b]` of the configuration plane `z` (rad, see
-//! [`crate::cspace`]) of length `L`, unit tangent `t = (b - a) / L`, carrying a uniform
+//! [`crate::control::harmonic::cspace`]) of length `L`, unit tangent `t = (b - a) / L`, carrying a uniform
 //! density `lambda`. Its potential is the 2-D harmonic kernel of eq. (9) integrated along
 //! the segment:
 //!
@@ -50,7 +50,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::ArmError;
-use crate::state::Vec2;
+use crate::model::state::Vec2;
 
 /// Below this squared distance (rad^2) a vertex is treated as this close, so that the
 /// kernel stays finite on the panel ends (its `u log r` terms vanish there anyway).

@@ -72,7 +72,7 @@
 //!   (pushes the link out the shortest way).
 //! * The force vanishes at and beyond `rho0` and is continuous there (`F(rho0) = 0`, and
 //!   `U_rep` is C1 at `rho0`).
-//! * It only sees each link's *nearest* obstacle ([`crate::proximity::sense`]), not the
+//! * It only sees each link's *nearest* obstacle ([`crate::geometry::proximity::sense`]), not the
 //!   sum over all obstacles of Khatib's formulation: when two obstacles are within `rho0`
 //!   of the same link, only the nearer one repels it, and the torque jumps when the
 //!   nearest obstacle switches. Both links may be repelled by the same obstacle.
@@ -83,19 +83,19 @@
 //! joints' forces came from (joint 1: the nearer of the two links, it is moved by both;
 //! joint 2: link 2), `INFINITY` when not sensed; `potential = Some(j_art(q))` (J).
 //!
-//! Cost: `G` from the tick's shared [`crate::trig::Trig`] plus about 15 flops per link
+//! Cost: `G` from the tick's shared [`crate::model::trig::Trig`] plus about 15 flops per link
 //! within `rho0`, about 20 ns; no allocation, no panic; a non-finite state gives a non-finite torque.
 //!
-//! [`Separation::signed_distance`]: crate::link_capsules::Separation::signed_distance
-//! [`Separation::normal`]: crate::link_capsules::Separation::normal
+//! [`Separation::signed_distance`]: crate::geometry::link_capsules::Separation::signed_distance
+//! [`Separation::normal`]: crate::geometry::link_capsules::Separation::normal
 
-use crate::arm::{TwoLinkArm, PAPER_KD};
-use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
+use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
-use crate::kinematics::Link;
-use crate::link_capsules::cross;
-use crate::proximity::LinkProximity;
-use crate::state::{ArmState, Point, Vec2};
+use crate::geometry::link_capsules::cross;
+use crate::geometry::proximity::LinkProximity;
+use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::kinematics::Link;
+use crate::model::state::{ArmState, Point, Vec2};
 
 /// Gains of [`Khatib`] (module docs for the formulas).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -114,7 +114,7 @@ pub struct KhatibGains {
 }
 
 impl KhatibGains {
-    /// `kp = (2, 5)` N m/rad and `kd = (8, 15)` N m s (as [`crate::pd_gravity::PdGains`],
+    /// `kp = (2, 5)` N m/rad and `kd = (8, 15)` N m s (as [`crate::control::pd_gravity::PdGains`],
     /// so the baselines share one goal well), `eta = 0.002` N m^3, `rho0 = 0.25` m,
     /// `rho_min = 0.02` m.
     ///

@@ -23,9 +23,9 @@
 //! Both are off unless a scenario sets `limits.q2`. Angles are not wrapped: `q2` is the
 //! unwrapped joint angle the integrator carries.
 
-use crate::arm::TwoLinkArm;
 use crate::error::{finite, non_negative, positive, ArmError};
-use crate::state::{ArmState, Vec2};
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::{ArmState, Vec2};
 
 /// Default stop stiffness (N m/rad) of [`StopModel::SpringDamper`] (module docs).
 pub const DEFAULT_STOP_STIFFNESS: f64 = 1.0e4;

@@ -38,8 +38,8 @@ use parry2d_f64::query::{self, ClosestPoints, PointQuery};
 use parry2d_f64::shape::{Ball, Capsule, ConvexPolygon, Cuboid, Segment, Shape as ParryShape};
 
 use crate::error::{finite, non_negative, ArmError};
-use crate::obstacle::{Obstacle, Shape};
-use crate::state::{Point, Vec2};
+use crate::geometry::obstacle::{Obstacle, Shape};
+use crate::model::state::{Point, Vec2};
 
 /// A link as a capsule: the points within `radius` of the segment `a`-`b`.
 /// Base frame, metres. `a == b` is allowed (a disk; `radius == 0` and `a == b` is a point).
@@ -168,7 +168,7 @@ enum Kind {
 }
 
 impl Collider {
-    /// True for a disk: the cheapest exact query, visited first by [`crate::proximity::sense`]
+    /// True for a disk: the cheapest exact query, visited first by [`crate::geometry::proximity::sense`]
     /// so that its distance can cull boxes and polygons.
     #[inline(always)]
     pub(crate) fn is_disk(&self) -> bool {
@@ -253,7 +253,7 @@ pub fn capsule_obstacle_at(
 }
 
 /// Per-capsule quantities shared by every obstacle of one query (computed once per link
-/// and tick by [`crate::proximity::sense`]).
+/// and tick by [`crate::geometry::proximity::sense`]).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Prepared {
     pub(crate) cap: LinkCapsule,
@@ -301,7 +301,7 @@ pub(crate) fn separation_prepared(
     }
 }
 
-/// What [`crate::proximity::sense`] needs first: the signed distance only for the closed
+/// What [`crate::geometry::proximity::sense`] needs first: the signed distance only for the closed
 /// forms (inlined, so the compiler drops the witnesses and the normal), the whole
 /// separation for parry's polygons (too costly to compute twice), or nothing when a
 /// lower bound already exceeds the cutoff.

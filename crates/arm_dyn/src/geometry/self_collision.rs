@@ -23,7 +23,7 @@
 //!
 //! Cost: four point-segment distances and an intersection test, about 10 ns; no allocation.
 
-use crate::state::{Point, Vec2};
+use crate::model::state::{Point, Vec2};
 
 /// Default length of link 2 left out at the elbow, in capsule radii (module docs).
 pub const DEFAULT_EXCLUSION_RADII: f64 = 6.0;
@@ -85,7 +85,7 @@ pub fn self_separation(segments: &[(Point, Point); 2], radius: f64, exclusion: f
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::arm::TwoLinkArm;
+    use crate::model::arm::TwoLinkArm;
     use std::f64::consts::PI;
 
     #[test]

@@ -11,14 +11,14 @@
 //! `R(a) = [[cos a, -sin a], [sin a, cos a]]`.
 //!
 //! Construction validates every parameter (naming it in the [`ArmError`]) and
-//! precomputes the collision data used by [`crate::link_capsules`] (including the parry
+//! precomputes the collision data used by [`crate::geometry::link_capsules`] (including the parry
 //! shape), so per-tick queries neither allocate nor rebuild anything. Construction may
 //! allocate (the polygon's vertex list).
 
 use crate::error::{finite, positive, ArmError};
-use crate::link_capsules::Collider;
-use crate::motion::Motion;
-use crate::state::{Point, Vec2};
+use crate::geometry::link_capsules::Collider;
+use crate::geometry::motion::Motion;
+use crate::model::state::{Point, Vec2};
 
 /// The geometry of an obstacle, in its local frame (see the module docs).
 #[derive(Clone, Debug, PartialEq)]

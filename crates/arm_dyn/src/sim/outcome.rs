@@ -1,13 +1,13 @@
 //! How a simulation ended, and the contacts it met.
 
-use crate::kinematics::Link;
+use crate::model::kinematics::Link;
 
 /// Why a simulation stopped. Times in s, depths in m, errors in rad.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum StopReason {
     /// The arm settled at the goal: `|q - q_d|_inf <= goal_tolerance` and
     /// `|qdot|_inf <= settle_speed` held for `settle_time` (see
-    /// [`crate::simulator::SimConfig`]). `time` is when the run stopped, `time_to_goal`
+    /// [`crate::sim::simulator::SimConfig`]). `time` is when the run stopped, `time_to_goal`
     /// when the held window began.
     GoalReached {
         /// Stop time (s).
@@ -26,7 +26,7 @@ pub enum StopReason {
         /// Penetration depth then (m), > 0.
         depth: f64,
     },
-    /// Link 2 folded onto link 1 (see [`crate::self_collision`]).
+    /// Link 2 folded onto link 1 (see [`crate::geometry::self_collision`]).
     SelfCollision {
         /// Time of the substep where the overlap was first seen (s).
         time: f64,

@@ -1,7 +1,7 @@
 //! Semi-implicit (symplectic) Euler for `qddot = f(q, qdot)`.
 
-use crate::integrator::Integrator;
-use crate::state::{ArmState, Vec2};
+use crate::integrate::Integrator;
+use crate::model::state::{ArmState, Vec2};
 
 /// Semi-implicit Euler: velocity first, then position with the new velocity,
 ///
@@ -13,7 +13,7 @@ use crate::state::{ArmState, Vec2};
 /// First order, one evaluation of `f` per step. Symplectic for separable Hamiltonians
 /// (constant `M`); the arm's `M(q2)` makes this form only nearly so, but without torque
 /// and friction its energy error stays bounded and oscillating instead of drifting
-/// (weaker than [`crate::rk4::Rk4`]; see `tests/dynamics_laws.rs`).
+/// (weaker than [`crate::integrate::rk4::Rk4`]; see `tests/dynamics_laws.rs`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SemiImplicitEuler;
 

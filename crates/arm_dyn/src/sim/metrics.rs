@@ -2,7 +2,7 @@
 //! they exist with the trajectory recording turned off.
 //!
 //! Conventions (all sampled at the control ticks plus the final row, the same rows a
-//! [`crate::trajectory::Trajectory`] holds):
+//! [`crate::sim::trajectory::Trajectory`] holds):
 //!
 //! * **Near / far.** A row is *near* when the arm is within `near_distance` (default 0.3 m)
 //!   of an obstacle: `min(link clearances) <= near_distance`; *far* otherwise (and always
@@ -22,8 +22,8 @@
 //!
 //! Options are `None` when a class never occurred (e.g. never near an obstacle).
 
-use crate::outcome::{CollisionEvent, Contact, StopReason};
-use crate::trajectory::Sample;
+use crate::sim::outcome::{CollisionEvent, Contact, StopReason};
+use crate::sim::trajectory::Sample;
 
 /// What one run achieved (module docs for the conventions).
 #[derive(Clone, Debug, PartialEq)]

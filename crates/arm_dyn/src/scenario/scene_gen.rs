@@ -13,16 +13,16 @@
 //! simply has fewer obstacles. Moving obstacles may of course reach the arm later: that is
 //! the point of them.
 
-use crate::arm::TwoLinkArm;
 use crate::error::{finite, non_negative, positive, ArmError};
-use crate::link_capsules::{capsule_obstacle, LinkCapsule};
-use crate::obstacle::Obstacle;
+use crate::geometry::link_capsules::{capsule_obstacle, LinkCapsule};
+use crate::geometry::obstacle::Obstacle;
+use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::Vec2;
 use crate::scenario::{
     ArmSpec, BoxSpec, ControllerSpec, DiskSpec, FuzzySpec, GoalSpec, LimitsSpec, MotionSpec,
     ObstacleSpec, Scenario, SimSpec, StartSpec,
 };
-use crate::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
-use crate::state::Vec2;
 
 /// SplitMix64 (Steele, Lea and Flood, 2014; the seeding generator of the xoshiro family):
 /// a 64-bit state advanced by the golden-ratio increment and scrambled by two

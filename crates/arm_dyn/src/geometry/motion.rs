@@ -11,10 +11,10 @@
 //! The variants have public fields so that they can be matched on and built literally;
 //! build them through the validating constructors ([`Motion::constant_velocity`],
 //! [`Motion::waypoints`], [`Motion::circular`]) or call [`Motion::validate`].
-//! [`crate::obstacle::Obstacle::with_motion`] validates its argument in any case.
+//! [`crate::geometry::obstacle::Obstacle::with_motion`] validates its argument in any case.
 
 use crate::error::{finite, non_negative, ArmError};
-use crate::state::{Point, Vec2};
+use crate::model::state::{Point, Vec2};
 
 /// How an obstacle's reference point moves.
 #[derive(Clone, Debug, PartialEq)]

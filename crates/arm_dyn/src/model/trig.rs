@@ -3,15 +3,15 @@
 //! Everything the arm model evaluates at a configuration `q` (kinematics, `M`, `C`, `G`)
 //! needs `sin`/`cos` of `q1`, `q2` and `q1 + q2`. [`Trig::new`] computes them with two
 //! `sin_cos` calls and the angle-addition formulas; the arm's `*_at` functions
-//! ([`crate::arm::TwoLinkArm::link_segments_at`], [`crate::arm::TwoLinkArm::gravity_at`])
+//! ([`crate::model::arm::TwoLinkArm::link_segments_at`], [`crate::model::arm::TwoLinkArm::gravity_at`])
 //! take a `Trig` so that one control tick pays for the trigonometry once: the segments
 //! for sensing and the controller's `G(q)` share it through
-//! [`crate::controller::ControlInput::trig`]. The functions taking `q` build the same
+//! [`crate::control::ControlInput::trig`]. The functions taking `q` build the same
 //! `Trig` internally, so both routes give bit-identical results.
 //!
 //! A `Trig` depends on `q` only, not on the arm's parameters.
 
-use crate::state::Vec2;
+use crate::model::state::Vec2;
 
 /// `sin`/`cos` of `q1`, `q2` and `q1 + q2` (angles in rad, SPEC.md section 1). Build it
 /// with [`Trig::new`]; the fields are public for reading.

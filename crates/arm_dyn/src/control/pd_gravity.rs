@@ -35,14 +35,14 @@
 //! `potential = Some(1/2 e^T K_p e)` (J), the well whose negative gradient is `K_p e`
 //! (with the kinetic energy, the Lyapunov function of Appendix B).
 //!
-//! Cost: `G` from the tick's shared [`crate::trig::Trig`] plus a dozen flops, a few ns;
+//! Cost: `G` from the tick's shared [`crate::model::trig::Trig`] plus a dozen flops, a few ns;
 //! no allocation, no panic. A non-finite state or goal gives a non-finite torque (IEEE
 //! propagation through `G` and the products), which the simulator reports as divergence.
 
-use crate::arm::{TwoLinkArm, PAPER_KD};
-use crate::controller::{ControlInput, ControlOutput, Controller, Observation};
+use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, ArmError};
-use crate::state::{ArmState, Vec2};
+use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::state::{ArmState, Vec2};
 
 /// Gains of [`PdGravity`]: `K_p = diag(kp)` (N m/rad), `K_D = diag(kd)` (N m s).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -3,7 +3,7 @@
 //!
 //! Two entry points give the same result and the same errors: [`Scenario::from_toml_str`]
 //! (TOML text) and [`Scenario::from_value`] (a [`toml::Value`], e.g. converted from the
-//! dict Python's `tomllib` returns). Both deserialize through [`crate::value_de`], so every
+//! dict Python's `tomllib` returns). Both deserialize through [`crate::scenario::value_de`], so every
 //! error names its key path; then [`Scenario::validate`] builds the arm, the obstacles,
 //! the controller and the settings, and reports semantic errors ([`ArmError`]s) under
 //! the key they came from. [`Scenario::run`] builds a [`Simulator`] and runs it.
@@ -76,28 +76,33 @@
 //! Unknown keys are errors everywhere (`deny_unknown_fields`), so a typo never silently
 //! falls back to a default.
 
+pub mod scene_gen;
+pub mod value_de;
+
 use std::fmt;
 use std::path::Path;
 
 use serde::{Deserialize, Deserializer};
 
-use crate::any_controller::AnyController;
-use crate::arm::{PhysicalParams, TwoLinkArm};
+use crate::control::any_controller::AnyController;
+use crate::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
+use crate::control::harmonic::{HarmonicController, HarmonicParams};
+use crate::control::khatib::{Khatib, KhatibGains};
+use crate::control::pd_gravity::{PdGains, PdGravity};
 use crate::error::ArmError;
-use crate::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
-use crate::harmonic::{HarmonicController, HarmonicParams};
-use crate::integrator::Scheme;
-use crate::joint_limit::{JointLimit, StopModel, DEFAULT_STOP_DAMPING, DEFAULT_STOP_STIFFNESS};
-use crate::khatib::{Khatib, KhatibGains};
-use crate::motion::Motion;
-use crate::obstacle::{Obstacle, Shape};
-use crate::pd_gravity::{PdGains, PdGravity};
-use crate::proximity;
-use crate::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
-use crate::simulator::{Limits, SimConfig, SimResult, Simulator};
-use crate::state::{ArmState, Point, Vec2};
-use crate::torque_shaping::TorqueShaping;
-use crate::value_de::{self, Tags};
+use crate::geometry::motion::Motion;
+use crate::geometry::obstacle::{Obstacle, Shape};
+use crate::geometry::proximity;
+use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
+use crate::integrate::Scheme;
+use crate::model::arm::{PhysicalParams, TwoLinkArm};
+use crate::model::joint_limit::{
+    JointLimit, StopModel, DEFAULT_STOP_DAMPING, DEFAULT_STOP_STIFFNESS,
+};
+use crate::model::state::{ArmState, Point, Vec2};
+use crate::sim::simulator::{Limits, SimConfig, SimResult, Simulator};
+use crate::sim::torque_shaping::TorqueShaping;
+use value_de::Tags;
 
 /// Why a scenario could not be read or built. Keys are paths like `obstacles[2].radius`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -489,10 +494,12 @@ impl HarmonicSpec {
             contour_level: self.contour_level.unwrap_or(d.contour_level),
             simplify_tol: self.simplify_tol.unwrap_or(d.simplify_tol),
             max_panel_len: self.max_panel_len.unwrap_or(d.max_panel_len),
-            domain: self.domain.map_or(d.domain, |dom| crate::cspace::Domain {
-                lo: Vec2::from(dom.lo),
-                hi: Vec2::from(dom.hi),
-            }),
+            domain: self
+                .domain
+                .map_or(d.domain, |dom| crate::control::harmonic::cspace::Domain {
+                    lo: Vec2::from(dom.lo),
+                    hi: Vec2::from(dom.hi),
+                }),
         }
     }
 }
@@ -875,7 +882,7 @@ pub struct Scenario {
     pub limits: LimitsSpec,
 }
 
-/// The tagged tables of the schema (see [`crate::value_de`]).
+/// The tagged tables of the schema (see [`crate::scenario::value_de`]).
 const TAGS: Tags = &[
     ("ArmSpec", "preset", Some("paper")),
     ("ControllerSpec", "kind", None),
@@ -1035,7 +1042,7 @@ impl Scenario {
                     inertias: p.inertias,
                     rotor_inertias: p.rotor_inertias.unwrap_or([0.0; 2]),
                     friction: p.friction.map_or([0.0; 2], |f| f.0),
-                    gravity: p.gravity.unwrap_or(crate::arm::PAPER_GRAVITY),
+                    gravity: p.gravity.unwrap_or(crate::model::arm::PAPER_GRAVITY),
                 };
                 (
                     TwoLinkArm::from_physical(params).map_err(e)?,
