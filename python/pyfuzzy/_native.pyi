@@ -7,10 +7,62 @@ overflows for finite inputs (e.g. qdot = 1e200). Bad random_scene settings raise
 naming the setting.
 """
 
-from typing import Any, Callable, Iterable, Sequence, overload
+from typing import Any, Callable, Iterable, Sequence, final, overload
+
+from typing_extensions import Self, disjoint_base
 
 import numpy as np
 import numpy.typing as npt
+
+# The module's runtime __all__ (PyO3 fills it in registration order); stubtest compares them.
+__all__ = [
+    "PyfuzzyError",
+    "FuzzyError",
+    "ArmError",
+    "ScenarioError",
+    "InputError",
+    "InputTypeError",
+    "Membership",
+    "Triangle",
+    "Trapezoid",
+    "LeftShoulder",
+    "RightShoulder",
+    "Singleton",
+    "Gaussian",
+    "Evaluation",
+    "SugenoGrid",
+    "RuleList",
+    "PaperFis",
+    "paper_fis",
+    "GRID_MAX_SETS",
+    "RULES_MAX_INPUTS",
+    "RULES_MAX_SETS",
+    "RULES_MAX_RULES",
+    "TwoLinkArm",
+    "PAPER_KD",
+    "PAPER_GRAVITY",
+    "Motion",
+    "Obstacle",
+    "Disk",
+    "Box",
+    "Polygon",
+    "Separation",
+    "LinkProximity",
+    "JointDistance",
+    "LinkDistances",
+    "ControlOutput",
+    "Controller",
+    "FuzzyController",
+    "PdGravity",
+    "Khatib",
+    "Harmonic",
+    "FuzzyReactive",
+    "Scenario",
+    "SimResult",
+    "simulate",
+    "simulate_batch",
+    "random_scene",
+]
 
 FloatArray = npt.NDArray[np.float64]
 ArrayLike = float | Sequence[float] | Sequence[Sequence[float]] | FloatArray
@@ -40,6 +92,7 @@ class InputTypeError(PyfuzzyError, TypeError): ...
 
 # --------------------------------------------------------------------------- fuzzy_core
 
+@disjoint_base
 class Membership:
     """A fuzzy set over one input; ``mf(x)`` gives the degree of membership in [0, 1]."""
 
@@ -67,40 +120,48 @@ class Membership:
     @property
     def support(self) -> tuple[float, float]: ...
 
+@final
 class Triangle(Membership):
-    def __init__(self, a: float, b: float, c: float) -> None: ...
+    def __new__(cls, a: float, b: float, c: float) -> Self: ...
 
+@final
 class Trapezoid(Membership):
-    def __init__(self, a: float, b: float, c: float, d: float) -> None: ...
+    def __new__(cls, a: float, b: float, c: float, d: float) -> Self: ...
 
+@final
 class LeftShoulder(Membership):
-    def __init__(self, a: float, b: float) -> None: ...
+    def __new__(cls, a: float, b: float) -> Self: ...
 
+@final
 class RightShoulder(Membership):
-    def __init__(self, a: float, b: float) -> None: ...
+    def __new__(cls, a: float, b: float) -> Self: ...
 
+@final
 class Singleton(Membership):
-    def __init__(self, x: float) -> None: ...
+    def __new__(cls, x: float) -> Self: ...
 
+@final
 class Gaussian(Membership):
-    def __init__(self, mean: float, sigma: float) -> None: ...
+    def __new__(cls, mean: float, sigma: float) -> Self: ...
 
+@final
 class Evaluation:
     output: float
     weights: FloatArray
     weight_sum: float
     fired: bool
 
+@final
 class SugenoGrid:
     """Complete two-input zero-order Takagi-Sugeno grid, up to 9 x 9 sets."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         sets_a: Sequence[Membership],
         sets_b: Sequence[Membership],
         table: Sequence[Sequence[float]] | FloatArray,
         fallback: float = 0.0,
-    ) -> None: ...
+    ) -> Self: ...
     def evaluate(self, a: ArrayLike, b: ArrayLike) -> Any: ...
     def evaluate_full(self, a: ArrayLike, b: ArrayLike) -> Any: ...
     def evaluate_checked(self, a: float, b: float) -> float | None: ...
@@ -120,16 +181,17 @@ class SugenoGrid:
     @property
     def has_fast_path(self) -> bool: ...
 
+@final
 class RuleList:
     """General rule base: up to 4 inputs, 16 sets per input, 256 rules."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         sets: Sequence[Sequence[Membership]],
         rules: Sequence[tuple[Sequence[int | None], float | tuple[float, Sequence[float]]]],
         tnorm: str = "product",
         fallback: float = 0.0,
-    ) -> None: ...
+    ) -> Self: ...
     def evaluate(self, *x: ArrayLike) -> Any: ...
     def evaluate_checked(self, *x: float) -> float | None: ...
     def firing_strengths(self, *x: float) -> FloatArray: ...
@@ -145,10 +207,11 @@ class RuleList:
     @property
     def fallback(self) -> float: ...
 
+@final
 class PaperFis:
     """The paper's 5 x 6 rule base (Table 2). e = q - q_d (rad), d signed (m, < 0 left)."""
 
-    def __init__(self, E: float, Dm: float, Df: float, fallback: float = 0.0) -> None: ...
+    def __new__(cls, E: float, Dm: float, Df: float, fallback: float = 0.0) -> Self: ...
     @overload
     def evaluate(self, e: float, d: float) -> float: ...
     @overload
@@ -183,6 +246,7 @@ def paper_fis(E: float, Dm: float, Df: float) -> PaperFis: ...
 
 # --------------------------------------------------------------------------- arm
 
+@final
 class Separation:
     distance: float
     penetration: float
@@ -196,10 +260,12 @@ class Separation:
     @property
     def overlapping(self) -> bool: ...
 
+@final
 class LinkProximity:
     obstacle: int
     separation: Separation
 
+@final
 class JointDistance:
     clearance: float
     side: float
@@ -211,6 +277,7 @@ class JointDistance:
     def point_on_obstacle(self) -> FloatArray: ...
     def signed_clipped(self, approach: float) -> float: ...
 
+@final
 class LinkDistances:
     joints: list[JointDistance | None]
     links: list[LinkProximity | None]
@@ -218,6 +285,7 @@ class LinkDistances:
     clearance: FloatArray
     side: FloatArray
 
+@final
 class TwoLinkArm:
     """Planar two-link arm in a vertical plane; immutable (``with_*`` return copies)."""
 
@@ -298,6 +366,7 @@ class TwoLinkArm:
 
 # --------------------------------------------------------------------------- obstacles
 
+@final
 class Motion:
     @staticmethod
     def static() -> Motion: ...
@@ -314,6 +383,7 @@ class Motion:
     def position_at(self, start: Vec2Like, t: float) -> FloatArray: ...
     def velocity_at(self, t: float) -> FloatArray: ...
 
+@disjoint_base
 class Obstacle:
     @property
     def kind(self) -> str: ...
@@ -337,27 +407,32 @@ class Obstacle:
     def capsule_separation(self, a: Vec2Like, b: Vec2Like, radius: float, t: float = 0.0) -> Separation: ...
     def point_separation(self, p: Vec2Like, t: float = 0.0) -> Separation: ...
 
+@final
 class Disk(Obstacle):
-    def __init__(self, center: Vec2Like, radius: float, motion: Motion | None = None) -> None: ...
+    def __new__(cls, center: Vec2Like, radius: float, motion: Motion | None = None) -> Self: ...
 
+@final
 class Box(Obstacle):
-    def __init__(
-        self, center: Vec2Like, half_extents: Vec2Like, angle: float = 0.0, motion: Motion | None = None
-    ) -> None: ...
+    def __new__(
+        cls, center: Vec2Like, half_extents: Vec2Like, angle: float = 0.0, motion: Motion | None = None
+    ) -> Self: ...
 
+@final
 class Polygon(Obstacle):
-    def __init__(
-        self, vertices: Sequence[Vec2Like] | FloatArray, center: Vec2Like | None = None, motion: Motion | None = None
-    ) -> None: ...
+    def __new__(
+        cls, vertices: Sequence[Vec2Like] | FloatArray, center: Vec2Like | None = None, motion: Motion | None = None
+    ) -> Self: ...
 
 # --------------------------------------------------------------------------- controllers
 
+@final
 class ControlOutput:
     tau: FloatArray
     e: FloatArray
     d: FloatArray
     potential: float | None
 
+@disjoint_base
 class Controller:
     def torque(
         self,
@@ -386,9 +461,10 @@ class Controller:
 
 PerJoint = float | Vec2Like
 
+@final
 class FuzzyController(Controller):
-    def __init__(
-        self,
+    def __new__(
+        cls,
         arm: TwoLinkArm | None = None,
         *,
         E: PerJoint | None = None,
@@ -398,20 +474,22 @@ class FuzzyController(Controller):
         d_a: PerJoint | None = None,
         kd: PerJoint | None = None,
         kp: PerJoint | None = None,
-    ) -> None: ...
+    ) -> Self: ...
     @property
     def rule_bases(self) -> list[PaperFis]: ...
     def fuzzy_torque(self, e_f: Vec2Like, d: Sequence[float | None]) -> FloatArray: ...
 
 FuzzyReactive = FuzzyController
 
+@final
 class PdGravity(Controller):
-    def __init__(self, arm: TwoLinkArm | None = None, *, kp: PerJoint | None = None, kd: PerJoint | None = None) -> None: ...
+    def __new__(cls, arm: TwoLinkArm | None = None, *, kp: PerJoint | None = None, kd: PerJoint | None = None) -> Self: ...
     def goal_potential(self, q: Vec2Like, q_goal: Vec2Like) -> float: ...
 
+@final
 class Khatib(Controller):
-    def __init__(
-        self,
+    def __new__(
+        cls,
         arm: TwoLinkArm | None = None,
         *,
         kp: PerJoint | None = None,
@@ -419,14 +497,15 @@ class Khatib(Controller):
         eta: float | None = None,
         rho0: float | None = None,
         rho_min: float | None = None,
-    ) -> None: ...
+    ) -> Self: ...
     def force_magnitude(self, rho: float) -> float: ...
     def repulsive_potential(self, rho: float) -> float: ...
     def goal_potential(self, q: Vec2Like, q_goal: Vec2Like) -> float: ...
 
+@final
 class Harmonic(Controller):
-    def __init__(
-        self,
+    def __new__(
+        cls,
         obstacles: Iterable[Obstacle],
         goal: Vec2Like,
         arm: TwoLinkArm | None = None,
@@ -440,7 +519,7 @@ class Harmonic(Controller):
         simplify_tol: float | None = None,
         max_panel_len: float | None = None,
         domain: tuple[Vec2Like, Vec2Like] | None = None,
-    ) -> None: ...
+    ) -> Self: ...
     @property
     def goal(self) -> FloatArray: ...
     def potential(self, q: Vec2Like) -> float: ...
@@ -451,6 +530,7 @@ class Harmonic(Controller):
 
 # --------------------------------------------------------------------------- scenarios
 
+@final
 class Scenario:
     @staticmethod
     def from_dict(data: dict[str, Any], source: str | None = None) -> Scenario: ...
@@ -484,6 +564,7 @@ class Scenario:
     @property
     def sim(self) -> dict[str, Any]: ...
 
+@final
 class SimResult:
     t: FloatArray
     q: FloatArray
