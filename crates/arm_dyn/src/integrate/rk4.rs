@@ -1,6 +1,6 @@
 //! The classic fourth-order Runge-Kutta scheme for `qddot = f(q, qdot)`.
 
-use crate::integrate::Integrator;
+use crate::integrate::integrator::Integrator;
 use crate::model::state::{ArmState, Vec2};
 
 /// Classic RK4 on the first-order form `x = (q, qdot)`, `xdot = (qdot, f(x))`:

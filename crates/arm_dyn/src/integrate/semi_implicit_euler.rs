@@ -1,6 +1,6 @@
 //! Semi-implicit (symplectic) Euler for `qddot = f(q, qdot)`.
 
-use crate::integrate::Integrator;
+use crate::integrate::integrator::Integrator;
 use crate::model::state::{ArmState, Vec2};
 
 /// Semi-implicit Euler: velocity first, then position with the new velocity,
