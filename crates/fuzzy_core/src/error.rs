@@ -75,13 +75,28 @@ pub enum FuzzyError {
         /// How many sets that input has.
         sets: usize,
     },
-    /// Input and output slices of a batch evaluation differ in length.
+    /// A slice has the wrong length: the inputs and output of a batch evaluation
+    /// differ (`"b"`, `"out"`), or the row-major table of a runtime-sized grid does
+    /// not have one entry per rule (`"table"`).
     LengthMismatch {
         /// The slice whose length is wrong.
         param: &'static str,
         /// Its length.
         len: usize,
-        /// The length expected (that of the first input).
+        /// The length expected (that of the first input, or rows x columns).
+        expected: usize,
+    },
+    /// A rule of a runtime-sized rule list does not have one entry per input in its
+    /// antecedent (`part: "antecedent"`) or its first-order coefficients
+    /// (`part: "coeffs"`).
+    RuleArity {
+        /// Index of the rule.
+        rule: usize,
+        /// `"antecedent"` or `"coeffs"`.
+        part: &'static str,
+        /// Entries given.
+        len: usize,
+        /// Entries expected: the number of inputs.
         expected: usize,
     },
 }
@@ -128,6 +143,15 @@ impl fmt::Display for FuzzyError {
                 len,
                 expected,
             } => write!(f, "slice `{param}` has length {len}, expected {expected}"),
+            FuzzyError::RuleArity {
+                rule,
+                part,
+                len,
+                expected,
+            } => write!(
+                f,
+                "rule {rule}: `{part}` has {len} entries, expected one per input ({expected})"
+            ),
         }
     }
 }

@@ -11,6 +11,8 @@
 //! * [`RuleList`]: `N` inputs, arbitrary rules with don't-care antecedents,
 //!   zero- or first-order consequents, product or min AND ([`TNorm`]).
 //! * [`paper`]: the paper's 5 x 6 controller preset ([`paper_rule_base`]).
+//! * [`dynamic`] (feature `alloc`): `DynSugenoGrid` and `DynRuleList`, the same
+//!   engines with their sizes chosen at run time (for bindings, configuration files).
 //!
 //! Every engine returns a configurable fallback when no rule fires (a NaN input
 //! included) and never NaN; `eval_checked` / [`Evaluation::fired`] tell when that
@@ -31,16 +33,25 @@
 //!
 //! ## Features
 //!
-//! * `std` (default): links `std`. Nothing in the API needs it
-//!   ([`FuzzyError`] implements `core::error::Error`, which `std` re-exports);
-//!   build with `--no-default-features` for `no_std` targets.
+//! * `std` (default): links `std` and enables `alloc`. Nothing in the API needs
+//!   `std` itself ([`FuzzyError`] implements `core::error::Error`, which `std`
+//!   re-exports).
+//! * `alloc` (implied by `std`): links `alloc` for the runtime-sized engines of
+//!   `dynamic` (`DynSugenoGrid`, `DynRuleList`), which box a const-generic engine.
+//!
+//! Build with `--no-default-features` for `no_std` targets without a heap: the
+//! fixed-size engines need neither `std` nor `alloc`.
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+#[cfg(feature = "alloc")]
+pub mod dynamic;
 pub mod error;
 pub mod evaluation;
 mod float;
@@ -53,6 +64,11 @@ pub mod rule;
 pub mod rule_list;
 pub mod tnorm;
 
+#[cfg(feature = "alloc")]
+pub use dynamic::{
+    DynConsequent, DynEvaluation, DynRule, DynRuleList, DynSugenoGrid, GRID_MAX_SETS,
+    RULES_MAX_INPUTS, RULES_MAX_RULES, RULES_MAX_SETS,
+};
 pub use error::FuzzyError;
 pub use evaluation::{Evaluation, GridEvaluation, RuleEvaluation};
 pub use grid::SugenoGrid;
@@ -61,4 +77,4 @@ pub use paper::{paper_rule_base, PaperFis, D_LABELS, E_LABELS};
 pub use partition::{Location, Partition};
 pub use rule::{Consequent, Rule};
 pub use rule_list::RuleList;
-pub use tnorm::TNorm;
+pub use tnorm::{ParseTNormError, TNorm};

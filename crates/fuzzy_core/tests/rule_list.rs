@@ -351,3 +351,22 @@ proptest! {
         prop_assert!(y >= y0.min(y1) - 1e-12 && y <= y0.max(y1) + 1e-12);
     }
 }
+
+#[test]
+fn tnorm_names_round_trip_through_display_and_from_str() {
+    for t in TNorm::ALL {
+        assert_eq!(t.to_string(), t.name());
+        assert_eq!(t.name().parse::<TNorm>(), Ok(t));
+    }
+    assert_eq!(TNorm::Product.name(), "product");
+    assert_eq!(TNorm::Min.name(), "min");
+}
+
+#[test]
+fn unknown_tnorm_names_are_rejected_with_the_accepted_names() {
+    for bad in ["", "max", "Product", "MIN", " min", "prod"] {
+        let e = bad.parse::<TNorm>().unwrap_err();
+        assert_eq!(e, fuzzy_core::ParseTNormError);
+        assert_eq!(e.to_string(), "unknown t-norm, expected 'product' or 'min'");
+    }
+}

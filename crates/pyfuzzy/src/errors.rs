@@ -188,6 +188,7 @@ pub fn fuzzy_err(e: fuzzy_core::FuzzyError) -> PyErr {
         F::Capacity { param, len, .. } => ("Capacity", Some(param), Some(len as f64)),
         F::SetIndex { index, .. } => ("SetIndex", Some("rules"), Some(index as f64)),
         F::LengthMismatch { param, len, .. } => ("LengthMismatch", Some(param), Some(len as f64)),
+        F::RuleArity { len, .. } => ("RuleArity", Some("rules"), Some(len as f64)),
     };
     Python::attach(|py| raise(py, Class::Fuzzy, msg, kind, param, value))
 }
