@@ -8,9 +8,19 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any, Sequence
+from types import ModuleType
+from typing import TYPE_CHECKING, Any, Sequence, cast
 
 import numpy as np
+import numpy.typing as npt
+
+from . import _native
+
+if TYPE_CHECKING:  # matplotlib is the optional `plots` extra, imported when a plot is made
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+FloatArray = npt.NDArray[np.float64]
 
 __all__ = [
     "obstacle_outline",
@@ -21,7 +31,7 @@ __all__ = [
 ]
 
 
-def _mpl():
+def _mpl() -> tuple[ModuleType, ModuleType]:
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -30,20 +40,20 @@ def _mpl():
     return matplotlib, plt
 
 
-def obstacle_outline(obstacle: Any, t: float = 0.0, n: int = 64) -> np.ndarray:
+def obstacle_outline(obstacle: _native.Obstacle, t: float = 0.0, n: int = 64) -> FloatArray:
     """The obstacle's boundary at time ``t`` (s) as an (m, 2) closed polygon (m)."""
     c = np.asarray(obstacle.position_at(float(t)), dtype=float)
     kind = obstacle.kind
     if kind == "disk":
         a = np.linspace(0.0, 2.0 * math.pi, n + 1)
-        return c + obstacle.radius * np.stack([np.cos(a), np.sin(a)], axis=-1)
+        return c + cast(float, obstacle.radius) * np.stack([np.cos(a), np.sin(a)], axis=-1)
     if kind == "box":
-        hx, hy = obstacle.half_extents
-        local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy], [-hx, -hy]])
+        hx, hy = cast(FloatArray, obstacle.half_extents)
+        local: FloatArray = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy], [-hx, -hy]])
         ca, sa = math.cos(obstacle.angle), math.sin(obstacle.angle)
-        rot = np.array([[ca, -sa], [sa, ca]])
+        rot: FloatArray = np.array([[ca, -sa], [sa, ca]])
         return c + local @ rot.T
-    v = np.asarray(obstacle.vertices, dtype=float)
+    v: FloatArray = np.asarray(obstacle.vertices, dtype=float)
     return c + np.vstack([v, v[:1]])
 
 
@@ -53,7 +63,9 @@ def _obstacle_label(names: Sequence[str | None] | None, i: int) -> str:
     return f"obstacle {i + 1}"
 
 
-def plot_time_series(result: Any, path: str | Path | None = None, title: str | None = None):
+def plot_time_series(
+    result: _native.SimResult, path: str | Path | None = None, title: str | None = None
+) -> Figure:
     """The layout of the paper's figures 11-14: joint positions, tracking errors and the
     end effector's distance to the nearest obstacle against time. Returns the figure
     (saved to ``path`` as PNG when given)."""
@@ -62,9 +74,11 @@ def plot_time_series(result: Any, path: str | Path | None = None, title: str | N
     q = np.asarray(result.q)
     e = np.asarray(result.e)
     dist = np.asarray(result.tip_clearance)
-    goal = None
+    goal: FloatArray | None = None
     if result.scenario is not None:
         goal = np.asarray(result.scenario.goal)
+    fig: Figure
+    ax: Axes
     fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), sharex=True)
     ax = axes[0]
     ax.plot(t, q[:, 0], label="$q_1$")
@@ -104,7 +118,13 @@ def plot_time_series(result: Any, path: str | Path | None = None, title: str | N
     return fig
 
 
-def _draw_obstacles(ax, obstacles, names, times, snapshot_times):
+def _draw_obstacles(
+    ax: Axes,
+    obstacles: Sequence[_native.Obstacle],
+    names: Sequence[str | None] | None,
+    times: FloatArray,
+    snapshot_times: FloatArray,
+) -> None:
     for i, o in enumerate(obstacles):
         color = f"C{3 + i % 6}"
         moving = o.motion.kind != "static"
@@ -116,23 +136,24 @@ def _draw_obstacles(ax, obstacles, names, times, snapshot_times):
                 alpha = 0.15 + 0.6 * (k + 1) / len(snapshot_times)
                 ax.fill(poly[:, 0], poly[:, 1], color=color, alpha=alpha * 0.5, lw=0)
                 c = np.asarray(o.position_at(float(ts)))
-                ax.annotate(f"{ts:.0f} s", c, fontsize=6, ha="center", va="center", color="0.2")
+                # matplotlib's stub wants a tuple for xy; any 2-vector works at runtime
+                ax.annotate(f"{ts:.0f} s", c, fontsize=6, ha="center", va="center", color="0.2")  # type: ignore[arg-type]
         poly = obstacle_outline(o, times[0] if not moving else times[-1])
         ax.fill(poly[:, 0], poly[:, 1], color=color, alpha=0.6, label=_obstacle_label(names, i))
         ax.plot(poly[:, 0], poly[:, 1], color=color, lw=1)
 
 
-def _arm_points(arm, q):
+def _arm_points(arm: _native.TwoLinkArm, q: FloatArray) -> FloatArray:
     seg = np.asarray(arm.link_segments(q))
     return np.array([seg[0, 0], seg[0, 1], seg[1, 1]])
 
 
 def plot_workspace(
-    result: Any,
+    result: _native.SimResult,
     path: str | Path | None = None,
     snapshots: int = 10,
     title: str | None = None,
-):
+) -> Figure:
     """The workspace view: arm snapshots (fading from start to end, labelled with their
     time), the tip's path, the obstacles, and for moving ones their track with snapshots
     at the same times. Returns the figure."""
@@ -147,6 +168,8 @@ def plot_workspace(
     q = np.asarray(result.q)
     tip = np.asarray(result.tip)
     idx = np.unique(np.linspace(0, len(t) - 1, max(2, snapshots)).round().astype(int))
+    fig: Figure
+    ax: Axes
     fig, ax = plt.subplots(figsize=(7.0, 7.0))
     _draw_obstacles(ax, obstacles, names, t, t[idx])
     ax.plot(tip[:, 0], tip[:, 1], color="0.4", lw=1, label="tip path")
@@ -176,7 +199,7 @@ def plot_workspace(
     return fig
 
 
-def animate(result: Any, path: str | Path, frames: int = 60, fps: int = 15) -> Path:
+def animate(result: _native.SimResult, path: str | Path, frames: int = 60, fps: int = 15) -> Path:
     """A GIF animation of the run (arm, tip trail, obstacles at each frame's time),
     written with matplotlib's PillowWriter. Returns the path."""
     matplotlib, plt = _mpl()
@@ -191,6 +214,8 @@ def animate(result: Any, path: str | Path, frames: int = 60, fps: int = 15) -> P
     q = np.asarray(result.q)
     tip = np.asarray(result.tip)
     idx = np.unique(np.linspace(0, len(t) - 1, max(2, int(frames))).round().astype(int))
+    fig: Figure
+    ax: Axes
     fig, ax = plt.subplots(figsize=(5.0, 5.0))
     r = arm.reach * 1.15
     ax.set_xlim(-r, r)
@@ -209,7 +234,7 @@ def animate(result: Any, path: str | Path, frames: int = 60, fps: int = 15) -> P
     label = ax.text(0.02, 0.96, "", transform=ax.transAxes, fontsize=9, va="top")
     ax.set_title(f"{scn.name} ({result.controller})", fontsize=10)
 
-    def update(k):
+    def update(k: int) -> list[Any]:
         i = idx[k]
         pts = _arm_points(arm, q[i])
         line.set_data(pts[:, 0], pts[:, 1])
@@ -227,7 +252,7 @@ def animate(result: Any, path: str | Path, frames: int = 60, fps: int = 15) -> P
     return path
 
 
-def plot_surface(fis: Any, path: str | Path | None = None, n: int = 121, title: str | None = None):
+def plot_surface(fis: Any, path: str | Path | None = None, n: int = 121, title: str | None = None) -> Figure:
     """The control surface t(e, d) of a :class:`pyfuzzy.PaperFis` (or any engine with
     ``evaluate(e, d)``, ``E``/``Df`` ranges taken from it when present): a filled
     contour over e (rad) and d (m), with the sets' peaks marked. Returns the figure."""
@@ -239,6 +264,8 @@ def plot_surface(fis: Any, path: str | Path | None = None, n: int = 121, title: 
     d = np.where(d == 0.0, 0.0, d)
     ee, dd = np.meshgrid(e, d, indexing="xy")
     out = np.asarray(fis.evaluate(ee, dd))
+    fig: Figure
+    ax: Axes
     fig, ax = plt.subplots(figsize=(7.0, 5.0))
     cs = ax.contourf(ee, dd, out, levels=21, cmap="RdBu_r")
     fig.colorbar(cs, ax=ax, label="output t (consequent units; + = counter-clockwise)")

@@ -9,7 +9,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Callable, Iterable, Sequence, TextIO
 
 from . import _native
 from .report import format_value
@@ -26,7 +26,7 @@ CSV_COLUMNS = [
 ]
 
 
-def random_scenes(count: int, seed: int = 1, **config: Any) -> list[Any]:
+def random_scenes(count: int, seed: int = 1, **config: Any) -> list[_native.Scenario]:
     """``count`` scenes from consecutive seeds ``seed, seed + 1, ...``; ``config`` goes to
     :func:`pyfuzzy.random_scene` (controller=, sim=, obstacles=, ...)."""
     if count < 0:
@@ -34,14 +34,20 @@ def random_scenes(count: int, seed: int = 1, **config: Any) -> list[Any]:
     return [_native.random_scene(seed + i, **config) for i in range(count)]
 
 
-def sweep(count: int, seed: int = 1, threads: int | None = None, progress: Any = True, **config: Any):
+def sweep(
+    count: int,
+    seed: int = 1,
+    threads: int | None = None,
+    progress: bool | Callable[[int, int], Any] | None = True,
+    **config: Any,
+) -> tuple[list[int], list[_native.Scenario], list[_native.SimResult]]:
     """Runs ``count`` random scenes; returns (seeds, scenes, results)."""
     scenes = random_scenes(count, seed, **config)
     results = _native.simulate_batch(scenes, threads=threads, progress=progress)
     return [seed + i for i in range(count)], scenes, results
 
 
-def _row(seed: int, scene: Any, result: Any) -> dict[str, Any]:
+def _row(seed: int, scene: _native.Scenario, result: _native.SimResult) -> dict[str, Any]:
     m = result.metrics
     row = {k: m.get(k) for k in CSV_COLUMNS if k in m}
     row.update(
@@ -57,7 +63,12 @@ def _row(seed: int, scene: Any, result: Any) -> dict[str, Any]:
     return row
 
 
-def write_csv(path: str | Path, seeds: Sequence[int], scenes: Sequence[Any], results: Sequence[Any]) -> Path:
+def write_csv(
+    path: str | Path,
+    seeds: Sequence[int],
+    scenes: Sequence[_native.Scenario],
+    results: Sequence[_native.SimResult],
+) -> Path:
     """One row per scene (``CSV_COLUMNS``; empty cells for None)."""
     path = Path(path)
     with path.open("w", newline="") as f:
@@ -68,17 +79,17 @@ def write_csv(path: str | Path, seeds: Sequence[int], scenes: Sequence[Any], res
     return path
 
 
-def summarize(results: Iterable[Any]) -> dict[str, Any]:
+def summarize(results: Iterable[_native.SimResult]) -> dict[str, Any]:
     """Rates and medians over a batch of results."""
     results = list(results)
     n = len(results)
     ms = [r.metrics for r in results]
 
-    def rate(pred):
+    def rate(pred: Callable[[dict[str, Any]], bool]) -> float:
         return sum(1 for m in ms if pred(m)) / n if n else math.nan
 
-    def med(key):
-        vals = [m[key] for m in ms if m.get(key) is not None and math.isfinite(m[key])]
+    def med(key: str) -> float | None:
+        vals: list[float] = [m[key] for m in ms if m.get(key) is not None and math.isfinite(m[key])]
         return statistics.median(vals) if vals else None
 
     return {
@@ -103,7 +114,7 @@ def run_sweep(
     controller: str = "fuzzy",
     progress: bool = True,
     duration: float | None = None,
-    out=None,
+    out: TextIO | None = None,
 ) -> int:
     """The ``pyfuzzy sweep`` command: run, print a summary table, write the CSV."""
     out = sys.stdout if out is None else out
