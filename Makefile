@@ -11,8 +11,9 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.deps-stamp
 export PYO3_PYTHON := $(abspath $(PY))
 WHEEL_DIR := target/wheels
+TYPECHECK := tests/typecheck
 
-.PHONY: all demo test bench bench-peers rust-test lint nostd wheel pytest clean
+.PHONY: all demo test bench bench-peers rust-test lint typecheck nostd wheel pytest clean
 
 all: test
 
@@ -21,9 +22,18 @@ $(STAMP): requirements-dev.txt
 	$(PY) -m pip install -q --disable-pip-version-check -r requirements-dev.txt
 	touch $(STAMP)
 
-lint: $(STAMP)
+lint: $(STAMP) typecheck
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
+
+# The stubs against the wheel built from this tree: stubtest compares python/pyfuzzy/_native.pyi
+# with the extension (allowlist: stub-only aliases); mypy --strict checks the package and
+# tests/typecheck/readme_api.py (the README's API as a user calls it, not a pytest module),
+# which then runs so that its annotations are also checked against the runtime values.
+typecheck: wheel
+	$(PY) -m mypy.stubtest pyfuzzy._native --mypy-config-file $(TYPECHECK)/mypy.ini --allowlist $(TYPECHECK)/stubtest_allowlist.txt
+	$(PY) -m mypy --config-file $(TYPECHECK)/mypy.ini python/pyfuzzy $(TYPECHECK)
+	$(PY) $(TYPECHECK)/readme_api.py
 
 rust-test:
 	cargo test
