@@ -571,3 +571,26 @@ fn dyn_rule_list_errors_name_the_offending_parameter() {
         "rule 1: `antecedent` has 1 entries, expected one per input (2)"
     );
 }
+
+#[test]
+fn check_input_count_is_the_first_check_of_dyn_rule_list_new() {
+    use fuzzy_core::dynamic::check_input_count;
+    assert_eq!(
+        check_input_count(0),
+        Err(FuzzyError::Empty { param: "sets" })
+    );
+    for n in 1..=RULES_MAX_INPUTS {
+        assert_eq!(check_input_count(n), Ok(()));
+    }
+    let five = FuzzyError::Capacity {
+        param: "inputs",
+        len: 5,
+        capacity: RULES_MAX_INPUTS,
+    };
+    assert_eq!(check_input_count(5), Err(five));
+    // Before the rules' arity: a rule of the wrong length still gets the input error.
+    let s = vec![tri(-1.0, 0.0, 1.0)];
+    let bad_rule = [DynRule::constant(vec![Some(0)], 1.0)];
+    let err = DynRuleList::new(&vec![s; 5], &bad_rule, TNorm::Product).unwrap_err();
+    assert_eq!(err, five);
+}

@@ -28,7 +28,8 @@ mod rules;
 
 pub use grid::{DynSugenoGrid, GRID_MAX_SETS};
 pub use rules::{
-    DynConsequent, DynRule, DynRuleList, RULES_MAX_INPUTS, RULES_MAX_RULES, RULES_MAX_SETS,
+    check_input_count, DynConsequent, DynRule, DynRuleList, RULES_MAX_INPUTS, RULES_MAX_RULES,
+    RULES_MAX_SETS,
 };
 
 use crate::evaluation::Evaluation;

@@ -20,6 +20,27 @@ pub const RULES_MAX_SETS: usize = 16;
 /// Largest number of rules that [`DynRuleList::new`] accepts.
 pub const RULES_MAX_RULES: usize = 256;
 
+/// The first check of [`DynRuleList::new`]: `inputs` (the number of set lists) is in
+/// `1..=RULES_MAX_INPUTS`. For a caller that needs the count before it can build the
+/// rules (a parser checking each rule's arity) and wants this error first.
+///
+/// # Errors
+/// `Empty { param: "sets" }` for 0, `Capacity { param: "inputs", capacity:
+/// RULES_MAX_INPUTS }` above the limit.
+pub fn check_input_count(inputs: usize) -> Result<(), FuzzyError> {
+    if inputs == 0 {
+        return Err(FuzzyError::Empty { param: "sets" });
+    }
+    if inputs > RULES_MAX_INPUTS {
+        return Err(FuzzyError::Capacity {
+            param: "inputs",
+            len: inputs,
+            capacity: RULES_MAX_INPUTS,
+        });
+    }
+    Ok(())
+}
+
 /// The engine [`DynRuleList::new`] builds for `N` inputs.
 type Engine<T, const N: usize> = RuleList<T, N, RULES_MAX_SETS, RULES_MAX_RULES>;
 
@@ -255,8 +276,8 @@ where
     /// one temporary `Vec` of the rules in sized form.
     ///
     /// # Errors
-    /// Checked in this order: `Empty { param: "sets" }` for no inputs,
-    /// `Capacity { param: "inputs", capacity: RULES_MAX_INPUTS }`, `RuleArity` for
+    /// Checked in this order: [`check_input_count`] (`Empty { param: "sets" }` for no
+    /// inputs, `Capacity { param: "inputs" }`), `RuleArity` for
     /// the first rule whose antecedent or coefficients do not have one entry per
     /// input, then the errors of [`RuleList::new`]: `Capacity { param: "sets" }`
     /// (over [`RULES_MAX_SETS`]), an invalid set, `Empty { param: "rules" }`,
@@ -268,16 +289,7 @@ where
         tnorm: TNorm,
     ) -> Result<Self, FuzzyError> {
         let n = sets.len();
-        if n == 0 {
-            return Err(FuzzyError::Empty { param: "sets" });
-        }
-        if n > RULES_MAX_INPUTS {
-            return Err(FuzzyError::Capacity {
-                param: "inputs",
-                len: n,
-                capacity: RULES_MAX_INPUTS,
-            });
-        }
+        check_input_count(n)?;
         for (r, rule) in rules.iter().enumerate() {
             rule.check_arity(r, n)?;
         }
