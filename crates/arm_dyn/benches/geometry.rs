@@ -7,7 +7,8 @@
 
 use std::hint::black_box;
 
-use arm_dyn::geometry::link_capsules::{capsule_obstacle, capsule_obstacle_parry, LinkCapsule};
+use arm_dyn::geometry::capsule::LinkCapsule;
+use arm_dyn::geometry::distance::{capsule_obstacle, capsule_obstacle_parry};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{joint_distances, sense, signed_clipped_distance};
 use arm_dyn::{Point, Vec2};

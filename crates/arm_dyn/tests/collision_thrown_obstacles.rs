@@ -4,7 +4,7 @@
 //! independent check: the recorded trajectory is sampled at 16 sub-instants per control
 //! tick (joint angles interpolated linearly between the recorded rows, the obstacle posed
 //! from its own motion at each instant) and each link capsule's signed distance computed
-//! with `link_capsules::capsule_obstacle`.
+//! with `distance::capsule_obstacle`.
 //!
 //! What must hold (runs with `stop_on_collision = false`, so every episode is logged):
 //! * every sampled instant where a capsule penetrates the obstacle deeper than the
@@ -20,7 +20,8 @@
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
 use arm_dyn::control::pd_gravity::PdGravity;
-use arm_dyn::geometry::link_capsules::{capsule_obstacle, LinkCapsule};
+use arm_dyn::geometry::capsule::LinkCapsule;
+use arm_dyn::geometry::distance::capsule_obstacle;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm::TwoLinkArm;

@@ -1,12 +1,12 @@
-//! Laws of the link-capsule vs obstacle separation (link_capsules.rs): closed forms on
+//! Laws of the link-capsule vs obstacle separation (geometry/distance/): closed forms on
 //! hand-made scenes, penetration depth, and agreement of the fast paths with parry.
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
-use arm_dyn::geometry::link_capsules::{
-    capsule_obstacle, capsule_obstacle_parry, point_obstacle, LinkCapsule, Separation,
-};
+use arm_dyn::geometry::capsule::LinkCapsule;
+use arm_dyn::geometry::distance::{capsule_obstacle, capsule_obstacle_parry, point_obstacle};
 use arm_dyn::geometry::obstacle::{Obstacle, Shape};
+use arm_dyn::geometry::separation::Separation;
 use arm_dyn::{Point, Vec2};
 use proptest::prelude::*;
 

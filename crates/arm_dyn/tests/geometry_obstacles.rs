@@ -33,6 +33,34 @@ fn static_obstacle_stays_at_its_center() {
     assert!((o.bounding_radius() - Vec2::new(0.25, 0.08).norm()).abs() < 1e-15);
 }
 
+/// The collision data's bounding radius (built from the shape's parameters) is bit for
+/// bit the shape's own.
+#[test]
+fn precomputed_bounding_radius_is_the_shapes() {
+    let shapes = [
+        Shape::Disk { radius: 0.123 },
+        Shape::Box {
+            half_extents: Vec2::new(0.25, 0.08),
+            angle: 0.4,
+        },
+        Shape::Polygon {
+            vertices: vec![
+                pt(-0.1, -0.2),
+                pt(0.3, -0.05),
+                pt(0.2, 0.31),
+                pt(-0.17, 0.1),
+            ],
+        },
+    ];
+    for shape in shapes {
+        let o = Obstacle::new(pt(0.7, -1.5), shape.clone()).unwrap();
+        assert_eq!(
+            o.bounding_radius().to_bits(),
+            shape.bounding_radius().to_bits()
+        );
+    }
+}
+
 #[test]
 fn constant_velocity_moves_start_plus_v_t() {
     // Case 2's moving disk: from (-0.5, -2.6) up at 0.3 m/s.

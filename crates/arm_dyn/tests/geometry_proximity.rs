@@ -3,13 +3,15 @@
 
 use std::f64::consts::PI;
 
-use arm_dyn::geometry::link_capsules::{capsule_obstacle, LinkCapsule, Separation};
+use arm_dyn::geometry::capsule::LinkCapsule;
+use arm_dyn::geometry::distance::capsule_obstacle;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::{Obstacle, Shape};
 use arm_dyn::geometry::proximity::{
     joint_distances, link_clearances, nearest_to_capsule, nearest_to_point, sense, side,
     signed_clipped_distance, JointDistance, Proximity,
 };
+use arm_dyn::geometry::separation::Separation;
 use arm_dyn::{Point, Vec2};
 use proptest::prelude::*;
 

@@ -1,10 +1,12 @@
 //! Obstacles, their motions and the link distances (arm_dyn's obstacle, motion,
-//! link_capsules and proximity modules) in Python.
+//! capsule, separation, distance and proximity modules) in Python.
 
-use arm_dyn::geometry::link_capsules::{capsule_obstacle, point_obstacle, LinkCapsule, Separation};
+use arm_dyn::geometry::capsule::LinkCapsule;
+use arm_dyn::geometry::distance::{capsule_obstacle, point_obstacle};
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::{Obstacle, Shape};
 use arm_dyn::geometry::proximity::{self, JointDistance, LinkProximity};
+use arm_dyn::geometry::separation::Separation;
 use arm_dyn::{Point, Vec2};
 use numpy::PyArray1;
 use pyo3::prelude::*;

@@ -86,12 +86,12 @@
 //! Cost: `G` from the tick's shared [`crate::model::trig::Trig`] plus about 15 flops per link
 //! within `rho0`, about 20 ns; no allocation, no panic; a non-finite state gives a non-finite torque.
 //!
-//! [`Separation::signed_distance`]: crate::geometry::link_capsules::Separation::signed_distance
-//! [`Separation::normal`]: crate::geometry::link_capsules::Separation::normal
+//! [`Separation::signed_distance`]: crate::geometry::separation::Separation::signed_distance
+//! [`Separation::normal`]: crate::geometry::separation::Separation::normal
 
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
-use crate::geometry::link_capsules::cross;
+use crate::geometry::math::cross;
 use crate::geometry::proximity::LinkProximity;
 use crate::model::arm::{TwoLinkArm, PAPER_KD};
 use crate::model::kinematics::Link;

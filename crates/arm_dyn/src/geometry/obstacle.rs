@@ -11,12 +11,12 @@
 //! `R(a) = [[cos a, -sin a], [sin a, cos a]]`.
 //!
 //! Construction validates every parameter (naming it in the [`ArmError`]) and
-//! precomputes the collision data used by [`crate::geometry::link_capsules`] (including the parry
+//! precomputes the collision data used by [`crate::geometry::distance`] (including the parry
 //! shape), so per-tick queries neither allocate nor rebuild anything. Construction may
 //! allocate (the polygon's vertex list).
 
 use crate::error::{finite, positive, ArmError};
-use crate::geometry::link_capsules::Collider;
+use crate::geometry::collider::Collider;
 use crate::geometry::motion::Motion;
 use crate::model::state::{Point, Vec2};
 
@@ -163,7 +163,14 @@ impl Obstacle {
             finite("center", c)?;
         }
         shape.validate()?;
-        let collider = Collider::new(&shape)?;
+        let collider = match &shape {
+            Shape::Disk { radius } => Collider::disk(*radius),
+            Shape::Box {
+                half_extents,
+                angle,
+            } => Collider::boxed(*half_extents, *angle),
+            Shape::Polygon { vertices } => Collider::polygon(vertices)?,
+        };
         Ok(Self {
             shape,
             center,

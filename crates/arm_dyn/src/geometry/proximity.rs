@@ -26,10 +26,11 @@
 //!   joint through `p`, where joint motion neither approaches nor recedes): right,
 //!   `side = +1`. Measure-zero, and it does not flip under mirroring.
 
-use crate::geometry::link_capsules::{
-    cross, lower_bound, quick, separation_prepared, LinkCapsule, Prepared, Quick, Separation,
-};
+use crate::geometry::capsule::LinkCapsule;
+use crate::geometry::distance::{lower_bound, quick, separation_prepared, Prepared, Quick};
+use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
+use crate::geometry::separation::Separation;
 use crate::model::state::{Point, Vec2};
 
 /// The nearest obstacle to one link.
@@ -236,7 +237,7 @@ fn scan<const N: usize>(
 /// "Nearest" = smallest signed distance (so the deepest of several overlapping
 /// obstacles); ties go to the lower obstacle index. `segments` = `[(base, elbow),
 /// (elbow, tip)]` (m, finite), `radius` the links' capsule radius (m, >= 0).
-/// The separations are exactly those of [`crate::geometry::link_capsules::capsule_obstacle`].
+/// The separations are exactly those of [`crate::geometry::distance::capsule_obstacle`].
 ///
 /// Cost: disks exactly (closed form, ~5 ns per link); per link the box or polygon with
 /// the nearest bounding circle in full (closed form for boxes, parry for polygons); the

@@ -14,7 +14,8 @@
 //! the point of them.
 
 use crate::error::{finite, non_negative, positive, ArmError};
-use crate::geometry::link_capsules::{capsule_obstacle, LinkCapsule};
+use crate::geometry::capsule::LinkCapsule;
+use crate::geometry::distance::capsule_obstacle;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::model::arm::TwoLinkArm;

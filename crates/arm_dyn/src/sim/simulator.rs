@@ -66,7 +66,7 @@
 
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{finite, non_negative, positive, ArmError};
-use crate::geometry::link_capsules::point_obstacle;
+use crate::geometry::distance::point_obstacle;
 use crate::geometry::motion::Motion;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{self, Proximity};

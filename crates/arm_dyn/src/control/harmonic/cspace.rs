@@ -36,7 +36,8 @@
 //! construction of the controller, and allocates.
 
 use crate::error::{finite, positive, ArmError};
-use crate::geometry::link_capsules::{capsule_obstacle, LinkCapsule};
+use crate::geometry::capsule::LinkCapsule;
+use crate::geometry::distance::capsule_obstacle;
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
