@@ -25,6 +25,7 @@ $(STAMP): requirements-dev.txt
 lint: $(STAMP) typecheck
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
+	$(PYTHON) tools/check_layout.py --allow-list
 
 # The stubs against the wheel built from this tree: stubtest compares python/pyfuzzy/_native.pyi
 # with the extension (allowlist: stub-only aliases); mypy --strict checks the package and
