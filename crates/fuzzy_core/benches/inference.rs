@@ -1,5 +1,6 @@
 //! One evaluation of the paper FIS (fast path and full 30-rule evaluation, f64
-//! and f32) and a batch of 1M evaluations.
+//! and f32; the same grid behind the runtime-sized `DynSugenoGrid`) and a batch of
+//! 1M evaluations.
 //!
 //! Inputs cycle through a precomputed array of 1024 pseudo-random points covering
 //! the whole universe (both signs of `d`, saturated regions, signed zeros), and
@@ -17,7 +18,7 @@ use criterion::measurement::WallTime;
 use criterion::{
     criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion, SamplingMode, Throughput,
 };
-use fuzzy_core::{paper_rule_base, PaperFis};
+use fuzzy_core::{paper_rule_base, DynSugenoGrid, PaperFis};
 use std::hint::black_box;
 
 const N: usize = 1024;
@@ -88,6 +89,22 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             k = (k + 1) & (N - 1);
             black_box(fis.grid()).eval(black_box(e[k]), black_box(d[k]))
+        })
+    });
+    // The same 5 x 6 grid size-erased: one virtual call on top of the engine's.
+    let dynamic = DynSugenoGrid::from(*fis.grid());
+    let mut k = 0usize;
+    single.bench_function("dyn_grid_fast/f64", |b| {
+        b.iter(|| {
+            k = (k + 1) & (N - 1);
+            black_box(&dynamic).eval(black_box(e[k]), black_box(d[k]))
+        })
+    });
+    let mut k = 0usize;
+    single.bench_function("dyn_grid_full/f64", |b| {
+        b.iter(|| {
+            k = (k + 1) & (N - 1);
+            black_box(&dynamic).eval_full(black_box(e[k]), black_box(d[k]))
         })
     });
     single.finish();
