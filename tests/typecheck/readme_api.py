@@ -106,7 +106,7 @@ kinetic_many: float | F64 = assert_type(arm.kinetic_energy(q_many, q_many), floa
 potential_one: float = arm.potential_energy([1.0, 0.3])
 energies: F64 = arm.energies(q_many, q_many)
 step_out: tuple[F64, F64] = arm.step(q_one, (0, 0), (0, 0), 1e-3)
-step_rk4, step_euler = arm.step(q_one, (0, 0), (0, 0), 1e-3), arm.step(q_one, (0, 0), (0, 0), 1e-3, "semi_implicit_euler")
+step_euler: tuple[F64, F64] = arm.step(q_one, (0, 0), (0, 0), 1e-3, integrator="semi_implicit_euler")
 arm_lengths: tuple[float, float] = arm.lengths
 arm_reach: float = arm.reach
 arm_limits: tuple[float, float] | None = arm.torque_limits
