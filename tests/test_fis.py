@@ -190,3 +190,67 @@ def test_rule_list():
     assert rmin.evaluate_with_weights(10.0, 1.0).fired is False
     four = pf.RuleList([[pf.Triangle(-1, 0, 1)]] * 4, [((0, 0, 0, 0), 2.0)])
     assert four.evaluate(0.0, 0.0, 0.0, 0.0) == 2.0
+
+
+def test_size_limits_are_accepted_and_one_more_is_rejected_naming_the_parameter():
+    def sets(n):
+        return [pf.Gaussian(float(i), 1.0) for i in range(n)]
+
+    m = pf.GRID_MAX_SETS
+    assert pf.SugenoGrid(sets(m), sets(m), np.ones((m, m))).shape == (m, m)
+    with pytest.raises(pf.FuzzyError) as e:
+        pf.SugenoGrid(sets(2), sets(m + 1), np.ones((2, m + 1)))
+    assert (e.value.kind, e.value.param, e.value.value) == ("Capacity", "sets_b", m + 1)
+
+    s = [pf.Triangle(-1, 0, 1)]
+    n = pf.RULES_MAX_INPUTS
+    assert pf.RuleList([s] * n, [((0,) * n, 1.0)]).n_inputs == n
+    with pytest.raises(pf.FuzzyError) as e:
+        pf.RuleList([s] * (n + 1), [((0,) * (n + 1), 1.0)])
+    assert (e.value.kind, e.value.param) == ("Capacity", "inputs")
+    with pytest.raises(pf.FuzzyError) as e:
+        pf.RuleList([], [((), 1.0)])
+    assert (e.value.kind, e.value.param) == ("Empty", "sets")
+
+    k = pf.RULES_MAX_SETS
+    assert len(pf.RuleList([sets(k)], [((k - 1,), 1.0)]).sets[0]) == k
+    with pytest.raises(pf.FuzzyError) as e:
+        pf.RuleList([sets(k + 1)], [((0,), 1.0)])
+    assert (e.value.kind, e.value.param) == ("Capacity", "sets")
+
+    r = pf.RULES_MAX_RULES
+    assert len(pf.RuleList([s], [((0,), 1.0)] * r).rules) == r
+    with pytest.raises(pf.FuzzyError) as e:
+        pf.RuleList([s], [((0,), 1.0)] * (r + 1))
+    assert (e.value.kind, e.value.param, e.value.value) == ("Capacity", "rules", r + 1)
+
+
+def test_tnorm_names_round_trip_and_a_bad_name_lists_the_accepted_ones():
+    s = [[pf.Triangle(-1, 0, 1)]]
+    for name in ["product", "min"]:
+        r = pf.RuleList(s, [((0,), 1.0)], tnorm=name)
+        assert r.tnorm == name and f"tnorm='{name}'" in repr(r)
+    with pytest.raises(pf.InputError) as e:
+        pf.RuleList(s, [((0,), 1.0)], tnorm="max")
+    assert str(e.value) == "`tnorm` must be 'product' or 'min', got \"max\""
+
+
+def test_weights_have_one_entry_per_rule_and_sum_to_weight_sum():
+    sets = [[pf.LeftShoulder(-1, 1), pf.RightShoulder(-1, 1)], [pf.Gaussian(0.0, 1.0)]]
+    rules = [((0, None), -1.0), ((1, 0), (0.0, [2.0, 0.0])), ((None, 0), 0.5)]
+    r = pf.RuleList(sets, rules)
+    ev = r.evaluate_with_weights(0.25, 0.5)
+    assert ev.weights.shape == (3,) and ev.fired
+    assert ev.weight_sum == pytest.approx(ev.weights.sum())
+    np.testing.assert_array_equal(r.firing_strengths(0.25, 0.5), ev.weights)
+    assert ev.output == r.evaluate(0.25, 0.5)
+
+
+def test_grid_with_fallback_returns_a_copy_and_leaves_the_original():
+    t = [pf.Triangle(-1, 0, 1)]
+    g = pf.SugenoGrid(t, t, [[2.0]])
+    h = g.with_fallback(-4.0)
+    assert (g.fallback, h.fallback) == (0.0, -4.0)
+    assert (g.evaluate(9.0, 0.0), h.evaluate(9.0, 0.0)) == (0.0, -4.0)
+    np.testing.assert_array_equal(h.table, g.table)
+    assert h.sets_a == g.sets_a and h.shape == g.shape
