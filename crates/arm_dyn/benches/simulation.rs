@@ -21,10 +21,10 @@ use std::path::PathBuf;
 fn case2(record: bool) -> Scenario {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper_case2.toml");
     let mut s = Scenario::from_file(&path).expect("paper_case2.toml");
-    s.sim.duration = Some(20.0);
-    s.sim.stop_on_settle = Some(false);
-    s.sim.stop_on_stall = Some(false);
-    s.sim.record = Some(record);
+    s.sim.duration = 20.0;
+    s.sim.stop_on_settle = false;
+    s.sim.stop_on_stall = false;
+    s.sim.record = record;
     s
 }
 

@@ -418,7 +418,7 @@ fn fuzzy_paper_defaults_are_spec_section_3() {
 }
 
 #[test]
-fn fuzzy_gains_validation_names_the_parameter() {
+fn fuzzy_gains_validation_names_the_parameter_by_its_scenario_key() {
     let arm = TwoLinkArm::paper();
     let ok = FuzzyGains::paper_defaults();
     let name = |g: FuzzyGains| match FuzzyReactive::new(arm, g) {
@@ -433,49 +433,49 @@ fn fuzzy_gains_validation_names_the_parameter() {
             e_range: [0.0, 3.0],
             ..ok
         }),
-        "e_range[0]"
+        "E[0]"
     );
     assert_eq!(
         name(FuzzyGains {
             e_range: [1.5, f64::NAN],
             ..ok
         }),
-        "e_range[1]"
+        "E[1]"
     );
     assert_eq!(
         name(FuzzyGains {
             torque_gain: [-1.0, 70.0],
             ..ok
         }),
-        "torque_gain[0]"
+        "K[0]"
     );
     assert_eq!(
         name(FuzzyGains {
             d_mid: [0.05, -0.2],
             ..ok
         }),
-        "d_mid[1]"
+        "Dm[1]"
     );
     assert_eq!(
         name(FuzzyGains {
             d_far: [0.05, 0.35],
             ..ok
         }),
-        "d_far[0]"
+        "Df[0]"
     );
     assert_eq!(
         name(FuzzyGains {
             d_far: [0.15, f64::INFINITY],
             ..ok
         }),
-        "d_far[1]"
+        "Df[1]"
     );
     assert_eq!(
         name(FuzzyGains {
             approach: [0.15, -0.01],
             ..ok
         }),
-        "approach[1]"
+        "d_a[1]"
     );
     assert_eq!(
         name(FuzzyGains {
@@ -489,7 +489,7 @@ fn fuzzy_gains_validation_names_the_parameter() {
             kp_attract: [0.0, -10.0],
             ..ok
         }),
-        "kp_attract[1]"
+        "kp[1]"
     );
     // Rejected by fuzzy_core only (an inverse width overflows): mapped onto the field.
     assert_eq!(
@@ -497,7 +497,7 @@ fn fuzzy_gains_validation_names_the_parameter() {
             e_range: [1e-309, 3.0],
             ..ok
         }),
-        "e_range[0]"
+        "E[0]"
     );
     assert_eq!(
         name(FuzzyGains {
@@ -505,7 +505,7 @@ fn fuzzy_gains_validation_names_the_parameter() {
             d_far: [2e-310, 0.35],
             ..ok
         }),
-        "d_mid[0]"
+        "Dm[0]"
     );
     assert_eq!(
         name(FuzzyGains {
@@ -513,7 +513,7 @@ fn fuzzy_gains_validation_names_the_parameter() {
             d_far: [0.15, 1e-300 + 1e-310],
             ..ok
         }),
-        "d_far[1]"
+        "Df[1]"
     );
     assert!(FuzzyGains {
         torque_gain: [0.0, 0.0],

@@ -15,7 +15,8 @@
 
 use std::path::PathBuf;
 
-use arm_dyn::scenario::{ControllerSpec, Scenario, ScenarioError};
+use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::scenario::{Scenario, ScenarioError};
 use arm_dyn::sim::outcome::StopReason;
 use proptest::prelude::*;
 use proptest::test_runner::Config;
@@ -390,16 +391,16 @@ fn check_value(value: &Value) -> Result<(), TestCaseError> {
 /// harmonic field), and checks what it reports.
 fn run_cheaply(mut s: Scenario) -> Result<(), TestCaseError> {
     let sim = &mut s.sim;
-    sim.duration = Some(sim.duration.unwrap_or(30.0).min(0.25));
-    sim.control_rate = Some(sim.control_rate.unwrap_or(1000.0).min(2000.0));
-    sim.substeps = Some(sim.substeps.unwrap_or(1).min(4));
-    if let ControllerSpec::Harmonic(h) = &mut s.controller {
-        h.grid = Some(h.grid.unwrap_or(96).clamp(8, 32));
-        h.max_panel_len = Some(h.max_panel_len.unwrap_or(0.1).max(0.05));
+    sim.duration = sim.duration.min(0.25);
+    sim.control_rate = sim.control_rate.min(2000.0);
+    sim.substeps = sim.substeps.min(4);
+    if let ControllerConfig::Harmonic(h) = &mut s.controller {
+        h.grid = h.grid.clamp(8, 32);
+        h.max_panel_len = h.max_panel_len.max(0.05);
         sim.replan_period = sim.replan_period.map(|p| p.max(0.1));
     }
-    let duration = sim.duration.unwrap();
-    let dt = 1.0 / sim.control_rate.unwrap();
+    let duration = sim.duration;
+    let dt = 1.0 / sim.control_rate;
     match s.run() {
         Err(e) => prop_assert!(!e.to_string().is_empty()),
         Ok(r) => {

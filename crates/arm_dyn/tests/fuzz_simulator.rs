@@ -18,6 +18,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
+use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
 use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::khatib::Khatib;
@@ -29,11 +30,10 @@ use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
 use arm_dyn::scenario::scene_gen::{random_scene, SceneGenConfig};
-use arm_dyn::scenario::{
-    ControllerSpec, LimitsSpec, PerJoint, Q2LimitSpec, Scenario, SimSpec, StopKind,
-};
+use arm_dyn::scenario::Scenario;
+use arm_dyn::sim::config::{Limits, SimConfig};
 use arm_dyn::sim::outcome::StopReason;
-use arm_dyn::sim::simulator::{Limits, SimConfig, Simulator};
+use arm_dyn::sim::simulator::Simulator;
 use arm_dyn::sim::torque_shaping::TorqueShaping;
 use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
@@ -228,7 +228,7 @@ fn config(default: u32) -> Config {
     }
 }
 
-fn controller_spec(k: usize) -> ControllerSpec {
+fn controller_spec(k: usize) -> ControllerConfig {
     let controller = match k {
         0 => toml::toml! { kind = "fuzzy" },
         1 => toml::toml! { kind = "fuzzy"
@@ -267,24 +267,26 @@ proptest! {
             moving_probability: moving,
             max_speed,
             controller: controller_spec(k),
-            sim: SimSpec {
-                duration: Some(1.0),
-                control_rate: Some(rate),
-                substeps: Some(substeps),
-                integrator: Some(if euler { Scheme::SemiImplicitEuler } else { Scheme::Rk4 }),
-                sensing_range: Some(range),
-                stop_on_collision: Some(stop_on_collision),
-                ..SimSpec::default()
+            sim: SimConfig {
+                duration: 1.0,
+                control_rate: rate,
+                substeps,
+                integrator: if euler { Scheme::SemiImplicitEuler } else { Scheme::Rk4 },
+                sensing_range: range,
+                stop_on_collision,
+                ..SimConfig::default()
             },
             ..SceneGenConfig::default()
         };
         let mut s = random_scene(seed, &gen);
-        s.start.qdot = Some(qdot);
+        s.start.qdot = Vec2::from(qdot);
         if q2_limit {
-            s.limits = LimitsSpec {
-                q2: Some(Q2LimitSpec { min: -2.6, max: 2.6, stop: Some(StopKind::Inelastic), stiffness: None, damping: None }),
-                torque_rate_limit: shaping.then_some(PerJoint([500.0, 500.0])),
-                torque_filter_time_constant: shaping.then_some(0.01),
+            s.limits = Limits {
+                q2: Some(JointLimit { min: -2.6, max: 2.6, model: StopModel::Inelastic }),
+                torque: TorqueShaping {
+                    rate_limit: shaping.then_some([500.0, 500.0]),
+                    filter_time_constant: shaping.then_some(0.01),
+                },
             };
         }
         let r = match s.run() {

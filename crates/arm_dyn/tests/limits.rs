@@ -3,10 +3,12 @@
 //! limits*: each must show the failure it documents, never a success. Run with
 //! `cargo test -p arm_dyn --test limits -- --nocapture` to read the numbers.
 
+use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
-use arm_dyn::scenario::{MotionSpec, ObstacleSpec, PerJoint, Q2LimitSpec, Scenario, StopKind};
+use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
 use arm_dyn::sim::simulator::SimResult;
+use arm_dyn::{Point, Vec2};
 use std::path::PathBuf;
 
 fn load(rel: &str) -> Scenario {
@@ -93,16 +95,14 @@ fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
 
     // The remedy the simulator offers: a q2 stop. Both models keep link 2 off link 1.
     for (stop, name) in [
-        (StopKind::SpringDamper, "spring-damper"),
-        (StopKind::Inelastic, "inelastic"),
+        (StopModel::default(), "spring-damper"),
+        (StopModel::Inelastic, "inelastic"),
     ] {
         let mut limited = s.clone();
-        limited.limits.q2 = Some(Q2LimitSpec {
+        limited.limits.q2 = Some(JointLimit {
             min: -2.6,
             max: 2.6,
-            stop: Some(stop),
-            stiffness: None,
-            damping: None,
+            model: stop,
         });
         let r = run(&limited);
         report(&format!("q2 limited to +-2.6 rad ({name})"), &r);
@@ -130,7 +130,7 @@ fn the_torque_steps_when_the_nearest_obstacle_changes_side() {
 
     // The simulator's rate limit bounds it (state in the simulator, not the controller).
     let mut limited = s.clone();
-    limited.limits.torque_rate_limit = Some(PerJoint([2000.0, 2000.0]));
+    limited.limits.torque.rate_limit = Some([2000.0, 2000.0]);
     let rl = run(&limited);
     report("torque steps, rate limit 2000 N m/s", &rl);
     assert!(
@@ -141,7 +141,7 @@ fn the_torque_steps_when_the_nearest_obstacle_changes_side() {
     assert!(!rl.metrics.collided);
 
     let mut filtered = s.clone();
-    filtered.limits.torque_filter_time_constant = Some(0.01);
+    filtered.limits.torque.filter_time_constant = Some(0.01);
     let lp = run(&filtered);
     report("torque steps, low-pass 10 ms", &lp);
     assert!(lp.metrics.max_torque_step < 0.2 * r.metrics.max_torque_step);
@@ -165,13 +165,11 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
     let mut margins = Vec::new();
     for v in [0.3, 0.4, 0.5, 0.6] {
         let mut slower = s.clone();
-        match &mut slower.obstacles[2] {
-            ObstacleSpec::Disk(d) => {
-                d.center = [-0.5, -1.4 - 4.0 * v];
-                d.motion = Some(MotionSpec::ConstantVelocity { velocity: [0.0, v] });
-            }
-            other => panic!("obstacle 2 is {other:?}"),
-        }
+        let o = &mut slower.obstacles[2];
+        o.center = Some(Point::new(-0.5, -1.4 - 4.0 * v));
+        o.motion = Motion::ConstantVelocity {
+            velocity: Vec2::new(0.0, v),
+        };
         let r = run(&slower);
         eprintln!(
             "  {v} m/s: {:?}, min clearance {:.4} m",

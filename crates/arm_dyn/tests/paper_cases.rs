@@ -3,7 +3,10 @@
 //! same scenes. Run with `cargo test -p arm_dyn --test paper_cases -- --nocapture` to read
 //! the measured metrics.
 
-use arm_dyn::scenario::{ControllerSpec, HarmonicSpec, PdGravitySpec, Scenario};
+use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::control::harmonic::HarmonicParams;
+use arm_dyn::control::pd_gravity::PdGains;
+use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
 use arm_dyn::sim::simulator::SimResult;
 use std::path::PathBuf;
@@ -112,7 +115,7 @@ fn case_2_avoids_the_moving_obstacle_and_progress_slows_near_it() {
 #[test]
 fn pd_plus_gravity_collides_in_case_2() {
     let mut s = load("paper_case2.toml");
-    s.controller = ControllerSpec::PdGravity(PdGravitySpec::default());
+    s.controller = ControllerConfig::PdGravity(PdGains::default());
     let r = run(&s);
     report("Case 2, PD plus gravity", &r);
     let m = &r.metrics;
@@ -128,7 +131,7 @@ fn pd_plus_gravity_collides_in_case_2() {
 fn harmonic_lyapunov_function_never_rises_on_static_scenes() {
     for file in ["paper_case1a.toml", "paper_case1b.toml", "free_space.toml"] {
         let mut s = load(file);
-        s.controller = ControllerSpec::Harmonic(HarmonicSpec::default());
+        s.controller = ControllerConfig::Harmonic(HarmonicParams::default());
         let r = run(&s);
         report(&format!("{file}, harmonic"), &r);
         let v0 = r.trajectory.lyapunov[0];

@@ -1,11 +1,13 @@
 //! Scenario files: every shipped file parses from text and from a `toml::Value` to the same
 //! result; malformed and invalid input is rejected with the key path and what was expected.
 
+use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Shape;
 use arm_dyn::integrate::Scheme;
-use arm_dyn::scenario::{
-    ArmSpec, ControllerSpec, MotionSpec, ObstacleSpec, Scenario, ScenarioError,
-};
-use arm_dyn::sim::simulator::SimConfig;
+use arm_dyn::model::arm_config::ArmConfig;
+use arm_dyn::scenario::{Scenario, ScenarioError};
+use arm_dyn::sim::config::SimConfig;
 use std::path::{Path, PathBuf};
 
 fn scenarios_dir() -> PathBuf {
@@ -93,14 +95,14 @@ fn every_shipped_scenario_parses_identically_from_text_and_from_a_value() {
 fn the_minimal_scenario_takes_the_documented_defaults() {
     let s = Scenario::from_toml_str(MINIMAL).unwrap();
     assert_eq!(s.sim_config().unwrap(), SimConfig::default());
-    assert_eq!(s.arm, ArmSpec::default());
+    assert_eq!(s.arm, ArmConfig::default());
     assert!(s.obstacles.is_empty() && s.name.is_empty());
     assert_eq!(s.start_state().qdot, arm_dyn::Vec2::zeros());
-    let ControllerSpec::Fuzzy(f) = &s.controller else {
+    let ControllerConfig::Fuzzy(f) = &s.controller else {
         panic!()
     };
     assert_eq!(
-        f.gains(),
+        *f,
         arm_dyn::control::fuzzy_reactive::FuzzyGains::paper_defaults()
     );
     assert!(s.plant_limits().unwrap().q2.is_none());
@@ -124,16 +126,17 @@ sensing_range = inf
     )
     .replace("kind = \"fuzzy\"", "kind = \"fuzzy\"\nd_a = 0.1\nkd = 8");
     let s = Scenario::from_toml_str(&text).unwrap();
-    let ControllerSpec::Fuzzy(f) = &s.controller else {
+    let ControllerConfig::Fuzzy(f) = &s.controller else {
         panic!()
     };
-    assert_eq!(f.gains().approach, [0.1, 0.1]);
-    assert_eq!(f.gains().kd, [8.0, 8.0]);
+    assert_eq!(f.approach, [0.1, 0.1]);
+    assert_eq!(f.kd, [8.0, 8.0]);
     let c = s.sim_config().unwrap();
     assert_eq!(c.duration, 5.0);
     assert_eq!(c.integrator, Scheme::SemiImplicitEuler);
     assert_eq!(c.sensing_range, f64::INFINITY);
-    assert!(matches!(s.obstacles[0], ObstacleSpec::Disk(ref d) if d.center == [0.0, -2.0]));
+    assert!(matches!(s.obstacles[0].shape, Shape::Disk { .. }));
+    assert_eq!(s.obstacles[0].center, Some(arm_dyn::Point::new(0.0, -2.0)));
 }
 
 #[test]
@@ -247,7 +250,7 @@ fn invalid_values_name_the_key() {
     invalid(
         &MINIMAL.replace("kind = \"fuzzy\"", "kind = \"fuzzy\"\nDm = 0.5"),
         "controller.Df[0]",
-        "> d_mid",
+        "> Dm",
     );
     invalid(
         &MINIMAL.replace("kind = \"fuzzy\"", "kind = \"fuzzy\"\nK = [15, -70]"),
@@ -285,10 +288,10 @@ fn invalid_values_name_the_key() {
         "limits.q2.max",
         "> q2.min",
     );
-    invalid(
+    parse_error(
         &with("[limits]\nq2 = { min = -1, max = 1, stop = \"inelastic\", stiffness = 5 }"),
         "limits.q2.stiffness",
-        "spring_damper",
+        "`stop = \"inelastic\"` takes no other key",
     );
     invalid(
         &with("[limits]\ntorque_rate_limit = [0, 10]"),
@@ -383,8 +386,8 @@ torque_filter_time_constant = 0.002
 "#;
     let s = Scenario::from_toml_str(text).unwrap();
     assert!(matches!(
-        s.obstacles[1].motion(),
-        Some(MotionSpec::Circular { phase: None, .. })
+        s.obstacles[1].motion,
+        Motion::Circular { phase, .. } if phase == 0.0
     ));
     let r = s.run().unwrap();
     assert_eq!(r.controller, "harmonic");
@@ -396,9 +399,9 @@ torque_filter_time_constant = 0.002
 fn scenarios_round_trip_through_to_value_and_to_toml_string() {
     for path in shipped() {
         let s = Scenario::from_file(&path).unwrap();
-        let back = Scenario::from_value(&s.to_value()).unwrap();
+        let back = Scenario::from_value(&s.to_value().unwrap()).unwrap();
         assert_eq!(back, s, "{}", path.display());
-        let text = s.to_toml_string();
+        let text = s.to_toml_string().unwrap();
         let again = Scenario::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
         assert_eq!(again, s, "{}", path.display());
     }

@@ -1,8 +1,9 @@
 //! The seeded random-scene generator: deterministic per seed, valid scenes (no contact at
 //! the start, goal clear of obstacles), runnable.
 
+use arm_dyn::geometry::obstacle::Shape;
 use arm_dyn::scenario::scene_gen::{random_scene, SceneGenConfig, SplitMix64};
-use arm_dyn::scenario::{ObstacleSpec, SimSpec};
+use arm_dyn::sim::config::SimConfig;
 
 #[test]
 fn the_same_seed_gives_the_same_scene_and_seeds_differ() {
@@ -53,10 +54,10 @@ fn random_scenes_are_valid_and_clear_at_start_and_goal() {
 #[test]
 fn random_scenes_run() {
     let cfg = SceneGenConfig {
-        sim: SimSpec {
-            duration: Some(20.0),
-            record: Some(false),
-            ..SimSpec::default()
+        sim: SimConfig {
+            duration: 20.0,
+            record: false,
+            ..SimConfig::default()
         },
         ..SceneGenConfig::default()
     };
@@ -79,10 +80,10 @@ fn boxes_and_disks_both_occur() {
     let (mut disks, mut boxes) = (0, 0);
     for seed in 0..50 {
         for o in random_scene(seed, &cfg).obstacles {
-            match o {
-                ObstacleSpec::Disk(_) => disks += 1,
-                ObstacleSpec::Box(_) => boxes += 1,
-                ObstacleSpec::Polygon(_) => unreachable!(),
+            match o.shape {
+                Shape::Disk { .. } => disks += 1,
+                Shape::Box { .. } => boxes += 1,
+                Shape::Polygon { .. } => unreachable!(),
             }
         }
     }
@@ -97,7 +98,7 @@ fn random_scenes_can_be_saved_and_read_back() {
     };
     for seed in 0..20 {
         let s = random_scene(seed, &cfg);
-        let text = s.to_toml_string();
+        let text = s.to_toml_string().unwrap();
         assert_eq!(
             arm_dyn::scenario::Scenario::from_toml_str(&text).unwrap(),
             s,

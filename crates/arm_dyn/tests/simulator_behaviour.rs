@@ -2,17 +2,21 @@
 //! divergence, sensing range, replanning. Scenes are small and built in code (plus the
 //! shipped Case 1b / Case 2 files where a realistic run is needed).
 
+use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::pd_gravity::PdGains;
 use arm_dyn::control::pd_gravity::PdGravity;
 use arm_dyn::control::{ControlInput, ControlOutput, Controller, Observation};
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::model::arm_config::{ArmConfig, PaperArm};
 use arm_dyn::model::kinematics::Link;
-use arm_dyn::scenario::{ControllerSpec, PdGravitySpec, Scenario};
+use arm_dyn::scenario::Scenario;
+use arm_dyn::sim::config::SimConfig;
 use arm_dyn::sim::outcome::{Contact, StopReason};
-use arm_dyn::sim::simulator::{SimConfig, Simulator};
+use arm_dyn::sim::simulator::Simulator;
 use arm_dyn::{ArmState, Point, Vec2};
 use std::cell::Cell;
 use std::path::PathBuf;
@@ -63,7 +67,7 @@ fn hold(q: Vec2, obstacles: Vec<Obstacle>) -> Simulator<Fixed> {
 fn recording_off_gives_the_same_metrics_and_no_rows() {
     let mut s = load("paper_case2.toml");
     let on = s.run().unwrap();
-    s.sim.record = Some(false);
+    s.sim.record = false;
     let off = s.run().unwrap();
     assert_eq!(on.metrics, off.metrics);
     assert!(off.trajectory.is_empty());
@@ -86,9 +90,9 @@ fn reusing_a_buffer_gives_the_same_run() {
 #[test]
 fn a_fixed_length_run_has_one_row_per_tick_preallocated() {
     let mut s = load("paper_case1b.toml");
-    s.sim.duration = Some(12.0);
-    s.sim.stop_on_settle = Some(false);
-    s.sim.stop_on_stall = Some(false);
+    s.sim.duration = 12.0;
+    s.sim.stop_on_settle = false;
+    s.sim.stop_on_stall = false;
     let r = s.run().unwrap();
     let tr = &r.trajectory;
     assert!(matches!(r.metrics.stop_reason, StopReason::TimeLimit { time } if time == 12.0));
@@ -125,11 +129,11 @@ fn substeps_and_integrators_agree() {
     let base = load("paper_case1b.toml");
     let r1 = base.run().unwrap();
     let mut fine = base.clone();
-    fine.sim.substeps = Some(4);
+    fine.sim.substeps = 4;
     let r4 = fine.run().unwrap();
     let mut euler = base.clone();
-    euler.sim.integrator = Some(Scheme::SemiImplicitEuler);
-    euler.sim.substeps = Some(10);
+    euler.sim.integrator = Scheme::SemiImplicitEuler;
+    euler.sim.substeps = 10;
     let re = euler.run().unwrap();
     eprintln!(
         "final q: rk4 x1 {:?}, rk4 x4 {:?}, semi-implicit Euler x10 {:?}",
@@ -147,8 +151,8 @@ fn substeps_and_integrators_agree() {
 #[test]
 fn torque_limits_of_the_plant_are_applied() {
     let mut s = load("paper_case1b.toml");
-    s.arm = arm_dyn::scenario::ArmSpec::Paper(arm_dyn::scenario::PaperArmSpec {
-        torque_limits: Some(arm_dyn::scenario::PerJoint([100.0, 8.0])),
+    s.arm = ArmConfig::Paper(PaperArm {
+        torque_limits: Some([100.0, 8.0]),
         ..Default::default()
     });
     let r = s.run().unwrap();
@@ -187,8 +191,8 @@ fn a_thin_fast_obstacle_cannot_tunnel_through_a_link() {
 #[test]
 fn with_stop_on_collision_off_every_episode_is_logged() {
     let mut s = load("paper_case2.toml");
-    s.controller = ControllerSpec::PdGravity(PdGravitySpec::default());
-    s.sim.stop_on_collision = Some(false);
+    s.controller = ControllerConfig::PdGravity(PdGains::default());
+    s.sim.stop_on_collision = false;
     let r = s.run().unwrap();
     let m = &r.metrics;
     eprintln!(
@@ -239,7 +243,7 @@ fn non_finite_torques_and_states_are_divergence() {
 #[test]
 fn the_controller_senses_nothing_beyond_the_sensing_range() {
     let mut s = load("paper_case1a.toml");
-    s.sim.sensing_range = Some(0.3);
+    s.sim.sensing_range = 0.3;
     let r = s.run().unwrap();
     let tr = &r.trajectory;
     for i in 0..tr.len() {

@@ -77,29 +77,52 @@ use fuzzy_core::{paper_rule_base, FuzzyError, PaperFis};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
 use crate::geometry::proximity::{joint_distances, signed_clipped_distance, Proximity};
+use serde::{Deserialize, Serialize};
+
 use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::per_joint::per_joint;
 use crate::model::state::{ArmState, Point, Vec2};
 
-/// Configuration of [`FuzzyReactive`], one entry per joint (module docs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The error names of the per-joint keys, `[joint 1, joint 2]`.
+const E: [&str; 2] = ["E[0]", "E[1]"];
+const K: [&str; 2] = ["K[0]", "K[1]"];
+const DM: [&str; 2] = ["Dm[0]", "Dm[1]"];
+const DF: [&str; 2] = ["Df[0]", "Df[1]"];
+const DA: [&str; 2] = ["d_a[0]", "d_a[1]"];
+const KD: [&str; 2] = ["kd[0]", "kd[1]"];
+const KP: [&str; 2] = ["kp[0]", "kp[1]"];
+
+/// Configuration of [`FuzzyReactive`], one entry per joint (module docs). This is the
+/// `[controller]` table of `kind = "fuzzy"`: the keys are the paper's names (`E`, `K`,
+/// `Dm`, `Df`, `d_a`, `kd`, `kp`), each `[joint 1, joint 2]` or one number for both, every
+/// one optional ([`FuzzyGains::paper_defaults`]). Errors name the same keys.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct FuzzyGains {
     /// `E` (rad): the error at which BN/BP saturate (peaks at `-E, -E/2, 0, E/2, E`).
     /// Finite, > 0.
+    #[serde(rename = "E", deserialize_with = "per_joint")]
     pub e_range: [f64; 2],
     /// `K` (N m per unit consequent): scales the rule-base output (in `[-0.5, 0.5]`).
     /// Finite, >= 0.
+    #[serde(rename = "K", deserialize_with = "per_joint")]
     pub torque_gain: [f64; 2],
     /// `Dm` (m): peaks of L and R at `-Dm`, `+Dm`. Finite, > 0.
+    #[serde(rename = "Dm", deserialize_with = "per_joint")]
     pub d_mid: [f64; 2],
-    /// `Df` (m): FL and FR are 1 beyond `-Df`, `+Df`. Finite, `> d_mid`.
+    /// `Df` (m): FL and FR are 1 beyond `-Df`, `+Df`. Finite, `> Dm`.
+    #[serde(rename = "Df", deserialize_with = "per_joint")]
     pub d_far: [f64; 2],
     /// `d_a` (m): minimum approach distance of eq. (11), subtracted from the clearance.
     /// Finite, >= 0.
+    #[serde(rename = "d_a", deserialize_with = "per_joint")]
     pub approach: [f64; 2],
     /// `K_D` (N m s): damping. Finite, >= 0.
+    #[serde(deserialize_with = "per_joint")]
     pub kd: [f64; 2],
     /// `K_pa` (N m/rad): optional attractive P term (SPEC.md section 6). Finite, >= 0;
     /// 0 (the paper's law) by default.
+    #[serde(rename = "kp", deserialize_with = "per_joint")]
     pub kp_attract: [f64; 2],
 }
 
@@ -131,16 +154,9 @@ impl FuzzyGains {
         }
     }
 
-    /// Checks every entry (field docs). Errors name it, e.g. `"e_range[1]"`,
-    /// `"d_far[0]"` (`OutOfRange`, expected `"> d_mid"`).
+    /// Checks every entry (field docs). Errors name it by its key, e.g. `"E[1]"`,
+    /// `"Df[0]"` (`OutOfRange`, expected `"> Dm"`).
     pub fn validate(&self) -> Result<(), ArmError> {
-        const E: [&str; 2] = ["e_range[0]", "e_range[1]"];
-        const K: [&str; 2] = ["torque_gain[0]", "torque_gain[1]"];
-        const DM: [&str; 2] = ["d_mid[0]", "d_mid[1]"];
-        const DF: [&str; 2] = ["d_far[0]", "d_far[1]"];
-        const DA: [&str; 2] = ["approach[0]", "approach[1]"];
-        const KD: [&str; 2] = ["kd[0]", "kd[1]"];
-        const KP: [&str; 2] = ["kp_attract[0]", "kp_attract[1]"];
         for i in 0..2 {
             positive(E[i], self.e_range[i])?;
             non_negative(K[i], self.torque_gain[i])?;
@@ -150,7 +166,7 @@ impl FuzzyGains {
                 return Err(ArmError::OutOfRange {
                     name: DF[i],
                     value: self.d_far[i],
-                    expected: "> d_mid",
+                    expected: "> Dm",
                 });
             }
             non_negative(DA[i], self.approach[i])?;
@@ -170,9 +186,6 @@ impl Default for FuzzyGains {
 /// Maps a [`FuzzyError`] of joint `i`'s rule base onto the [`FuzzyGains`] field it names
 /// (`E`/`2/E` -> `e_range`, `Dm`/`1/Dm` -> `d_mid`, `Df`/`1/(Df - Dm)` -> `d_far`).
 fn rule_base_error(gains: &FuzzyGains, i: usize, err: FuzzyError) -> ArmError {
-    const E: [&str; 2] = ["e_range[0]", "e_range[1]"];
-    const DM: [&str; 2] = ["d_mid[0]", "d_mid[1]"];
-    const DF: [&str; 2] = ["d_far[0]", "d_far[1]"];
     let param = match err {
         FuzzyError::NonFinite { param, .. }
         | FuzzyError::NotPositive { param, .. }
@@ -184,19 +197,19 @@ fn rule_base_error(gains: &FuzzyGains, i: usize, err: FuzzyError) -> ArmError {
         ArmError::OutOfRange {
             name: DF[i],
             value: gains.d_far[i],
-            expected: "> d_mid, with 1/(d_far - d_mid) finite",
+            expected: "> Dm, with 1/(Df - Dm) finite",
         }
     } else if param.contains("Dm") {
         ArmError::OutOfRange {
             name: DM[i],
             value: gains.d_mid[i],
-            expected: "> 0, with 1/d_mid finite",
+            expected: "> 0, with 1/Dm finite",
         }
     } else {
         ArmError::OutOfRange {
             name: E[i],
             value: gains.e_range[i],
-            expected: "> 0, with 2/e_range finite",
+            expected: "> 0, with 2/E finite",
         }
     }
 }
@@ -216,7 +229,7 @@ impl FuzzyReactive {
     /// Errors: [`FuzzyGains::validate`]'s; then a rule base that `fuzzy_core` still
     /// rejects (a width so small that its inverse overflows, e.g.
     /// `d_far - d_mid = 1e-320`) as `OutOfRange` naming the field the
-    /// [`FuzzyError`] points at (`"e_range[i]"`, `"d_mid[i]"` or `"d_far[i]"`).
+    /// [`FuzzyError`] points at (`"E[i]"`, `"Dm[i]"` or `"Df[i]"`).
     pub fn new(arm: TwoLinkArm, gains: FuzzyGains) -> Result<Self, ArmError> {
         gains.validate()?;
         let build = |i: usize| {

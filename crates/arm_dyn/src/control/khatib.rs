@@ -92,17 +92,24 @@
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
 use crate::geometry::math::cross;
+use serde::{Deserialize, Serialize};
+
 use crate::geometry::proximity::LinkProximity;
 use crate::model::arm::{TwoLinkArm, PAPER_KD};
 use crate::model::kinematics::Link;
+use crate::model::per_joint::per_joint;
 use crate::model::state::{ArmState, Point, Vec2};
 
-/// Gains of [`Khatib`] (module docs for the formulas).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Gains of [`Khatib`] (module docs for the formulas). The `[controller]` table of
+/// `kind = "khatib"` (every key optional, [`KhatibGains::defaults`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct KhatibGains {
     /// Goal-well stiffness `K_p` per joint (N m/rad), finite, >= 0.
+    #[serde(deserialize_with = "per_joint")]
     pub kp: [f64; 2],
     /// Damping `K_D` per joint (N m s), finite, >= 0.
+    #[serde(deserialize_with = "per_joint")]
     pub kd: [f64; 2],
     /// Repulsion strength `eta` (N m^3 = J m^2), finite, >= 0.
     pub eta: f64,

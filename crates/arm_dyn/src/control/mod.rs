@@ -7,6 +7,7 @@
 //! allocator in the firmware-loop example and tests).
 
 pub mod any_controller;
+pub mod config;
 pub mod fuzzy_reactive;
 pub mod harmonic;
 pub mod khatib;

@@ -39,17 +39,25 @@
 //! no allocation, no panic. A non-finite state or goal gives a non-finite torque (IEEE
 //! propagation through `G` and the products), which the simulator reports as divergence.
 
+use serde::{Deserialize, Serialize};
+
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, ArmError};
 use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::per_joint::per_joint;
 use crate::model::state::{ArmState, Vec2};
 
-/// Gains of [`PdGravity`]: `K_p = diag(kp)` (N m/rad), `K_D = diag(kd)` (N m s).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Gains of [`PdGravity`]: `K_p = diag(kp)` (N m/rad), `K_D = diag(kd)` (N m s). The
+/// `[controller]` table of `kind = "pd_gravity"` (every key optional,
+/// [`PdGains::paper_defaults`]; a gain is `[joint 1, joint 2]` or one number for both).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct PdGains {
     /// Proportional gain per joint (N m/rad), finite, >= 0.
+    #[serde(deserialize_with = "per_joint")]
     pub kp: [f64; 2],
     /// Damping gain per joint (N m s), finite, >= 0.
+    #[serde(deserialize_with = "per_joint")]
     pub kd: [f64; 2],
 }
 

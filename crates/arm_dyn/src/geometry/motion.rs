@@ -16,10 +16,13 @@
 use crate::error::{finite, non_negative, ArmError};
 use crate::model::state::{Point, Vec2};
 
-/// How an obstacle's reference point moves.
-#[derive(Clone, Debug, PartialEq)]
+/// How an obstacle's reference point moves. In a file: `motion = "static"` or a table
+/// `{ kind = "constant_velocity", velocity = [..] }` (keys as the variant's fields).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Motion {
     /// Does not move: the reference point stays at the obstacle's initial center.
+    #[default]
     Static,
     /// Uniform straight-line motion: `position(t) = start + velocity * t`, `start` the
     /// obstacle's initial center (its position at t = 0). Defined for negative `t` too.
@@ -50,6 +53,7 @@ pub enum Motion {
         /// Angular velocity (rad/s), CCW positive.
         angular_velocity: f64,
         /// Angle at t = 0 (rad), measured CCW from +x.
+        #[serde(default)]
         phase: f64,
     },
 }

@@ -20,8 +20,11 @@ use crate::geometry::collider::Collider;
 use crate::geometry::motion::Motion;
 use crate::model::state::{Point, Vec2};
 
-/// The geometry of an obstacle, in its local frame (see the module docs).
-#[derive(Clone, Debug, PartialEq)]
+/// The geometry of an obstacle, in its local frame (see the module docs). In a file:
+/// `shape = "disk"` with `radius`, `shape = "box"` with `half_extents` and `angle` (0), or
+/// `shape = "polygon"` with `vertices`, beside the obstacle's `center`.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Shape {
     /// A disk centred on the reference point.
     Disk {
@@ -35,6 +38,7 @@ pub enum Shape {
         /// Half side lengths (m) along the box's local x and y axes, both > 0.
         half_extents: Vec2,
         /// Orientation (rad, CCW from +x), finite.
+        #[serde(default, skip_serializing_if = "is_zero")]
         angle: f64,
     },
     /// A convex polygon: vertices (m) relative to the reference point, counter-clockwise,
@@ -132,6 +136,48 @@ fn validate_convex_ccw(vertices: &[Point]) -> Result<(), ArmError> {
         }
     }
     Ok(())
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0 && x.is_sign_positive()
+}
+
+fn is_static(m: &Motion) -> bool {
+    *m == Motion::Static
+}
+
+/// An obstacle as plain data: one `[[obstacles]]` entry of a scenario file, from which
+/// [`ObstacleConfig::build`] makes the validated [`Obstacle`] with its collision data.
+///
+/// `center` is the reference point at `t = 0` (m): required for a disk and a box (checked
+/// by the scenario, which names the key), `[0, 0]` for a polygon when absent. `name` is a
+/// label for plots and tables.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleConfig {
+    /// Reference point at `t = 0` (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub center: Option<Point>,
+    /// The shape (its keys sit beside `center` in a file).
+    pub shape: Shape,
+    /// How it moves (static).
+    #[serde(default, skip_serializing_if = "is_static")]
+    pub motion: Motion,
+    /// A label.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+}
+
+impl ObstacleConfig {
+    /// The validated obstacle (errors as [`Obstacle::new`] and [`Obstacle::with_motion`]).
+    pub fn build(&self) -> Result<Obstacle, ArmError> {
+        let center = self.center.unwrap_or_else(Point::origin);
+        let o = Obstacle::new(center, self.shape.clone())?;
+        match self.motion {
+            Motion::Static => Ok(o),
+            ref m => o.with_motion(m.clone()),
+        }
+    }
 }
 
 /// An obstacle: a validated [`Shape`] whose reference point starts at `center` and

@@ -177,7 +177,7 @@ pub struct PhysicalParams {
     #[serde(default)]
     pub rotor_inertias: [f64; 2],
     /// Viscous friction coefficients, the diagonal of `F_d` (N m s), >= 0.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::model::per_joint::per_joint")]
     pub friction: [f64; 2],
     /// Gravitational acceleration `g` (m/s^2) along -y, finite (0 for a horizontal arm).
     #[serde(default = "default_gravity")]

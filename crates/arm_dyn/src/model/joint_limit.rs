@@ -32,18 +32,31 @@ pub const DEFAULT_STOP_STIFFNESS: f64 = 1.0e4;
 /// Default stop damping (N m s/rad) of [`StopModel::SpringDamper`] (module docs).
 pub const DEFAULT_STOP_DAMPING: f64 = 100.0;
 
-/// How the stop at a joint limit behaves (module docs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// How the stop at a joint limit behaves (module docs). In a file: `stop =
+/// "spring_damper"` (default) with optional `stiffness` and `damping`, or `stop =
+/// "inelastic"`, beside `min` and `max`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum StopModel {
     /// One-sided spring-damper beyond the range, inside the dynamics.
     SpringDamper {
-        /// Stiffness `k` (N m/rad), > 0.
+        /// Stiffness `k` (N m/rad), > 0 ([`DEFAULT_STOP_STIFFNESS`]).
+        #[serde(default = "default_stiffness")]
         stiffness: f64,
-        /// Damping `c` (N m s/rad), >= 0.
+        /// Damping `c` (N m s/rad), >= 0 ([`DEFAULT_STOP_DAMPING`]).
+        #[serde(default = "default_damping")]
         damping: f64,
     },
     /// Rigid, perfectly plastic stop: projection plus an inelastic impulse after each step.
     Inelastic,
+}
+
+fn default_stiffness() -> f64 {
+    DEFAULT_STOP_STIFFNESS
+}
+
+fn default_damping() -> f64 {
+    DEFAULT_STOP_DAMPING
 }
 
 impl Default for StopModel {
@@ -56,8 +69,10 @@ impl Default for StopModel {
     }
 }
 
-/// A limit `min <= q2 <= max` (rad) of the elbow with its [`StopModel`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A limit `min <= q2 <= max` (rad) of the elbow with its [`StopModel`] (in a file the
+/// model's keys sit beside `min` and `max`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct JointLimit {
     /// Lower bound (rad), finite.
     pub min: f64,

@@ -33,6 +33,13 @@ pub enum Link {
     Second,
 }
 
+impl serde::Serialize for Link {
+    /// As its index, 0 or 1 (what tables and Python show).
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_u64(self.index() as u64)
+    }
+}
+
 impl Link {
     /// Both links, in order.
     pub const ALL: [Link; 2] = [Link::First, Link::Second];

@@ -8,10 +8,14 @@
 //! * [`kinematics`]: elbow, tip, link segments, Jacobians.
 //! * [`dynamics`]: M, C, G, friction, inverse and forward dynamics (eqs. 1-3).
 //! * [`joint_limit`]: the optional q2 stop.
+//! * [`arm_config`]: the `[arm]` table of a scenario, from which a `TwoLinkArm` is built.
+//! * [`per_joint`]: reading `[joint 1, joint 2]` or one number for both.
 
 pub mod arm;
+pub mod arm_config;
 pub mod dynamics;
 pub mod joint_limit;
 pub mod kinematics;
+pub mod per_joint;
 pub mod state;
 pub mod trig;

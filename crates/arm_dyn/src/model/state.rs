@@ -9,11 +9,15 @@ pub type Point = nalgebra::Point2<f64>;
 
 /// Joint state of the two-link arm: positions `q` (rad, from the downward vertical,
 /// counter-clockwise positive) and velocities `qdot` (rad/s).
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// The `[start]` table of a scenario file: `q` required, `qdot` optional (zero).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ArmState {
     /// Joint angles (rad).
     pub q: Vec2,
     /// Joint velocities (rad/s).
+    #[serde(default = "Vec2::zeros")]
     pub qdot: Vec2,
 }
 

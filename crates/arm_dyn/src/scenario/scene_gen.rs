@@ -13,17 +13,20 @@
 //! simply has fewer obstacles. Moving obstacles may of course reach the arm later: that is
 //! the point of them.
 
+use crate::control::config::ControllerConfig;
 use crate::error::{finite, non_negative, positive, ArmError};
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::capsule_obstacle;
+use crate::geometry::motion::Motion;
 use crate::geometry::obstacle::Obstacle;
+use crate::geometry::obstacle::{ObstacleConfig, Shape};
 use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::model::arm::TwoLinkArm;
+use crate::model::arm_config::ArmConfig;
 use crate::model::state::Vec2;
-use crate::scenario::{
-    ArmSpec, BoxSpec, ControllerSpec, DiskSpec, FuzzySpec, GoalSpec, LimitsSpec, MotionSpec,
-    ObstacleSpec, Scenario, SimSpec, StartSpec,
-};
+use crate::model::state::{ArmState, Point};
+use crate::scenario::{Goal, Scenario};
+use crate::sim::config::{Limits, SimConfig};
 
 /// SplitMix64 (Steele, Lea and Flood, 2014; the seeding generator of the xoshiro family):
 /// a 64-bit state advanced by the golden-ratio increment and scrambled by two
@@ -74,8 +77,10 @@ impl SplitMix64 {
     }
 }
 
-/// What [`random_scene`] draws from. Units: m, rad, m/s. `Default` in the field docs.
-#[derive(Clone, Debug, PartialEq)]
+/// What [`random_scene`] draws from. Units: m, rad, m/s. `Default` in the field docs;
+/// every field optional when read (a range is `[lo, hi]`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct SceneGenConfig {
     /// Number of obstacles, inclusive range (1, 4).
     pub obstacles: (usize, usize),
@@ -102,9 +107,9 @@ pub struct SceneGenConfig {
     /// Draws per obstacle before giving up on it (200).
     pub max_attempts: usize,
     /// The controller of the scene (fuzzy, paper gains).
-    pub controller: ControllerSpec,
+    pub controller: ControllerConfig,
     /// Simulation settings of the scene (defaults).
-    pub sim: SimSpec,
+    pub sim: SimConfig,
 }
 
 impl Default for SceneGenConfig {
@@ -121,8 +126,8 @@ impl Default for SceneGenConfig {
             min_goal_distance: 0.5,
             clearance: 0.1,
             max_attempts: 200,
-            controller: ControllerSpec::Fuzzy(FuzzySpec::default()),
-            sim: SimSpec::default(),
+            controller: ControllerConfig::default(),
+            sim: SimConfig::default(),
         }
     }
 }
@@ -248,29 +253,27 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
             let motion = if rng.next_f64() < config.moving_probability {
                 let speed = rng.uniform(0.0, config.max_speed);
                 let heading = rng.uniform(-std::f64::consts::PI, std::f64::consts::PI);
-                Some(MotionSpec::ConstantVelocity {
-                    velocity: [speed * heading.cos(), speed * heading.sin()],
-                })
+                Motion::ConstantVelocity {
+                    velocity: Vec2::new(speed * heading.cos(), speed * heading.sin()),
+                }
             } else {
-                None
+                Motion::Static
             };
-            let spec = if is_box {
-                ObstacleSpec::Box(BoxSpec {
-                    center,
-                    half_extents: [size[0], size[1]],
-                    angle: Some(size[2]),
-                    motion,
-                    name: None,
-                })
+            let shape = if is_box {
+                Shape::Box {
+                    half_extents: Vec2::new(size[0], size[1]),
+                    angle: size[2],
+                }
             } else {
-                ObstacleSpec::Disk(DiskSpec {
-                    center,
-                    radius: size[0],
-                    motion,
-                    name: None,
-                })
+                Shape::Disk { radius: size[0] }
             };
-            let Ok(built) = spec.build("obstacle") else {
+            let spec = ObstacleConfig {
+                center: Some(Point::new(center[0], center[1])),
+                shape,
+                motion,
+                name: None,
+            };
+            let Ok(built) = spec.build() else {
                 continue;
             };
             if arm_gap(&arm, start, &built) >= config.clearance
@@ -288,16 +291,13 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
             "Random scene from seed {seed} ({} obstacles), scene_gen::random_scene.",
             obstacles.len()
         ),
-        arm: ArmSpec::default(),
-        controller: config.controller.clone(),
-        start: StartSpec {
-            q: start.into(),
-            qdot: None,
-        },
-        goal: GoalSpec { q: goal.into() },
+        arm: ArmConfig::default(),
+        controller: config.controller,
+        start: ArmState::new(start, Vec2::zeros()),
+        goal: Goal { q: goal },
         obstacles,
         sim: config.sim,
-        limits: LimitsSpec::default(),
+        limits: Limits::default(),
     }
 }
 

@@ -16,6 +16,21 @@
 //! have a default variant, used when the key is absent. A plain string is a unit variant
 //! (`integrator = "rk4"`, `motion = "static"`).
 //!
+//! # Flattened fields
+//!
+//! A struct field listed in [`Layout::flatten`] has no key of its own: its fields are the
+//! parent table's keys that are not the parent's own fields (an obstacle's `shape = "disk"`
+//! and `radius` sit beside its `center`; `torque_rate_limit` sits directly under
+//! `[limits]`). Errors inside keep the parent's path (`obstacles[2].radius`).
+//!
+//! # Why a deserializer of our own
+//!
+//! serde's own answer to both layouts (`#[serde(tag = "...")]`, `#[serde(flatten)]`) buffers
+//! the table before it knows the target type, which loses the key path of every error
+//! inside (`serde_path_to_error` cannot see through the buffer either) and does not allow
+//! `deny_unknown_fields`. Here the path is exact and every unknown key is an error.
+//! [`crate::scenario::value_ser`] writes the same layout back.
+//!
 //! Arrays must have exactly the length the target expects (extra elements are an error).
 //! TOML has no null: an `Option` field is `None` only when its key is absent.
 
@@ -134,18 +149,55 @@ impl de::Error for PathError {
     }
 }
 
-/// Which enums are tagged tables: `(enum name as serde sees it, tag key, default variant)`.
-pub type Tags = &'static [(&'static str, &'static str, Option<&'static str>)];
+/// The file layout of a schema: which enums are tagged tables and which struct fields are
+/// flattened into their parent (module docs). Names are the Rust type and field names as
+/// serde sees them.
+#[derive(Clone, Copy, Debug)]
+pub struct Layout {
+    /// `(enum name, tag key, default variant)`.
+    pub tags: &'static [(&'static str, &'static str, Option<&'static str>)],
+    /// `(struct name, field name)`.
+    pub flatten: &'static [(&'static str, &'static str)],
+}
 
-/// Deserializes `T` from `value`, enums per `tags` (module docs).
-pub fn from_value<'a, T: de::Deserialize<'a>>(
-    value: &'a Value,
-    tags: Tags,
+impl Layout {
+    /// The tag rule of enum `name`.
+    pub fn tag_rule(&self, name: &str) -> Option<(&'static str, Option<&'static str>)> {
+        self.tags
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|&(_, tag, default)| (tag, default))
+    }
+
+    /// The tag key of enum `name`, if it is a tagged table.
+    pub fn tag_of(&self, name: &str) -> Option<&'static str> {
+        self.tag_rule(name).map(|(tag, _)| tag)
+    }
+
+    /// Whether field `field` of struct `name` is flattened.
+    pub fn is_flattened(&self, name: &str, field: &str) -> bool {
+        self.flatten.iter().any(|&(s, f)| s == name && f == field)
+    }
+
+    fn flattened_field(&self, name: &str) -> Option<&'static str> {
+        self.flatten
+            .iter()
+            .find(|(s, _)| *s == name)
+            .map(|&(_, f)| f)
+    }
+}
+
+type Tags = &'static Layout;
+
+/// Deserializes `T` from `value` in the file layout `layout` (module docs).
+pub fn from_value<T: de::DeserializeOwned>(
+    value: &Value,
+    layout: &'static Layout,
 ) -> Result<T, PathError> {
     T::deserialize(ValueDe {
         value,
         skip: None,
-        tags,
+        tags: layout,
     })
 }
 
@@ -169,12 +221,12 @@ struct ValueDe<'a> {
     tags: Tags,
 }
 
-impl<'de> Deserializer<'de> for ValueDe<'de> {
+impl<'de> Deserializer<'de> for ValueDe<'_> {
     type Error = PathError;
 
     fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, PathError> {
         match self.value {
-            Value::String(s) => visitor.visit_borrowed_str(s),
+            Value::String(s) => visitor.visit_str(s),
             Value::Integer(i) => visitor.visit_i64(*i),
             Value::Float(f) => visitor.visit_f64(*f),
             Value::Boolean(b) => visitor.visit_bool(*b),
@@ -197,6 +249,7 @@ impl<'de> Deserializer<'de> for ValueDe<'de> {
             Value::Table(t) => visitor.visit_map(MapDe {
                 iter: t.iter(),
                 skip: self.skip,
+                flattened: None,
                 current: None,
                 tags: self.tags,
             }),
@@ -224,7 +277,7 @@ impl<'de> Deserializer<'de> for ValueDe<'de> {
         match self.value {
             Value::String(s) => visitor.visit_enum(s.as_str().into_deserializer()),
             Value::Table(t) => {
-                let Some(&(_, tag, default)) = self.tags.iter().find(|(n, _, _)| *n == name) else {
+                let Some((tag, default)) = self.tags.tag_rule(name) else {
                     return Err(de::Error::invalid_type(
                         de::Unexpected::Map,
                         &format!("a string, {}", one_of(variants)).as_str(),
@@ -263,9 +316,42 @@ impl<'de> Deserializer<'de> for ValueDe<'de> {
         }
     }
 
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        name: &'static str,
+        fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, PathError> {
+        let (Some(flat), Value::Table(t)) = (self.tags.flattened_field(name), self.value) else {
+            return self.deserialize_any(visitor);
+        };
+        // The struct's own keys stay; every other key goes into the flattened field's
+        // virtual table (module docs).
+        let mut own = toml::Table::new();
+        let mut rest = toml::Table::new();
+        for (k, v) in t {
+            if Some(k.as_str()) == self.skip {
+                continue;
+            }
+            if fields.contains(&k.as_str()) && k != flat {
+                own.insert(k.clone(), v.clone());
+            } else {
+                rest.insert(k.clone(), v.clone());
+            }
+        }
+        own.insert(flat.to_owned(), Value::Table(rest));
+        visitor.visit_map(MapDe {
+            iter: own.iter(),
+            skip: None,
+            flattened: Some(flat),
+            current: None,
+            tags: self.tags,
+        })
+    }
+
     serde::forward_to_deserialize_any! {
         bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
-        bytes byte_buf unit unit_struct seq tuple tuple_struct map struct identifier
+        bytes byte_buf unit unit_struct seq tuple tuple_struct map identifier
         ignored_any
     }
 }
@@ -276,7 +362,7 @@ struct SeqDe<'a> {
     tags: Tags,
 }
 
-impl<'de> SeqAccess<'de> for SeqDe<'de> {
+impl<'de> SeqAccess<'de> for SeqDe<'_> {
     type Error = PathError;
 
     fn next_element_seed<T: DeserializeSeed<'de>>(
@@ -305,11 +391,13 @@ impl<'de> SeqAccess<'de> for SeqDe<'de> {
 struct MapDe<'a> {
     iter: toml::map::Iter<'a, String, Value>,
     skip: Option<&'a str>,
+    /// The key of a flattened field's virtual table: not a path segment.
+    flattened: Option<&'a str>,
     current: Option<(&'a str, &'a Value)>,
     tags: Tags,
 }
 
-impl<'de> MapAccess<'de> for MapDe<'de> {
+impl<'de> MapAccess<'de> for MapDe<'_> {
     type Error = PathError;
 
     fn next_key_seed<K: DeserializeSeed<'de>>(
@@ -324,8 +412,7 @@ impl<'de> MapAccess<'de> for MapDe<'de> {
                 continue;
             }
             self.current = Some((k, v));
-            let key: de::value::BorrowedStrDeserializer<'de, PathError> =
-                de::value::BorrowedStrDeserializer::new(k);
+            let key: de::value::StrDeserializer<'_, PathError> = de::value::StrDeserializer::new(k);
             return seed
                 .deserialize(key)
                 .map(Some)
@@ -338,12 +425,16 @@ impl<'de> MapAccess<'de> for MapDe<'de> {
             .current
             .take()
             .ok_or_else(|| <PathError as de::Error>::custom("value requested before its key"))?;
-        seed.deserialize(ValueDe {
+        let out = seed.deserialize(ValueDe {
             value,
             skip: None,
             tags: self.tags,
-        })
-        .map_err(|e| e.at(PathSegment::Key(k.to_owned())))
+        });
+        if Some(k) == self.flattened {
+            out
+        } else {
+            out.map_err(|e| e.at(PathSegment::Key(k.to_owned())))
+        }
     }
 }
 
@@ -354,22 +445,23 @@ struct TaggedEnum<'a> {
     tags: Tags,
 }
 
-impl<'de> EnumAccess<'de> for TaggedEnum<'de> {
+impl<'de, 'a> EnumAccess<'de> for TaggedEnum<'a> {
     type Error = PathError;
-    type Variant = TaggedVariant<'de>;
+    type Variant = TaggedVariant<'a>;
 
     fn variant_seed<V: DeserializeSeed<'de>>(
         self,
         seed: V,
-    ) -> Result<(V::Value, TaggedVariant<'de>), PathError> {
-        let name: de::value::BorrowedStrDeserializer<'de, PathError> =
-            de::value::BorrowedStrDeserializer::new(self.variant);
+    ) -> Result<(V::Value, TaggedVariant<'a>), PathError> {
+        let name: de::value::StrDeserializer<'_, PathError> =
+            de::value::StrDeserializer::new(self.variant);
         let v = seed
             .deserialize(name)
             .map_err(|e| e.at(PathSegment::Key(self.tag.to_owned())))?;
         Ok((
             v,
             TaggedVariant {
+                variant: self.variant,
                 table: self.table,
                 tag: self.tag,
                 tags: self.tags,
@@ -379,12 +471,13 @@ impl<'de> EnumAccess<'de> for TaggedEnum<'de> {
 }
 
 struct TaggedVariant<'a> {
+    variant: &'a str,
     table: &'a Value,
     tag: &'static str,
     tags: Tags,
 }
 
-impl<'de> VariantAccess<'de> for TaggedVariant<'de> {
+impl<'de> VariantAccess<'de> for TaggedVariant<'_> {
     type Error = PathError;
 
     fn unit_variant(self) -> Result<(), PathError> {
@@ -392,8 +485,8 @@ impl<'de> VariantAccess<'de> for TaggedVariant<'de> {
             if let Some(k) = t.keys().find(|k| k.as_str() != self.tag) {
                 return Err(PathError::key(
                     format!(
-                        "unknown key `{k}`, expected no other key than `{}`",
-                        self.tag
+                        "unknown key `{k}`: `{} = \"{}\"` takes no other key",
+                        self.tag, self.variant
                     ),
                     k,
                 ));
@@ -461,11 +554,14 @@ mod tests {
         Point,
     }
 
-    const TAGS: Tags = &[("Shape", "kind", None)];
+    static LAYOUT: Layout = Layout {
+        tags: &[("Shape", "kind", None)],
+        flatten: &[],
+    };
 
     fn parse(s: &str) -> Result<Doc, PathError> {
         let v: Value = Value::Table(toml::from_str(s).unwrap());
-        from_value(&v, TAGS)
+        from_value(&v, &LAYOUT)
     }
 
     #[test]

@@ -26,7 +26,11 @@ use crate::sim::outcome::{CollisionEvent, Contact, StopReason};
 use crate::sim::trajectory::Sample;
 
 /// What one run achieved (module docs for the conventions).
-#[derive(Clone, Debug, PartialEq)]
+///
+/// Written (serde) as a flat table: every field under its name, except `stop_reason`,
+/// which becomes two keys: `stop_reason`, its name (`"goal_reached"`, ...), and `stop`,
+/// the reason with its details (`{ kind, time, ... }`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Metrics {
     /// Settled at the goal (as [`StopReason::GoalReached`] defines it) without any
     /// collision or self-collision.
@@ -36,6 +40,7 @@ pub struct Metrics {
     /// At least one self-collision.
     pub self_collided: bool,
     /// Why the run stopped.
+    #[serde(flatten, serialize_with = "stop_fields")]
     pub stop_reason: StopReason,
     /// Start of the final settled window at the goal (s), when `success`.
     pub time_to_goal: Option<f64>,
@@ -97,6 +102,22 @@ pub struct Metrics {
 
 /// `sqrt(x^2 + y^2)` without `hypot`'s overflow guard (the magnitudes here are far from
 /// overflow) and at a fraction of its cost.
+/// `stop_reason` (the name) and `stop` (the details) of [`Metrics::stop_reason`].
+fn stop_fields<S: serde::Serializer>(r: &StopReason, s: S) -> Result<S::Ok, S::Error> {
+    #[derive(serde::Serialize)]
+    struct StopFields<'a> {
+        stop_reason: &'static str,
+        stop: &'a StopReason,
+    }
+    serde::Serialize::serialize(
+        &StopFields {
+            stop_reason: r.name(),
+            stop: r,
+        },
+        s,
+    )
+}
+
 #[inline(always)]
 fn norm2(x: f64, y: f64) -> f64 {
     (x * x + y * y).sqrt()

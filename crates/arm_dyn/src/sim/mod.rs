@@ -1,11 +1,15 @@
 //! The fixed-rate closed loop: settings, the simulator, torque shaping, the recorded
 //! trajectory, the streaming metrics and how a run ended.
 //!
-//! * [`simulator`]: [`simulator::Simulator`], [`simulator::SimConfig`], [`simulator::Limits`].
+//! * [`config`]: [`config::SimConfig`] and [`config::Limits`], the `[sim]` and `[limits]` tables.
+//! * [`simulator`]: [`simulator::Simulator`] and its result.
 //! * [`torque_shaping`]: optional low-pass filter and rate limit of the commanded torque.
 //! * [`trajectory`]: the columnar record of a run.
+//! * [`batch`]: many runs on a thread pool, in input order, with progress and cancel.
 //! * [`metrics`], [`outcome`]: what a run measured, and why it stopped.
 
+pub mod batch;
+pub mod config;
 pub mod metrics;
 pub mod outcome;
 pub mod simulator;

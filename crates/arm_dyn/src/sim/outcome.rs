@@ -3,11 +3,12 @@
 use crate::model::kinematics::Link;
 
 /// Why a simulation stopped. Times in s, depths in m, errors in rad.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum StopReason {
     /// The arm settled at the goal: `|q - q_d|_inf <= goal_tolerance` and
     /// `|qdot|_inf <= settle_speed` held for `settle_time` (see
-    /// [`crate::sim::simulator::SimConfig`]). `time` is when the run stopped, `time_to_goal`
+    /// [`crate::sim::config::SimConfig`]). `time` is when the run stopped, `time_to_goal`
     /// when the held window began.
     GoalReached {
         /// Stop time (s).
@@ -81,7 +82,8 @@ impl StopReason {
 }
 
 /// What touched what.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Contact {
     /// A link capsule and an obstacle (index in scenario order).
     Obstacle {
@@ -96,11 +98,13 @@ pub enum Contact {
 
 /// One contact episode: from the substep the overlap began to the one it ended (or the
 /// end of the run). Per link, only the deepest overlapping obstacle is tracked.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct CollisionEvent {
     /// When the overlap was first seen (s).
     pub time: f64,
-    /// What overlapped.
+    /// What overlapped (`kind`, and `link` and `obstacle` for an obstacle contact, sit
+    /// beside `time` when written).
+    #[serde(flatten)]
     pub contact: Contact,
     /// Depth when first seen (m), > 0.
     pub depth: f64,

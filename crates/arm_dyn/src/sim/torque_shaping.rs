@@ -24,11 +24,20 @@ use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
 
 /// Configuration of the post-processing (module docs). `Default`: all off.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+///
+/// In a scenario file its keys sit directly in `[limits]`: `torque_rate_limit`
+/// (`[joint 1, joint 2]` or one number) and `torque_filter_time_constant`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct TorqueShaping {
     /// Rate limit per joint (N m/s), each > 0 (`f64::INFINITY` leaves a joint unlimited).
+    #[serde(
+        rename = "torque_rate_limit",
+        deserialize_with = "crate::model::per_joint::per_joint_opt"
+    )]
     pub rate_limit: Option<[f64; 2]>,
     /// Time constant of the first-order low-pass (s), > 0.
+    #[serde(rename = "torque_filter_time_constant")]
     pub filter_time_constant: Option<f64>,
 }
 

@@ -100,8 +100,10 @@ impl CSpaceScale {
     }
 }
 
-/// An axis-aligned box of joint angles `lo <= q <= hi` (rad), not wrapped.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// An axis-aligned box of joint angles `lo <= q <= hi` (rad), not wrapped. In a file:
+/// `domain = { lo = [..], hi = [..] }`, both required.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Domain {
     /// Lower corner (rad).
     pub lo: Vec2,

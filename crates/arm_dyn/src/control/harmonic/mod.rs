@@ -63,6 +63,8 @@
 pub mod cspace;
 pub mod panels;
 
+use serde::{Deserialize, Serialize};
+
 use crate::control::harmonic::cspace::{
     arm_clearance, point_segment_distance, simplify_closed, CSpaceScale, ClearanceGrid, Domain,
 };
@@ -71,13 +73,17 @@ use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::{TwoLinkArm, PAPER_KD};
+use crate::model::per_joint::per_joint;
 use crate::model::state::{ArmState, Vec2};
 
-/// Parameters of the harmonic field and controller.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Parameters of the harmonic field and controller: the `[controller]` table of
+/// `kind = "harmonic"` (every key optional, [`HarmonicParams::default`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct HarmonicParams {
     /// Damping gains K_D (N m s / rad). They both damp the arm in (16) and define the
     /// C-space scaling `z = diag(sqrt(K_D,i / K_D,1)) q`.
+    #[serde(deserialize_with = "per_joint")]
     pub kd: [f64; 2],
     /// Sink strength `c_g` (J): the torque far from the goal is about `c_g / r`.
     pub sink_strength: f64,
