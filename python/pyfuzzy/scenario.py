@@ -2,7 +2,8 @@
 
 A scenario file describes the arm, the controller and its gains, start, goal, obstacles,
 simulation settings and limits (SI units: m, rad, s, N m). The schema is arm_dyn's
-(``crates/arm_dyn/src/scenario.rs``); unknown keys are errors. Errors are
+(``crates/arm_dyn/src/scenario/mod.rs``): the runtime types themselves, read and written
+by serde; unknown keys are errors. Errors are
 :class:`pyfuzzy.ScenarioError` naming the file, the key and what was expected.
 """
 
@@ -10,13 +11,12 @@ from __future__ import annotations
 
 import copy
 import os
-import tomllib
 from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
 from . import _native
-from ._native import Scenario, ScenarioError
+from ._native import Scenario
 
 __all__ = [
     "load_scenario",
@@ -29,7 +29,7 @@ __all__ = [
     "PAPER_CASES",
 ]
 
-#: The paper's cases and the shipped files that describe them (SPEC.md section 5).
+#: The paper's cases and the shipped files that describe them (docs/design.md section 5).
 PAPER_CASES: dict[str, str] = {
     "1a": "paper_case1a.toml",
     "1b": "paper_case1b.toml",
@@ -37,31 +37,15 @@ PAPER_CASES: dict[str, str] = {
 }
 
 
-def _raise(msg: str, kind: str = "Parse", key: str | None = None) -> None:
-    err = ScenarioError(msg)
-    err.kind, err.param, err.value = kind, key, None
-    raise err
-
-
 def load_scenario(path: str | os.PathLike[str]) -> Scenario:
-    """Reads and validates a scenario TOML file (with :mod:`tomllib`).
+    """Reads and validates a scenario TOML file (parsed once, in Rust).
 
     Raises :class:`pyfuzzy.ScenarioError` (a ``ValueError``) whose message starts with the
     file name and names the offending key, e.g.
-    ``case.toml: obstacles[0].radius: must be > 0, got -1``.
+    ``case.toml: obstacles[0].radius: must be > 0, got -1``, or for invalid TOML the line
+    and column.
     """
-    p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except OSError as e:
-        _raise(f"{p}: cannot read the scenario file: {e.strerror or e}", kind="Io", key=str(p))
-    try:
-        data = tomllib.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError as e:
-        _raise(f"{p}: the file is not UTF-8 text ({e.reason} at byte {e.start})", kind="Syntax")
-    except tomllib.TOMLDecodeError as e:
-        _raise(f"{p}: invalid TOML: {e}", kind="Syntax")
-    return _native.Scenario.from_dict(data, source=str(p))
+    return _native.Scenario.from_file(Path(path))
 
 
 def scenario_from_dict(data: Mapping[str, Any], source: str | None = None) -> Scenario:
@@ -88,7 +72,7 @@ def paper_scenario_path(case: str) -> Path:
 
 
 def paper_scenario(case: str) -> Scenario:
-    """The paper's Case 1a, 1b or 2 (SPEC.md section 5) as a :class:`Scenario`."""
+    """The paper's Case 1a, 1b or 2 (docs/design.md section 5) as a :class:`Scenario`."""
     return load_scenario(paper_scenario_path(case))
 
 
@@ -114,12 +98,7 @@ def with_changes(scenario: Scenario, replace: bool = False, **sections: Any) -> 
         pd = with_changes(case2, replace=True, controller={"kind": "pd_gravity"})
         quick = with_changes(case2, sim={"duration": 5.0})
     """
-    data = scenario.data
-    if data is None:
-        raise ValueError(
-            f"{scenario.source or 'this scenario'} was generated in Rust and has no source dict; "
-            "pass controller=/sim= to random_scene instead"
-        )
+    data = scenario.to_dict()
     if replace:
         for k, v in sections.items():
             if v is None:

@@ -9,7 +9,6 @@
 
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
-use arm_dyn::control::harmonic::cspace::Domain;
 use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::khatib::{Khatib, KhatibGains};
 use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
@@ -20,11 +19,12 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{count_arg, finite, float, pair, vec2, vec2_out};
+use crate::arm::PyArm;
+use crate::convert::{count_arg, finite, vec2, vec2_out};
 use crate::errors::{arm_err, input_err, type_err};
 use crate::fis::PyPaperFis;
 use crate::geometry::obstacle_list;
-use crate::arm::PyArm;
+use crate::value::{from_kwargs, to_py};
 
 /// The arm of a controller constructor (`None` = the paper's arm).
 fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
@@ -36,28 +36,6 @@ fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
             .map_err(|_| type_err("`arm` must be a TwoLinkArm"))?
             .get()
             .inner),
-    }
-}
-
-/// A per-joint gain: one number for both joints or a pair.
-fn per_joint(name: &str, obj: Option<&Bound<'_, PyAny>>, default: [f64; 2]) -> PyResult<[f64; 2]> {
-    match obj {
-        None => Ok(default),
-        Some(o) if o.is_none() => Ok(default),
-        Some(o) => {
-            if let Ok(v) = float(name, o) {
-                Ok([v, v])
-            } else {
-                pair(name, o)
-            }
-        }
-    }
-}
-
-fn scalar_or(name: &str, obj: Option<f64>, default: f64) -> PyResult<f64> {
-    match obj {
-        None => Ok(default),
-        Some(v) => finite(name, v),
     }
 }
 
@@ -195,53 +173,16 @@ impl PyController {
         }
     }
 
-    /// The gains as a dict (keys as in the scenario files).
+    /// The gains as a dict (keys and layout as in the scenario files' `[controller]`
+    /// table, without `kind`).
     #[getter]
-    fn gains<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
+    fn gains<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         match &self.inner {
-            AnyController::Fuzzy(c) => {
-                let g = c.gains();
-                d.set_item("E", g.e_range.to_vec())?;
-                d.set_item("K", g.torque_gain.to_vec())?;
-                d.set_item("Dm", g.d_mid.to_vec())?;
-                d.set_item("Df", g.d_far.to_vec())?;
-                d.set_item("d_a", g.approach.to_vec())?;
-                d.set_item("kd", g.kd.to_vec())?;
-                d.set_item("kp", g.kp_attract.to_vec())?;
-            }
-            AnyController::PdGravity(c) => {
-                let g = c.gains();
-                d.set_item("kp", g.kp.to_vec())?;
-                d.set_item("kd", g.kd.to_vec())?;
-            }
-            AnyController::Khatib(c) => {
-                let g = c.gains();
-                d.set_item("kp", g.kp.to_vec())?;
-                d.set_item("kd", g.kd.to_vec())?;
-                d.set_item("eta", g.eta)?;
-                d.set_item("rho0", g.rho0)?;
-                d.set_item("rho_min", g.rho_min)?;
-            }
-            AnyController::Harmonic(c) => {
-                let p = c.params();
-                d.set_item("kd", p.kd.to_vec())?;
-                d.set_item("sink_strength", p.sink_strength)?;
-                d.set_item("eps", p.eps)?;
-                d.set_item("grid", p.grid)?;
-                d.set_item("contour_level", p.contour_level)?;
-                d.set_item("simplify_tol", p.simplify_tol)?;
-                d.set_item("max_panel_len", p.max_panel_len)?;
-                d.set_item(
-                    "domain",
-                    (
-                        [p.domain.lo.x, p.domain.lo.y].to_vec(),
-                        [p.domain.hi.x, p.domain.hi.y].to_vec(),
-                    ),
-                )?;
-            }
+            AnyController::Fuzzy(c) => to_py(py, c.gains()),
+            AnyController::PdGravity(c) => to_py(py, c.gains()),
+            AnyController::Khatib(c) => to_py(py, c.gains()),
+            AnyController::Harmonic(c) => to_py(py, c.params()),
         }
-        Ok(d)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
@@ -273,6 +214,7 @@ impl PyFuzzyController {
     #[new]
     #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None))]
     fn new(
+        py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
         E: Option<&Bound<'_, PyAny>>,
         K: Option<&Bound<'_, PyAny>>,
@@ -282,16 +224,19 @@ impl PyFuzzyController {
         kd: Option<&Bound<'_, PyAny>>,
         kp: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let d = FuzzyGains::paper_defaults();
-        let g = FuzzyGains {
-            e_range: per_joint("E", E, d.e_range)?,
-            torque_gain: per_joint("K", K, d.torque_gain)?,
-            d_mid: per_joint("Dm", Dm, d.d_mid)?,
-            d_far: per_joint("Df", Df, d.d_far)?,
-            approach: per_joint("d_a", d_a, d.approach)?,
-            kd: per_joint("kd", kd, d.kd)?,
-            kp_attract: per_joint("kp", kp, d.kp_attract)?,
-        };
+        let g: FuzzyGains = from_kwargs(
+            py,
+            &[
+                ("E", E),
+                ("K", K),
+                ("Dm", Dm),
+                ("Df", Df),
+                ("d_a", d_a),
+                ("kd", kd),
+                ("kp", kp),
+            ],
+            true,
+        )?;
         let c = FuzzyReactive::new(arm_arg(arm)?, g).map_err(arm_err)?;
         Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
     }
@@ -357,15 +302,12 @@ impl PyPdGravity {
     #[new]
     #[pyo3(signature = (arm = None, *, kp = None, kd = None))]
     fn new(
+        py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
         kp: Option<&Bound<'_, PyAny>>,
         kd: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let d = PdGains::paper_defaults();
-        let g = PdGains {
-            kp: per_joint("kp", kp, d.kp)?,
-            kd: per_joint("kd", kd, d.kd)?,
-        };
+        let g: PdGains = from_kwargs(py, &[("kp", kp), ("kd", kd)], true)?;
         let c = PdGravity::new(arm_arg(arm)?, g).map_err(arm_err)?;
         Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
     }
@@ -397,21 +339,25 @@ impl PyKhatib {
     #[new]
     #[pyo3(signature = (arm = None, *, kp = None, kd = None, eta = None, rho0 = None, rho_min = None))]
     fn new(
+        py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
         kp: Option<&Bound<'_, PyAny>>,
         kd: Option<&Bound<'_, PyAny>>,
-        eta: Option<f64>,
-        rho0: Option<f64>,
-        rho_min: Option<f64>,
+        eta: Option<&Bound<'_, PyAny>>,
+        rho0: Option<&Bound<'_, PyAny>>,
+        rho_min: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let d = KhatibGains::defaults();
-        let g = KhatibGains {
-            kp: per_joint("kp", kp, d.kp)?,
-            kd: per_joint("kd", kd, d.kd)?,
-            eta: scalar_or("eta", eta, d.eta)?,
-            rho0: scalar_or("rho0", rho0, d.rho0)?,
-            rho_min: scalar_or("rho_min", rho_min, d.rho_min)?,
-        };
+        let g: KhatibGains = from_kwargs(
+            py,
+            &[
+                ("kp", kp),
+                ("kd", kd),
+                ("eta", eta),
+                ("rho0", rho0),
+                ("rho_min", rho_min),
+            ],
+            true,
+        )?;
         let c = Khatib::new(arm_arg(arm)?, g).map_err(arm_err)?;
         Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
     }
@@ -468,41 +414,44 @@ impl PyHarmonic {
         arm: Option<&Bound<'_, PyAny>>,
         t: f64,
         kd: Option<&Bound<'_, PyAny>>,
-        sink_strength: Option<f64>,
-        eps: Option<f64>,
+        sink_strength: Option<&Bound<'_, PyAny>>,
+        eps: Option<&Bound<'_, PyAny>>,
         grid: Option<&Bound<'_, PyAny>>,
-        contour_level: Option<f64>,
-        simplify_tol: Option<f64>,
-        max_panel_len: Option<f64>,
+        contour_level: Option<&Bound<'_, PyAny>>,
+        simplify_tol: Option<&Bound<'_, PyAny>>,
+        max_panel_len: Option<&Bound<'_, PyAny>>,
         domain: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let d = HarmonicParams::default();
-        let domain = match domain {
-            None => d.domain,
-            Some(o) if o.is_none() => d.domain,
+        if let Some(g) = grid.filter(|g| !g.is_none()) {
+            count_arg("grid", g)?;
+        }
+        // `domain` is (lo, hi) here, `{ lo, hi }` in a file.
+        let domain = match domain.filter(|d| !d.is_none()) {
+            None => None,
             Some(o) => {
                 let (lo, hi): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
                     .extract()
                     .map_err(|_| type_err("`domain` must be (lo, hi) with lo, hi pairs (rad)"))?;
-                Domain {
-                    lo: vec2("domain.lo", &lo)?,
-                    hi: vec2("domain.hi", &hi)?,
-                }
+                let d = PyDict::new(py);
+                d.set_item("lo", lo)?;
+                d.set_item("hi", hi)?;
+                Some(d.into_any())
             }
         };
-        let p = HarmonicParams {
-            kd: per_joint("kd", kd, d.kd)?,
-            sink_strength: scalar_or("sink_strength", sink_strength, d.sink_strength)?,
-            eps: scalar_or("eps", eps, d.eps)?,
-            grid: match grid {
-                Some(g) if !g.is_none() => count_arg("grid", g)?,
-                _ => d.grid,
-            },
-            contour_level: scalar_or("contour_level", contour_level, d.contour_level)?,
-            simplify_tol: scalar_or("simplify_tol", simplify_tol, d.simplify_tol)?,
-            max_panel_len: scalar_or("max_panel_len", max_panel_len, d.max_panel_len)?,
-            domain,
-        };
+        let p: HarmonicParams = from_kwargs(
+            py,
+            &[
+                ("kd", kd),
+                ("sink_strength", sink_strength),
+                ("eps", eps),
+                ("grid", grid),
+                ("contour_level", contour_level),
+                ("simplify_tol", simplify_tol),
+                ("max_panel_len", max_panel_len),
+                ("domain", domain.as_ref()),
+            ],
+            true,
+        )?;
         let arm = arm_arg(arm)?;
         let obs = obstacle_list(obstacles)?;
         let goal: Vec2 = vec2("goal", goal)?;
@@ -563,18 +512,16 @@ fn harmonic(c: &AnyController) -> PyResult<&HarmonicController> {
 
 /// A Python object of the right subclass for `c`.
 pub fn controller_object(py: Python<'_>, c: AnyController) -> PyResult<Py<PyAny>> {
-    let kind = match &c {
-        AnyController::Fuzzy(_) => 0,
-        AnyController::PdGravity(_) => 1,
-        AnyController::Khatib(_) => 2,
-        AnyController::Harmonic(_) => 3,
-    };
-    let base = PyClassInitializer::from(PyController { inner: c });
-    Ok(match kind {
-        0 => Py::new(py, base.add_subclass(PyFuzzyController))?.into_any(),
-        1 => Py::new(py, base.add_subclass(PyPdGravity))?.into_any(),
-        2 => Py::new(py, base.add_subclass(PyKhatib))?.into_any(),
-        _ => Py::new(py, base.add_subclass(PyHarmonic))?.into_any(),
+    let base = |c| PyClassInitializer::from(PyController { inner: c });
+    Ok(match c {
+        c @ AnyController::Fuzzy(_) => {
+            Py::new(py, base(c).add_subclass(PyFuzzyController))?.into_any()
+        }
+        c @ AnyController::PdGravity(_) => {
+            Py::new(py, base(c).add_subclass(PyPdGravity))?.into_any()
+        }
+        c @ AnyController::Khatib(_) => Py::new(py, base(c).add_subclass(PyKhatib))?.into_any(),
+        c @ AnyController::Harmonic(_) => Py::new(py, base(c).add_subclass(PyHarmonic))?.into_any(),
     })
 }
 

@@ -11,8 +11,10 @@ mod convert;
 mod errors;
 mod fis;
 mod geometry;
+mod scenario;
 mod scenes;
 mod sim;
+mod value;
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -21,6 +23,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     arm::register(m)?;
     geometry::register(m)?;
     controllers::register(m)?;
+    scenario::register(m)?;
     sim::register(m)?;
     scenes::register(m)?;
     Ok(())

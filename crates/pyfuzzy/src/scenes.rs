@@ -1,63 +1,46 @@
 //! arm_dyn's seeded random-scene generator (`scene_gen::random_scene`) in Python.
 
+use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::scenario::part_from_value;
 use arm_dyn::scenario::scene_gen::{random_scene as rust_random_scene, SceneGenConfig};
-use arm_dyn::scenario::Scenario;
+use arm_dyn::sim::config::SimConfig;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::PyFloat;
 
-use crate::convert::{count_arg, index_arg, pair};
+use crate::convert::{count_arg, index_arg};
 use crate::errors::{arm_err, type_err};
-use crate::sim::{scenario_err, PyScenario};
+use crate::scenario::{scenario_err, PyScenario};
+use crate::value::{from_kwargs, to_toml};
 
-/// A `(lo, hi)` pair argument, or `default` when absent (checked by `SceneGenConfig::validate`).
-fn range(name: &str, obj: Option<&Bound<'_, PyAny>>, default: (f64, f64)) -> PyResult<(f64, f64)> {
-    match obj {
-        None => Ok(default),
-        Some(o) if o.is_none() => Ok(default),
-        Some(o) => {
-            let [a, b] = pair(name, o)?;
-            Ok((a, b))
-        }
-    }
-}
-
-/// The `controller` and `sim` tables of a scenario, parsed and validated by arm_dyn's
-/// scenario reader (a minimal scenario around them).
-fn specs(
+/// The `controller` (a `[controller]` table, or just its kind) and `sim` (a `[sim]` table)
+/// arguments, read by arm_dyn with the defaults and errors of a scenario file.
+fn tables(
     py: Python<'_>,
     controller: Option<&Bound<'_, PyAny>>,
     sim: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Option<Scenario>> {
-    if controller.is_none() && sim.is_none() {
-        return Ok(None);
-    }
-    let d = PyDict::new(py);
-    match controller {
-        Some(c) if !c.is_none() => {
-            let c = if let Ok(s) = c.extract::<String>() {
-                let t = PyDict::new(py);
-                t.set_item("kind", s)?;
-                t.into_any()
-            } else {
-                c.clone()
-            };
-            d.set_item("controller", c)?;
-        }
-        _ => {
-            let t = PyDict::new(py);
-            t.set_item("kind", "fuzzy")?;
-            d.set_item("controller", t)?;
-        }
+    config: &mut SceneGenConfig,
+) -> PyResult<()> {
+    let src = "random_scene";
+    if let Some(c) = controller.filter(|c| !c.is_none()) {
+        let value = match c.extract::<String>() {
+            Ok(kind) => {
+                let mut t = toml::Table::new();
+                t.insert("kind".to_owned(), toml::Value::String(kind));
+                toml::Value::Table(t)
+            }
+            Err(_) => to_toml(py, c, "controller", src)?,
+        };
+        let parsed: ControllerConfig =
+            part_from_value(&value, "controller").map_err(|e| scenario_err(py, &e, Some(src)))?;
+        config.controller = parsed;
     }
     if let Some(s) = sim.filter(|s| !s.is_none()) {
-        d.set_item("sim", s)?;
+        let value = to_toml(py, s, "sim", src)?;
+        let parsed: SimConfig =
+            part_from_value(&value, "sim").map_err(|e| scenario_err(py, &e, Some(src)))?;
+        config.sim = parsed;
     }
-    let q = PyDict::new(py);
-    q.set_item("q", vec![0.0, 0.0])?;
-    d.set_item("start", &q)?;
-    d.set_item("goal", &q)?;
-    let s = PyScenario::from_dict(py, d.as_any(), Some("random_scene".to_owned()))?;
-    Ok(Some(s.inner))
+    Ok(())
 }
 
 /// random_scene(seed, *, obstacles=(1, 4), box_probability=0.5, disk_radius=(0.08, 0.2),
@@ -93,65 +76,48 @@ pub fn random_scene(
     controller: Option<&Bound<'_, PyAny>>,
     sim: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyScenario> {
-    let d = SceneGenConfig::default();
     let seed = index_arg("seed", seed, u64::MAX)?;
-    let obstacles = match obstacles {
-        None => d.obstacles,
-        Some(o) if o.is_none() => d.obstacles,
-        Some(o) => {
-            let (lo, hi): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
-                .extract()
-                .map_err(|_| type_err("`obstacles` must be a (min, max) pair of integers"))?;
-            (
-                count_arg("obstacles[0]", &lo)?,
-                count_arg("obstacles[1]", &hi)?,
-            )
-        }
-    };
-    let max_attempts = match max_attempts {
-        None => d.max_attempts,
-        Some(o) if o.is_none() => d.max_attempts,
-        Some(o) => count_arg("max_attempts", o)?,
-    };
-    let q_range = match q_range {
-        None => d.q_range,
-        Some(o) if o.is_none() => d.q_range,
-        Some(o) => {
-            let (a, b): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
-                .extract()
-                .map_err(|_| type_err("`q_range` must be ((lo1, hi1), (lo2, hi2)) in rad"))?;
-            [
-                range("q_range[0]", Some(&a), d.q_range[0])?,
-                range("q_range[1]", Some(&b), d.q_range[1])?,
-            ]
-        }
-    };
-    let mut config = SceneGenConfig {
-        obstacles,
-        box_probability: box_probability.unwrap_or(d.box_probability),
-        disk_radius: range("disk_radius", disk_radius, d.disk_radius)?,
-        box_half_extent: range("box_half_extent", box_half_extent, d.box_half_extent)?,
-        center_distance: range("center_distance", center_distance, d.center_distance)?,
-        moving_probability: moving_probability.unwrap_or(d.moving_probability),
-        max_speed: max_speed.unwrap_or(d.max_speed),
-        q_range,
-        min_goal_distance: min_goal_distance.unwrap_or(d.min_goal_distance),
-        clearance: clearance.unwrap_or(d.clearance),
-        max_attempts,
-        controller: d.controller.clone(),
-        sim: d.sim,
-    };
-    config.validate().map_err(arm_err)?;
-    if let Some(s) = specs(py, controller, sim)? {
-        config.controller = s.controller;
-        config.sim = s.sim;
+    // Counts are checked here (an integer in range, named); everything else, defaults
+    // included, is arm_dyn's `SceneGenConfig` as read from these arguments.
+    if let Some(o) = obstacles.filter(|o| !o.is_none()) {
+        let (lo, hi): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
+            .extract()
+            .map_err(|_| type_err("`obstacles` must be a (min, max) pair of integers"))?;
+        count_arg("obstacles[0]", &lo)?;
+        count_arg("obstacles[1]", &hi)?;
     }
+    if let Some(o) = max_attempts.filter(|o| !o.is_none()) {
+        count_arg("max_attempts", o)?;
+    }
+    let f = |v: Option<f64>| v.map(|x| PyFloat::new(py, x).into_any());
+    let (bp, mp, ms, mgd, cl) = (
+        f(box_probability),
+        f(moving_probability),
+        f(max_speed),
+        f(min_goal_distance),
+        f(clearance),
+    );
+    let mut config: SceneGenConfig = from_kwargs(
+        py,
+        &[
+            ("obstacles", obstacles),
+            ("box_probability", bp.as_ref()),
+            ("disk_radius", disk_radius),
+            ("box_half_extent", box_half_extent),
+            ("center_distance", center_distance),
+            ("moving_probability", mp.as_ref()),
+            ("max_speed", ms.as_ref()),
+            ("q_range", q_range),
+            ("min_goal_distance", mgd.as_ref()),
+            ("clearance", cl.as_ref()),
+            ("max_attempts", max_attempts),
+        ],
+        false,
+    )?;
+    config.validate().map_err(arm_err)?;
+    tables(py, controller, sim, &mut config)?;
     let scene = py.detach(|| rust_random_scene(seed, &config));
-    let source = format!("random_scene(seed={seed})");
-    scene
-        .validate()
-        .map_err(|e| scenario_err(py, &e, Some(&source)))?;
-    PyScenario::generated(py, scene, source)
+    PyScenario::checked(py, scene, format!("random_scene(seed={seed})"))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
