@@ -163,3 +163,33 @@ impl ControllerConfig {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::part_to_node;
+    use crate::scenario::value_ser::Node;
+
+    #[test]
+    fn every_kind_has_one_name_in_files_in_from_str_and_in_the_built_controller() {
+        use crate::control::Controller;
+        let arm = TwoLinkArm::paper();
+        for kind in KINDS {
+            let config = kind.default_config();
+            assert_eq!(config.kind(), kind);
+            assert_eq!(kind.name().parse::<ControllerKind>(), Ok(kind));
+            let Node::Map(entries) = part_to_node(&config).unwrap() else {
+                panic!("{kind}: not a table")
+            };
+            assert_eq!(
+                entries.first(),
+                Some(&("kind".to_owned(), Node::Str(kind.name().to_owned()))),
+                "{kind}: the file's tag"
+            );
+            let built = config.build(&arm, &[], Vec2::new(0.5, 0.3)).unwrap();
+            assert_eq!(built.name(), kind.name());
+        }
+        let e = "magic".parse::<ControllerKind>().unwrap_err();
+        assert!(e.to_string().contains("\"pd_gravity\""), "{e}");
+    }
+}

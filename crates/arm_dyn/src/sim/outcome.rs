@@ -114,3 +114,50 @@ pub struct CollisionEvent {
     /// case when the run stops on collisions).
     pub end_time: Option<f64>,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::part_to_node;
+    use crate::scenario::value_ser::Node;
+
+    #[test]
+    fn a_stop_reason_is_written_under_the_name_it_reports() {
+        let all = [
+            StopReason::GoalReached {
+                time: 1.0,
+                time_to_goal: 0.5,
+            },
+            StopReason::Collision {
+                time: 1.0,
+                link: Link::Second,
+                obstacle: 2,
+                depth: 0.01,
+            },
+            StopReason::SelfCollision {
+                time: 1.0,
+                depth: 0.01,
+            },
+            StopReason::Diverged { time: 1.0 },
+            StopReason::Stalled {
+                time: 1.0,
+                error: 0.2,
+            },
+            StopReason::TimeLimit { time: 1.0 },
+        ];
+        for r in all {
+            let Node::Map(entries) = part_to_node(&r).unwrap() else {
+                panic!("{r:?}")
+            };
+            assert!(
+                entries.contains(&("kind".to_owned(), Node::Str(r.name().to_owned()))),
+                "{r:?}: {entries:?}"
+            );
+            assert!(entries.contains(&("time".to_owned(), Node::Float(r.time()))));
+        }
+        let Node::Map(c) = part_to_node(&all[1]).unwrap() else {
+            unreachable!()
+        };
+        assert!(c.contains(&("link".to_owned(), Node::Int(1))), "links by index: {c:?}");
+    }
+}
