@@ -7,6 +7,7 @@ overflows for finite inputs (e.g. qdot = 1e200). Bad random_scene settings raise
 naming the setting.
 """
 
+import os
 from typing import Any, Callable, Iterable, Sequence, final, overload
 
 from typing_extensions import Self, disjoint_base
@@ -600,6 +601,8 @@ class Scenario:
     def from_dict(data: dict[str, Any], source: str | None = None) -> Scenario: ...
     @staticmethod
     def from_toml(text: str, source: str | None = None) -> Scenario: ...
+    @staticmethod
+    def from_file(path: str | os.PathLike[str]) -> Scenario: ...
     @property
     def name(self) -> str: ...
     @property
@@ -607,7 +610,8 @@ class Scenario:
     @property
     def source(self) -> str | None: ...
     @property
-    def data(self) -> dict[str, Any] | None: ...
+    def data(self) -> dict[str, Any]:
+        """The same as ``to_dict()`` (a new dict each time: editing it changes nothing)."""
     def to_toml(self) -> str: ...
     def to_dict(self) -> dict[str, Any]: ...
     @property
@@ -674,7 +678,7 @@ def simulate(scenario: Scenario) -> SimResult: ...
 def simulate_batch(
     scenarios: Iterable[Scenario],
     threads: int | None = None,
-    progress: bool | Callable[[int, int], Any] | None = True,
+    progress: bool | Callable[[int, int], Any] | None = None,
 ) -> list[SimResult]: ...
 
 def random_scene(

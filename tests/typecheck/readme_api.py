@@ -193,13 +193,17 @@ scenes: list[pf.Scenario] = [pf.random_scene(seed) for seed in range(100)]
 short: pf.Scenario = pf.random_scene(
     7, obstacles=(1, 3), controller="pd_gravity", sim={"duration": 1.0, "record": False}
 )
+shorter: pf.Scenario = pf.with_changes(short, sim={"duration": 0.5})
 quiet: list[pf.SimResult] = pf.simulate_batch([short, short], threads=1, progress=False)
 progress_calls: list[tuple[int, int]] = []
 reported: list[pf.SimResult] = pf.simulate_batch([short], progress=lambda done, total: progress_calls.append((done, total)))
+default_progress: list[pf.SimResult] = pf.simulate_batch([short, shorter])
+from_file: pf.Scenario = pf.Scenario.from_file(REPO / "scenarios" / "paper_case1a.toml")
 
 scn_name: str = scn.name
 scn_source: str | None = scn.source
-scn_data: dict[str, Any] | None = scn.data
+scn_data: dict[str, Any] = scn.data
+scene_data: dict[str, Any] = scenes[0].data
 scn_dict: dict[str, Any] = scn.to_dict()
 scn_toml: str = scn.to_toml()
 scn_goal: F64 = scn.goal
