@@ -11,7 +11,7 @@
 //! unless it says it diverged.
 //!
 //! Case count: `PROPTEST_CASES` (default modest, for CI). A long run:
-//! `PROPTEST_CASES=20000 cargo test --release -p arm_dyn --test fuzz_scenario`.
+//! `PROPTEST_CASES=20000 cargo test --release -p arm_dyn --test scenario fuzz_scenario::`.
 
 use std::path::PathBuf;
 

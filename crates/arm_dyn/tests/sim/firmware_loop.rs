@@ -1,13 +1,10 @@
 //! Zero allocations per control tick, for every controller of the crate: the loop of
 //! `examples/firmware_loop.rs` (read state, sense, torque, write; 1 kHz, RK4 plant of the
 //! paper's arm, SPEC.md section 5's Case 2 scene), re-implemented with the public API
-//! under this test binary's own counting allocator.
+//! under the target's counting allocator (`common::counting_alloc`).
 //!
 //! The counter is per thread (the test harness runs tests on several threads), so only
 //! the allocations of the loop being measured are counted.
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 
 use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
 use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
@@ -22,52 +19,7 @@ use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 
-thread_local! {
-    // Const-initialised and without a destructor: no lazy registration, so reading it
-    // inside the allocator cannot allocate.
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn count() {
-    // `try_with`: during thread teardown the slot may be gone; those calls are not ours.
-    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-}
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
-
-struct Counting;
-
-// SAFETY: every method forwards to `System` with the caller's arguments unchanged; the
-// counter is a thread-local `Cell` update, which neither allocates nor unwinds.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        // SAFETY: forwarded contract.
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        count();
-        // SAFETY: forwarded contract.
-        unsafe { System.alloc_zeroed(layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        // SAFETY: forwarded contract.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded contract.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+use crate::common::counting_alloc::{allocations, assert_counting};
 
 const DT: f64 = 1e-3;
 const TICKS: usize = 3000;
@@ -142,9 +94,7 @@ fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
 
 fn assert_no_allocation<C: Controller>(controller: &C, obstacles: &[Obstacle]) {
     // The counter works: a deliberate allocation is seen.
-    let before = allocations();
-    drop(std::hint::black_box(vec![0u8; 16]));
-    assert_eq!(allocations() - before, 1, "the counting allocator counts");
+    assert_counting();
 
     let r = run(controller, obstacles);
     assert_eq!(

@@ -1,9 +1,6 @@
 //! `Controller::torque` of the harmonic controller does not allocate (controller.rs
-//! contract): counted by a global allocator. One test in this binary, so no other
-//! test's allocations are counted.
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+//! contract): counted by the target's global allocator (`common::counting_alloc`), per
+//! thread, so no other test's allocations are counted.
 
 use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::{ControlInput, Controller};
@@ -13,27 +10,7 @@ use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::Trig;
 use arm_dyn::{ArmState, Point, Vec2};
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards to the system allocator; only counts calls.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+use crate::common::counting_alloc::{allocations, assert_counting};
 
 #[test]
 fn torque_does_not_allocate() {
@@ -53,7 +30,8 @@ fn torque_does_not_allocate() {
             (state, segments, proximity)
         })
         .collect();
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    assert_counting();
+    let before = allocations();
     let mut sum = 0.0;
     for (state, segments, proximity) in &inputs {
         let input = ControlInput {
@@ -67,7 +45,7 @@ fn torque_does_not_allocate() {
         let out = ctrl.torque(&input);
         sum += out.tau.x + out.observation.potential.unwrap_or(0.0);
     }
-    let after = ALLOCATIONS.load(Ordering::Relaxed);
+    let after = allocations();
     assert!(sum.is_finite());
     assert_eq!(after - before, 0, "torque allocated");
 }

@@ -13,10 +13,7 @@
 //!   limits, start velocities up to 50 rad/s: no panic, the run stops by its duration,
 //!   a finite state and finite metrics unless it reports `Diverged`.
 //!
-//! The counter is per thread, like `firmware_loop.rs`'s.
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+//! The counter is per thread (`common::counting_alloc`, shared with `firmware_loop.rs`).
 
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
@@ -39,46 +36,7 @@ use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
-
-struct Counting;
-
-// SAFETY: every method forwards to `System` with the caller's arguments unchanged; the
-// counter is a const-initialised thread-local `Cell` (no lazy registration, no
-// destructor), which neither allocates nor unwinds.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded contract.
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded contract.
-        unsafe { System.alloc_zeroed(layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded contract.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded contract.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+use crate::common::counting_alloc::{allocations, assert_counting};
 
 const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
 
@@ -165,9 +123,7 @@ fn run_counted<C: Controller + Clone>(
 }
 
 fn assert_ticks_allocate_nothing<C: Controller + Clone>(controller: &C, obstacles: &[Obstacle]) {
-    let before = allocations();
-    drop(std::hint::black_box(vec![0u8; 16]));
-    assert_eq!(allocations() - before, 1, "the counting allocator counts");
+    assert_counting();
     for (model, scheme) in [
         (StopModel::default(), Scheme::Rk4),
         (StopModel::Inelastic, Scheme::SemiImplicitEuler),

@@ -1,6 +1,6 @@
 //! The paper's section V cases as shipped in `scenarios/` (SPEC.md section 5), run with the
 //! fuzzy controller and the prototype gains of SPEC.md section 3, plus the baselines on the
-//! same scenes. Run with `cargo test -p arm_dyn --test paper_cases -- --nocapture` to read
+//! same scenes. Run with `cargo test -p arm_dyn --test scenario paper_cases:: -- --nocapture` to read
 //! the measured metrics.
 
 use arm_dyn::control::config::ControllerConfig;

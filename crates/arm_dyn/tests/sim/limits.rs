@@ -1,7 +1,7 @@
 //! The known limits of the method (SPEC.md section 6), each with its scenario in
 //! `scenarios/limits/` (and the Khatib U trap in `scenarios/u_trap.toml`), tested *as
 //! limits*: each must show the failure it documents, never a success. Run with
-//! `cargo test -p arm_dyn --test limits -- --nocapture` to read the numbers.
+//! `cargo test -p arm_dyn --test sim limits:: -- --nocapture` to read the numbers.
 
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};

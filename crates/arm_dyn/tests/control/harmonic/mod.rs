@@ -1,0 +1,5 @@
+//! The harmonic-potential controller (`arm_dyn::control::harmonic`).
+
+mod alloc;
+mod closed_loop;
+mod field;
