@@ -23,7 +23,7 @@ use crate::arm::PyArm;
 use crate::convert::{count_arg, finite, vec2, vec2_out};
 use crate::errors::{arm_err, input_err, type_err};
 use crate::fis::PyPaperFis;
-use crate::geometry::obstacle_list;
+use crate::geometry::{obstacle_list, sensing_range_arg};
 use crate::value::{from_kwargs, to_py};
 
 /// The arm of a controller constructor (`None` = the paper's arm).
@@ -87,11 +87,7 @@ impl PyController {
         let state = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
         let goal: Vec2 = vec2("q_goal", q_goal)?;
         let t = finite("t", t)?;
-        if sensing_range.is_nan() || sensing_range < 0.0 {
-            return Err(input_err(format!(
-                "`sensing_range` must be >= 0 (inf = unlimited), got {sensing_range}"
-            )));
-        }
+        let sensing_range = sensing_range_arg(sensing_range)?;
         let obs = match obstacles {
             None => Vec::new(),
             Some(o) => obstacle_list(o)?,
