@@ -3,10 +3,16 @@
 //! Every per-configuration method takes 2-vectors (tuples, lists or float64 arrays of
 //! shape (2,)) or batches of shape (..., 2) whose leading dimensions broadcast, and
 //! returns numpy arrays (a float for scalar quantities of one configuration).
+//!
+//! The class and all its methods are here (one `#[pymethods]` block: PyO3 takes more
+//! only with its `multiple-pymethods` feature, which pulls in `inventory`); `args`
+//! converts the constructor and method arguments, `outputs` lays out the results.
+
+mod args;
+mod outputs;
 
 use arm_dyn::integrate::Scheme;
-use arm_dyn::model::arm::{Coefficients, PhysicalParams, TwoLinkArm};
-use arm_dyn::model::kinematics::Link;
+use arm_dyn::model::arm::{Coefficients, TwoLinkArm};
 use arm_dyn::{ArmState, Vec2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -14,12 +20,8 @@ use pyo3::types::PyDict;
 use crate::convert::{finite, float, map_vec2, pair, vec2, vec2_out};
 use crate::errors::{arm_err, input_err};
 use crate::geometry;
-
-/// Two numpy (2,) arrays.
-type ArrayPair<'py> = (
-    Bound<'py, numpy::PyArray1<f64>>,
-    Bound<'py, numpy::PyArray1<f64>>,
-);
+use args::{link_arg, physical_params};
+use outputs::{coefficients_dict, mat, ArrayPair};
 
 /// A planar two-link arm in a vertical plane (SPEC.md sections 1-2).
 ///
@@ -32,26 +34,6 @@ type ArrayPair<'py> = (
 #[derive(Clone)]
 pub struct PyArm {
     pub inner: TwoLinkArm,
-}
-
-fn pair_or(name: &str, obj: Option<&Bound<'_, PyAny>>, default: [f64; 2]) -> PyResult<[f64; 2]> {
-    match obj {
-        None => Ok(default),
-        Some(o) if o.is_none() => Ok(default),
-        Some(o) => pair(name, o),
-    }
-}
-
-fn link_arg(link: i64) -> PyResult<Link> {
-    match link {
-        0 => Ok(Link::First),
-        1 => Ok(Link::Second),
-        other => Err(input_err(format!("`link` must be 0 or 1, got {other}"))),
-    }
-}
-
-fn mat(m: arm_dyn::Mat2) -> [f64; 4] {
-    [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
 }
 
 #[pymethods]
@@ -81,18 +63,15 @@ impl PyArm {
         friction: Option<&Bound<'_, PyAny>>,
         gravity: f64,
     ) -> PyResult<Self> {
-        let masses = pair("masses", masses)?;
-        let lengths = pair("lengths", lengths)?;
-        let rods = PhysicalParams::uniform_rods(masses, lengths);
-        let p = PhysicalParams {
+        let p = physical_params(
             masses,
             lengths,
-            com: pair_or("com", com, rods.com)?,
-            inertias: pair_or("inertias", inertias, rods.inertias)?,
-            rotor_inertias: pair_or("rotor_inertias", rotor_inertias, [0.0; 2])?,
-            friction: pair_or("friction", friction, [0.0; 2])?,
+            com,
+            inertias,
+            rotor_inertias,
+            friction,
             gravity,
-        };
+        )?;
         Ok(Self {
             inner: TwoLinkArm::from_physical(p).map_err(arm_err)?,
         })
@@ -176,19 +155,7 @@ impl PyArm {
     /// The dynamic coefficients {'a1', 'a2', 'a3', 'a4' (kg m^2), 'b1', 'b2' (kg m)}.
     #[getter]
     fn coefficients<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let c = self.inner.coefficients();
-        let d = PyDict::new(py);
-        for (k, v) in [
-            ("a1", c.a1),
-            ("a2", c.a2),
-            ("a3", c.a3),
-            ("a4", c.a4),
-            ("b1", c.b1),
-            ("b2", c.b2),
-        ] {
-            d.set_item(k, v)?;
-        }
-        Ok(d)
+        coefficients_dict(py, &self.inner.coefficients())
     }
 
     /// Gravitational acceleration g (m/s^2), acting along -y.
