@@ -47,16 +47,6 @@ ALLOW_LONG: dict[str, str] = {
     "crates/arm_dyn/src/scenario/mod.rs": "scenario owner",
     # being split (settings, loop, contacts) by the sim owner
     "crates/arm_dyn/src/sim/simulator.rs": "sim owner",
-    # being split by the fuzzy_core / binding owner
-    "crates/pyfuzzy/src/fis.rs": "fis owner",
-    # being split by the binding owner
-    "crates/pyfuzzy/src/geometry.rs": "binding owner",
-    # being split by the binding owner
-    "crates/pyfuzzy/src/sim.rs": "binding owner",
-    # being split by the binding owner
-    "crates/pyfuzzy/src/convert.rs": "binding owner",
-    # being split by the binding owner
-    "crates/pyfuzzy/src/arm.rs": "binding owner",
     # being split by the scenario owner (serialisation moving to value_ser.rs; 601 lines now)
     "crates/arm_dyn/src/scenario/value_de.rs": "scenario owner",
 }
