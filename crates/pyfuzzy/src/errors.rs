@@ -17,7 +17,7 @@
 //! value, or `None`).
 //!
 //! Each Rust error enum is mapped in exactly one `match` ([`fuzzy_err`], [`arm_err`],
-//! `sim::scenario_err`).
+//! `scenario::scenario_err`).
 
 use pyo3::exceptions::{PyException, PyTypeError, PyValueError};
 use pyo3::prelude::*;
