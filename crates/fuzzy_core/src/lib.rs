@@ -13,6 +13,10 @@
 //! * [`paper`]: the paper's 5 x 6 controller preset ([`paper_rule_base`]).
 //! * [`dynamic`] (feature `alloc`): `DynSugenoGrid` and `DynRuleList`, the same
 //!   engines with their sizes chosen at run time (for bindings, configuration files).
+//! * [`engine`] (feature `alloc`): a general Takagi-Sugeno engine with fuzzylite 8's
+//!   semantics (17 input terms, Constant/Linear outputs, and/or, hedges, weights, every
+//!   T-norm and S-norm); [`format`] reads and writes it as fuzzylite FLL and MATLAB FIS;
+//!   [`codegen`] exports it as a self-contained `no_std` Rust module or C99 code.
 //!
 //! Every engine returns a configurable fallback when no rule fires (a NaN input
 //! included) and never NaN; `eval_checked` / [`Evaluation::fired`] tell when that
@@ -51,10 +55,15 @@ extern crate alloc;
 extern crate std;
 
 #[cfg(feature = "alloc")]
+pub mod codegen;
+#[cfg(feature = "alloc")]
 pub mod dynamic;
+pub mod engine;
 pub mod error;
 pub mod evaluation;
 mod float;
+#[cfg(feature = "alloc")]
+pub mod format;
 pub mod grid;
 mod kernel;
 pub mod membership;

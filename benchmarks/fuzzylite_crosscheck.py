@@ -1,0 +1,168 @@
+"""Cross-check of pyfuzzy's general engine against fuzzylite 8 (pyfuzzylite).
+
+pyfuzzylite 8 needs numpy < 2, so it lives in a venv of its own, never in .venv::
+
+    python3 -m venv /tmp/fl-venv
+    /tmp/fl-venv/bin/pip install "pyfuzzylite==8.0.6" "numpy<2"
+    /tmp/fl-venv/bin/pip install --no-deps target/wheels/pyfuzzy-*.whl   # optional
+
+    /tmp/fl-venv/bin/python benchmarks/fuzzylite_crosscheck.py           # compare
+    /tmp/fl-venv/bin/python benchmarks/fuzzylite_crosscheck.py --write   # regenerate
+
+It evaluates every engine of crates/fuzzy_core/tests/data/fll/*.fll (and the FIS files of
+crates/fuzzy_core/tests/data/fis/, converted to FLL by pyfuzzy when it is installed) with
+fuzzylite at deterministic sample points (random points 20% beyond every range, every
+term parameter, the range edges, NaN), and
+
+* with --write: stores the points and fuzzylite's outputs in
+  crates/fuzzy_core/tests/data/fuzzylite_reference.txt, which the Rust test
+  tests/fuzzylite_reference.rs (run by `make test`, no network, no fuzzylite) compares
+  with the engine to 1e-9;
+* without: compares fuzzylite's outputs with the stored reference and, if pyfuzzy is
+  importable, with pyfuzzy's engine; prints the largest difference; exits 1 above 1e-9.
+
+Without pyfuzzylite it prints a skip message and exits 0.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import random
+import sys
+import warnings
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "crates" / "fuzzy_core" / "tests" / "data"
+REFERENCE = DATA / "fuzzylite_reference.txt"
+TOL = 1e-9
+
+try:
+    import fuzzylite as fl
+    import numpy as np
+except ImportError:  # pragma: no cover - depends on the venv
+    print("skipped: pyfuzzylite is not installed (see this script's docstring)")
+    sys.exit(0)
+
+try:
+    import pyfuzzy as pf
+except ImportError:
+    pf = None
+
+
+def engines() -> list[tuple[str, str]]:
+    """(file name, FLL text) of every test engine."""
+    out = [(p.name, p.read_text()) for p in sorted((DATA / "fll").glob("*.fll"))]
+    if pf is not None:
+        for p in sorted((DATA / "fis").glob("*.fis")):
+            out.append((p.name, pf.Engine.from_fis(p.read_text()).to_fll()))
+    return out
+
+
+def sample_points(engine: "fl.Engine", seed: int, n: int = 160) -> list[list[float]]:
+    rng = random.Random(seed)
+    ivs = engine.input_variables
+    specials: list[list[float]] = []
+    for v in ivs:
+        vals = {v.minimum, v.maximum}
+        for t in v.terms:
+            for p in t.parameters().split():
+                x = float(p)
+                if math.isfinite(x):
+                    vals.add(x)
+        specials.append(sorted(vals))
+    pts = []
+    for _ in range(n):
+        row = []
+        for v, sp in zip(ivs, specials):
+            lo, hi = v.minimum, v.maximum
+            span = hi - lo
+            if rng.random() < 0.25:
+                row.append(rng.choice(sp))
+            else:
+                row.append(rng.uniform(lo - 0.2 * span, hi + 0.2 * span))
+        pts.append(row)
+    # every special value of each input once, the others at their middle
+    for i, sp in enumerate(specials):
+        for x in sp:
+            row = [0.5 * (v.minimum + v.maximum) for v in ivs]
+            row[i] = x
+            pts.append(row)
+    pts.append([float("nan")] * len(ivs))
+    return pts
+
+
+def evaluate_fl(engine: "fl.Engine", pts: list[list[float]]) -> list[list[float]]:
+    out = []
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore")
+        for row in pts:
+            engine.restart()
+            for v, x in zip(engine.input_variables, row):
+                v.value = x
+            engine.process()
+            out.append([float(np.take(o.value, -1)) for o in engine.output_variables])
+    return out
+
+
+def same(a: float, b: float) -> float:
+    """|a - b|, 0 if both NaN, inf if only one is."""
+    if math.isnan(a) or math.isnan(b):
+        return 0.0 if math.isnan(a) and math.isnan(b) else math.inf
+    if a == b:
+        return 0.0
+    return abs(a - b)
+
+
+def read_reference() -> dict[str, list[tuple[list[float], list[float]]]]:
+    ref: dict[str, list[tuple[list[float], list[float]]]] = {}
+    for line in REFERENCE.read_text().splitlines():
+        if not line or line.startswith("#"):
+            continue
+        name, xs, ys = line.split("|")
+        ref.setdefault(name.strip(), []).append(
+            ([float(t) for t in xs.split()], [float(t) for t in ys.split()])
+        )
+    return ref
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--write", action="store_true", help="regenerate the reference file")
+    args = ap.parse_args()
+    lines = [
+        f"# fuzzylite {fl.__version__} outputs of the engines in tests/data (written by",
+        "# benchmarks/fuzzylite_crosscheck.py --write): file | inputs | outputs",
+    ]
+    worst_ref = worst_pf = 0.0
+    ref = {} if args.write or not REFERENCE.exists() else read_reference()
+    for seed, (name, text) in enumerate(engines()):
+        engine = fl.FllImporter().from_string(text)
+        pts = sample_points(engine, seed)
+        ys = evaluate_fl(engine, pts)
+        for x, y in zip(pts, ys):
+            lines.append(f"{name} | {' '.join(map(repr, x))} | {' '.join(map(repr, y))}")
+        if name in ref:
+            for (rx, ry), x, y in zip(ref[name], pts, ys):
+                worst_ref = max(worst_ref, *(same(a, b) for a, b in zip(ry, y)))
+        if pf is not None:
+            ours = pf.Engine.from_fll(text)
+            got = ours.evaluate(np.array(pts, dtype=np.float64))
+            d = max(same(float(a), b) for r, y in zip(got, ys) for a, b in zip(r, y))
+            worst_pf = max(worst_pf, d)
+            print(f"{name:32s} {len(pts):4d} points, max |pyfuzzy - fuzzylite| = {d:.3g}")
+        else:
+            print(f"{name:32s} {len(pts):4d} points")
+    if args.write:
+        REFERENCE.write_text("\n".join(lines) + "\n")
+        print(f"wrote {REFERENCE.relative_to(ROOT)}")
+    else:
+        print(f"max |fuzzylite now - stored reference| = {worst_ref:.3g}")
+    if pf is not None:
+        print(f"max |pyfuzzy - fuzzylite| over all engines = {worst_pf:.3g}")
+    return 0 if worst_ref <= TOL and worst_pf <= TOL else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

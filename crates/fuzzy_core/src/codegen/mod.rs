@@ -1,0 +1,1 @@
+//! Code export of the general [`Engine`](crate::engine::Engine) (feature `alloc`).
