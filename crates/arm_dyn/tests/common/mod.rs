@@ -1,6 +1,89 @@
 //! Helpers shared by arm_dyn's integration test targets (`model`, `geometry`, `control`,
 //! `sim`, `scenario`). Each target compiles its own copy of this module
 //! (`#[path = "../common/mod.rs"] mod common;`) and uses only part of it.
+//!
+//! * the shipped scenarios: [`scenarios_dir`], [`load`], [`run`], [`shipped`];
+//! * the paper's scenes: [`PAPER_START`], [`PAPER_GOAL`], [`paper_obstacles`] (from
+//!   [`PaperCase`], the shipped files compiled in);
+//! * [`proptest_config`], the case count of the long property tests (`PROPTEST_CASES`);
+//! * [`counting_alloc`], the counting global allocator of the targets that check for
+//!   allocations.
+//!
+//! Proptest keeps the failures of a test in `tests/<target>/x.rs` in
+//! `tests/proptest-regressions/x.txt` (its default, `SourceParallel`, puts the file
+//! beside the nearest directory holding a `main.rs`), so module files are named uniquely
+//! across the targets.
 #![allow(dead_code)]
 
 pub mod counting_alloc;
+
+use std::path::PathBuf;
+
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::scenario::paper::PaperCase;
+use arm_dyn::scenario::Scenario;
+use arm_dyn::sim::simulator::SimResult;
+use arm_dyn::Vec2;
+use proptest::test_runner::Config;
+
+/// The repository's `scenarios/` directory.
+pub fn scenarios_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
+}
+
+/// The shipped scenario at `rel`, relative to `scenarios/` (`"u_trap.toml"`,
+/// `"limits/stall_goal_near_obstacle.toml"`). Panics naming the file.
+pub fn load(rel: &str) -> Scenario {
+    let path = scenarios_dir().join(rel);
+    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Runs `s`. Panics naming the scenario.
+pub fn run(s: &Scenario) -> SimResult {
+    s.run().unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+/// Every shipped scenario file, `scenarios/*.toml` and `scenarios/limits/*.toml`, sorted.
+pub fn shipped() -> Vec<PathBuf> {
+    let root = scenarios_dir();
+    let mut files = Vec::new();
+    for dir in [root.clone(), root.join("limits")] {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "toml") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+/// The start configuration of the paper's cases, `q = (1.0, 0.3)` rad (SPEC.md section 5).
+pub const PAPER_START: Vec2 = Vec2::new(1.0, 0.3);
+
+/// The goal of the paper's cases, `q_d = (-1.0, 0.3)` rad (SPEC.md section 5).
+pub const PAPER_GOAL: Vec2 = Vec2::new(-1.0, 0.3);
+
+/// The obstacles of a paper case as shipped (`scenarios/paper_case*.toml`): Case 1a a box
+/// at (0.739, -1.531) and a disk, Case 1b the box moved to (1.3, 0.5), Case 2 Case 1b plus
+/// a disk rising at 0.3 m/s. `scenario::paper_cases` checks them against SPEC.md.
+pub fn paper_obstacles(case: PaperCase) -> Vec<Obstacle> {
+    case.scenario()
+        .build_obstacles()
+        .unwrap_or_else(|e| panic!("Case {case}: {e}"))
+}
+
+/// The configuration of the long property tests: `PROPTEST_CASES` cases if set, else
+/// `default_cases`; at most 256 shrink iterations.
+pub fn proptest_config(default_cases: u32) -> Config {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default_cases);
+    Config {
+        cases,
+        max_shrink_iters: 256,
+        ..Config::default()
+    }
+}

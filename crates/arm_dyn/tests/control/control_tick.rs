@@ -2,18 +2,14 @@
 //! command exactly what the simulator's controller commanded at the same state and time.
 
 use arm_dyn::control::{control_tick, Controller};
-use arm_dyn::scenario::Scenario;
 use arm_dyn::{ArmState, Vec2};
 
-fn scenario(name: &str) -> Scenario {
-    let path = format!("{}/../../scenarios/{name}", env!("CARGO_MANIFEST_DIR"));
-    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
+use crate::common::load;
 
 #[test]
 fn control_tick_reproduces_the_simulators_commanded_torque() {
     for name in ["paper_case1a.toml", "paper_case2.toml", "u_trap.toml"] {
-        let sim = scenario(name).simulator().expect("valid scenario");
+        let sim = load(name).simulator().expect("valid scenario");
         let result = sim.run();
         let tr = &result.trajectory;
         assert!(tr.t.len() > 1000, "{name}: too short a run to compare");

@@ -8,34 +8,14 @@ use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{sense, Proximity};
 use arm_dyn::model::arm::{TwoLinkArm, PAPER_KD};
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Point, Vec2};
 use fuzzy_core::paper_rule_base;
 use proptest::prelude::*;
 
-/// Runs one tick of `c` at `(q, qdot)` toward `goal` among `obstacles` at time `t`,
-/// everything sensed (unlimited range).
-fn tick<C: Controller>(
-    c: &C,
-    arm: &TwoLinkArm,
-    q: Vec2,
-    qdot: Vec2,
-    goal: Vec2,
-    obstacles: &[Obstacle],
-    t: f64,
-) -> (ControlOutput, Proximity) {
-    let segments = arm.link_segments(q);
-    let proximity = sense(&segments, arm.radius(), obstacles, t, f64::INFINITY);
-    let out = c.torque(&ControlInput {
-        t,
-        state: ArmState::new(q, qdot),
-        goal,
-        trig: Trig::new(q),
-        segments,
-        proximity: &proximity,
-    });
-    (out, proximity)
-}
+use crate::common::paper_obstacles;
+use crate::tick;
 
 /// The fuzzy part of the torque at rest with `K_pa = 0`: recomputed from the controller's
 /// own inputs (its observation) so that no rounding of `T - G` blurs a sign.
@@ -82,7 +62,7 @@ fn fuzzy_torque_equals_gravity_at_goal_at_rest_without_obstacles() {
     for &q1 in &[-2.5, -1.0, 0.0, 0.3, 1.0, 2.9] {
         for &q2 in &[-2.0, 0.0, 0.3, 1.7] {
             let q = Vec2::new(q1, q2);
-            let (out, _) = tick(&c, &arm, q, Vec2::zeros(), q, &[], 0.0);
+            let (out, _) = tick(&c, &arm, ArmState::at_rest(q), q, &[], 0.0);
             assert_eq!(out.tau, arm.gravity(q), "q = {q:?}");
             assert_eq!(out.observation.e, Vec2::zeros());
             assert_eq!(out.observation.d, [f64::INFINITY; 2]);
@@ -116,7 +96,7 @@ fn fuzzy_far_field_pushes_toward_goal() {
     for &e1 in &ERRORS {
         for &e2 in &ERRORS {
             let goal = q + Vec2::new(e1, e2); // q_d - q = (e1, e2)
-            let (out, _) = tick(&c, &arm, q, Vec2::zeros(), goal, &[], 0.0);
+            let (out, _) = tick(&c, &arm, ArmState::at_rest(q), goal, &[], 0.0);
             assert_eq!(
                 out.observation.e,
                 q - goal,
@@ -183,7 +163,8 @@ fn fuzzy_pushes_away_from_a_close_obstacle() {
                     .into_iter()
                     .enumerate()
                     {
-                        let (out, prox) = tick(&c, &arm, q, Vec2::zeros(), goal, &[obstacle], 0.0);
+                        let (out, prox) =
+                            tick(&c, &arm, ArmState::at_rest(q), goal, &[obstacle], 0.0);
                         let sep = prox.links[link].unwrap().separation;
                         assert!(
                             (sep.distance - clearance).abs() < 1e-9,
@@ -212,8 +193,7 @@ fn fuzzy_pushes_away_from_a_close_obstacle() {
     let (out, _) = tick(
         &c,
         &arm,
-        q,
-        Vec2::zeros(),
+        ArmState::at_rest(q),
         q,
         std::slice::from_ref(&moving),
         2.0,
@@ -232,7 +212,7 @@ fn fuzzy_signed_zero_at_contact_selects_side() {
     for &clearance in &[0.1, 0.0, -0.03] {
         for (side, expected) in [(-1.0, -0.1), (1.0, 0.1)] {
             let obstacle = disk_beside(&arm, q, 1, 0.7, side, clearance, 0.1);
-            let (out, prox) = tick(&c, &arm, q, Vec2::zeros(), q, &[obstacle], 0.0);
+            let (out, prox) = tick(&c, &arm, ArmState::at_rest(q), q, &[obstacle], 0.0);
             let sep = prox.links[1].unwrap().separation;
             assert!((sep.signed_distance() - clearance).abs() < 1e-9);
             let d = out.observation.d[1];
@@ -309,15 +289,9 @@ fn expected(
 
 /// Case 2 of SPEC.md section 5 plus a fourth, rotated box.
 fn case2() -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
-            .unwrap()
-            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
-            .unwrap(),
-        Obstacle::boxed(Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap(),
-    ]
+    let mut o = paper_obstacles(PaperCase::Case2);
+    o.push(Obstacle::boxed(Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap());
+    o
 }
 
 fn gains_variant() -> impl Strategy<Value = FuzzyGains> {
@@ -351,7 +325,7 @@ proptest! {
         let obstacles = case2();
         let state = ArmState::new(Vec2::new(q1, q2), Vec2::new(v1, v2));
         let goal = state.q + Vec2::new(d1, d2);
-        let (out, prox) = tick(&c, &arm, state.q, state.qdot, goal, &obstacles, t);
+        let (out, prox) = tick(&c, &arm, state, goal, &obstacles, t);
         let segments = arm.link_segments(state.q);
         let (tau, ds) = expected(&arm, &g, state, goal, &segments, &prox);
         for i in 0..2 {
@@ -381,14 +355,14 @@ fn fuzzy_attractive_p_term_adds_kp_times_error() {
     let q = Vec2::new(0.8, 0.2);
     let qdot = Vec2::new(0.3, -0.5);
     let goal = Vec2::new(-1.0, 0.3);
-    let (a, _) = tick(&base, &arm, q, qdot, goal, &obstacles, 1.0);
-    let (b, _) = tick(&with_p, &arm, q, qdot, goal, &obstacles, 1.0);
+    let (a, _) = tick(&base, &arm, ArmState::new(q, qdot), goal, &obstacles, 1.0);
+    let (b, _) = tick(&with_p, &arm, ArmState::new(q, qdot), goal, &obstacles, 1.0);
     for i in 0..2 {
         let want = a.tau[i] + kp[i] * (goal[i] - q[i]);
         assert!((b.tau[i] - want).abs() < 1e-12);
     }
     // Damping: -K_D qdot with the paper's K_D.
-    let (r, _) = tick(&base, &arm, q, Vec2::zeros(), goal, &obstacles, 1.0);
+    let (r, _) = tick(&base, &arm, ArmState::at_rest(q), goal, &obstacles, 1.0);
     for i in 0..2 {
         assert!((a.tau[i] - (r.tau[i] - PAPER_KD[i] * qdot[i])).abs() < 1e-12);
     }

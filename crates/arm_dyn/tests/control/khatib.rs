@@ -3,7 +3,7 @@
 
 use arm_dyn::control::khatib::{Khatib, KhatibGains};
 use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
-use arm_dyn::control::{ControlInput, ControlOutput, Controller};
+use arm_dyn::control::{ControlInput, Controller};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{sense, Proximity};
 use arm_dyn::model::arm::{TwoLinkArm, PAPER_KD};
@@ -11,25 +11,7 @@ use arm_dyn::model::kinematics::Link;
 use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Point, Vec2};
 
-fn tick<C: Controller>(
-    c: &C,
-    arm: &TwoLinkArm,
-    state: ArmState,
-    goal: Vec2,
-    obstacles: &[Obstacle],
-) -> (ControlOutput, Proximity) {
-    let segments = arm.link_segments(state.q);
-    let proximity = sense(&segments, arm.radius(), obstacles, 0.0, f64::INFINITY);
-    let out = c.torque(&ControlInput {
-        t: 0.0,
-        state,
-        goal,
-        trig: Trig::new(state.q),
-        segments,
-        proximity: &proximity,
-    });
-    (out, proximity)
-}
+use crate::tick;
 
 /// Obstacles around the arm's reach (~1.8 m): disks and boxes, one rotated.
 fn scene() -> Vec<Obstacle> {
@@ -63,7 +45,7 @@ fn khatib_repulsion_matches_finite_difference_of_its_potential() {
     let obstacles = scene();
     let goal = Vec2::new(-1.0, 0.3);
     let potential = |q: Vec2| {
-        let (out, prox) = tick(&c, &arm, ArmState::at_rest(q), goal, &obstacles);
+        let (out, prox) = tick(&c, &arm, ArmState::at_rest(q), goal, &obstacles, 0.0);
         (out.observation.potential.unwrap(), prox)
     };
     let h = 1e-6;
@@ -71,7 +53,7 @@ fn khatib_repulsion_matches_finite_difference_of_its_potential() {
     let (mut checked, mut guarded) = (0, 0);
     for _ in 0..20_000 {
         let q = Vec2::new(-3.2 + 6.4 * rng.next(), -3.0 + 6.0 * rng.next());
-        let (out, prox) = tick(&c, &arm, ArmState::at_rest(q), goal, &obstacles);
+        let (out, prox) = tick(&c, &arm, ArmState::at_rest(q), goal, &obstacles, 0.0);
         let rhos: Vec<f64> = prox
             .links
             .iter()
@@ -136,7 +118,7 @@ fn khatib_force_vanishes_beyond_rho0() {
             0.1,
         )
         .unwrap();
-        let (out, prox) = tick(&c, &arm, state, goal, std::slice::from_ref(&obstacle));
+        let (out, prox) = tick(&c, &arm, state, goal, std::slice::from_ref(&obstacle), 0.0);
         let nearest = prox
             .links
             .iter()
@@ -147,7 +129,7 @@ fn khatib_force_vanishes_beyond_rho0() {
         if nearest < g.rho0 {
             continue; // rounding put it just inside
         }
-        let (pd_out, _) = tick(&pd, &arm, state, goal, std::slice::from_ref(&obstacle));
+        let (pd_out, _) = tick(&pd, &arm, state, goal, std::slice::from_ref(&obstacle), 0.0);
         assert_eq!(
             out.tau, pd_out.tau,
             "beyond rho0 the law is PD plus gravity"
@@ -298,6 +280,7 @@ fn khatib_defaults_validation_and_observation() {
         ArmState::at_rest(q),
         goal,
         std::slice::from_ref(&near_tip),
+        0.0,
     );
     assert_eq!(out.observation.e, goal - q);
     let d2 = prox.links[1].unwrap().separation.distance;

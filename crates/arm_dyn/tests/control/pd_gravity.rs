@@ -1,13 +1,13 @@
 //! Laws the PD-plus-gravity baseline (eq. 14) must obey.
 
 use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
-use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::control::Controller;
 use arm_dyn::geometry::obstacle::Obstacle;
-use arm_dyn::geometry::proximity::sense;
 use arm_dyn::model::arm::{TwoLinkArm, PAPER_KD};
-use arm_dyn::Trig;
 use arm_dyn::{ArmError, ArmState, Vec2};
 use proptest::prelude::*;
+
+use crate::tick;
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
@@ -28,16 +28,7 @@ proptest! {
         let goal = Vec2::new(g1, g2);
         // Obstacles are ignored: sensing one changes nothing.
         let obstacles = [Obstacle::disk(arm.tip(q) + Vec2::new(0.05, 0.0), 0.1).unwrap()];
-        let segments = arm.link_segments(q);
-        let proximity = sense(&segments, arm.radius(), &obstacles, 0.0, f64::INFINITY);
-        let out = c.torque(&ControlInput {
-            t: 0.0,
-            state: ArmState::new(q, qdot),
-            goal,
-            trig: Trig::new(q),
-            segments,
-            proximity: &proximity,
-        });
+        let (out, _) = tick(&c, &arm, ArmState::new(q, qdot), goal, &obstacles, 0.0);
         // T = G(q) + K_p e + K_D edot, e = q_d - q (12), edot = -qdot (13).
         let e = goal - q;
         let g = arm.gravity(q);
@@ -83,16 +74,7 @@ fn pd_gravity_defaults_and_validation() {
     ));
     // At the goal, at rest: gravity only.
     let q = Vec2::new(-1.0, 0.3);
-    let segments = arm.link_segments(q);
-    let proximity = sense(&segments, arm.radius(), &[], 0.0, f64::INFINITY);
-    let out = c.torque(&ControlInput {
-        t: 0.0,
-        state: ArmState::at_rest(q),
-        goal: q,
-        trig: Trig::new(q),
-        segments,
-        proximity: &proximity,
-    });
+    let (out, _) = tick(&c, &arm, ArmState::at_rest(q), q, &[], 0.0);
     assert_eq!(out.tau, arm.gravity(q));
     assert_eq!(out.observation.potential, Some(0.0));
 }

@@ -10,11 +10,9 @@ use arm_dyn::geometry::separation::Separation;
 use arm_dyn::{Point, Vec2};
 use proptest::prelude::*;
 
-const EPS: f64 = 1e-12;
+use crate::{close_pt, disk, pt};
 
-fn pt(x: f64, y: f64) -> Point {
-    Point::new(x, y)
-}
+const EPS: f64 = 1e-12;
 
 fn rot(angle: f64, v: Vec2) -> Vec2 {
     let (s, c) = angle.sin_cos();
@@ -23,10 +21,6 @@ fn rot(angle: f64, v: Vec2) -> Vec2 {
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
-}
-
-fn close_pt(a: Point, b: Point, tol: f64) -> bool {
-    (a - b).norm() <= tol
 }
 
 /// Distance from `q` to the segment a-b, computed independently of the library: the
@@ -118,10 +112,6 @@ fn check_invariants(
         return fail("o - p not along the normal");
     }
     Ok(())
-}
-
-fn disk(x: f64, y: f64, r: f64) -> Obstacle {
-    Obstacle::disk(pt(x, y), r).unwrap()
 }
 
 #[test]

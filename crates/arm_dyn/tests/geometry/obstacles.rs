@@ -8,13 +8,7 @@ use arm_dyn::geometry::obstacle::{Obstacle, Shape};
 use arm_dyn::{ArmError, Point, Vec2};
 use proptest::prelude::*;
 
-fn pt(x: f64, y: f64) -> Point {
-    Point::new(x, y)
-}
-
-fn close_pt(a: Point, b: Point, tol: f64) -> bool {
-    (a - b).norm() <= tol
-}
+use crate::{close_pt, pt};
 
 #[test]
 fn static_obstacle_stays_at_its_center() {

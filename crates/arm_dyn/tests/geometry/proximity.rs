@@ -15,13 +15,11 @@ use arm_dyn::geometry::separation::Separation;
 use arm_dyn::{Point, Vec2};
 use proptest::prelude::*;
 
+use crate::{disk, pt};
+
 const L1: f64 = 0.8938;
 const L2: f64 = 0.9;
 const R: f64 = 0.05;
-
-fn pt(x: f64, y: f64) -> Point {
-    Point::new(x, y)
-}
 
 /// SPEC section 1: elbow = l1 (sin q1, -cos q1), tip = elbow + l2 (sin(q1+q2), -cos(q1+q2)).
 fn segments(q1: f64, q2: f64) -> [(Point, Point); 2] {
@@ -33,10 +31,6 @@ fn segments(q1: f64, q2: f64) -> [(Point, Point); 2] {
 
 fn joints(segs: &[(Point, Point); 2], obstacles: &[Obstacle]) -> [Option<JointDistance>; 2] {
     joint_distances(segs, &sense(segs, R, obstacles, 0.0, f64::INFINITY))
-}
-
-fn disk(x: f64, y: f64, r: f64) -> Obstacle {
-    Obstacle::disk(pt(x, y), r).unwrap()
 }
 
 #[test]

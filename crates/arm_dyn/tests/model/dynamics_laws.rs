@@ -8,6 +8,8 @@ use arm_dyn::model::arm::{PhysicalParams, TwoLinkArm};
 use arm_dyn::{ArmState, Mat2, Vec2};
 use proptest::prelude::*;
 
+use crate::{angles, max_abs};
+
 /// Random valid physical arms: masses 0.1-20 kg, lengths 0.1-2 m, COM anywhere on the link
 /// (strictly inside for link 2 so that `M` stays regular), inertias 0-5 kg m^2, rotor
 /// inertias 0-2 kg m^2, friction 0-3 N m s.
@@ -39,16 +41,8 @@ fn any_arm() -> impl Strategy<Value = TwoLinkArm> {
     prop_oneof![Just(TwoLinkArm::paper()), physical_arm()]
 }
 
-fn angles() -> impl Strategy<Value = Vec2> {
-    (-7.0..7.0f64, -7.0..7.0f64).prop_map(|(a, b)| Vec2::new(a, b))
-}
-
 fn rates() -> impl Strategy<Value = Vec2> {
     (-5.0..5.0f64, -5.0..5.0f64).prop_map(|(a, b)| Vec2::new(a, b))
-}
-
-fn max_abs(m: &Mat2) -> f64 {
-    m.iter().fold(0.0f64, |acc, v| acc.max(v.abs()))
 }
 
 fn relative_close(a: Vec2, b: Vec2, rel: f64) -> bool {

@@ -7,9 +7,7 @@ use arm_dyn::model::kinematics::Link;
 use arm_dyn::{Mat2, Point, Vec2};
 use proptest::prelude::*;
 
-fn angles() -> impl Strategy<Value = Vec2> {
-    (-7.0..7.0f64, -7.0..7.0f64).prop_map(|(a, b)| Vec2::new(a, b))
-}
+use crate::{angles, max_abs};
 
 fn arms() -> impl Strategy<Value = TwoLinkArm> {
     (0.1..2.0f64, 0.1..2.0f64)
@@ -18,10 +16,6 @@ fn arms() -> impl Strategy<Value = TwoLinkArm> {
 
 fn close(a: Point, b: Point) -> bool {
     (a - b).norm() < 1e-12
-}
-
-fn max_abs(m: &Mat2) -> f64 {
-    m.iter().fold(0.0f64, |acc, v| acc.max(v.abs()))
 }
 
 /// Central-difference Jacobian of a point function.

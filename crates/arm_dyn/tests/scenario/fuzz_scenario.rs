@@ -22,31 +22,25 @@ use proptest::prelude::*;
 use proptest::test_runner::Config;
 use toml::Value;
 
+use crate::common::{proptest_config, shipped};
+
+/// `PROPTEST_CASES` (default `default`) cases, and more shrinking than the others: the
+/// inputs here are large trees.
 fn config(default: u32) -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default);
     Config {
-        cases,
         max_shrink_iters: 2048,
-        ..Config::default()
+        ..proptest_config(default)
     }
 }
 
 fn shipped_texts() -> Vec<(PathBuf, String)> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
-    let mut files = Vec::new();
-    for dir in [root.clone(), root.join("limits")] {
-        for e in std::fs::read_dir(&dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.extension().is_some_and(|x| x == "toml") {
-                let text = std::fs::read_to_string(&p).unwrap();
-                files.push((p, text));
-            }
-        }
-    }
-    files.sort();
+    let files: Vec<(PathBuf, String)> = shipped()
+        .into_iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap();
+            (p, text)
+        })
+        .collect();
     assert!(
         files.len() >= 10,
         "shipped scenarios found: {}",

@@ -6,23 +6,15 @@
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::harmonic::HarmonicParams;
 use arm_dyn::control::pd_gravity::PdGains;
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
 use arm_dyn::sim::simulator::SimResult;
-use std::path::PathBuf;
+use arm_dyn::{Point, Vec2};
 
-fn scenarios_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
-}
-
-fn load(file: &str) -> Scenario {
-    let path = scenarios_dir().join(file);
-    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-fn run(s: &Scenario) -> SimResult {
-    s.run().unwrap_or_else(|e| panic!("{}: {e}", s.name))
-}
+use crate::common::{load, paper_obstacles, run, PAPER_GOAL, PAPER_START};
 
 fn opt(v: Option<f64>) -> String {
     v.map_or("-".to_owned(), |v| format!("{v:.4}"))
@@ -64,8 +56,8 @@ fn straight_line(s: &Scenario) -> f64 {
 
 #[test]
 fn case_1a_takes_the_long_way_round_without_collision_and_slows_near_obstacles() {
-    let r1a = run(&load("paper_case1a.toml"));
-    let r1b = run(&load("paper_case1b.toml"));
+    let r1a = run(&PaperCase::Case1a.scenario());
+    let r1b = run(&PaperCase::Case1b.scenario());
     report("Case 1a", &r1a);
     let m = &r1a.metrics;
     assert!(m.success, "{:?}", m.stop_reason);
@@ -85,7 +77,7 @@ fn case_1a_takes_the_long_way_round_without_collision_and_slows_near_obstacles()
 
 #[test]
 fn case_1b_goes_nearly_straight() {
-    let s = load("paper_case1b.toml");
+    let s = PaperCase::Case1b.scenario();
     let r = run(&s);
     report("Case 1b", &r);
     let m = &r.metrics;
@@ -103,7 +95,7 @@ fn case_1b_goes_nearly_straight() {
 
 #[test]
 fn case_2_avoids_the_moving_obstacle_and_progress_slows_near_it() {
-    let r = run(&load("paper_case2.toml"));
+    let r = run(&PaperCase::Case2.scenario());
     report("Case 2", &r);
     let m = &r.metrics;
     assert!(m.success, "{:?}", m.stop_reason);
@@ -114,7 +106,7 @@ fn case_2_avoids_the_moving_obstacle_and_progress_slows_near_it() {
 
 #[test]
 fn pd_plus_gravity_collides_in_case_2() {
-    let mut s = load("paper_case2.toml");
+    let mut s = PaperCase::Case2.scenario();
     s.controller = ControllerConfig::PdGravity(PdGains::default());
     let r = run(&s);
     report("Case 2, PD plus gravity", &r);
@@ -150,12 +142,41 @@ fn harmonic_lyapunov_function_never_rises_on_static_scenes() {
 
 #[test]
 fn the_same_scenario_twice_gives_bit_identical_trajectories() {
-    for file in ["paper_case1a.toml", "paper_case2.toml"] {
-        let s = load(file);
+    for case in [PaperCase::Case1a, PaperCase::Case2] {
+        let (file, s) = (case.file_name(), case.scenario());
         let (a, b) = (run(&s), run(&s));
         assert!(a.trajectory.bitwise_eq(&b.trajectory), "{file}");
         assert_eq!(a.metrics, b.metrics);
         assert_eq!(a.final_state.q.x.to_bits(), b.final_state.q.x.to_bits());
         eprintln!("{file}: {} rows bit-identical", a.trajectory.len());
+    }
+}
+
+/// The scenes the other targets take from `PaperCase` (`common::paper_obstacles`,
+/// `PAPER_START`, `PAPER_GOAL`) are SPEC.md section 5's, and the compiled-in files are
+/// the shipped ones.
+#[test]
+fn the_paper_cases_are_spec_section_5() {
+    let box_at = |x, y| Obstacle::boxed(Point::new(x, y), Vec2::new(0.25, 0.08), 0.0).unwrap();
+    let disk = Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap();
+    let rising = Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
+        .unwrap()
+        .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
+        .unwrap();
+    let case_1b = vec![box_at(1.3, 0.5), disk.clone()];
+    assert_eq!(
+        paper_obstacles(PaperCase::Case1a),
+        vec![box_at(0.739, -1.531), disk]
+    );
+    assert_eq!(paper_obstacles(PaperCase::Case1b), case_1b);
+    assert_eq!(
+        paper_obstacles(PaperCase::Case2),
+        [case_1b, vec![rising]].concat()
+    );
+    for case in PaperCase::ALL {
+        let s = case.scenario();
+        assert_eq!(s, load(case.file_name()), "Case {case}");
+        assert_eq!(s.start_state(), arm_dyn::ArmState::at_rest(PAPER_START));
+        assert_eq!(s.goal_q(), PAPER_GOAL);
     }
 }

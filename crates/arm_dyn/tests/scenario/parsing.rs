@@ -8,25 +8,9 @@ use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm_config::ArmConfig;
 use arm_dyn::scenario::{Scenario, ScenarioError};
 use arm_dyn::sim::config::SimConfig;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-fn scenarios_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
-}
-
-fn shipped() -> Vec<PathBuf> {
-    let mut files = Vec::new();
-    for dir in [scenarios_dir(), scenarios_dir().join("limits")] {
-        for e in std::fs::read_dir(&dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.extension().is_some_and(|x| x == "toml") {
-                files.push(p);
-            }
-        }
-    }
-    files.sort();
-    files
-}
+use crate::common::shipped;
 
 const MINIMAL: &str = r#"
 [controller]

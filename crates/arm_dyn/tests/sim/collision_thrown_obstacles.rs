@@ -31,19 +31,8 @@ use arm_dyn::sim::outcome::Contact;
 use arm_dyn::sim::simulator::{SimResult, Simulator};
 use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
 
-fn config(default: u32) -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default);
-    Config {
-        cases,
-        max_shrink_iters: 256,
-        ..Config::default()
-    }
-}
+use crate::common::proptest_config;
 
 const SUBSAMPLES: usize = 16;
 
@@ -246,7 +235,7 @@ fn check(th: &Throw) -> Result<bool, TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(config(200))]
+    #![proptest_config(proptest_config(200))]
 
     #[test]
     fn thrown_obstacles_are_always_detected(th in throw()) {

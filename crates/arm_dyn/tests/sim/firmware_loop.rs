@@ -11,38 +11,24 @@ use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
 use arm_dyn::control::{ControlInput, Controller};
-use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::sense;
 use arm_dyn::integrate::rk4::Rk4;
 use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::Trig;
-use arm_dyn::{ArmState, Point, Vec2};
+use arm_dyn::{ArmState, Vec2};
 
 use crate::common::counting_alloc::{allocations, assert_counting};
+use crate::common::{paper_obstacles, PAPER_GOAL, PAPER_START};
 
 const DT: f64 = 1e-3;
 const TICKS: usize = 3000;
 const SENSING_RANGE: f64 = 1.0;
-const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
-
-fn static_obstacles() -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-    ]
-}
 
 /// Case 2: Case 1b plus the disk moving up at 0.3 m/s.
 fn case2() -> Vec<Obstacle> {
-    let mut o = static_obstacles();
-    o.push(
-        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
-            .unwrap()
-            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
-            .unwrap(),
-    );
-    o
+    paper_obstacles(PaperCase::Case2)
 }
 
 struct Run {
@@ -57,7 +43,7 @@ struct Run {
 /// let the plant advance one period under the held torque.
 fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
     let arm = TwoLinkArm::paper();
-    let mut state = ArmState::at_rest(Vec2::new(1.0, 0.3));
+    let mut state = ArmState::at_rest(PAPER_START);
     let mut tau = Vec2::zeros();
     let (mut total, mut ticks_allocating) = (0, 0);
     for k in 0..TICKS {
@@ -70,7 +56,7 @@ fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
         let out = controller.torque(&ControlInput {
             t,
             state: read,
-            goal: GOAL,
+            goal: PAPER_GOAL,
             trig,
             segments,
             proximity: &proximity,
@@ -130,10 +116,10 @@ fn khatib_tick_allocates_nothing() {
 
 #[test]
 fn harmonic_tick_allocates_nothing() {
-    // The field is built from the static obstacles (setup, allocates); the tick only
-    // evaluates it.
+    // The field is built from the static obstacles, Case 1b's (setup, allocates); the tick
+    // only evaluates it.
     let arm = TwoLinkArm::paper();
-    let c =
-        HarmonicController::new(arm, &static_obstacles(), GOAL, HarmonicParams::default()).unwrap();
+    let statics = paper_obstacles(PaperCase::Case1b);
+    let c = HarmonicController::new(arm, &statics, PAPER_GOAL, HarmonicParams::default()).unwrap();
     assert_no_allocation(&c, &case2());
 }

@@ -26,6 +26,7 @@ use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::scenario::scene_gen::{random_scene, SceneGenConfig};
 use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::config::{Limits, SimConfig};
@@ -34,23 +35,9 @@ use arm_dyn::sim::simulator::Simulator;
 use arm_dyn::sim::torque_shaping::TorqueShaping;
 use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
 
 use crate::common::counting_alloc::{allocations, assert_counting};
-
-const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
-
-/// Case 2 (SPEC.md section 5): the fuzzy arm avoids all three obstacles.
-fn case2() -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-        Obstacle::disk(Point::new(-0.5, -2.6), 0.12)
-            .unwrap()
-            .with_motion(Motion::constant_velocity(Vec2::new(0.0, 0.3)).unwrap())
-            .unwrap(),
-    ]
-}
+use crate::common::{paper_obstacles, proptest_config, PAPER_GOAL, PAPER_START};
 
 /// Out of reach (the arm reaches 1.794 m) but sensed: for the baselines, which would hit
 /// Case 2's obstacles. One moves (on a circle), one is a polygon.
@@ -106,8 +93,8 @@ fn run_counted<C: Controller + Clone>(
         TwoLinkArm::paper(),
         controller.clone(),
         obstacles.to_vec(),
-        ArmState::at_rest(Vec2::new(1.0, 0.3)),
-        GOAL,
+        ArmState::at_rest(PAPER_START),
+        PAPER_GOAL,
     )
     .unwrap()
     .with_config(cfg)
@@ -146,7 +133,8 @@ fn assert_ticks_allocate_nothing<C: Controller + Clone>(controller: &C, obstacle
 
 #[test]
 fn simulator_tick_allocates_nothing_fuzzy() {
-    assert_ticks_allocate_nothing(&FuzzyReactive::paper(), &case2());
+    // Case 2 (SPEC.md section 5): the fuzzy arm avoids all three obstacles.
+    assert_ticks_allocate_nothing(&FuzzyReactive::paper(), &paper_obstacles(PaperCase::Case2));
 }
 
 #[test]
@@ -165,23 +153,11 @@ fn simulator_tick_allocates_nothing_harmonic() {
     let c = HarmonicController::new(
         TwoLinkArm::paper(),
         &statics,
-        GOAL,
+        PAPER_GOAL,
         HarmonicParams::default(),
     )
     .unwrap();
     assert_ticks_allocate_nothing(&c, &far_scene());
-}
-
-fn config(default: u32) -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default);
-    Config {
-        cases,
-        max_shrink_iters: 256,
-        ..Config::default()
-    }
 }
 
 fn controller_spec(k: usize) -> ControllerConfig {
@@ -202,7 +178,7 @@ fn controller_spec(k: usize) -> ControllerConfig {
 }
 
 proptest! {
-    #![proptest_config(config(256))]
+    #![proptest_config(proptest_config(256))]
 
     #[test]
     fn random_simulations_are_total(

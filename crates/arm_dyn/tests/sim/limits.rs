@@ -5,22 +5,11 @@
 
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
-use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
 use arm_dyn::sim::simulator::SimResult;
 use arm_dyn::{Point, Vec2};
-use std::path::PathBuf;
 
-fn load(rel: &str) -> Scenario {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios")
-        .join(rel);
-    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-fn run(s: &Scenario) -> SimResult {
-    s.run().unwrap_or_else(|e| panic!("{}: {e}", s.name))
-}
+use crate::common::{load, run};
 
 fn report(label: &str, r: &SimResult) {
     let m = &r.metrics;

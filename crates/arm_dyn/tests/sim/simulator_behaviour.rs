@@ -13,20 +13,14 @@ use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::model::arm_config::{ArmConfig, PaperArm};
 use arm_dyn::model::kinematics::Link;
-use arm_dyn::scenario::Scenario;
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::sim::config::SimConfig;
 use arm_dyn::sim::outcome::{Contact, StopReason};
 use arm_dyn::sim::simulator::Simulator;
 use arm_dyn::{ArmState, Point, Vec2};
 use std::cell::Cell;
-use std::path::PathBuf;
 
-fn load(file: &str) -> Scenario {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenarios")
-        .join(file);
-    Scenario::from_file(&path).unwrap()
-}
+use crate::common::load;
 
 /// A controller that commands a fixed torque, or gravity compensation plus damping.
 #[derive(Clone, Debug)]
@@ -65,7 +59,7 @@ fn hold(q: Vec2, obstacles: Vec<Obstacle>) -> Simulator<Fixed> {
 
 #[test]
 fn recording_off_gives_the_same_metrics_and_no_rows() {
-    let mut s = load("paper_case2.toml");
+    let mut s = PaperCase::Case2.scenario();
     let on = s.run().unwrap();
     s.sim.record = false;
     let off = s.run().unwrap();
@@ -76,9 +70,9 @@ fn recording_off_gives_the_same_metrics_and_no_rows() {
 
 #[test]
 fn reusing_a_buffer_gives_the_same_run() {
-    let sim = load("paper_case2.toml").simulator().unwrap();
+    let sim = PaperCase::Case2.scenario().simulator().unwrap();
     let fresh = sim.run();
-    let mut other = load("paper_case1b.toml").run().unwrap().trajectory;
+    let mut other = PaperCase::Case1b.scenario().run().unwrap().trajectory;
     other.q[0] = [9.0, 9.0];
     let reused = sim.run_reusing(other);
     assert!(fresh.trajectory.bitwise_eq(&reused.trajectory));
@@ -89,7 +83,7 @@ fn reusing_a_buffer_gives_the_same_run() {
 
 #[test]
 fn a_fixed_length_run_has_one_row_per_tick_preallocated() {
-    let mut s = load("paper_case1b.toml");
+    let mut s = PaperCase::Case1b.scenario();
     s.sim.duration = 12.0;
     s.sim.stop_on_settle = false;
     s.sim.stop_on_stall = false;
@@ -107,7 +101,7 @@ fn a_fixed_length_run_has_one_row_per_tick_preallocated() {
 
 #[test]
 fn goal_reached_means_held_within_tolerance_for_settle_time() {
-    let r = load("paper_case1b.toml").run().unwrap();
+    let r = PaperCase::Case1b.scenario().run().unwrap();
     let StopReason::GoalReached { time, time_to_goal } = r.metrics.stop_reason else {
         panic!("{:?}", r.metrics.stop_reason);
     };
@@ -126,7 +120,7 @@ fn goal_reached_means_held_within_tolerance_for_settle_time() {
 
 #[test]
 fn substeps_and_integrators_agree() {
-    let base = load("paper_case1b.toml");
+    let base = PaperCase::Case1b.scenario();
     let r1 = base.run().unwrap();
     let mut fine = base.clone();
     fine.sim.substeps = 4;
@@ -150,7 +144,7 @@ fn substeps_and_integrators_agree() {
 
 #[test]
 fn torque_limits_of_the_plant_are_applied() {
-    let mut s = load("paper_case1b.toml");
+    let mut s = PaperCase::Case1b.scenario();
     s.arm = ArmConfig::Paper(PaperArm {
         torque_limits: Some([100.0, 8.0]),
         ..Default::default()
@@ -190,7 +184,7 @@ fn a_thin_fast_obstacle_cannot_tunnel_through_a_link() {
 
 #[test]
 fn with_stop_on_collision_off_every_episode_is_logged() {
-    let mut s = load("paper_case2.toml");
+    let mut s = PaperCase::Case2.scenario();
     s.controller = ControllerConfig::PdGravity(PdGains::default());
     s.sim.stop_on_collision = false;
     let r = s.run().unwrap();
@@ -242,7 +236,7 @@ fn non_finite_torques_and_states_are_divergence() {
 
 #[test]
 fn the_controller_senses_nothing_beyond_the_sensing_range() {
-    let mut s = load("paper_case1a.toml");
+    let mut s = PaperCase::Case1a.scenario();
     s.sim.sensing_range = 0.3;
     let r = s.run().unwrap();
     let tr = &r.trajectory;

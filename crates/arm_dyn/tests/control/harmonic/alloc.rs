@@ -4,22 +4,20 @@
 
 use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::{ControlInput, Controller};
-use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::sense;
 use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::Trig;
-use arm_dyn::{ArmState, Point, Vec2};
+use arm_dyn::{ArmState, Vec2};
 
 use crate::common::counting_alloc::{allocations, assert_counting};
+use crate::common::{paper_obstacles, PAPER_GOAL};
 
 #[test]
 fn torque_does_not_allocate() {
     let arm = TwoLinkArm::paper();
-    let obstacles = vec![
-        Obstacle::boxed(Point::new(0.739, -1.531), Vec2::new(0.25, 0.08), 0.0).unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-    ];
-    let goal = Vec2::new(-1.0, 0.3);
+    let obstacles = paper_obstacles(PaperCase::Case1a);
+    let goal = PAPER_GOAL;
     let ctrl = HarmonicController::new(arm, &obstacles, goal, HarmonicParams::default()).unwrap();
     let inputs: Vec<_> = (0..64)
         .map(|k| {

@@ -28,29 +28,14 @@ use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::sense;
 use arm_dyn::integrate::rk4::Rk4;
 use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::Trig;
-use arm_dyn::{ArmState, Point, Vec2};
+use arm_dyn::{ArmState, Vec2};
 
-const START: Vec2 = Vec2::new(1.0, 0.3);
-const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
+use crate::common::{paper_obstacles, PAPER_GOAL, PAPER_START};
+
 const H: f64 = 1e-3;
 const ROUNDING_FLOOR: f64 = 1e-12;
-
-/// SPEC.md section 5: box obstacle 1 (centre given, half sizes 0.25 x 0.08), disk 2.
-fn scene(box_centre: (f64, f64)) -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(
-            Point::new(box_centre.0, box_centre.1),
-            Vec2::new(0.25, 0.08),
-            0.0,
-        )
-        .unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-    ]
-}
-
-const CASE_1A: (f64, f64) = (0.739, -1.531);
-const CASE_1B: (f64, f64) = (1.3, 0.5);
 
 #[derive(Debug)]
 struct Run {
@@ -78,7 +63,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
     let kd = ctrl.params().kd;
     let kd_max = kd[0].max(kd[1]);
     let kd = Vec2::new(kd[0], kd[1]);
-    let mut state = ArmState::at_rest(START);
+    let mut state = ArmState::at_rest(PAPER_START);
     let mut v = ctrl.lyapunov(&state);
     let v0 = v;
     let mut run = Run {
@@ -102,7 +87,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
         let input = ControlInput {
             t,
             state,
-            goal: GOAL,
+            goal: PAPER_GOAL,
             trig: Trig::new(state.q),
             segments,
             proximity: &proximity,
@@ -125,7 +110,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
         run.min_clearance = run
             .min_clearance
             .min(arm_clearance(&arm, obstacles, t + h, state.q));
-        if (GOAL - state.q).norm() < 0.05 {
+        if (PAPER_GOAL - state.q).norm() < 0.05 {
             if run.reached_at.is_none() {
                 run.reached_at = Some(t + h);
                 path_at_reach = Some(run.path_total);
@@ -136,7 +121,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
         }
     }
     run.v_end = v;
-    run.final_error = (GOAL - state.q).norm();
+    run.final_error = (PAPER_GOAL - state.q).norm();
     run.path_to_goal = path_at_reach.unwrap_or(f64::NAN);
     run
 }
@@ -148,11 +133,12 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
 #[test]
 fn lyapunov_v_never_rises_on_static_scenes() {
     let arm = TwoLinkArm::paper();
-    for (name, bc) in [("1a", CASE_1A), ("1b", CASE_1B)] {
-        let obstacles = scene(bc);
+    for case in [PaperCase::Case1a, PaperCase::Case1b] {
+        let name = case.name();
+        let obstacles = paper_obstacles(case);
         let t0 = std::time::Instant::now();
-        let ctrl =
-            HarmonicController::new(arm, &obstacles, GOAL, HarmonicParams::default()).unwrap();
+        let ctrl = HarmonicController::new(arm, &obstacles, PAPER_GOAL, HarmonicParams::default())
+            .unwrap();
         let build = t0.elapsed();
         let r = simulate(&ctrl, &obstacles, 30.0, H);
         println!(
@@ -204,12 +190,13 @@ fn lyapunov_v_never_rises_on_static_scenes() {
 #[test]
 fn case_1a_path_is_longer_than_case_1b() {
     let arm = TwoLinkArm::paper();
-    let run = |bc| {
-        let obstacles = scene(bc);
-        let c = HarmonicController::new(arm, &obstacles, GOAL, HarmonicParams::default()).unwrap();
+    let run = |case| {
+        let obstacles = paper_obstacles(case);
+        let c = HarmonicController::new(arm, &obstacles, PAPER_GOAL, HarmonicParams::default())
+            .unwrap();
         simulate(&c, &obstacles, 30.0, H)
     };
-    let (a, b) = (run(CASE_1A), run(CASE_1B));
+    let (a, b) = (run(PaperCase::Case1a), run(PaperCase::Case1b));
     assert!(
         a.path_to_goal > b.path_to_goal + 0.3,
         "1a {} vs 1b {}",
@@ -227,12 +214,12 @@ fn case_1a_path_is_longer_than_case_1b() {
 #[test]
 fn limit_a_strong_sink_cuts_into_the_margin_and_v_rises() {
     let arm = TwoLinkArm::paper();
-    let obstacles = scene(CASE_1B);
+    let obstacles = paper_obstacles(PaperCase::Case1b);
     let params = HarmonicParams {
         sink_strength: 8.0,
         ..HarmonicParams::default()
     };
-    let ctrl = HarmonicController::new(arm, &obstacles, GOAL, params).unwrap();
+    let ctrl = HarmonicController::new(arm, &obstacles, PAPER_GOAL, params).unwrap();
     let r = simulate(&ctrl, &obstacles, 30.0, H);
     println!("limit (1b, c_g = 8 J): {r:?}");
     assert!(r.min_clearance < params.contour_level, "{r:?}");
@@ -245,8 +232,9 @@ fn limit_a_strong_sink_cuts_into_the_margin_and_v_rises() {
 #[test]
 fn torque_is_eq_16_for_its_own_goal() {
     let arm = TwoLinkArm::paper();
-    let obstacles = scene(CASE_1A);
-    let ctrl = HarmonicController::new(arm, &obstacles, GOAL, HarmonicParams::default()).unwrap();
+    let obstacles = paper_obstacles(PaperCase::Case1a);
+    let ctrl =
+        HarmonicController::new(arm, &obstacles, PAPER_GOAL, HarmonicParams::default()).unwrap();
     let state = ArmState::new(Vec2::new(0.4, 0.9), Vec2::new(-0.3, 0.2));
     let segments = arm.link_segments(state.q);
     let proximity = sense(&segments, arm.radius(), &obstacles, 0.0, f64::INFINITY);
@@ -258,19 +246,19 @@ fn torque_is_eq_16_for_its_own_goal() {
         segments,
         proximity: &proximity,
     };
-    let out = ctrl.torque(&mk(GOAL));
+    let out = ctrl.torque(&mk(PAPER_GOAL));
     let expected = arm.gravity(state.q)
         - ctrl.gradient(state.q)
         - Vec2::new(8.0 * state.qdot.x, 15.0 * state.qdot.y);
     assert!((out.tau - expected).norm() < 1e-12);
-    assert_eq!(out.observation.e, GOAL - state.q);
+    assert_eq!(out.observation.e, PAPER_GOAL - state.q);
     assert_eq!(out.observation.d, [f64::INFINITY; 2]);
     assert_eq!(out.observation.potential, Some(ctrl.potential(state.q)));
     let other = ctrl.torque(&mk(Vec2::new(0.5, -0.5)));
     assert_eq!(other, out);
-    assert_eq!(ctrl.goal(), GOAL);
+    assert_eq!(ctrl.goal(), PAPER_GOAL);
     assert_eq!(ctrl.name(), "harmonic");
     // A rebuilt controller for the same static scene is the same field.
     let again = ctrl.rebuilt_at(&obstacles, 3.0).unwrap();
-    assert_eq!(again.torque(&mk(GOAL)), out);
+    assert_eq!(again.torque(&mk(PAPER_GOAL)), out);
 }

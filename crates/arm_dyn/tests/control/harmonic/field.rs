@@ -11,37 +11,27 @@ use arm_dyn::control::harmonic::{
 };
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm::TwoLinkArm;
-use arm_dyn::{ArmError, Point, Vec2};
+use arm_dyn::scenario::paper::PaperCase;
+use arm_dyn::{ArmError, Vec2};
 use proptest::prelude::*;
 
-const GOAL: Vec2 = Vec2::new(-1.0, 0.3);
+use crate::common::{paper_obstacles, PAPER_GOAL};
 
-/// SPEC.md section 5: box obstacle 1 (centre given), disk obstacle 2.
-fn scene(box_centre: (f64, f64)) -> Vec<Obstacle> {
-    vec![
-        Obstacle::boxed(
-            Point::new(box_centre.0, box_centre.1),
-            Vec2::new(0.25, 0.08),
-            0.0,
-        )
-        .unwrap(),
-        Obstacle::disk(Point::new(-1.3, 0.25), 0.15).unwrap(),
-    ]
-}
-
+/// SPEC.md section 5's Case 1a: box obstacle 1 across the straight path, disk obstacle 2.
 fn case_1a() -> Vec<Obstacle> {
-    scene((0.739, -1.531))
+    paper_obstacles(PaperCase::Case1a)
 }
 
+/// Case 1b: the box moved out of the way.
 fn case_1b() -> Vec<Obstacle> {
-    scene((1.3, 0.5))
+    paper_obstacles(PaperCase::Case1b)
 }
 
 fn controller(obstacles: &[Obstacle]) -> HarmonicController {
     HarmonicController::new(
         TwoLinkArm::paper(),
         obstacles,
-        GOAL,
+        PAPER_GOAL,
         HarmonicParams::default(),
     )
     .unwrap()
@@ -104,7 +94,7 @@ fn field_gradient_matches_finite_differences() {
         let around_goal = (0..64).map(|k| {
             let a = k as f64 * 0.7;
             let r = eps * (0.05 + 1.1 * (k as f64 / 64.0));
-            s.to_q(s.to_z(GOAL) + Vec2::new(a.cos(), a.sin()) * r)
+            s.to_q(s.to_z(PAPER_GOAL) + Vec2::new(a.cos(), a.sin()) * r)
         });
         let grid = (0..30).flat_map(|i| {
             (0..30).map(move |j| Vec2::new(-3.0 + 0.2 * i as f64 + 0.013, -3.0 + 0.2 * j as f64))
@@ -162,7 +152,7 @@ fn sink_gradient_is_continuous_at_eps() {
     for obstacles in [case_1a(), case_1b()] {
         let c = controller(&obstacles);
         let f = c.field();
-        let zg = f.scale().to_z(GOAL);
+        let zg = f.scale().to_z(PAPER_GOAL);
         for k in 0..32 {
             let a = core::f64::consts::TAU * k as f64 / 32.0;
             let u = Vec2::new(a.cos(), a.sin());
@@ -184,7 +174,8 @@ fn sink_gradient_is_continuous_at_eps() {
 fn boundary_is_a_streamline() {
     // A synthetic round C-obstacle, and both paper scenes.
     let disk = |q: Vec2| (q - Vec2::new(0.8, -0.5)).norm() - 0.6;
-    let synthetic = HarmonicField::from_clearance(GOAL, &HarmonicParams::default(), disk).unwrap();
+    let synthetic =
+        HarmonicField::from_clearance(PAPER_GOAL, &HarmonicParams::default(), disk).unwrap();
     let a = controller(&case_1a());
     let b = controller(&case_1b());
     for f in [&synthetic, a.field(), b.field()] {
@@ -233,8 +224,8 @@ fn potential_has_its_minimum_at_the_goal() {
     for obstacles in [case_1a(), case_1b()] {
         let c = controller(&obstacles);
         let level = c.params().contour_level;
-        assert_eq!(c.potential(GOAL), 0.0);
-        assert!(c.gradient(GOAL).norm() < 1e-12);
+        assert_eq!(c.potential(PAPER_GOAL), 0.0);
+        assert!(c.gradient(PAPER_GOAL).norm() < 1e-12);
         let dom = Domain::default();
         let n = 241;
         let mut free = 0;
@@ -252,7 +243,7 @@ fn potential_has_its_minimum_at_the_goal() {
                 if v < best.0 {
                     best = (v, q);
                 }
-                if (q - GOAL).norm() > 1e-9 {
+                if (q - PAPER_GOAL).norm() > 1e-9 {
                     assert!(v > 0.0, "j_art({q:?}) = {v} <= j_art(q_d) = 0");
                 }
             }
@@ -260,7 +251,7 @@ fn potential_has_its_minimum_at_the_goal() {
         assert!(free > n * n / 2);
         let step = (dom.hi - dom.lo) / (n - 1) as f64;
         assert!(
-            (best.1 - GOAL).abs().max() <= step.max(),
+            (best.1 - PAPER_GOAL).abs().max() <= step.max(),
             "grid minimum at {:?}",
             best.1
         );
@@ -272,7 +263,7 @@ fn potential_has_its_minimum_at_the_goal() {
             let mut prev = 0.0;
             for m in 1..=30 {
                 let r = c.field().eps() * 1.5 * m as f64 / 30.0;
-                let v = c.potential(s.to_q(s.to_z(GOAL) + u * r));
+                let v = c.potential(s.to_q(s.to_z(PAPER_GOAL) + u * r));
                 assert!(v > prev, "j_art must rise along the ray {a} at r = {r}");
                 prev = v;
             }
@@ -289,7 +280,7 @@ fn construction_rejects_a_goal_ball_that_holds_a_c_obstacle() {
         eps: 0.9,
         ..HarmonicParams::default()
     };
-    let err = HarmonicController::new(arm, &obstacles, GOAL, big).unwrap_err();
+    let err = HarmonicController::new(arm, &obstacles, PAPER_GOAL, big).unwrap_err();
     assert!(
         matches!(err, ArmError::OutOfRange { name: "eps", .. }),
         "{err}"
@@ -328,7 +319,7 @@ fn construction_rejects_a_goal_ball_that_holds_a_c_obstacle() {
         sink_strength: -1.0,
         ..HarmonicParams::default()
     };
-    assert!(HarmonicController::new(arm, &obstacles, GOAL, bad).is_err());
+    assert!(HarmonicController::new(arm, &obstacles, PAPER_GOAL, bad).is_err());
 }
 
 /// Panels are oriented with the obstacle on the left: outward normals point to
