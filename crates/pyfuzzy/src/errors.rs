@@ -193,10 +193,21 @@ pub fn fuzzy_err(e: fuzzy_core::FuzzyError) -> PyErr {
     Python::attach(|py| raise(py, Class::Fuzzy, msg, kind, param, value))
 }
 
-/// `arm_dyn::ArmError` -> `pyfuzzy.ArmError`. The single mapping of that enum.
+/// `arm_dyn::ArmError` -> `pyfuzzy.ArmError`.
 pub fn arm_err(e: arm_dyn::ArmError) -> PyErr {
+    arm_err_as(Class::Arm, e)
+}
+
+/// An `arm_dyn::ArmError` from checking a function argument -> `pyfuzzy.InputError`, the
+/// argument's name in backticks as in every argument error.
+pub fn arm_input_err(e: arm_dyn::ArmError) -> PyErr {
+    arm_err_as(Class::Input, e)
+}
+
+/// The single mapping of `arm_dyn::ArmError`'s variants.
+fn arm_err_as(class: Class, e: arm_dyn::ArmError) -> PyErr {
     use arm_dyn::ArmError as A;
-    let msg = e.to_string();
+    let mut msg = e.to_string();
     let (kind, param, value): (&str, Option<&str>, Option<f64>) = match e {
         A::NonFinite { name, value } => ("NonFinite", Some(name), Some(value)),
         A::NotPositive { name, value } => ("NotPositive", Some(name), Some(value)),
@@ -207,7 +218,12 @@ pub fn arm_err(e: arm_dyn::ArmError) -> PyErr {
         A::NotIncreasing { name, index } => ("NotIncreasing", Some(name), Some(index as f64)),
         A::Singular { determinant } => ("Singular", None, Some(determinant)),
     };
-    Python::attach(|py| raise(py, Class::Arm, msg, kind, param, value))
+    if let (Class::Input, Some(name)) = (class, param) {
+        if let Some(rest) = msg.strip_prefix(name) {
+            msg = format!("`{name}`{rest}");
+        }
+    }
+    Python::attach(|py| raise(py, class, msg, kind, param, value))
 }
 
 /// Registers the classes as module attributes.

@@ -157,6 +157,7 @@ impl FuzzyGains {
     /// Checks every entry (field docs). Errors name it by its key, e.g. `"E[1]"`,
     /// `"Df[0]"` (`OutOfRange`, expected `"> Dm"`).
     pub fn validate(&self) -> Result<(), ArmError> {
+        crate::geometry::proximity::check_approach(self.approach, DA)?;
         for i in 0..2 {
             positive(E[i], self.e_range[i])?;
             non_negative(K[i], self.torque_gain[i])?;
@@ -169,7 +170,6 @@ impl FuzzyGains {
                     expected: "> Dm",
                 });
             }
-            non_negative(DA[i], self.approach[i])?;
             non_negative(KD[i], self.kd[i])?;
             non_negative(KP[i], self.kp_attract[i])?;
         }

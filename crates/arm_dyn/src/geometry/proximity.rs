@@ -26,6 +26,7 @@
 //!   joint through `p`, where joint motion neither approaches nor recedes): right,
 //!   `side = +1`. Measure-zero, and it does not flip under mirroring.
 
+use crate::error::ArmError;
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::{lower_bound, quick, separation_prepared, Prepared, Quick};
 use crate::geometry::math::cross;
@@ -388,4 +389,59 @@ pub fn signed_clipped_distance(jd: &JointDistance, d_a: f64) -> f64 {
     let excess = jd.clearance - d_a;
     // An explicit +0.0 (not `f64::max`, whose choice between -0.0 and +0.0 is unspecified).
     jd.side * if excess > 0.0 { excess } else { 0.0 }
+}
+
+/// Checks a sensing range (m): `>= 0`, `f64::INFINITY` for unlimited; NaN is refused.
+/// The one check behind [`crate::sim::config::SimConfig::sensing_range`] and every front's
+/// argument of that name.
+pub fn check_sensing_range(range: f64) -> Result<f64, ArmError> {
+    if range.is_nan() || range < 0.0 {
+        return Err(ArmError::OutOfRange {
+            name: "sensing_range",
+            value: range,
+            expected: ">= 0 (inf for unlimited)",
+        });
+    }
+    Ok(range)
+}
+
+/// Checks minimum approach distances `d_a` (m) per joint: finite and `>= 0`; errors name
+/// `names[i]` (the caller's key, e.g. `"d_a[1]"`).
+pub fn check_approach(approach: [f64; 2], names: [&'static str; 2]) -> Result<[f64; 2], ArmError> {
+    for i in 0..2 {
+        crate::error::non_negative(names[i], approach[i])?;
+    }
+    Ok(approach)
+}
+
+/// The distance inputs of the fuzzy law for both joints, as the controller and the
+/// trajectory report them: `d` the signed clipped distance of eq. (11)
+/// ([`signed_clipped_distance`] with `approach[i]`), `clearance` the unclipped gap (m), and
+/// `side` (-1 left, +1 right); for a joint that senses nothing `d` and `clearance` are
+/// `f64::INFINITY` and `side` is 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DistanceInputs {
+    /// Signed clipped distance per joint (m).
+    pub d: [f64; 2],
+    /// Clearance per joint (m).
+    pub clearance: [f64; 2],
+    /// Side per joint (-1, +1, or 0 when nothing is sensed).
+    pub side: [f64; 2],
+}
+
+/// [`DistanceInputs`] from [`joint_distances`]'s result. No allocation.
+pub fn distance_inputs(joints: &[Option<JointDistance>; 2], approach: [f64; 2]) -> DistanceInputs {
+    let mut out = DistanceInputs {
+        d: [f64::INFINITY; 2],
+        clearance: [f64::INFINITY; 2],
+        side: [0.0; 2],
+    };
+    for (i, j) in joints.iter().enumerate() {
+        if let Some(j) = j {
+            out.d[i] = signed_clipped_distance(j, approach[i]);
+            out.clearance[i] = j.clearance;
+            out.side[i] = j.side;
+        }
+    }
+    out
 }

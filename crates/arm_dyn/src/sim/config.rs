@@ -125,13 +125,7 @@ impl SimConfig {
         non_negative("settle_time", self.settle_time)?;
         non_negative("stall_speed", self.stall_speed)?;
         positive("stall_time", self.stall_time)?;
-        if self.sensing_range.is_nan() || self.sensing_range < 0.0 {
-            return Err(ArmError::OutOfRange {
-                name: "sensing_range",
-                value: self.sensing_range,
-                expected: ">= 0 (inf for unlimited)",
-            });
-        }
+        crate::geometry::proximity::check_sensing_range(self.sensing_range)?;
         non_negative("near_distance", self.near_distance)?;
         if let Some(x) = self.self_collision_exclusion {
             non_negative("self_collision_exclusion", x)?;

@@ -13,7 +13,7 @@ use pyo3::types::PyList;
 use super::obstacle::obstacle_list;
 use super::results::{joint_distance, link_proximity, PyLinkDistances, PyLinkProximity};
 use crate::convert::{finite, float, pair, vec2};
-use crate::errors::input_err;
+use crate::errors::arm_input_err;
 
 /// The `approach` argument d_a (m): a float, one per joint, or None (the default).
 fn approach_pair(obj: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 2]> {
@@ -30,22 +30,12 @@ fn approach_pair(obj: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 2]> {
             }
         }
     };
-    for (i, &a) in v.iter().enumerate() {
-        if a < 0.0 {
-            return Err(input_err(format!("`approach[{i}]` must be >= 0, got {a}")));
-        }
-    }
-    Ok(v)
+    proximity::check_approach(v, ["approach[0]", "approach[1]"]).map_err(arm_input_err)
 }
 
 /// The `sensing_range` argument (m): >= 0, inf = unlimited.
 pub fn sensing_range_arg(sensing_range: f64) -> PyResult<f64> {
-    if sensing_range.is_nan() || sensing_range < 0.0 {
-        return Err(input_err(format!(
-            "`sensing_range` must be >= 0 (inf = unlimited), got {sensing_range}"
-        )));
-    }
-    Ok(sensing_range)
+    proximity::check_sensing_range(sensing_range).map_err(arm_input_err)
 }
 
 /// The nearest obstacle to each link at configuration q (rad) and time t (s):
@@ -109,19 +99,12 @@ pub fn link_distances(
         sensing_range_arg(sensing_range)?,
     );
     let jd = proximity::joint_distances(&seg, &p);
-    let mut d = [f64::INFINITY; 2];
-    let mut clearance = [f64::INFINITY; 2];
-    let mut side = [0.0; 2];
+    let inputs = proximity::distance_inputs(&jd, da);
     let mut joints: Vec<Py<PyAny>> = Vec::new();
-    for i in 0..2 {
-        match &jd[i] {
+    for j in &jd {
+        match j {
             None => joints.push(py.None()),
-            Some(j) => {
-                d[i] = proximity::signed_clipped_distance(j, da[i]);
-                clearance[i] = j.clearance;
-                side[i] = j.side;
-                joints.push(Py::new(py, joint_distance(j))?.into_any());
-            }
+            Some(j) => joints.push(Py::new(py, joint_distance(j))?.into_any()),
         }
     }
     let mut links: Vec<Py<PyAny>> = Vec::new();
@@ -134,9 +117,11 @@ pub fn link_distances(
     Ok(PyLinkDistances {
         joints: PyList::new(py, joints)?.unbind(),
         links: PyList::new(py, links)?.unbind(),
-        d: PyArray1::from_slice(py, &d).into_any().unbind(),
-        clearance: PyArray1::from_slice(py, &clearance).into_any().unbind(),
-        side: PyArray1::from_slice(py, &side).into_any().unbind(),
+        d: PyArray1::from_slice(py, &inputs.d).into_any().unbind(),
+        clearance: PyArray1::from_slice(py, &inputs.clearance)
+            .into_any()
+            .unbind(),
+        side: PyArray1::from_slice(py, &inputs.side).into_any().unbind(),
     })
 }
 
