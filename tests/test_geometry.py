@@ -1,4 +1,4 @@
-"""Obstacles, motions and the signed link distances (SPEC.md sections 1 and 3)."""
+"""Obstacles, motions and the signed link distances (docs/design.md sections 1 and 3)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""SPEC.md section 5: the paper's reference scenarios through the public API."""
+"""docs/design.md section 5: the paper's reference scenarios through the public API."""
 
 import numpy as np
 import pytest
@@ -73,7 +73,7 @@ def test_result_arrays_are_consistent(paper_results, case):
         assert getattr(r, name).shape == (n,), name
     assert np.all(np.diff(r.t) > 0)
     np.testing.assert_allclose(r.e, r.scenario.goal - r.q, atol=1e-12)
-    # the fuzzy law reports e_f = q - q_d (SPEC erratum)
+    # the fuzzy law reports e_f = q - q_d (erratum, docs/design.md section 1)
     np.testing.assert_allclose(r.observed_e, -r.e, atol=1e-12)
     arm = r.scenario.arm
     np.testing.assert_allclose(r.tip, arm.tip(r.q), atol=1e-9)

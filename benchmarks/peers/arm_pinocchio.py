@@ -1,7 +1,7 @@
 """The physical two-link arm as a Pinocchio model, built programmatically.
 
 Two revolute joints about z (``JointModelRZ``) in the vertical x-y plane, gravity
-along -y, angles measured from the downward vertical (SPEC.md section 1): in its own
+along -y, angles measured from the downward vertical (docs/design.md section 1): in its own
 joint frame each link points along -y, so link i's centre of mass is at (0, -lc_i, 0)
 and joint 2 sits at (0, -l1, 0) in joint 1's frame. Each link's inertia about its
 centre of mass is I_i about z (the x and y moments play no part in planar motion; they

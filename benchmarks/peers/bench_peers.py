@@ -1,6 +1,6 @@
 """pyfuzzy against its peers, side by side, in ONE process (make bench-peers).
 
-* The paper FIS (SPEC.md section 3) in pyfuzzy, ferrifuzz, pyfuzzylite, simpful,
+* The paper FIS (docs/design.md section 3) in pyfuzzy, ferrifuzz, pyfuzzylite, simpful,
   scikit-fuzzy (its nearest Mamdani equivalent) and plain numpy: agreement on a grid,
   one scalar call, a batch of 1M (e, d) pairs.
 * Two-link dynamics (qddot, M, C, G) in pyfuzzy and Pinocchio on the same physical arm:

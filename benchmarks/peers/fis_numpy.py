@@ -64,7 +64,7 @@ class NumpyPaperFis:
         return float(out) if out.ndim == 0 else out
 
     def evaluate_unsensed(self, e):
-        """No obstacle sensed: the mean of the FL and FR columns (SPEC.md section 3)."""
+        """No obstacle sensed: the mean of the FL and FR columns (docs/design.md section 3)."""
         e = np.asarray(e, dtype=np.float64)
         me = self.e_memberships(e.reshape(-1))
         out = ((self.unsensed_col @ me) / me.sum(axis=0)).reshape(e.shape)

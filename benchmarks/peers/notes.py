@@ -2,7 +2,7 @@
 
 
 ROUNDING = (
-    "floating-point evaluation order: pyfuzzy's FIS is the bilinear fast path of SPEC 3, "
+    "floating-point evaluation order: pyfuzzy's FIS is the bilinear fast path of docs/design.md section 3, "
     "the numpy one evaluates all 30 rules; arm_dyn solves M qddot = r in closed form, the "
     "numpy loop with np.linalg.solve; the distance formulas are the same closed forms "
     "written in a different order"

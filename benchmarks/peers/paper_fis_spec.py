@@ -1,4 +1,4 @@
-"""The paper's 5 x 6 zero-order Takagi-Sugeno rule base (SPEC.md section 3), as data.
+"""The paper's 5 x 6 zero-order Takagi-Sugeno rule base (docs/design.md section 3), as data.
 
 Every implementation in this benchmark (pyfuzzy, the numpy reference and each peer)
 is built from these constants, so they all describe the same controller:
@@ -14,7 +14,7 @@ is built from these constants, so they all describe the same controller:
   columns FL..FR.
 """
 
-# Joint 1's ranges (SPEC.md section 3): E rad, Dm and Df m.
+# Joint 1's ranges (docs/design.md section 3): E rad, Dm and Df m.
 E = 1.5
 DM = 0.05
 DF = 0.15

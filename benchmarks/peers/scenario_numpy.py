@@ -123,7 +123,7 @@ def from_doc(doc):
         sc.gravity = float(arm["gravity"])
     if "torque_limits" in arm:
         raise ValueError("arm.torque_limits: not supported by the numpy loop")
-    # Controller: the fuzzy one, with the SPEC defaults for what is not given.
+    # Controller: the fuzzy one, with the default gains (docs/design.md section 3) for what is not given.
     kind = _get(ctrl, "kind", default="fuzzy")
     if kind != "fuzzy":
         raise ValueError(f"controller.kind: {kind!r}: the numpy loop implements the fuzzy controller")

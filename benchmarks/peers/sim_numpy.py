@@ -1,4 +1,4 @@
-"""The whole Case 2 loop in plain numpy: the paper arm, the fuzzy controller of SPEC.md
+"""The whole Case 2 loop in plain numpy: the paper arm, the fuzzy controller of docs/design.md
 section 3, the obstacles' distances and RK4 at 1 kHz (the numpy baseline of
 ``simulate``).
 
@@ -64,7 +64,7 @@ class NumpyScenario:
 
 
 def spec_case2():
-    """Case 2 as SPEC.md section 5 gives it (used when no scenario file is readable)."""
+    """Case 2 as docs/design.md section 5 gives it (used when no scenario file is readable)."""
     return NumpyScenario(
         start=np.array([1.0, 0.3]),
         goal=np.array([-1.0, 0.3]),
@@ -140,7 +140,7 @@ class NumpyFuzzyController:
         elif near[1] is not None:
             j1 = (1, near[1])
         joints = [j1, (1, near[1]) if near[1] is not None else None]
-        e_f = q - self.sc.goal  # SPEC.md section 1 erratum: Table 2 is fed q - q_d
+        e_f = q - self.sc.goal  # docs/design.md section 1 erratum: Table 2 is fed q - q_d
         tau_f = np.zeros(2)
         d_in = [math.inf, math.inf]
         for i in range(2):

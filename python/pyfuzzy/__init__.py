@@ -3,7 +3,7 @@
 A Python front to two Rust crates: ``fuzzy_core`` (Takagi-Sugeno inference) and
 ``arm_dyn`` (arm dynamics, obstacles, link distances, controllers, simulator).
 
-Conventions (SPEC.md): the arm moves in a vertical plane, base at the origin, x right,
+Conventions (docs/design.md): the arm moves in a vertical plane, base at the origin, x right,
 y up, gravity along -y; joint angles from the downward vertical, counter-clockwise
 positive; SI units (m, rad, s, kg, N m). The fuzzy rule base is fed e_f = q - q_d (the
 paper's Table 2 as printed needs it) and d = side * max(clearance - d_a, 0) with d < 0

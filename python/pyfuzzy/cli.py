@@ -73,7 +73,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         rows.append((f"{case} ({res.controller})", res.metrics))
         summary[case] = {"scenario": scn.name, "seconds": dt, "metrics": res.metrics}
         print(f"case {case}: {scn.name}: {res.metrics['stop_reason']} in {dt * 1e3:.1f} ms -> {out / stem}_*", flush=True)
-    # The classical baseline in the moving-obstacle case (SPEC.md section 5).
+    # The classical baseline in the moving-obstacle case (docs/design.md section 5).
     pd = with_changes(paper_scenario("2"), replace=True, controller={"kind": "pd_gravity"})
     res = _native.simulate(pd)
     rows.append(("2 (pd_gravity)", res.metrics))
@@ -88,7 +88,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def _notes(summary: dict[str, Any]) -> list[str]:
-    """What the table shows about the paper's claims (SPEC.md section 5)."""
+    """What the table shows about the paper's claims (docs/design.md section 5)."""
     m1a, m1b, m2 = (summary[c]["metrics"] for c in ("1a", "1b", "2"))
     pd = summary["2_pd_gravity"]["metrics"]
     f = format_value

@@ -1,7 +1,7 @@
 """Figures: the paper's figures 11-14 layout, the workspace view, GIF animations and
 control surfaces (matplotlib, Agg backend; needs the ``plots`` extra).
 
-Frames (SPEC.md section 1): x right, y up, metres; the arm's base at the origin.
+Frames (docs/design.md section 1): x right, y up, metres; the arm's base at the origin.
 """
 
 from __future__ import annotations

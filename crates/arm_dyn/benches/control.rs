@@ -6,7 +6,7 @@
 //! cargo bench -p arm_dyn --bench control -- --warm-up-time 1 --measurement-time 3
 //! ```
 //!
-//! Scene: SPEC.md section 5's Case 2 (box (1.3, 0.5) half (0.25, 0.08); disk (-1.3, 0.25)
+//! Scene: docs/design.md section 5's Case 2 (box (1.3, 0.5) half (0.25, 0.08); disk (-1.3, 0.25)
 //! r 0.15; disk r 0.12 from (-0.5, -2.6) moving up at 0.3 m/s) plus a fourth obstacle, a
 //! box at (0.6, -1.2) half (0.15, 0.1) rotated 0.4 rad. States: a cycle of 512 states and
 //! times taken every 20 ms from a closed-loop run of the fuzzy controller through that

@@ -21,7 +21,7 @@ const L2: f64 = 0.9;
 const RADIUS: f64 = 0.05;
 const D_A: f64 = 0.15;
 
-/// SPEC section 5, Case 2 (box, disk, the moving disk) plus a rotated box.
+/// docs/design.md section 5, Case 2 (box, disk, the moving disk) plus a rotated box.
 fn scene() -> Vec<Obstacle> {
     let mut obstacles = common::case2_obstacles();
     obstacles.push(Obstacle::boxed(Point::new(0.739, -1.531), Vec2::new(0.25, 0.08), 0.5).unwrap());

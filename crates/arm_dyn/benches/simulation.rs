@@ -1,4 +1,4 @@
-//! A 20 s simulation of SPEC.md section 5's Case 2 (`scenarios/paper_case2.toml`) with
+//! A 20 s simulation of docs/design.md section 5's Case 2 (`scenarios/paper_case2.toml`) with
 //! the fuzzy controller at 1 kHz, RK4, one substep: 20 000 control ticks, each with a
 //! `sense`, the controller, the torque post-processing, one RK4 step followed by the
 //! contact checks, the end-effector distance and the metrics. The run is fixed-length

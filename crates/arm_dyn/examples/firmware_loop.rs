@@ -10,7 +10,7 @@
 //! 1. reads the joint state (the "encoders": a simple RK4 plant of the paper's arm,
 //!    [`TwoLinkArm::paper`], integrated between ticks with the torque held, as a DAC does),
 //! 2. reads the obstacle distances (the "distance sensors": [`proximity::sense`] on
-//!    SPEC.md section 5's Case 2 scene, a static box and disk plus a disk moving up at
+//!    docs/design.md section 5's Case 2 scene, a static box and disk plus a disk moving up at
 //!    0.3 m/s, within a 1 m sensing range),
 //! 3. computes the fuzzy torques ([`FuzzyReactive`], eq. 17, paper defaults),
 //! 4. writes them to the plant.
@@ -103,7 +103,7 @@ impl Plant {
     }
 }
 
-/// SPEC.md section 5, Case 2.
+/// docs/design.md section 5, Case 2.
 fn case2() -> Vec<Obstacle> {
     vec![
         Obstacle::boxed(Point::new(1.3, 0.5), Vec2::new(0.25, 0.08), 0.0).expect("box"),

@@ -2,7 +2,7 @@
 //!
 //! The plant, the geometry, the reactive controllers and the simulator of pyfuzzy.
 //!
-//! Frames and signs (SPEC.md section 1): the arm moves in a vertical plane, base at the
+//! Frames and signs (docs/design.md section 1): the arm moves in a vertical plane, base at the
 //! origin, x right, y up, gravity along -y. Joint angles are measured from the downward
 //! vertical, positive counter-clockwise. Units are SI (m, rad, s, kg, N m).
 #![forbid(unsafe_code)]

@@ -1,4 +1,4 @@
-//! Laws of the paper preset (section IV.C, Table 2, SPEC section 3).
+//! Laws of the paper preset (section IV.C, Table 2, docs/design.md section 3).
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the table notation
 
@@ -6,7 +6,7 @@ use fuzzy_core::paper::{self, TABLE_2};
 use fuzzy_core::{paper_rule_base, FuzzyError, Membership, PaperFis, D_LABELS, E_LABELS};
 use proptest::prelude::*;
 
-/// The two per-joint parameter sets of SPEC section 3 plus a lopsided one.
+/// The two per-joint parameter sets of docs/design.md section 3 plus a lopsided one.
 const PARAMS: [(f64, f64, f64); 3] = [(1.5, 0.05, 0.15), (3.0, 0.20, 0.35), (0.7, 0.3, 2.9)];
 
 fn fis(k: usize) -> PaperFis<f64> {

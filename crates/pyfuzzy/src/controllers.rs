@@ -192,7 +192,7 @@ impl PyController {
     }
 }
 
-/// The paper's fuzzy reactive controller, eq. (17) with Table 2 (SPEC.md sections 1, 3):
+/// The paper's fuzzy reactive controller, eq. (17) with Table 2 (docs/design.md sections 1, 3):
 /// T = G(q) + K .* t(e_f, d) - K_D qdot + kp (q_d - q), with e_f = q - q_d (erratum) and
 /// d the signed clipped distance per joint (d < 0: obstacle on the left).
 ///
@@ -387,7 +387,7 @@ fn khatib(c: &AnyController) -> PyResult<&Khatib> {
 
 /// The harmonic-potential controller, eq. (16): T = G(q) - grad j_art(q) - kd qdot, with
 /// j_art a regularised sink at the goal plus Kim-Khosla source panels on the C-obstacle
-/// boundaries (SPEC.md section 4). The field is built at construction for `goal` and the
+/// boundaries (docs/design.md section 4). The field is built at construction for `goal` and the
 /// obstacles posed at time `t` (frozen there: static obstacles only); the controller
 /// steers to that goal whatever `q_goal` `torque` is given.
 ///

@@ -6,7 +6,7 @@ use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::{Point, Vec2};
 
-/// SPEC.md section 5's Case 2 obstacles (m, base frame): box at (1.3, 0.5) with half
+/// docs/design.md section 5's Case 2 obstacles (m, base frame): box at (1.3, 0.5) with half
 /// extents (0.25, 0.08); disk at (-1.3, 0.25), r 0.15; disk r 0.12 from (-0.5, -2.6)
 /// moving up at 0.3 m/s. Each bench appends its own fourth obstacle.
 pub fn case2_obstacles() -> Vec<Obstacle> {

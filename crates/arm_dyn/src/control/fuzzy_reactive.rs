@@ -1,5 +1,5 @@
 //! The paper's fuzzy reactive controller, eq. (17) with Table 2 (section IV), as fixed by
-//! SPEC.md sections 1 and 3.
+//! docs/design.md sections 1 and 3.
 //!
 //! # Public API
 //!
@@ -44,11 +44,11 @@
 //! * A joint that senses nothing (no obstacle, or all beyond the simulator's sensing
 //!   range) gets the mean of the FL and FR columns (`eval_unsensed`): no side favoured.
 //! * `K_D qdot` is the paper's damping (section V: `K_D = diag(8, 15)` N m s).
-//! * `K_pa (q_d - q)`: an optional small attractive P term (SPEC.md section 6, default 0:
+//! * `K_pa (q_d - q)`: an optional small attractive P term (docs/design.md section 6, default 0:
 //!   the paper has none). `(1, 10)` N m/rad frees the arm from the "obstacle under the
 //!   base" local minimum; larger values deadlock it.
 //!
-//! # Erratum (SPEC.md section 1)
+//! # Erratum (docs/design.md section 1)
 //!
 //! The paper defines `e = q_d - q` (eq. 12), but with that input Table 2's far-field
 //! columns FL/FR output a torque of the sign of `-e`, pushing every joint *away* from its
@@ -57,7 +57,7 @@
 //! reports as [`Observation::e`]). The table is antisymmetric, `t(-e, -d) = -t(e, d)`, so
 //! the alternative fix (flip the output and the side) gives identical motion.
 //!
-//! # Known limits (SPEC.md section 6)
+//! # Known limits (docs/design.md section 6)
 //!
 //! Not the gradient of a potential (no Lyapunov proof, `Observation::potential` is
 //! `None`); a joint parks short of an obstacle on its goal side; local minima; torque
@@ -120,14 +120,14 @@ pub struct FuzzyGains {
     /// `K_D` (N m s): damping. Finite, >= 0.
     #[serde(deserialize_with = "per_joint")]
     pub kd: [f64; 2],
-    /// `K_pa` (N m/rad): optional attractive P term (SPEC.md section 6). Finite, >= 0;
+    /// `K_pa` (N m/rad): optional attractive P term (docs/design.md section 6). Finite, >= 0;
     /// 0 (the paper's law) by default.
     #[serde(rename = "kp", deserialize_with = "per_joint")]
     pub kp_attract: [f64; 2],
 }
 
 impl FuzzyGains {
-    /// The prototype's per-joint values (SPEC.md section 3): `E = (1.5, 3.0)` rad,
+    /// The prototype's per-joint values (docs/design.md section 3): `E = (1.5, 3.0)` rad,
     /// `K = (15, 70)` N m, `Dm = (0.05, 0.20)` m, `Df = (0.15, 0.35)` m, `d_a = 0.15` m,
     /// `K_D = (8, 15)` N m s (the paper's), `K_pa = 0`.
     ///
@@ -138,7 +138,7 @@ impl FuzzyGains {
     /// 11 kg m^2, joint 1 settles in about 10 s.
     ///
     /// Measured (paper arm, start `(1.0, 0.3)`, goal `(-1.0, 0.3)`, RK4 at 1 kHz, 25 s,
-    /// sensing range 1 m, SPEC.md section 5's scenes): Case 1a reaches the goal within
+    /// sensing range 1 m, docs/design.md section 5's scenes): Case 1a reaches the goal within
     /// 0.03 rad along a 3.9 rad joint-space path (the long way round) with a minimum
     /// clearance of 0.24 m; Case 1b within 0.001 rad along 2.05 rad; Case 2 within
     /// 0.01 rad, minimum clearance 0.08 m (PD plus gravity collides in 1a and 2).
@@ -306,7 +306,7 @@ impl Controller for FuzzyReactive {
     #[inline(always)]
     fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
         let ArmState { q, qdot } = input.state;
-        // ERRATUM (SPEC.md section 1): Table 2 is fed e_f = q - q_d, not eq. (12)'s
+        // ERRATUM (docs/design.md section 1): Table 2 is fed e_f = q - q_d, not eq. (12)'s
         // e = q_d - q; with the paper's sign its far-field columns push away from the goal.
         let e_f = q - input.goal;
         let d = self.distance_inputs(&input.segments, input.proximity);

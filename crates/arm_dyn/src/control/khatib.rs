@@ -135,7 +135,7 @@ impl KhatibGains {
     /// the law is PD plus gravity.
     ///
     /// Measured (paper arm, start `(1.0, 0.3)`, goal `(-1.0, 0.3)`, RK4 at 1 kHz, 25 s,
-    /// sensing range 1 m, SPEC.md section 5's scenes): open scene, Case 1b and Case 2 reach
+    /// sensing range 1 m, docs/design.md section 5's scenes): open scene, Case 1b and Case 2 reach
     /// the goal within 0.003 rad without contact (Case 2: minimum clearance 0.04 m from
     /// the moving disk, which PD plus gravity hits); Case 1a stops in a FIRAS local
     /// minimum 1.37 rad short of the goal, held off the box (0.04 m), as expected of the

@@ -43,10 +43,10 @@ pub struct ControlInput<'a> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Observation {
     /// The error input the controller used (rad). For the fuzzy controller this is
-    /// e_f = q - q_d (SPEC.md section 1 erratum); the baselines report e = q_d - q (eq. 12).
+    /// e_f = q - q_d (docs/design.md section 1 erratum); the baselines report e = q_d - q (eq. 12).
     pub e: Vec2,
     /// The distance input per joint (m): for the fuzzy controller the signed clipped
-    /// distance of SPEC.md section 3; for the others the unsigned clearance used.
+    /// distance of docs/design.md section 3; for the others the unsigned clearance used.
     /// `f64::INFINITY` when nothing is sensed for that joint.
     pub d: [f64; 2],
     /// The artificial potential j_art(q) where the controller has one (harmonic, Khatib).

@@ -26,7 +26,7 @@
 //! ```
 //!
 //! `K_p = diag(kp)`, `K_D = diag(kd)`. Obstacles are ignored: this is the baseline that
-//! goes straight for the goal (and collides in SPEC.md section 5, Case 2). With
+//! goes straight for the goal (and collides in docs/design.md section 5, Case 2). With
 //! `K_p, K_D > 0` the goal is globally asymptotically stable (Appendix B); the
 //! constructor accepts zero gains too (gravity compensation only, or no damping) for
 //! experiments, and then nothing is promised.
@@ -66,7 +66,7 @@ impl PdGains {
     ///
     /// The paper gives no `K_p`. These match the small-error stiffness of the fuzzy
     /// preset, `K_i * 0.1 / (E_i / 2) = (2.0, 4.67)` N m/rad (Table 2's Z-SP slope,
-    /// SPEC.md section 3), so the two are compared at equal stiffness near the goal and at
+    /// docs/design.md section 3), so the two are compared at equal stiffness near the goal and at
     /// a similar far-field torque (`2 N m/rad x 2 rad = 4 N m` against the fuzzy joint 1's
     /// `0.3 x 15 = 4.5 N m`). Joint 1 (inertia `M11 ~ 11.7 kg m^2` at `q2 = 0.3`) is then
     /// damped at `zeta = 8 / (2 sqrt(2 x 11.7)) = 0.83`, joint 2 (`M22 = 1.12`) is

@@ -1,6 +1,6 @@
 //! Obstacle motions: where an obstacle's reference point is at time `t`.
 //!
-//! Frame (SPEC.md section 1): base frame, origin at the arm's base, x right, y up,
+//! Frame (docs/design.md section 1): base frame, origin at the arm's base, x right, y up,
 //! metres; time in seconds, velocities in m/s, angular velocities in rad/s (CCW
 //! positive). Motions are translations only: an obstacle keeps its orientation.
 //!

@@ -1,7 +1,7 @@
 //! Obstacles: a rigid convex shape (disk, oriented box, convex polygon) whose reference
 //! point follows a [`Motion`].
 //!
-//! Frames (SPEC.md section 1): base frame, x right, y up, metres; angles in rad, CCW
+//! Frames (docs/design.md section 1): base frame, x right, y up, metres; angles in rad, CCW
 //! positive from +x. A shape is described in the obstacle's local frame, whose origin is
 //! the obstacle's reference point (its "center") and whose axes are the base axes rotated
 //! by the shape's angle (`Box::angle`; 0 for disks and polygons). Obstacles translate

@@ -1,5 +1,5 @@
 //! What the controllers sense: the nearest obstacle to each link, the per-joint
-//! distance and side (SPEC.md sections 1 and 3), and the signed clipped distance of
+//! distance and side (docs/design.md sections 1 and 3), and the signed clipped distance of
 //! eq. (11).
 //!
 //! Frames: base frame, x right, y up, metres. Links are given as segments
@@ -17,7 +17,7 @@
 //!
 //! The implementation evaluates `cross(p - J_i, n)` with `n` the [`Separation::normal`]:
 //! whenever the link's axis is outside the obstacle `n = (o - p)/|o - p|`, so the sign is
-//! exactly SPEC's; when the axis is inside the obstacle (`o - p` meaningless) `n` is the
+//! exactly docs/design.md's; when the axis is inside the obstacle (`o - p` meaningless) `n` is the
 //! direction of the minimum translation. Degenerate cases, deterministic:
 //! * `p == J_i` (the closest point is the joint itself, e.g. an obstacle behind the
 //!   elbow for joint 2): `p - J_i` is replaced by the link's direction `b - a`, the
@@ -275,7 +275,7 @@ pub fn nearest_to_capsule(
 
 /// The obstacle nearest to the point `p` (m) at time `t` and the separation
 /// (`distance` = the point's clearance, 0 inside; e.g. the end effector's distance to
-/// the nearest obstacle, SPEC section 5's figures). `None` without obstacles.
+/// the nearest obstacle, docs/design.md section 5's figures). `None` without obstacles.
 pub fn nearest_to_point(p: Point, obstacles: &[Obstacle], t: f64) -> Option<LinkProximity> {
     nearest_to_capsule(&LinkCapsule::point(p), obstacles, t, f64::INFINITY)
 }
@@ -293,7 +293,7 @@ pub fn link_clearances(
         .map(|l| l.map_or(f64::INFINITY, |l| l.separation.distance))
 }
 
-/// The distance one joint controller sees (SPEC section 3).
+/// The distance one joint controller sees (docs/design.md section 3).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointDistance {
     /// `d_o` (m): gap between the link capsule and the obstacle, >= 0 (0 when touching or
@@ -378,7 +378,7 @@ pub fn joint_distances(
     ]
 }
 
-/// Eq. (11) with the clearance clipped at zero (SPEC section 3):
+/// Eq. (11) with the clearance clipped at zero (docs/design.md section 3):
 /// `d = side * max(d_o - d_a, 0)` (m), `d_a` the minimum approach distance (m).
 ///
 /// Keeps the IEEE sign of zero: within `d_a` the result is `-0.0` on the left and

@@ -1,4 +1,4 @@
-//! Self-collision of the two-link arm: link 2 folding through link 1 (SPEC.md section 6).
+//! Self-collision of the two-link arm: link 2 folding through link 1 (docs/design.md section 6).
 //!
 //! The paper's arm has no joint limits, so reactive avoidance can spin link 2 through
 //! link 1. Both links are capsules of radius `r` (m) around their axes. At the elbow the

@@ -4,7 +4,7 @@
 //! # Model
 //!
 //! Every rigid (or rigid-plus-geared-rotor) planar two-link arm in a vertical plane, with
-//! the joint angles of SPEC.md section 1 (measured from the downward vertical, positive
+//! the joint angles of docs/design.md section 1 (measured from the downward vertical, positive
 //! counter-clockwise, `q2` relative to link 1), has the dynamics of the paper's eq. (2)
 //!
 //! ```text
@@ -29,7 +29,7 @@
 //! `a1 = 9.77, a2 = 1.01, a3 = 1.26, a4 = 1.12, b1 = 8.1, b2 = 1.13` ([`TwoLinkArm::paper`]).
 //!
 //! `a3` and `a4` are kept separate on purpose: a rigid arm without rotor inertia has
-//! `a3 = a4`, the paper's arm has `a3 = 1.26 > a4 = 1.12` (SPEC.md section 2). With the
+//! `a3 = a4`, the paper's arm has `a3 = 1.26 > a4 = 1.12` (docs/design.md section 2). With the
 //! rotor inertias on the diagonal ([`PhysicalParams`]) a physical arm has `a3 <= a4`, so
 //! the closest one matches `a1, a2, a4, b1, b2` (hence `C`, `G`, `M11`, `M22` exactly) and
 //! has `M12` lower than the paper's by `a3 - a4 = 0.14` kg m^2 (tested in
@@ -58,14 +58,14 @@ pub const PAPER_KD: [f64; 2] = [8.0, 15.0];
 /// The gravitational acceleration the paper uses, `g = 9.81` m/s^2 (section V).
 pub const PAPER_GRAVITY: f64 = 9.81;
 
-/// Length of link 1 of the paper's arm, `l1 = a2 / b2 = 1.01 / 1.13 = 0.8938` m (SPEC.md
+/// Length of link 1 of the paper's arm, `l1 = a2 / b2 = 1.01 / 1.13 = 0.8938` m (docs/design.md
 /// section 2: `m2 l1 lc2 = 1.01` and `m2 lc2 = 1.13`).
 pub const PAPER_L1: f64 = 1.01 / 1.13;
 
-/// Length of link 2 of the paper's arm, 0.9 m (the paper gives none; SPEC.md section 2).
+/// Length of link 2 of the paper's arm, 0.9 m (the paper gives none; docs/design.md section 2).
 pub const PAPER_L2: f64 = 0.9;
 
-/// Default capsule radius of both links, 0.05 m (SPEC.md section 2).
+/// Default capsule radius of both links, 0.05 m (docs/design.md section 2).
 pub const DEFAULT_RADIUS: f64 = 0.05;
 
 /// The six dynamic coefficients of the two-link arm (see the [module docs](self)).

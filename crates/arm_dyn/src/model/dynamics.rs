@@ -17,7 +17,7 @@
 //!
 //! Units: `q` rad, `qdot` rad/s, `qddot` rad/s^2, `tau` N m (joint 1 acts between base and
 //! link 1, joint 2 between link 1 and link 2; positive torque accelerates the joint
-//! counter-clockwise), energies J. Angles from the downward vertical (SPEC.md section 1).
+//! counter-clockwise), energies J. Angles from the downward vertical (docs/design.md section 1).
 //!
 //! Properties (tested in `tests/dynamics_laws.rs`): `M` is symmetric positive definite for
 //! every `q2`; `Mdot - 2C` is skew-symmetric (`C` from the Christoffel symbols of `M`);

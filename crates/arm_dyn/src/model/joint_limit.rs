@@ -1,4 +1,4 @@
-//! Optional mechanical limits of the elbow angle `q2` (SPEC.md section 6: the paper has
+//! Optional mechanical limits of the elbow angle `q2` (docs/design.md section 6: the paper has
 //! none, and reactive avoidance can then fold link 2 through link 1).
 //!
 //! A limit is a range `[min, max]` (rad) of `q2` and one of two stop models:

@@ -1,6 +1,6 @@
 //! Forward kinematics and Jacobians of the two-link arm.
 //!
-//! Frames (SPEC.md section 1): base at the origin, x right, y up; `q1` is the angle of
+//! Frames (docs/design.md section 1): base at the origin, x right, y up; `q1` is the angle of
 //! link 1 from the downward vertical, `q2` the angle of link 2 relative to link 1, both
 //! counter-clockwise positive, rad. Positions in m, velocities in m/s.
 //!

@@ -13,7 +13,7 @@
 
 use crate::model::state::Vec2;
 
-/// `sin`/`cos` of `q1`, `q2` and `q1 + q2` (angles in rad, SPEC.md section 1). Build it
+/// `sin`/`cos` of `q1`, `q2` and `q1 + q2` (angles in rad, docs/design.md section 1). Build it
 /// with [`Trig::new`]; the fields are public for reading.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Trig {

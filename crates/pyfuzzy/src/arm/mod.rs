@@ -23,7 +23,7 @@ use crate::geometry;
 use args::{link_arg, physical_params};
 use outputs::{coefficients_dict, mat, ArrayPair};
 
-/// A planar two-link arm in a vertical plane (SPEC.md sections 1-2).
+/// A planar two-link arm in a vertical plane (docs/design.md sections 1-2).
 ///
 /// Frames: base at the origin, x right, y up, gravity along -y; joint angles from the
 /// downward vertical, counter-clockwise positive (rad); q = (0, 0) hangs straight down.
@@ -513,7 +513,7 @@ impl PyArm {
         geometry::sense(&self.inner, py, q, obstacles, t, sensing_range)
     }
 
-    /// The per-joint distances (SPEC.md section 3) at q (rad) and time t (s): joint 1
+    /// The per-joint distances (docs/design.md section 3) at q (rad) and time t (s): joint 1
     /// sees the nearer of both links' nearest obstacles, joint 2 link 2's; the side is
     /// judged from the joint's axis (-1 left: a positive torque moves the link toward
     /// the obstacle; +1 right); d = side * max(clearance - approach, 0) (eq. 11 clipped,

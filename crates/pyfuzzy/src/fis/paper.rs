@@ -11,9 +11,9 @@ use super::membership::membership_pylist;
 use crate::convert::{apply, array_out, float, map_elementwise, map_elementwise_kernel};
 use crate::errors::fuzzy_err;
 
-/// The paper's rule base for one joint (Table 2 exactly as printed; SPEC.md section 3).
+/// The paper's rule base for one joint (Table 2 exactly as printed; docs/design.md section 3).
 ///
-/// Inputs: `e` (rad), the fuzzy error input e_f = q - q_d (SPEC erratum: the paper's
+/// Inputs: `e` (rad), the fuzzy error input e_f = q - q_d (erratum, docs/design.md section 1: the paper's
 /// e = q_d - q with Table 2 as printed drives the joint away from its goal), and `d` (m),
 /// the signed clipped distance: d < 0 when the nearest obstacle is on the left (the
 /// counter-clockwise side), d > 0 on the right; -0.0 counts as left (fires CL), +0.0 as

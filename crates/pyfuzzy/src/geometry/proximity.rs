@@ -74,7 +74,7 @@ pub fn sense<'py>(
     PyList::new(py, objs?)
 }
 
-/// The per-joint distances (SPEC.md section 3) at q (rad), time t (s): joint 1 sees
+/// The per-joint distances (docs/design.md section 3) at q (rad), time t (s): joint 1 sees
 /// the nearer of both links' nearest obstacles, joint 2 link 2's; the side is judged
 /// from the joint's axis; `d = side * max(clearance - approach, 0)` (eq. 11 clipped;
 /// `approach` d_a in m, a float or one per joint, default 0.15).

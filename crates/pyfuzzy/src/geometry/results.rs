@@ -97,7 +97,7 @@ pub fn link_proximity(py: Python<'_>, lp: &LinkProximity) -> PyResult<PyLinkProx
     })
 }
 
-/// What one joint controller sees (SPEC.md section 3): the clearance d_o (m) to the
+/// What one joint controller sees (docs/design.md section 3): the clearance d_o (m) to the
 /// nearest obstacle of the links it drives, the side (-1.0 left: a positive torque
 /// moves the link toward it; +1.0 right), which link (0 or 1) and obstacle, and the
 /// closest points (m).

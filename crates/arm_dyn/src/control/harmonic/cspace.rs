@@ -1,5 +1,5 @@
 //! The configuration space of the harmonic-potential controller (paper section III.B,
-//! SPEC.md section 4): the damping-scaled coordinates `z`, the joint domain, the sampled
+//! docs/design.md section 4): the damping-scaled coordinates `z`, the joint domain, the sampled
 //! signed clearance field and its C-obstacle contours.
 //!
 //! # Coordinates

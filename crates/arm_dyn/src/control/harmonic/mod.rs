@@ -1,4 +1,4 @@
-//! The harmonic-potential baseline (paper eq. 9 and 16; Kim and Khosla panels; SPEC.md
+//! The harmonic-potential baseline (paper eq. 9 and 16; Kim and Khosla panels; docs/design.md
 //! section 4): the field `j_art` and the controller `T = G(q) - grad_q j_art(q) - K_D qdot`.
 //!
 //! # The field
@@ -17,7 +17,7 @@
 //! * **Regularisation of the sink.** `c_g ln r` is singular at the goal; it is replaced
 //!   by `c_g ln max(r, eps)` made C1 by the quadratic well inside the *goal ball*
 //!   `r < eps`: value `c_g / 2` and slope `c_g / eps` match at `r = eps`. This equals
-//!   `c_g (ln eps + (r^2 / eps^2 - 1) / 2)` (SPEC section 4's `r -> max(r, eps)`) up to the constant
+//!   `c_g (ln eps + (r^2 / eps^2 - 1) / 2)` (docs/design.md section 4's `r -> max(r, eps)`) up to the constant
 //!   `c_g (ln eps - 1/2)`, chosen so that `j_art(q_d) = 0`. Inside the ball the sink is a
 //!   spring of stiffness `c_g / eps^2` in `z` (`S (c_g / eps^2) S` in `q`). The ball must
 //!   contain no C-obstacle (checked at construction).
@@ -49,7 +49,7 @@
 //! * **A streamline, not a barrier.** `j_art` is finite on the C-obstacle boundary, so
 //!   the arm's inertia can carry it across the contour into the clearance margin
 //!   `contour_level`; across a panel `grad j_art` jumps (`2 pi lambda`), and there the
-//!   zero-order-held torque makes V rise. With the defaults the SPEC scenes stay clear;
+//!   zero-order-held torque makes V rise. With the defaults the reference scenes (docs/design.md section 5) stay clear;
 //!   `c_g = 8 J` cuts into the margin in Case 1b (tested as a limit), and a stronger
 //!   sink (16 J, `eps = 0.3`, a 0.03 m margin) collided in Case 1b (-0.007 m).
 //! * **Collocation.** The no-flow condition is exact at the midpoints only; between them
@@ -57,7 +57,7 @@
 //!   1.1 times it at the sharp tips of thin C-obstacles (Case 1a's box).
 //! * **Goal behaviour.** Inside the ball the sink is a spring on an inertia near
 //!   11 kg m^2 with `K_D,1 = 8`: the arm overshoots (about 0.5 rad in Case 1b) and settles
-//!   in 13-18 s on the SPEC scenes.
+//!   in 13-18 s on the reference scenes (docs/design.md section 5).
 //! * Angles are not wrapped and only C-obstacles inside the domain are represented.
 
 pub mod cspace;
@@ -103,7 +103,7 @@ pub struct HarmonicParams {
 }
 
 impl Default for HarmonicParams {
-    /// The values tuned on SPEC.md section 5's scenes (tests/harmonic_closed_loop.rs):
+    /// The values tuned on docs/design.md section 5's scenes (tests/harmonic_closed_loop.rs):
     /// paper `K_D`, `c_g = 4 J`, `eps = 0.4 rad`, a 96 x 96 grid, a 0.06 m margin, panels
     /// of at most 0.1 rad (about 200-250 panels for those scenes). Cases 1a and 1b reach
     /// the goal (0.05 rad) in about 17.6 s and 13.3 s with 0.074 m and 0.196 m of
