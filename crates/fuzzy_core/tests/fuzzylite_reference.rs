@@ -19,8 +19,12 @@ fn parse_row(s: &str) -> Vec<f64> {
 #[test]
 fn agrees_with_fuzzylite_to_1e_9() {
     let text = std::fs::read_to_string(data().join("fuzzylite_reference.txt")).unwrap();
-    let mut rows: BTreeMap<String, Vec<(Vec<f64>, Vec<f64>)>> = BTreeMap::new();
-    for line in text.lines().filter(|l| !l.starts_with('#') && !l.is_empty()) {
+    type Points = Vec<(Vec<f64>, Vec<f64>)>;
+    let mut rows: BTreeMap<String, Points> = BTreeMap::new();
+    for line in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+    {
         let mut parts = line.split('|');
         let name = parts.next().unwrap().trim().to_string();
         let x = parse_row(parts.next().unwrap());
@@ -41,9 +45,7 @@ fn agrees_with_fuzzylite_to_1e_9() {
         for (x, want) in points {
             let got = engine.evaluate(x).unwrap();
             for (j, (g, w)) in got.iter().zip(want).enumerate() {
-                let d = if g.is_nan() && w.is_nan() {
-                    0.0
-                } else if g == w {
+                let d = if (g.is_nan() && w.is_nan()) || g == w {
                     0.0
                 } else {
                     (g - w).abs()
@@ -56,5 +58,8 @@ fn agrees_with_fuzzylite_to_1e_9() {
             }
         }
     }
-    println!("max |engine - fuzzylite| = {worst:e} over {} engines", rows.len());
+    println!(
+        "max |engine - fuzzylite| = {worst:e} over {} engines",
+        rows.len()
+    );
 }

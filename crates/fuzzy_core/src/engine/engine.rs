@@ -157,7 +157,8 @@ impl Engine {
         let mut order: Vec<Vec<usize>> = vec![Vec::new(); outputs.len()];
         for b in &blocks {
             for (ri, r) in b.rules.iter().enumerate() {
-                let bad = |m: String| Err(EngineError::invalid(format_args!("rule {}: {m}", ri + 1)));
+                let bad =
+                    |m: String| Err(EngineError::invalid(format_args!("rule {}: {m}", ri + 1)));
                 if r.antecedent.uses(true) && b.conjunction.is_none() {
                     return bad("uses 'and' but its rule block has no conjunction".into());
                 }
@@ -175,9 +176,17 @@ impl Engine {
                         return bad(format!("input {} does not exist", p.input));
                     };
                     let any_last = p.hedges.last() == Some(&super::Hedge::Any);
-                    let any_elsewhere = p.hedges.iter().rev().skip(1).any(|h| *h == super::Hedge::Any);
+                    let any_elsewhere = p
+                        .hedges
+                        .iter()
+                        .rev()
+                        .skip(1)
+                        .any(|h| *h == super::Hedge::Any);
                     if any_elsewhere || any_last != p.term.is_none() {
-                        return bad("'any' must be the last hedge, and only then the term is left out".into());
+                        return bad(
+                            "'any' must be the last hedge, and only then the term is left out"
+                                .into(),
+                        );
                     }
                     if let Some(t) = p.term {
                         if t >= var.terms.len() {
@@ -190,7 +199,10 @@ impl Engine {
                         return bad(format!("output {} does not exist", c.output));
                     };
                     if c.term >= var.terms.len() {
-                        return bad(format!("term {} of output '{}' does not exist", c.term, var.name));
+                        return bad(format!(
+                            "term {} of output '{}' does not exist",
+                            c.term, var.name
+                        ));
                     }
                     if b.enabled && var.enabled && !order[c.output].contains(&c.term) {
                         order[c.output].push(c.term);

@@ -146,11 +146,17 @@ impl fmt::Display for EngineError {
                 expected, found, ..
             } => write!(f, "expected {expected}, found {found}"),
             EngineError::Unsupported { feature, .. } => write!(f, "unsupported: {feature}"),
-            EngineError::Duplicate { what, name, .. } => write!(f, "duplicate {what} name '{name}'"),
+            EngineError::Duplicate { what, name, .. } => {
+                write!(f, "duplicate {what} name '{name}'")
+            }
             EngineError::Unknown { what, name, .. } => write!(f, "unknown {what} '{name}'"),
             EngineError::Invalid { message, .. } => f.write_str(message),
             EngineError::Capacity {
-                what, len, min, max, ..
+                what,
+                len,
+                min,
+                max,
+                ..
             } => write!(f, "{len} {what}, expected {min} to {max}"),
         }
     }

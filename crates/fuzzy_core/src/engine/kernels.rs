@@ -146,8 +146,16 @@ pub fn gaussian_product(x: F, ma: F, sa: F, mb: F, sb: F, h: F) -> F {
     if x.is_nan() {
         return NAN;
     }
-    let a = if x < ma { gaussian(x, ma, sa, 1.0) } else { 1.0 };
-    let b = if x > mb { gaussian(x, mb, sb, 1.0) } else { 1.0 };
+    let a = if x < ma {
+        gaussian(x, ma, sa, 1.0)
+    } else {
+        1.0
+    };
+    let b = if x > mb {
+        gaussian(x, mb, sb, 1.0)
+    } else {
+        1.0
+    };
     h * a * b
 }
 

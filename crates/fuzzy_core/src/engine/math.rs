@@ -13,7 +13,11 @@
 //! in `[-pi, pi]`).
 //!
 //! This file must stay self-contained: nothing from the crate, only `core`.
-#![allow(clippy::excessive_precision, clippy::unreadable_literal)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::approx_constant
+)]
 
 /// `2^k` for `k` in `-1022..=1023` (normal powers of two).
 #[inline(always)]

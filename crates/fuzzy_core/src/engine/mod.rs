@@ -10,7 +10,8 @@
 //! * [`rule`]: rules with `and`/`or`, hedges and weights, in rule blocks;
 //! * [`variable`]: input and output variables (range locking, default, aggregation,
 //!   WeightedAverage / WeightedSum);
-//! * [`engine`](Engine): validation and the evaluation;
+//! * [`engine`](Engine): validation and the evaluation; [`paper_engine`]: the paper's
+//!   rule base as such an engine;
 //! * [`kernels`], [`math`]: the scalar formulas and the `exp`/`ln`/`pow`/`cos`/`sqrt` they
 //!   use, self-contained so that code export can copy them.
 //!
@@ -49,6 +50,8 @@ pub mod math;
 #[cfg(feature = "alloc")]
 pub mod norm;
 #[cfg(feature = "alloc")]
+mod paper;
+#[cfg(feature = "alloc")]
 pub mod rule;
 #[cfg(feature = "alloc")]
 pub mod term;
@@ -63,6 +66,8 @@ pub use error::EngineError;
 pub use hedge::Hedge;
 #[cfg(feature = "alloc")]
 pub use norm::{SNormKind, TNormKind};
+#[cfg(feature = "alloc")]
+pub use paper::paper_engine;
 #[cfg(feature = "alloc")]
 pub use rule::{Antecedent, Conclusion, Proposition, Rule, RuleBlock};
 #[cfg(feature = "alloc")]

@@ -26,7 +26,11 @@ use alloc::boxed::Box;
 use alloc::string::String;
 use alloc::vec::Vec;
 
-fn syn(line: usize, expected: impl core::fmt::Display, found: impl core::fmt::Display) -> EngineError {
+fn syn(
+    line: usize,
+    expected: impl core::fmt::Display,
+    found: impl core::fmt::Display,
+) -> EngineError {
     EngineError::syntax(expected, alloc::format!("'{found}'")).at(line)
 }
 
@@ -109,7 +113,11 @@ fn identifier(line: usize, s: &str, what: &str) -> Result<String, EngineError> {
     if crate::engine::is_identifier(s) {
         Ok(s.into())
     } else {
-        Err(syn(line, format_args!("{what} name (letters, digits, '_')"), s))
+        Err(syn(
+            line,
+            format_args!("{what} name (letters, digits, '_')"),
+            s,
+        ))
     }
 }
 
@@ -158,14 +166,30 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                 Sec::Rules
             } else if let Some(r) = numbered("Input", &ins) {
                 r?;
-                ins.push(Var { line, name: None, range: None, num_mfs: None, mfs: Vec::new() });
+                ins.push(Var {
+                    line,
+                    name: None,
+                    range: None,
+                    num_mfs: None,
+                    mfs: Vec::new(),
+                });
                 Sec::Input
             } else if let Some(r) = numbered("Output", &outs) {
                 r?;
-                outs.push(Var { line, name: None, range: None, num_mfs: None, mfs: Vec::new() });
+                outs.push(Var {
+                    line,
+                    name: None,
+                    range: None,
+                    num_mfs: None,
+                    mfs: Vec::new(),
+                });
                 Sec::Output
             } else {
-                return Err(syn(line, "a section [System], [InputN], [OutputN] or [Rules]", l));
+                return Err(syn(
+                    line,
+                    "a section [System], [InputN], [OutputN] or [Rules]",
+                    l,
+                ));
             };
             continue;
         }
@@ -181,8 +205,12 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
             Sec::None => return Err(syn(line, "a section such as [System]", l)),
             Sec::System => system.push((line, key.into(), unquote(value).into())),
             Sec::Input | Sec::Output => {
-                let v = if sec == Sec::Input { ins.last_mut() } else { outs.last_mut() }
-                    .expect("section opened");
+                let v = if sec == Sec::Input {
+                    ins.last_mut()
+                } else {
+                    outs.last_mut()
+                }
+                .expect("section opened");
                 match key {
                     "Name" => v.name = Some(identifier(line, unquote(value), "a variable")?),
                     "Range" => {
@@ -207,7 +235,11 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                         };
                         let params = bracketed(line, params, "the parameters")?;
                         if v.mfs.iter().any(|m| m.1 == name) {
-                            return Err(EngineError::Duplicate { line: Some(line), what: "term", name });
+                            return Err(EngineError::Duplicate {
+                                line: Some(line),
+                                what: "term",
+                                name,
+                            });
                         }
                         v.mfs.push((line, name, unquote(ty).into(), params));
                     }
@@ -271,19 +303,36 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
             _ => return Err(syn(line, "a [System] key (Name, Type, Version, NumInputs, NumOutputs, NumRules, AndMethod, OrMethod, ImpMethod, AggMethod, DefuzzMethod)", key)),
         }
     }
-    for (k, have, what) in [(0, ins.len(), "inputs"), (1, outs.len(), "outputs"), (2, rules.len(), "rules")] {
+    for (k, have, what) in [
+        (0, ins.len(), "inputs"),
+        (1, outs.len(), "outputs"),
+        (2, rules.len(), "rules"),
+    ] {
         if let Some((line, n)) = counts[k] {
             if n != have {
-                return Err(syn(line, format_args!("as many {what} as declared ({n})"), format_args!("{have}")));
+                return Err(syn(
+                    line,
+                    format_args!("as many {what} as declared ({n})"),
+                    format_args!("{have}"),
+                ));
             }
         }
     }
     let check = |v: &Var, what: &str| -> Result<(String, (f64, f64)), EngineError> {
-        let n = v.name.clone().ok_or_else(|| syn(v.line, format_args!("Name= in this {what}"), "none"))?;
-        let r = v.range.ok_or_else(|| syn(v.line, format_args!("Range= in this {what}"), "none"))?;
+        let n = v
+            .name
+            .clone()
+            .ok_or_else(|| syn(v.line, format_args!("Name= in this {what}"), "none"))?;
+        let r = v
+            .range
+            .ok_or_else(|| syn(v.line, format_args!("Range= in this {what}"), "none"))?;
         if let Some(k) = v.num_mfs {
             if k != v.mfs.len() {
-                return Err(syn(v.line, format_args!("NumMFs={k} membership functions"), v.mfs.len()));
+                return Err(syn(
+                    v.line,
+                    format_args!("NumMFs={k} membership functions"),
+                    v.mfs.len(),
+                ));
             }
         }
         Ok((n, r))
@@ -301,10 +350,17 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                 });
             };
             if p.len() != perm.len() {
-                return Err(syn(*line, format_args!("{} parameters for {ty}", perm.len()), p.len()));
+                return Err(syn(
+                    *line,
+                    format_args!("{} parameters for {ty}", perm.len()),
+                    p.len(),
+                ));
             }
             let fl: Vec<f64> = perm.iter().map(|&i| p[i]).collect();
-            var.terms.push((tn.clone(), InputTerm::new(*kind, &fl, 1.0).map_err(|e| e.at(*line))?));
+            var.terms.push((
+                tn.clone(),
+                InputTerm::new(*kind, &fl, 1.0).map_err(|e| e.at(*line))?,
+            ));
         }
         inputs.push(var);
     }
@@ -333,7 +389,9 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
     let mut block = RuleBlock::new(Some(and), Some(or));
     block.implication = imp;
     for (line, text) in &rules {
-        block.rules.push(parse_rule(*line, text, &inputs, &outputs)?);
+        block
+            .rules
+            .push(parse_rule(*line, text, &inputs, &outputs)?);
     }
     Engine::new(name, inputs, outputs, alloc::vec![block])
 }
@@ -346,7 +404,11 @@ fn hedges_of(line: usize, code: f64) -> Result<Vec<Hedge>, EngineError> {
     }
     if frac.abs() > 1e-6 {
         let Some((_, hs)) = HEDGE_CODES.iter().find(|(c, _)| (c - frac).abs() < 1e-6) else {
-            return Err(syn(line, "a rule code: an integer, or with a hedge fraction .01 .05 .2 .3 .4 .99", code));
+            return Err(syn(
+                line,
+                "a rule code: an integer, or with a hedge fraction .01 .05 .2 .3 .4 .99",
+                code,
+            ));
         };
         h.extend_from_slice(hs);
     }
@@ -357,7 +419,12 @@ fn libm_free_fract(x: f64) -> f64 {
     x - (x as u64) as f64
 }
 
-fn parse_rule(line: usize, text: &str, inputs: &[InputVariable], outputs: &[OutputVariable]) -> Result<Rule, EngineError> {
+fn parse_rule(
+    line: usize,
+    text: &str,
+    inputs: &[InputVariable],
+    outputs: &[OutputVariable],
+) -> Result<Rule, EngineError> {
     let form = "a rule 'i1 .. in, o1 .. om (weight) : 1|2'";
     let Some((left, conn)) = text.split_once(':') else {
         return Err(syn(line, form, text));
@@ -370,7 +437,10 @@ fn parse_rule(line: usize, text: &str, inputs: &[InputVariable], outputs: &[Outp
     let Some((codes, w)) = left.split_once('(') else {
         return Err(syn(line, form, text));
     };
-    let w = w.trim().strip_suffix(')').ok_or_else(|| syn(line, "'(weight)'", w))?;
+    let w = w
+        .trim()
+        .strip_suffix(')')
+        .ok_or_else(|| syn(line, "'(weight)'", w))?;
     let weight = number::parse(w, "rule weight").map_err(|e| e.at(line))?;
     let codes: Vec<f64> = codes
         .split(|c: char| c.is_whitespace() || c == ',')
@@ -379,7 +449,11 @@ fn parse_rule(line: usize, text: &str, inputs: &[InputVariable], outputs: &[Outp
         .collect::<Result<_, _>>()?;
     let (ni, no) = (inputs.len(), outputs.len());
     if codes.len() != ni + no {
-        return Err(syn(line, format_args!("{ni} input and {no} output codes"), format_args!("{} codes", codes.len())));
+        return Err(syn(
+            line,
+            format_args!("{ni} input and {no} output codes"),
+            format_args!("{} codes", codes.len()),
+        ));
     }
     let mut ante: Option<Antecedent> = None;
     for (i, &c) in codes[..ni].iter().enumerate() {
@@ -390,9 +464,21 @@ fn parse_rule(line: usize, text: &str, inputs: &[InputVariable], outputs: &[Outp
             continue;
         }
         if idx > inputs[i].terms.len() {
-            return Err(syn(line, format_args!("a term index of input '{}' (1 to {})", inputs[i].name, inputs[i].terms.len()), c));
+            return Err(syn(
+                line,
+                format_args!(
+                    "a term index of input '{}' (1 to {})",
+                    inputs[i].name,
+                    inputs[i].terms.len()
+                ),
+                c,
+            ));
         }
-        let p = Antecedent::Is(Proposition { input: i, hedges, term: if any { None } else { Some(idx - 1) } });
+        let p = Antecedent::Is(Proposition {
+            input: i,
+            hedges,
+            term: if any { None } else { Some(idx - 1) },
+        });
         ante = Some(match ante {
             None => p,
             Some(a) if and => Antecedent::And(Box::new(a), Box::new(p)),
@@ -405,7 +491,9 @@ fn parse_rule(line: usize, text: &str, inputs: &[InputVariable], outputs: &[Outp
     let mut conclusions = Vec::new();
     for (j, &c) in codes[ni..].iter().enumerate() {
         if c < 0.0 {
-            return Err(EngineError::unsupported("a negative (NOT) output code in a Sugeno rule").at(line));
+            return Err(
+                EngineError::unsupported("a negative (NOT) output code in a Sugeno rule").at(line),
+            );
         }
         if c.fract_free() != c {
             return Err(EngineError::unsupported("a hedge on an output code").at(line));
@@ -415,14 +503,30 @@ fn parse_rule(line: usize, text: &str, inputs: &[InputVariable], outputs: &[Outp
             continue;
         }
         if idx > outputs[j].terms.len() {
-            return Err(syn(line, format_args!("a term index of output '{}' (1 to {})", outputs[j].name, outputs[j].terms.len()), c));
+            return Err(syn(
+                line,
+                format_args!(
+                    "a term index of output '{}' (1 to {})",
+                    outputs[j].name,
+                    outputs[j].terms.len()
+                ),
+                c,
+            ));
         }
-        conclusions.push(Conclusion { output: j, hedges: Vec::new(), term: idx - 1 });
+        conclusions.push(Conclusion {
+            output: j,
+            hedges: Vec::new(),
+            term: idx - 1,
+        });
     }
     if conclusions.is_empty() {
         return Err(EngineError::invalid("the rule sets no output (all output codes 0)").at(line));
     }
-    Ok(Rule { antecedent, conclusions, weight })
+    Ok(Rule {
+        antecedent,
+        conclusions,
+        weight,
+    })
 }
 
 trait FractFree {

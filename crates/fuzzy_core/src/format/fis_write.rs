@@ -8,9 +8,7 @@
 
 use super::fis::{HEDGE_CODES, MF_NAMES, SNORM_NAMES, TNORM_NAMES};
 use super::number::write as num;
-use crate::engine::{
-    Antecedent, Defuzzifier, Engine, EngineError, Hedge, OutputTerm, Rule,
-};
+use crate::engine::{Antecedent, Defuzzifier, Engine, EngineError, Hedge, OutputTerm, Rule};
 use alloc::string::String;
 use alloc::vec;
 use alloc::vec::Vec;
@@ -35,7 +33,11 @@ fn hedge_code(hedges: &[Hedge]) -> Result<(bool, f64), EngineError> {
         .ok_or_else(|| unsupported("this combination of hedges"))
 }
 
-fn chain<'a>(a: &'a Antecedent, props: &mut Vec<&'a crate::engine::Proposition>, and: &mut Option<bool>) -> Result<(), EngineError> {
+fn chain<'a>(
+    a: &'a Antecedent,
+    props: &mut Vec<&'a crate::engine::Proposition>,
+    and: &mut Option<bool>,
+) -> Result<(), EngineError> {
     match a {
         Antecedent::Is(p) => {
             props.push(p);
@@ -94,16 +96,35 @@ fn rule_line(e: &Engine, r: &Rule) -> Result<String, EngineError> {
 /// The engine as FIS text, or the first feature FIS cannot express.
 pub fn to_fis(e: &Engine) -> Result<String, EngineError> {
     let [b] = e.blocks() else {
-        return Err(unsupported(alloc::format!("{} rule blocks (FIS has one)", e.blocks().len())));
+        return Err(unsupported(alloc::format!(
+            "{} rule blocks (FIS has one)",
+            e.blocks().len()
+        )));
     };
     if !b.enabled {
         return Err(unsupported("a disabled rule block"));
     }
     let and = b.conjunction.unwrap_or(crate::engine::TNormKind::Minimum);
     let or = b.disjunction.unwrap_or(crate::engine::SNormKind::Maximum);
-    let tname = |t| TNORM_NAMES.iter().find(|x| x.1 == t).map(|x| x.0).unwrap_or("min");
-    let sname = SNORM_NAMES.iter().find(|x| x.1 == or).map(|x| x.0).unwrap_or("max");
-    let defuzz = match e.outputs().iter().map(|o| o.defuzzifier).collect::<Vec<_>>().as_slice() {
+    let tname = |t| {
+        TNORM_NAMES
+            .iter()
+            .find(|x| x.1 == t)
+            .map(|x| x.0)
+            .unwrap_or("min")
+    };
+    let sname = SNORM_NAMES
+        .iter()
+        .find(|x| x.1 == or)
+        .map(|x| x.0)
+        .unwrap_or("max");
+    let defuzz = match e
+        .outputs()
+        .iter()
+        .map(|o| o.defuzzifier)
+        .collect::<Vec<_>>()
+        .as_slice()
+    {
         [first, rest @ ..] if rest.iter().all(|d| d == first) => *first,
         _ => return Err(unsupported("outputs with different defuzzifiers")),
     };
@@ -117,16 +138,30 @@ pub fn to_fis(e: &Engine) -> Result<String, EngineError> {
     let _ = writeln!(s, "NumRules={}", b.rules.len());
     let _ = writeln!(s, "AndMethod='{}'", tname(and));
     let _ = writeln!(s, "OrMethod='{sname}'");
-    let _ = writeln!(s, "ImpMethod='{}'", tname(b.implication.unwrap_or(crate::engine::TNormKind::AlgebraicProduct)));
+    let _ = writeln!(
+        s,
+        "ImpMethod='{}'",
+        tname(
+            b.implication
+                .unwrap_or(crate::engine::TNormKind::AlgebraicProduct)
+        )
+    );
     let _ = writeln!(s, "AggMethod='sum'");
     let _ = writeln!(
         s,
         "DefuzzMethod='{}'",
-        if defuzz == Defuzzifier::WeightedSum { "wtsum" } else { "wtaver" }
+        if defuzz == Defuzzifier::WeightedSum {
+            "wtsum"
+        } else {
+            "wtaver"
+        }
     );
     for (i, v) in e.inputs().iter().enumerate() {
         if v.lock_range {
-            return Err(unsupported(alloc::format!("lock-range on input '{}'", v.name)));
+            return Err(unsupported(alloc::format!(
+                "lock-range on input '{}'",
+                v.name
+            )));
         }
         if !v.enabled {
             return Err(unsupported(alloc::format!("disabled input '{}'", v.name)));
@@ -139,7 +174,10 @@ pub fn to_fis(e: &Engine) -> Result<String, EngineError> {
             if t.height() != 1.0 {
                 return Err(unsupported(alloc::format!("the height of term '{n}'")));
             }
-            let (mf, _, perm) = MF_NAMES.iter().find(|m| m.1 == t.kind()).expect("every kind has a FIS name");
+            let (mf, _, perm) = MF_NAMES
+                .iter()
+                .find(|m| m.1 == t.kind())
+                .expect("every kind has a FIS name");
             let mut m = vec![0.0; perm.len()];
             for (fl_i, &mat_i) in perm.iter().enumerate() {
                 m[mat_i] = t.params()[fl_i];
@@ -150,13 +188,21 @@ pub fn to_fis(e: &Engine) -> Result<String, EngineError> {
     }
     for (j, v) in e.outputs().iter().enumerate() {
         if v.lock_range {
-            return Err(unsupported(alloc::format!("lock-range on output '{}'", v.name)));
+            return Err(unsupported(alloc::format!(
+                "lock-range on output '{}'",
+                v.name
+            )));
         }
         if !v.enabled {
             return Err(unsupported(alloc::format!("disabled output '{}'", v.name)));
         }
-        if v.aggregation.is_some_and(|a| a != crate::engine::SNormKind::UnboundedSum) {
-            return Err(unsupported(alloc::format!("aggregation on output '{}'", v.name)));
+        if v.aggregation
+            .is_some_and(|a| a != crate::engine::SNormKind::UnboundedSum)
+        {
+            return Err(unsupported(alloc::format!(
+                "aggregation on output '{}'",
+                v.name
+            )));
         }
         let mid = 0.5 * (v.minimum + v.maximum);
         if !v.default.is_nan() && v.default != mid {
@@ -176,8 +222,15 @@ pub fn to_fis(e: &Engine) -> Result<String, EngineError> {
                 OutputTerm::Constant(c) => {
                     let _ = writeln!(s, "MF{}='{n}':'constant',[{}]", k + 1, num(*c));
                 }
-                OutputTerm::Linear { coefficients, constant } => {
-                    let ps: Vec<String> = coefficients.iter().chain([constant]).map(|c| num(*c)).collect();
+                OutputTerm::Linear {
+                    coefficients,
+                    constant,
+                } => {
+                    let ps: Vec<String> = coefficients
+                        .iter()
+                        .chain([constant])
+                        .map(|c| num(*c))
+                        .collect();
                     let _ = writeln!(s, "MF{}='{n}':'linear',[{}]", k + 1, ps.join(" "));
                 }
             }

@@ -17,7 +17,11 @@ use crate::engine::{
 use alloc::string::String;
 use alloc::vec::Vec;
 
-fn syn(line: usize, expected: impl core::fmt::Display, found: impl core::fmt::Display) -> EngineError {
+fn syn(
+    line: usize,
+    expected: impl core::fmt::Display,
+    found: impl core::fmt::Display,
+) -> EngineError {
     EngineError::syntax(expected, alloc::format!("'{found}'")).at(line)
 }
 
@@ -47,7 +51,10 @@ fn tnorm(line: usize, v: &str) -> Result<Option<TNormKind>, EngineError> {
     v.parse().map(Some).map_err(|_| {
         syn(
             line,
-            format_args!("a T-norm ({} or none)", names(TNormKind::ALL.iter().map(|t| t.name()))),
+            format_args!(
+                "a T-norm ({} or none)",
+                names(TNormKind::ALL.iter().map(|t| t.name()))
+            ),
             v,
         )
     })
@@ -60,7 +67,10 @@ fn snorm(line: usize, v: &str) -> Result<Option<SNormKind>, EngineError> {
     v.parse().map(Some).map_err(|_| {
         syn(
             line,
-            format_args!("an S-norm ({} or none)", names(SNormKind::ALL.iter().map(|t| t.name()))),
+            format_args!(
+                "an S-norm ({} or none)",
+                names(SNormKind::ALL.iter().map(|t| t.name()))
+            ),
             v,
         )
     })
@@ -77,7 +87,11 @@ fn identifier(line: usize, s: &str, what: &str) -> Result<String, EngineError> {
     if crate::engine::is_identifier(s) {
         Ok(s.into())
     } else {
-        Err(syn(line, format_args!("{what} name (letters, digits, '_')"), s))
+        Err(syn(
+            line,
+            format_args!("{what} name (letters, digits, '_')"),
+            s,
+        ))
     }
 }
 
@@ -106,7 +120,10 @@ fn input_term(line: usize, v: &str) -> Result<(String, InputTerm), EngineError> 
         }
         return Err(syn(
             line,
-            format_args!("a term kind ({})", names(TermKind::ALL.iter().map(|t| t.name()))),
+            format_args!(
+                "a term kind ({})",
+                names(TermKind::ALL.iter().map(|t| t.name()))
+            ),
             kind,
         ));
     };
@@ -117,7 +134,10 @@ fn input_term(line: usize, v: &str) -> Result<(String, InputTerm), EngineError> 
         n => {
             return Err(syn(
                 line,
-                format_args!("{a} parameters for {kind} (or {} including the height)", a + 1),
+                format_args!(
+                    "{a} parameters for {kind} (or {} including the height)",
+                    a + 1
+                ),
                 format_args!("{n}"),
             ))
         }
@@ -232,9 +252,7 @@ pub fn from_fll(text: &str) -> Result<Engine, EngineError> {
             }
             _ => {}
         }
-        let bad_key = |what: &str| {
-            syn(line, format_args!("a key of {what}"), key)
-        };
+        let bad_key = |what: &str| syn(line, format_args!("a key of {what}"), key);
         match sec {
             Sec::None => {
                 return Err(syn(
@@ -398,7 +416,9 @@ pub fn from_fll(text: &str) -> Result<Engine, EngineError> {
             } else {
                 return Err(syn(
                     line,
-                    format_args!("{n} Linear coefficients (one per input) and an optional constant"),
+                    format_args!(
+                        "{n} Linear coefficients (one per input) and an optional constant"
+                    ),
                     format_args!("{} numbers", params.len()),
                 ));
             };

@@ -14,7 +14,10 @@ use alloc::vec::Vec;
 fn syntax(expected: &str, found: Option<&str>) -> EngineError {
     EngineError::syntax(
         expected,
-        found.map_or_else(|| String::from("the end of the rule"), |t| alloc::format!("'{t}'")),
+        found.map_or_else(
+            || String::from("the end of the rule"),
+            |t| alloc::format!("'{t}'"),
+        ),
     )
 }
 
@@ -173,7 +176,10 @@ pub fn parse_rule(
     let Some(then) = then else {
         return Err(syntax("keyword 'then'", None));
     };
-    let with = toks[then..].iter().position(|t| *t == "with").map(|i| i + then);
+    let with = toks[then..]
+        .iter()
+        .position(|t| *t == "with")
+        .map(|i| i + then);
     let ante_toks = toks[1..then].to_vec();
     let cons_end = with.unwrap_or(toks.len());
     let cons_toks = toks[then + 1..cons_end].to_vec();

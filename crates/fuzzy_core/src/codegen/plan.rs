@@ -1,0 +1,234 @@
+//! The body of an exported `evaluate`, written once for Rust and C: the kernels have the
+//! same names and signatures in both, so only declarations, literals and the NaN test
+//! differ ([`Lang`]). The statements follow `Engine::evaluate` operation for operation.
+
+use crate::engine::{Antecedent, Defuzzifier, Engine, Hedge, OutputTerm, RuleBlock};
+use alloc::format;
+use alloc::string::String;
+use alloc::vec;
+use alloc::vec::Vec;
+use core::fmt::Write;
+
+/// What differs between the target languages.
+pub trait Lang {
+    /// A float literal (`F::NAN`, `INFINITY`, `0.5`...).
+    fn lit(&self, v: f64) -> String;
+    /// Declares a mutable float variable.
+    fn var(&self, name: &str, init: &str) -> String;
+    /// Tests for NaN.
+    fn is_nan(&self, e: &str) -> String;
+    /// Writes output `j`.
+    fn set_out(&self, j: usize, e: &str) -> String;
+}
+
+fn membership_name(i: usize, t: usize) -> String {
+    format!("m{i}_{t}")
+}
+
+fn antecedent(a: &Antecedent, b: &RuleBlock, e: &Engine, l: &dyn Lang) -> String {
+    match a {
+        Antecedent::Is(p) => {
+            if !e.inputs()[p.input].enabled {
+                return l.lit(0.0);
+            }
+            let mut hedges: &[Hedge] = &p.hedges;
+            let mut s = match p.term {
+                Some(t) => membership_name(p.input, t),
+                None => {
+                    // `any` (the last hedge) gives 1 whatever it is applied to.
+                    hedges = &hedges[..hedges.len() - 1];
+                    l.lit(1.0)
+                }
+            };
+            for h in hedges.iter().rev() {
+                s = match h.kernel() {
+                    Some(k) => format!("{k}({s})"),
+                    None => l.lit(1.0),
+                };
+            }
+            s
+        }
+        Antecedent::And(x, y) => format!(
+            "{}({}, {})",
+            b.conjunction.expect("validated").kernel(),
+            antecedent(x, b, e, l),
+            antecedent(y, b, e, l)
+        ),
+        Antecedent::Or(x, y) => format!(
+            "{}({}, {})",
+            b.disjunction.expect("validated").kernel(),
+            antecedent(x, b, e, l),
+            antecedent(y, b, e, l)
+        ),
+    }
+}
+
+fn used_memberships(e: &Engine) -> Vec<(usize, usize)> {
+    let mut used = Vec::new();
+    for b in e.blocks().iter().filter(|b| b.enabled) {
+        for r in &b.rules {
+            for p in r.antecedent.propositions() {
+                if let Some(t) = p.term {
+                    if e.inputs()[p.input].enabled && !used.contains(&(p.input, t)) {
+                        used.push((p.input, t));
+                    }
+                }
+            }
+        }
+    }
+    used.sort_unstable();
+    used
+}
+
+fn linear(coefficients: &[f64], constant: f64, l: &dyn Lang) -> String {
+    let mut s = String::new();
+    for (i, c) in coefficients.iter().enumerate() {
+        s = if i == 0 {
+            format!("{} * x{i}", l.lit(*c))
+        } else {
+            format!("({s} + {} * x{i})", l.lit(*c))
+        };
+    }
+    format!("{s} + {}", l.lit(constant))
+}
+
+/// The statements of `evaluate`, given `x[i]` (inputs) and `set_out` (outputs), indented
+/// by four spaces.
+pub fn body(e: &Engine, l: &dyn Lang) -> String {
+    let mut s = String::new();
+    let ind = "    ";
+    for (i, v) in e.inputs().iter().enumerate() {
+        let x = if v.lock_range {
+            format!("clip(x[{i}], {}, {})", l.lit(v.minimum), l.lit(v.maximum))
+        } else {
+            format!("x[{i}]")
+        };
+        let _ = writeln!(s, "{ind}{}", l.var(&format!("x{i}"), &x));
+    }
+    for (i, t) in used_memberships(e) {
+        let term = &e.inputs()[i].terms[t].1;
+        let mut args = format!("x{i}");
+        for p in term.params().iter().chain([&term.height()]) {
+            args.push_str(", ");
+            args.push_str(&l.lit(*p));
+        }
+        let _ = writeln!(
+            s,
+            "{ind}{}",
+            l.var(
+                &membership_name(i, t),
+                &format!("{}({args})", term.kind().kernel())
+            )
+        );
+    }
+    let mut declared: Vec<Vec<bool>> = e
+        .outputs()
+        .iter()
+        .map(|o| vec![false; o.terms.len()])
+        .collect();
+    let _ = writeln!(s, "{ind}{}", l.var("w", &l.lit(0.0)));
+    for (bi, b) in e.blocks().iter().enumerate().filter(|(_, b)| b.enabled) {
+        for (ri, r) in b.rules.iter().enumerate() {
+            let _ = writeln!(s, "{ind}// block {bi}, rule {ri}");
+            let _ = writeln!(
+                s,
+                "{ind}w = {} * {};",
+                l.lit(r.weight),
+                antecedent(&r.antecedent, b, e, l)
+            );
+            for c in &r.conclusions {
+                let o = &e.outputs()[c.output];
+                if !o.enabled {
+                    continue;
+                }
+                for h in c.hedges.iter().rev() {
+                    match h.kernel() {
+                        Some(k) => {
+                            let _ = writeln!(s, "{ind}w = {k}(w);");
+                        }
+                        None => {
+                            let _ = writeln!(s, "{ind}w = {};", l.lit(1.0));
+                        }
+                    }
+                }
+                let g = format!("g{}_{}", c.output, c.term);
+                if declared[c.output][c.term] {
+                    let agg = match o.aggregation {
+                        Some(a) => format!("{}({g}, w)", a.kernel()),
+                        None => format!("{g} + w"),
+                    };
+                    let _ = writeln!(s, "{ind}{g} = {agg};");
+                } else {
+                    declared[c.output][c.term] = true;
+                    let _ = writeln!(s, "{ind}{}", l.var(&g, "w"));
+                }
+            }
+        }
+    }
+    for (j, o) in e.outputs().iter().enumerate() {
+        let _ = writeln!(s, "{ind}// output {j}: {}", o.name);
+        if !o.enabled {
+            let _ = writeln!(s, "{ind}{}", l.set_out(j, &l.lit(f64::NAN)));
+            continue;
+        }
+        let order = &e.activation_order()[j];
+        let _ = writeln!(s, "{ind}{{");
+        let ind2 = "        ";
+        let init = if order.is_empty() { f64::NAN } else { 0.0 };
+        let _ = writeln!(s, "{ind2}{}", l.var("ws", &l.lit(init)));
+        let _ = writeln!(s, "{ind2}{}", l.var("sw", &l.lit(0.0)));
+        for &t in order {
+            let z = match &o.terms[t].1 {
+                OutputTerm::Constant(c) => l.lit(*c),
+                OutputTerm::Linear {
+                    coefficients,
+                    constant,
+                } => format!("({})", linear(coefficients, *constant, l)),
+            };
+            let _ = writeln!(s, "{ind2}ws += g{j}_{t} * {z};");
+            let _ = writeln!(s, "{ind2}sw += g{j}_{t};");
+        }
+        let f = match o.defuzzifier {
+            Defuzzifier::WeightedAverage => "weighted_average",
+            Defuzzifier::WeightedSum => "weighted_sum",
+        };
+        let _ = writeln!(s, "{ind2}{}", l.var("v", &format!("{f}(ws, sw)")));
+        if !o.default.is_nan() {
+            let _ = writeln!(
+                s,
+                "{ind2}if ({}) {{ v = {}; }}",
+                l.is_nan("v"),
+                l.lit(o.default)
+            );
+        }
+        if o.lock_range {
+            let _ = writeln!(
+                s,
+                "{ind2}v = clip(v, {}, {});",
+                l.lit(o.minimum),
+                l.lit(o.maximum)
+            );
+        }
+        let _ = writeln!(s, "{ind2}{}", l.set_out(j, "v"));
+        let _ = writeln!(s, "{ind}}}");
+    }
+    s
+}
+
+/// A C / Rust identifier from the engine's name (`engine` if it has none).
+pub fn ident(name: &str) -> String {
+    let mut s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert_str(0, "engine");
+    }
+    s
+}
