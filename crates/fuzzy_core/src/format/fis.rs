@@ -303,21 +303,6 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
             _ => return Err(syn(line, "a [System] key (Name, Type, Version, NumInputs, NumOutputs, NumRules, AndMethod, OrMethod, ImpMethod, AggMethod, DefuzzMethod)", key)),
         }
     }
-    for (k, have, what) in [
-        (0, ins.len(), "inputs"),
-        (1, outs.len(), "outputs"),
-        (2, rules.len(), "rules"),
-    ] {
-        if let Some((line, n)) = counts[k] {
-            if n != have {
-                return Err(syn(
-                    line,
-                    format_args!("as many {what} as declared ({n})"),
-                    format_args!("{have}"),
-                ));
-            }
-        }
-    }
     let check = |v: &Var, what: &str| -> Result<(String, (f64, f64)), EngineError> {
         let n = v
             .name
@@ -392,6 +377,22 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
         block
             .rules
             .push(parse_rule(*line, text, &inputs, &outputs)?);
+    }
+    // Declared counts last, so that a bad membership function is reported first.
+    for (k, have, what) in [
+        (0, inputs.len(), "inputs"),
+        (1, outputs.len(), "outputs"),
+        (2, block.rules.len(), "rules"),
+    ] {
+        if let Some((line, n)) = counts[k] {
+            if n != have {
+                return Err(syn(
+                    line,
+                    format_args!("as many {what} as declared ({n})"),
+                    format_args!("{have}"),
+                ));
+            }
+        }
     }
     Engine::new(name, inputs, outputs, alloc::vec![block])
 }
