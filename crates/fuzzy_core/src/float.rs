@@ -45,11 +45,11 @@ pub(crate) fn fired<T: Float>(weight_sum: T) -> bool {
 pub(crate) fn check_finite<T: Float>(
     param: &'static str,
     value: T,
-) -> Result<(), crate::FuzzyError> {
+) -> Result<(), crate::error::FuzzyError> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(crate::FuzzyError::NonFinite {
+        Err(crate::error::FuzzyError::NonFinite {
             param,
             value: to_f64(value),
         })

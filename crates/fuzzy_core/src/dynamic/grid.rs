@@ -1,6 +1,6 @@
 //! [`DynSugenoGrid`]: a [`SugenoGrid`] whose set counts are chosen at run time.
 
-use super::DynEvaluation;
+use super::evaluation::DynEvaluation;
 use crate::error::FuzzyError;
 use crate::grid::SugenoGrid;
 use crate::membership::Membership;

@@ -23,19 +23,13 @@
 //! `RuleArity` for a rule without one antecedent entry (or coefficient) per input,
 //! and whatever the const-generic engine reports for the sets and consequents.
 
+mod evaluation;
 mod grid;
 mod rules;
 
+pub use evaluation::DynEvaluation;
 pub use grid::{DynSugenoGrid, GRID_MAX_SETS};
 pub use rules::{
     check_input_count, DynConsequent, DynRule, DynRuleList, RULES_MAX_INPUTS, RULES_MAX_RULES,
     RULES_MAX_SETS,
 };
-
-use crate::evaluation::Evaluation;
-use alloc::vec::Vec;
-
-/// Result of `eval_with_weights` on a runtime-sized engine: the firing strengths in a
-/// `Vec`, row-major `[i * cols + j]` for a [`DynSugenoGrid`], `[r]` per rule for a
-/// [`DynRuleList`] (exactly one entry per rule, no unused slots).
-pub type DynEvaluation<T> = Evaluation<T, Vec<T>>;

@@ -1,7 +1,7 @@
 //! [`DynRuleList`]: a [`RuleList`] whose number of inputs is chosen at run time, and
 //! its runtime-sized rules ([`DynRule`], [`DynConsequent`]).
 
-use super::DynEvaluation;
+use super::evaluation::DynEvaluation;
 use crate::error::FuzzyError;
 use crate::membership::Membership;
 use crate::rule::{Consequent, Rule};
