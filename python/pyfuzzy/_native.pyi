@@ -8,6 +8,7 @@ naming the setting.
 """
 
 import os
+import pathlib
 from typing import Any, Callable, Iterable, Sequence, final, overload
 
 from typing_extensions import Self, disjoint_base
@@ -63,6 +64,9 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "random_scene",
+    "Engine",
+    "load_fll",
+    "load_fis",
 ]
 
 FloatArray = npt.NDArray[np.float64]
@@ -703,3 +707,35 @@ def random_scene(
     ``seed`` (in ``[0, 2**64)``), ``obstacles`` and ``max_attempts`` are integers (numpy
     integers too): a negative or too-large one raises InputError naming it, a float or
     bool InputTypeError. Inconsistent settings raise ArmError naming the setting."""
+
+# --------------------------------------------------------------------------- general engine
+
+@final
+class Engine:
+    """A Takagi-Sugeno engine with fuzzylite 8's semantics, read from FLL or FIS text.
+
+    ``evaluate`` maps (..., n_inputs) to (..., n_outputs); an output is NaN when no rule
+    fired and it has no default. Errors are FuzzyError with ``kind`` 'Syntax',
+    'Unsupported', 'Duplicate', 'Unknown', 'Invalid' or 'Capacity' and ``value`` the line."""
+
+    @staticmethod
+    def from_fll(text: str) -> Engine: ...
+    @staticmethod
+    def from_fis(text: str) -> Engine: ...
+    @staticmethod
+    def paper(E: float, Dm: float, Df: float) -> Engine: ...
+    def to_fll(self) -> str: ...
+    def to_fis(self) -> str: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def input_names(self) -> list[str]: ...
+    @property
+    def output_names(self) -> list[str]: ...
+    def evaluate(self, x: ArrayLike) -> FloatArray: ...
+    def process(self, inputs: dict[str, float]) -> dict[str, float | None]: ...
+    def export_rust(self, path: str | os.PathLike[str], float: str = "f64") -> None: ...
+    def export_c(self, path: str | os.PathLike[str]) -> pathlib.Path: ...
+
+def load_fll(path: str | os.PathLike[str]) -> Engine: ...
+def load_fis(path: str | os.PathLike[str]) -> Engine: ...

@@ -226,6 +226,28 @@ fn arm_err_as(class: Class, e: arm_dyn::ArmError) -> PyErr {
     Python::attach(|py| raise(py, class, msg, kind, param, value))
 }
 
+/// `fuzzy_core::engine::EngineError` -> `pyfuzzy.FuzzyError` (the single mapping of that
+/// enum): the message starts with the file (if any) and names the line; `kind` is the
+/// variant (`Syntax`, `Unsupported`, `Duplicate`, `Unknown`, `Invalid`, `Capacity`),
+/// `param` the name or feature concerned (if any), `value` the 1-based line (if any).
+pub fn engine_err(e: fuzzy_core::engine::EngineError, file: Option<&std::path::Path>) -> PyErr {
+    use fuzzy_core::engine::EngineError as E;
+    let msg = match file {
+        Some(f) => format!("{}: {e}", f.display()),
+        None => e.to_string(),
+    };
+    let line = e.line().map(|l| l as f64);
+    let (kind, param): (&str, Option<String>) = match &e {
+        E::Syntax { .. } => ("Syntax", None),
+        E::Unsupported { feature, .. } => ("Unsupported", Some(feature.clone())),
+        E::Duplicate { name, .. } => ("Duplicate", Some(name.clone())),
+        E::Unknown { name, .. } => ("Unknown", Some(name.clone())),
+        E::Invalid { .. } => ("Invalid", None),
+        E::Capacity { what, len, .. } => ("Capacity", Some(format!("{what}: {len}"))),
+    };
+    Python::attach(|py| raise(py, Class::Fuzzy, msg, kind, param.as_deref(), line))
+}
+
 /// Registers the classes as module attributes.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();

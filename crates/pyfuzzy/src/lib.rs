@@ -8,6 +8,7 @@ use pyo3::prelude::*;
 mod arm;
 mod controllers;
 mod convert;
+mod engine;
 mod errors;
 mod fis;
 mod geometry;
@@ -26,5 +27,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     scenario::register(m)?;
     sim::register(m)?;
     scenes::register(m)?;
+    engine::register(m)?;
     Ok(())
 }
