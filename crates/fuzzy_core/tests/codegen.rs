@@ -324,3 +324,18 @@ fn c_export_matches_within_1e_12() {
         got.len()
     );
 }
+
+/// benches/exported/four_by_three.rs is `to_rust` of benches/four_by_three.fll: regenerate
+/// it with `UPDATE_EXPORTED=1 cargo test -p fuzzy_core --test codegen`.
+#[test]
+fn bench_export_is_current() {
+    let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/benches"));
+    let e = from_fll(&std::fs::read_to_string(dir.join("four_by_three.fll")).unwrap()).unwrap();
+    let code = to_rust(&e, FloatType::F64);
+    let path = dir.join("exported/four_by_three.rs");
+    if std::env::var_os("UPDATE_EXPORTED").is_some() {
+        std::fs::write(&path, &code).unwrap();
+    }
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(committed == code, "{} is stale: rerun with UPDATE_EXPORTED=1", path.display());
+}

@@ -3,6 +3,7 @@
 //! differ ([`Lang`]). The statements follow `Engine::evaluate` operation for operation.
 
 use crate::engine::{Antecedent, Defuzzifier, Engine, Hedge, OutputTerm, RuleBlock};
+use alloc::collections::BTreeMap;
 use alloc::format;
 use alloc::string::String;
 use alloc::vec;
@@ -25,7 +26,34 @@ fn membership_name(i: usize, t: usize) -> String {
     format!("m{i}_{t}")
 }
 
-fn antecedent(a: &Antecedent, b: &RuleBlock, e: &Engine, l: &dyn Lang) -> String {
+/// Common subexpressions of the antecedents: an `and`/`or` node computed before (same
+/// operator, same operands, so the same bits) is reused instead of recomputed, e.g. the
+/// prefix `m0 * m1` shared by the rules of a complete grid.
+struct Cse<'a> {
+    seen: BTreeMap<String, String>,
+    lines: &'a mut String,
+    block: usize,
+}
+
+impl Cse<'_> {
+    fn name(&mut self, expr: String, l: &dyn Lang) -> String {
+        if let Some(v) = self.seen.get(&expr) {
+            return v.clone();
+        }
+        let v = format!("c{}_{}", self.block, self.seen.len());
+        let _ = writeln!(self.lines, "    {}", l.var(&v, &expr));
+        self.seen.insert(expr, v.clone());
+        v
+    }
+}
+
+fn antecedent(
+    a: &Antecedent,
+    b: &RuleBlock,
+    e: &Engine,
+    l: &dyn Lang,
+    cse: &mut Cse<'_>,
+) -> String {
     match a {
         Antecedent::Is(p) => {
             if !e.inputs()[p.input].enabled {
@@ -48,18 +76,14 @@ fn antecedent(a: &Antecedent, b: &RuleBlock, e: &Engine, l: &dyn Lang) -> String
             }
             s
         }
-        Antecedent::And(x, y) => format!(
-            "{}({}, {})",
-            b.conjunction.expect("validated").kernel(),
-            antecedent(x, b, e, l),
-            antecedent(y, b, e, l)
-        ),
-        Antecedent::Or(x, y) => format!(
-            "{}({}, {})",
-            b.disjunction.expect("validated").kernel(),
-            antecedent(x, b, e, l),
-            antecedent(y, b, e, l)
-        ),
+        Antecedent::And(x, y) | Antecedent::Or(x, y) => {
+            let op = match a {
+                Antecedent::And(..) => b.conjunction.expect("validated").kernel(),
+                _ => b.disjunction.expect("validated").kernel(),
+            };
+            let (x, y) = (antecedent(x, b, e, l, cse), antecedent(y, b, e, l, cse));
+            cse.name(format!("{op}({x}, {y})"), l)
+        }
     }
 }
 
@@ -128,14 +152,21 @@ pub fn body(e: &Engine, l: &dyn Lang) -> String {
         .collect();
     let _ = writeln!(s, "{ind}{}", l.var("w", &l.lit(0.0)));
     for (bi, b) in e.blocks().iter().enumerate().filter(|(_, b)| b.enabled) {
+        // Subexpressions are shared within a block (its operators are fixed).
+        let mut seen = BTreeMap::new();
         for (ri, r) in b.rules.iter().enumerate() {
             let _ = writeln!(s, "{ind}// block {bi}, rule {ri}");
-            let _ = writeln!(
-                s,
-                "{ind}w = {} * {};",
-                l.lit(r.weight),
-                antecedent(&r.antecedent, b, e, l)
-            );
+            let degree = {
+                let mut cse = Cse {
+                    seen: core::mem::take(&mut seen),
+                    lines: &mut s,
+                    block: bi,
+                };
+                let d = antecedent(&r.antecedent, b, e, l, &mut cse);
+                seen = cse.seen;
+                d
+            };
+            let _ = writeln!(s, "{ind}w = {} * {degree};", l.lit(r.weight));
             for c in &r.conclusions {
                 let o = &e.outputs()[c.output];
                 if !o.enabled {

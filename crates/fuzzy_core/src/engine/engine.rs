@@ -39,6 +39,8 @@ pub struct Engine {
     order: Vec<Vec<usize>>,
     /// Offset of each output's terms in the flat scratch arrays.
     offsets: Vec<usize>,
+    /// Offset of each input's terms in `Scratch::mu`.
+    input_offsets: Vec<usize>,
 }
 
 /// Reusable buffers of [`Engine::evaluate_with`].
@@ -47,6 +49,8 @@ pub struct Scratch {
     degree: Vec<f64>,
     seen: Vec<bool>,
     x: Vec<f64>,
+    /// Every input term's membership at the clamped inputs, flat by input.
+    mu: Vec<f64>,
 }
 
 fn check_names<'a>(
@@ -216,7 +220,14 @@ impl Engine {
             offsets.push(total);
             total += o.terms.len();
         }
+        let mut input_offsets = Vec::with_capacity(inputs.len());
+        let mut total = 0;
+        for v in &inputs {
+            input_offsets.push(total);
+            total += v.terms.len();
+        }
         Ok(Engine {
+            input_offsets,
             name: name.into(),
             inputs,
             outputs,
@@ -307,9 +318,14 @@ impl Engine {
                 xi
             }
         }));
+        // Each membership once (a proposition's value is the same function of the same x).
+        s.mu.clear();
+        for (v, &xi) in self.inputs.iter().zip(&s.x) {
+            s.mu.extend(v.terms.iter().map(|(_, t)| t.membership(xi)));
+        }
         for b in self.blocks.iter().filter(|b| b.enabled) {
             for r in &b.rules {
-                let mut w = r.weight * self.degree(&r.antecedent, b, &s.x);
+                let mut w = r.weight * self.degree(&r.antecedent, b, &s.mu);
                 for c in &r.conclusions {
                     let o = &self.outputs[c.output];
                     if !o.enabled {
@@ -365,7 +381,7 @@ impl Engine {
         fired
     }
 
-    fn degree(&self, a: &Antecedent, b: &RuleBlock, x: &[f64]) -> f64 {
+    fn degree(&self, a: &Antecedent, b: &RuleBlock, mu: &[f64]) -> f64 {
         match a {
             Antecedent::Is(p) => {
                 let v = &self.inputs[p.input];
@@ -373,7 +389,7 @@ impl Engine {
                     return 0.0;
                 }
                 let mut m = match p.term {
-                    Some(t) => v.terms[t].1.membership(x[p.input]),
+                    Some(t) => mu[self.input_offsets[p.input] + t],
                     None => f64::NAN, // `any`: its hedge gives 1
                 };
                 for h in p.hedges.iter().rev() {
@@ -382,11 +398,11 @@ impl Engine {
                 m
             }
             Antecedent::And(l, r) => {
-                let (l, r) = (self.degree(l, b, x), self.degree(r, b, x));
+                let (l, r) = (self.degree(l, b, mu), self.degree(r, b, mu));
                 b.conjunction.map_or(f64::NAN, |t| t.compute(l, r))
             }
             Antecedent::Or(l, r) => {
-                let (l, r) = (self.degree(l, b, x), self.degree(r, b, x));
+                let (l, r) = (self.degree(l, b, mu), self.degree(r, b, mu));
                 b.disjunction.map_or(f64::NAN, |t| t.compute(l, r))
             }
         }

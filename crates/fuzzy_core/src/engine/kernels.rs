@@ -84,31 +84,45 @@ fn scaled(x: F, h: F, y: F) -> F {
 // ---- membership functions (fuzzylite 8 parameter order, height last) ----
 
 pub fn triangle(x: F, a: F, b: F, c: F, h: F) -> F {
-    let y = if x < a || x > c {
-        0.0
-    } else if x == b || (a == -INF && x < b) || (c == INF && x > b) {
-        1.0
-    } else if x < b {
-        (x - a) / (b - a)
+    // Both slopes are computed before choosing (the same values as fuzzylite's nested
+    // `where`), so the choice compiles to selects rather than unpredictable branches.
+    let rise = (x - a) / (b - a);
+    let fall = (c - x) / (c - b);
+    let slope = if x < b {
+        rise
     } else if x > b {
-        (c - x) / (c - b)
+        fall
     } else {
         NAN
+    };
+    let one = x == b || (a == -INF && x < b) || (c == INF && x > b);
+    let y = if x < a || x > c {
+        0.0
+    } else if one {
+        1.0
+    } else {
+        slope
     };
     scaled(x, h, y)
 }
 
 pub fn trapezoid(x: F, a: F, b: F, c: F, d: F, h: F) -> F {
-    let y = if x < a || x > d {
-        0.0
-    } else if (b <= x && x <= c) || (a == -INF && x < b) || (d == INF && x > c) {
-        1.0
-    } else if x < b {
-        (x - a) / (b - a)
+    let rise = (x - a) / (b - a);
+    let fall = (d - x) / (d - c);
+    let slope = if x < b {
+        rise
     } else if x > c {
-        (d - x) / (d - c)
+        fall
     } else {
         NAN
+    };
+    let one = (b <= x && x <= c) || (a == -INF && x < b) || (d == INF && x > c);
+    let y = if x < a || x > d {
+        0.0
+    } else if one {
+        1.0
+    } else {
+        slope
     };
     scaled(x, h, y)
 }
