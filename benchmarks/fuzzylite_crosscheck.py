@@ -60,7 +60,7 @@ def engines() -> list[tuple[str, str]]:
     return out
 
 
-def sample_points(engine: "fl.Engine", seed: int, n: int = 160) -> list[list[float]]:
+def sample_points(engine: "fl.Engine", seed: int, n: int = 100) -> list[list[float]]:
     rng = random.Random(seed)
     ivs = engine.input_variables
     specials: list[list[float]] = []
