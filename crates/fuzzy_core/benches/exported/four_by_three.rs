@@ -4,6 +4,8 @@
 //! Use it as a module (`mod four_by_three;`) of any crate, `#![no_std]` included, and call
 //! [`evaluate`]. Inputs: a, b, c, d. Outputs: y.
 //! A NaN output means no rule fired and the output has no default.
+//! Length: generated straight-line code (one statement per rule); regenerate it
+//! from the engine rather than editing it.
 #![allow(unused_mut, unused_parens, unused_assignments, unused_variables, dead_code, clippy::all)]
 
 /// The float type.

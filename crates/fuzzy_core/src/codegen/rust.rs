@@ -82,7 +82,9 @@ pub fn to_rust(e: &Engine, float: FloatType) -> String {
          //!\n\
          //! Use it as a module (`mod {};`) of any crate, `#![no_std]` included, and call\n\
          //! [`evaluate`]. Inputs: {}. Outputs: {}.\n\
-         //! A NaN output means no rule fired and the output has no default.",
+         //! A NaN output means no rule fired and the output has no default.\n\
+         //! Length: generated straight-line code (one statement per rule); regenerate it\n\
+         //! from the engine rather than editing it.",
         e.name(),
         ident(e.name()),
         e.inputs()

@@ -179,13 +179,13 @@ impl Engine {
                     let Some(var) = inputs.get(p.input) else {
                         return bad(format!("input {} does not exist", p.input));
                     };
-                    let any_last = p.hedges.last() == Some(&super::Hedge::Any);
+                    let any_last = p.hedges.last() == Some(&super::hedge::Hedge::Any);
                     let any_elsewhere = p
                         .hedges
                         .iter()
                         .rev()
                         .skip(1)
-                        .any(|h| *h == super::Hedge::Any);
+                        .any(|h| *h == super::hedge::Hedge::Any);
                     if any_elsewhere || any_last != p.term.is_none() {
                         return bad(
                             "'any' must be the last hedge, and only then the term is left out"
@@ -295,8 +295,8 @@ impl Engine {
         Ok(self.eval_unchecked(x, out, s))
     }
 
-    /// Evaluates one point, returning the outputs (`None` where nothing fired and the
-    /// output has no default, i.e. the value is NaN).
+    /// Evaluates one point, returning one value per output: NaN where nothing fired and
+    /// the output has no default (see [`Engine::evaluate_into`] for the fired mask).
     pub fn evaluate(&self, x: &[f64]) -> Result<Vec<f64>, EngineError> {
         let mut out = vec![0.0; self.outputs.len()];
         self.evaluate_into(x, &mut out)?;

@@ -12,10 +12,12 @@
 //! have no signed zero rule, so there CL and CR both fire and the output is the average
 //! of the two columns instead of the one the sign of `d` picks.
 
-use super::{
-    Antecedent, Conclusion, Engine, EngineError, InputTerm, InputVariable, OutputTerm,
-    OutputVariable, Proposition, Rule, RuleBlock, TNormKind, TermKind,
-};
+use super::engine::Engine;
+use super::error::EngineError;
+use super::norm::TNormKind;
+use super::rule::{Antecedent, Conclusion, Proposition, Rule, RuleBlock};
+use super::term::{InputTerm, OutputTerm, TermKind};
+use super::variable::{InputVariable, OutputVariable};
 use crate::paper::{D_LABELS, E_LABELS, LB, LS, LVB, LVS, RB, RS, RVB, RVS, TABLE_2, Z};
 use alloc::boxed::Box;
 use alloc::vec;
