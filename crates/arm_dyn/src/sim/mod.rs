@@ -2,7 +2,9 @@
 //! trajectory, the streaming metrics and how a run ended.
 //!
 //! * [`config`]: [`config::SimConfig`] and [`config::Limits`], the `[sim]` and `[limits]` tables.
-//! * [`simulator`]: [`simulator::Simulator`] and its result.
+//! * [`simulator`]: [`simulator::Simulator`], the loop and its variants.
+//! * [`result`]: [`result::SimResult`], what a run returns.
+//! * `contacts` (private): the contact episodes, the stop at a contact, the sweep bound.
 //! * [`torque_shaping`]: optional low-pass filter and rate limit of the commanded torque.
 //! * [`trajectory`]: the columnar record of a run.
 //! * [`batch`]: many runs on a thread pool, in input order, with progress and cancel.
@@ -10,8 +12,10 @@
 
 pub mod batch;
 pub mod config;
+mod contacts;
 pub mod metrics;
 pub mod outcome;
+pub mod result;
 pub mod simulator;
 pub mod torque_shaping;
 pub mod trajectory;

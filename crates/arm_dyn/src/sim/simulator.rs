@@ -20,14 +20,11 @@
 //!    then contacts with the obstacles posed at that substep's time (penetration of a link
 //!    capsule) and self-collision ([`crate::geometry::self_collision`]).
 //!
-//! Contacts are never passed through silently: when a point of the arm or an obstacle can
-//! move more than one capsule radius within a substep (bound: `h (|q1dot| (l1 + l2) +
-//! |q2dot| l2 + v_max)`, joint speeds the larger of the two end states, `v_max` the
-//! largest speed any obstacle's motion ever reaches), the substep is
-//! also checked at evenly spaced intermediate instants (linear interpolation of the
-//! state), at most [`MAX_SWEEP_CHECKS`] of them, so that every check is less than a
-//! radius apart. At the default 1 ms step this only triggers above about 28 rad/s or
-//! 50 m/s.
+//! Contacts are never passed through silently: a substep along which the arm or an
+//! obstacle may move more than one capsule radius is also checked at evenly spaced
+//! intermediate instants (the bound and the count: the `contacts` module, at most
+//! [`MAX_SWEEP_CHECKS`]). At the default 1 ms step this only triggers above about 28 rad/s
+//! or 50 m/s.
 //!
 //! # Stopping
 //!
@@ -63,38 +60,23 @@
 //! dynamics evaluations for RK4, ~15 ns each) each followed by a `sense`, and 14 column
 //! pushes into preallocated vectors. No allocation in the loop, except for a new entry
 //! in the contact list.
-
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{finite, ArmError};
 use crate::geometry::distance::point_obstacle;
-use crate::geometry::motion::Motion;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{self, Proximity};
-use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::integrate::Integrator;
 use crate::model::arm::TwoLinkArm;
 use crate::model::joint_limit::StopModel;
-use crate::model::kinematics::Link;
 use crate::model::state::{ArmState, Point, Vec2};
 use crate::model::trig::Trig;
-use crate::sim::config::{Limits, SimConfig, MAX_SWEEP_CHECKS};
-use crate::sim::metrics::{Metrics, MetricsAccumulator};
-use crate::sim::outcome::{CollisionEvent, Contact, StopReason};
+use crate::sim::config::{Limits, SimConfig};
+use crate::sim::contacts::{max_obstacle_speed, sweep_checks, travel_bound, ContactTracker};
+use crate::sim::metrics::MetricsAccumulator;
+use crate::sim::outcome::StopReason;
+pub use crate::sim::result::SimResult;
 use crate::sim::torque_shaping::TorqueShaper;
 use crate::sim::trajectory::{Sample, Trajectory};
-
-/// The outcome of [`Simulator::run`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct SimResult {
-    /// The metrics (always computed).
-    pub metrics: Metrics,
-    /// The recorded rows (empty when recording is off).
-    pub trajectory: Trajectory,
-    /// The state when the run stopped.
-    pub final_state: ArmState,
-    /// The controller's name ([`Controller::name`]).
-    pub controller: &'static str,
-}
 
 /// A simulation setup: the plant, a controller, the obstacles, start, goal, settings and
 /// limits. [`Simulator::run`] takes `&self`, so one setup can be run repeatedly; runs are
@@ -110,89 +92,31 @@ pub struct Simulator<C> {
     limits: Limits,
 }
 
-/// Open contact episodes and the list of all of them.
-struct ContactTracker {
-    events: Vec<CollisionEvent>,
-    open: [Option<(usize, usize)>; 2],
-    self_open: Option<usize>,
+/// The arm at time `t`: its state, the sines and cosines, the link segments and each
+/// link's nearest obstacle (unlimited range).
+#[derive(Clone, Copy)]
+struct Pose {
+    t: f64,
+    state: ArmState,
+    trig: Trig,
+    segments: [(Point, Point); 2],
+    truth: Proximity,
 }
 
-impl ContactTracker {
-    fn new() -> Self {
-        Self {
-            events: Vec::new(),
-            open: [None; 2],
-            self_open: None,
-        }
-    }
+/// What a run writes row by row: the streaming metrics and, if `record`, the trajectory.
+struct Recorder {
+    acc: MetricsAccumulator,
+    trajectory: Trajectory,
+    record: bool,
+}
 
-    fn close(&mut self, index: usize, t: f64) {
-        self.events[index].end_time = Some(t);
-    }
-
-    fn open_event(&mut self, t: f64, contact: Contact, depth: f64) -> usize {
-        self.events.push(CollisionEvent {
-            time: t,
-            contact,
-            depth,
-            max_depth: depth,
-            end_time: None,
-        });
-        self.events.len() - 1
-    }
-
-    /// Updates the episodes at time `t`; returns the stop reason of the first new contact.
-    fn update(&mut self, t: f64, truth: &Proximity, self_sep: f64) -> Option<StopReason> {
-        let mut first = None;
-        for (i, link) in Link::ALL.iter().enumerate() {
-            let overlap = truth.links[i]
-                .filter(|lp| lp.separation.penetration > 0.0)
-                .map(|lp| (lp.obstacle, lp.separation.penetration));
-            match (overlap, self.open[i]) {
-                (Some((o, depth)), Some((open_o, idx))) if o == open_o => {
-                    let e = &mut self.events[idx];
-                    e.max_depth = e.max_depth.max(depth);
-                }
-                (Some((o, depth)), current) => {
-                    if let Some((_, idx)) = current {
-                        self.close(idx, t);
-                    }
-                    let contact = Contact::Obstacle {
-                        link: *link,
-                        obstacle: o,
-                    };
-                    let idx = self.open_event(t, contact, depth);
-                    self.open[i] = Some((o, idx));
-                    first.get_or_insert(StopReason::Collision {
-                        time: t,
-                        link: *link,
-                        obstacle: o,
-                        depth,
-                    });
-                }
-                (None, Some((_, idx))) => {
-                    self.close(idx, t);
-                    self.open[i] = None;
-                }
-                (None, None) => {}
-            }
+impl Recorder {
+    #[inline]
+    fn row(&mut self, s: &Sample) {
+        self.acc.observe(s);
+        if self.record {
+            self.trajectory.push(s);
         }
-        if self_sep < 0.0 {
-            let depth = -self_sep;
-            match self.self_open {
-                Some(idx) => {
-                    let e = &mut self.events[idx];
-                    e.max_depth = e.max_depth.max(depth);
-                }
-                None => {
-                    self.self_open = Some(self.open_event(t, Contact::SelfCollision, depth));
-                    first.get_or_insert(StopReason::SelfCollision { time: t, depth });
-                }
-            }
-        } else if let Some(idx) = self.self_open.take() {
-            self.close(idx, t);
-        }
-        first
     }
 }
 
@@ -200,6 +124,16 @@ impl ContactTracker {
 struct Ending {
     reason: StopReason,
     settled_since: Option<f64>,
+}
+
+impl Ending {
+    /// An ending outside a settled window.
+    fn at(reason: StopReason) -> Self {
+        Self {
+            reason,
+            settled_since: None,
+        }
+    }
 }
 
 impl<C: Controller> Simulator<C> {
@@ -331,32 +265,51 @@ impl<C: Controller> Simulator<C> {
         }
     }
 
-    fn self_sep(&self, segments: &[(Point, Point); 2], exclusion: f64) -> f64 {
-        if !self.config.detect_self_collision {
-            return f64::INFINITY;
+    /// The arm in `state` at `t`, and what it senses.
+    #[inline]
+    fn pose_at(&self, t: f64, state: ArmState) -> Pose {
+        let trig = Trig::new(state.q);
+        let segments = self.arm.link_segments_at(&trig);
+        let truth = self.sense_all(&segments, t);
+        Pose {
+            t,
+            state,
+            trig,
+            segments,
+            truth,
         }
-        // Cheap exit: with |q2| <= 90 deg the nearest point of link 1 to any point of link 2
-        // is the elbow, so nothing beyond an exclusion longer than 2 r can overlap.
-        let (base, elbow) = segments[0];
-        let tip = segments[1].1;
-        let r = self.arm.radius();
-        if exclusion > 2.0 * r && (elbow - base).dot(&(tip - elbow)) >= 0.0 {
-            return f64::INFINITY;
-        }
-        self_separation(segments, r, exclusion)
     }
 
-    /// One row from the state at `t`, the sensed truth, the controller's observation and
-    /// the (commanded, applied) torques.
+    /// The one contact check of the loop (at the start, at the end of every substep and at
+    /// the intermediate instants of a long one): records the contacts of `pose`
+    /// ([`ContactTracker::record`]); when they stop the run, also records the run's last
+    /// row, at `pose`, with the torque `held` over the substep (`None` at the start: the
+    /// controller's command at `pose`), and returns the reason.
+    #[inline]
+    fn contact_stop(
+        &self,
+        controller: &C,
+        pose: &Pose,
+        held: Option<Vec2>,
+        contacts: &mut ContactTracker,
+        rec: &mut Recorder,
+    ) -> Option<StopReason> {
+        let reason = contacts.record(pose.t, &pose.segments, &pose.truth, &mut rec.acc)?;
+        let out = self.control(controller, pose);
+        let tau = held.unwrap_or(out.tau);
+        rec.row(&self.sample(pose, &out.observation, (tau, tau)));
+        Some(reason)
+    }
+
+    /// One row from `pose`, the controller's observation and the (commanded, applied)
+    /// torques.
     fn sample(
         &self,
-        t: f64,
-        state: &ArmState,
-        segments: &[(Point, Point); 2],
-        truth: &Proximity,
+        pose: &Pose,
         observation: &Observation,
         (tau_command, tau): (Vec2, Vec2),
     ) -> Sample {
+        let (t, state, segments, truth) = (pose.t, &pose.state, &pose.segments, &pose.truth);
         let tip = segments[1].1;
         let tip_clearance = self.tip_clearance(tip, truth.links[1].map(|l| l.obstacle), t);
         let link_clearance = truth
@@ -437,34 +390,16 @@ impl<C: Controller> Simulator<C> {
         }
     }
 
-    fn control(
-        &self,
-        controller: &C,
-        t: f64,
-        state: ArmState,
-        trig: Trig,
-        segments: [(Point, Point); 2],
-        truth: &Proximity,
-    ) -> ControlOutput {
-        let sensed = self.sensed(truth);
+    fn control(&self, controller: &C, pose: &Pose) -> ControlOutput {
+        let sensed = self.sensed(&pose.truth);
         controller.torque(&ControlInput {
-            t,
-            state,
+            t: pose.t,
+            state: pose.state,
             goal: self.goal,
-            trig,
-            segments,
+            trig: pose.trig,
+            segments: pose.segments,
             proximity: &sensed,
         })
-    }
-
-    /// Bound (m) on how far any point of the arm moves relative to any obstacle within a
-    /// substep of `h` seconds from state `a` to state `b` (joint speeds: the larger of the
-    /// two ends), obstacles moving at most `obstacle_speed` (m/s).
-    fn travel_bound(&self, a: &ArmState, b: &ArmState, h: f64, obstacle_speed: f64) -> f64 {
-        let [l1, l2] = self.arm.lengths();
-        let w1 = a.qdot.x.abs().max(b.qdot.x.abs());
-        let w2 = a.qdot.y.abs().max(b.qdot.y.abs());
-        (w1 * (l1 + l2) + w2 * l2 + obstacle_speed) * h
     }
 
     /// Runs the simulation (module docs). Deterministic: the same setup gives
@@ -511,70 +446,42 @@ impl<C: Controller> Simulator<C> {
         let substeps = cfg.substeps as usize;
         let h = dt / substeps as f64;
         let radius = self.arm.radius();
-        let exclusion = cfg
-            .self_collision_exclusion
-            .unwrap_or(DEFAULT_EXCLUSION_RADII * radius);
         let settle_ticks = (cfg.settle_time * cfg.control_rate).round() as usize;
         let stall_ticks = ((cfg.stall_time * cfg.control_rate).round() as usize).max(1);
-        let obstacle_speed = self
-            .obstacles
-            .iter()
-            .map(|o| max_speed(o.motion()))
-            .fold(0.0, f64::max);
+        let obstacle_speed = max_obstacle_speed(&self.obstacles);
 
         buffer.clear();
-        let mut trajectory = if cfg.record {
+        let trajectory = if cfg.record {
             buffer.reserve(n_ticks + 1);
             buffer
         } else {
             Trajectory::default()
         };
-        let mut acc = MetricsAccumulator::new(cfg.near_distance);
-        let mut contacts = ContactTracker::new();
+        let mut rec = Recorder {
+            acc: MetricsAccumulator::new(cfg.near_distance),
+            trajectory,
+            record: cfg.record,
+        };
+        let mut contacts = ContactTracker::new(&cfg, radius);
         let mut shaper = TorqueShaper::new(&self.limits.torque, dt);
 
         let mut state = self.start;
-        let mut trig = Trig::new(state.q);
-        let mut segments = self.arm.link_segments_at(&trig);
-        let mut truth = self.sense_all(&segments, 0.0);
+        let mut cur = self.pose_at(0.0, state);
         let mut settle_start: Option<usize> = None;
         let mut stall_start: Option<usize> = None;
         let mut stalled_at: Option<f64> = None;
 
-        let record = |s: &Sample, acc: &mut MetricsAccumulator, traj: &mut Trajectory| {
-            acc.observe(s);
-            if cfg.record {
-                traj.push(s);
-            }
-        };
-
-        // A start inside an obstacle (or folded) is reported at t = 0.
-        acc.observe_clearance(truth.links.iter().fold(f64::INFINITY, |m, l| {
-            m.min(l.map_or(f64::INFINITY, |l| l.separation.distance))
-        }));
-        let initial_contact = contacts.update(0.0, &truth, self.self_sep(&segments, exclusion));
-
         let ending = 'run: {
-            if let (Some(reason), true) = (initial_contact, cfg.stop_on_collision) {
-                let ctl = &self.controller;
-                let out = self.control(ctl, 0.0, state, trig, segments, &truth);
-                let s = self.sample(
-                    0.0,
-                    &state,
-                    &segments,
-                    &truth,
-                    &out.observation,
-                    (out.tau, out.tau),
-                );
-                record(&s, &mut acc, &mut trajectory);
-                break 'run Ending {
-                    reason,
-                    settled_since: None,
-                };
+            // A start inside an obstacle (or folded) is reported at t = 0.
+            let start = self.contact_stop(&self.controller, &cur, None, &mut contacts, &mut rec);
+            if let Some(reason) = start {
+                break 'run Ending::at(reason);
             }
             let mut k = 0usize;
             loop {
                 let t = k as f64 * dt;
+                // `cur` is the pose at the end of the previous tick's last substep, `t`.
+                debug_assert!(cur.t.to_bits() == t.to_bits() && cur.state == state);
                 if replan_ticks.is_some_and(|n| k > 0 && k % n == 0) {
                     let current = replanned.as_ref().unwrap_or(&self.controller);
                     if let Some(c) = replan(current, &self.obstacles, t) {
@@ -582,17 +489,9 @@ impl<C: Controller> Simulator<C> {
                     }
                 }
                 let ctl = replanned.as_ref().unwrap_or(&self.controller);
-                let out = self.control(ctl, t, state, trig, segments, &truth);
+                let out = self.control(ctl, &cur);
                 let tau = shaper.apply(out.tau, &self.arm);
-                let s = self.sample(
-                    t,
-                    &state,
-                    &segments,
-                    &truth,
-                    &out.observation,
-                    (out.tau, tau),
-                );
-                record(&s, &mut acc, &mut trajectory);
+                rec.row(&self.sample(&cur, &out.observation, (out.tau, tau)));
 
                 let error = (self.goal - state.q).amax();
                 let speed = state.qdot.amax();
@@ -610,10 +509,7 @@ impl<C: Controller> Simulator<C> {
                     .filter(|&s| k - s >= settle_ticks)
                     .map(|s| s as f64 * dt);
                 if !(tau.x.is_finite() && tau.y.is_finite()) {
-                    break 'run Ending {
-                        reason: StopReason::Diverged { time: t },
-                        settled_since: None,
-                    };
+                    break 'run Ending::at(StopReason::Diverged { time: t });
                 }
                 if let (Some(since), true) = (settled_since, cfg.stop_on_settle) {
                     break 'run Ending {
@@ -627,10 +523,7 @@ impl<C: Controller> Simulator<C> {
                 if stall_start.is_some_and(|s| k - s >= stall_ticks) {
                     stalled_at.get_or_insert(t);
                     if cfg.stop_on_stall {
-                        break 'run Ending {
-                            reason: StopReason::Stalled { time: t, error },
-                            settled_since: None,
-                        };
+                        break 'run Ending::at(StopReason::Stalled { time: t, error });
                     }
                 }
                 if k >= n_ticks {
@@ -639,7 +532,7 @@ impl<C: Controller> Simulator<C> {
                         settled_since,
                     };
                 }
-                acc.observe_torque(tau.into());
+                rec.acc.observe_torque(tau.into());
 
                 for j in 0..substeps {
                     let t0 = t + j as f64 * h;
@@ -653,69 +546,30 @@ impl<C: Controller> Simulator<C> {
                     if !state.is_finite() {
                         // Recorded (the blow-up is worth seeing) but kept out of the metrics.
                         if cfg.record {
-                            trajectory.push(&self.diverged_sample(t1, &state, tau));
+                            rec.trajectory.push(&self.diverged_sample(t1, &state, tau));
                         }
-                        break 'run Ending {
-                            reason: StopReason::Diverged { time: t1 },
-                            settled_since: None,
-                        };
+                        break 'run Ending::at(StopReason::Diverged { time: t1 });
                     }
                     // Intermediate checks when the substep is long compared to the radius.
-                    let travel = self.travel_bound(&prev, &state, h, obstacle_speed);
-                    if travel > radius {
-                        let n = ((travel / radius).ceil() as usize).min(MAX_SWEEP_CHECKS);
-                        for i in 1..n {
-                            let f = i as f64 / n as f64;
-                            let ti = t0 + f * (t1 - t0);
-                            let si = ArmState::new(
-                                prev.q + (state.q - prev.q) * f,
-                                prev.qdot + (state.qdot - prev.qdot) * f,
-                            );
-                            let trig_i = Trig::new(si.q);
-                            let seg_i = self.arm.link_segments_at(&trig_i);
-                            let truth_i = self.sense_all(&seg_i, ti);
-                            acc.observe_clearance(min_gap(&truth_i));
-                            let hit =
-                                contacts.update(ti, &truth_i, self.self_sep(&seg_i, exclusion));
-                            if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
-                                state = si;
-                                let out = self.control(ctl, ti, si, trig_i, seg_i, &truth_i);
-                                let s = self.sample(
-                                    ti,
-                                    &si,
-                                    &seg_i,
-                                    &truth_i,
-                                    &out.observation,
-                                    (tau, tau),
-                                );
-                                record(&s, &mut acc, &mut trajectory);
-                                break 'run Ending {
-                                    reason,
-                                    settled_since: None,
-                                };
-                            }
+                    let travel = travel_bound(self.arm.lengths(), &prev, &state, h, obstacle_speed);
+                    let n = sweep_checks(travel, radius);
+                    for i in 1..n {
+                        let f = i as f64 / n as f64;
+                        let si = ArmState::new(
+                            prev.q + (state.q - prev.q) * f,
+                            prev.qdot + (state.qdot - prev.qdot) * f,
+                        );
+                        let pose = self.pose_at(t0 + f * (t1 - t0), si);
+                        let hit = self.contact_stop(ctl, &pose, Some(tau), &mut contacts, &mut rec);
+                        if let Some(reason) = hit {
+                            state = si;
+                            break 'run Ending::at(reason);
                         }
                     }
-                    trig = Trig::new(state.q);
-                    segments = self.arm.link_segments_at(&trig);
-                    truth = self.sense_all(&segments, t1);
-                    acc.observe_clearance(min_gap(&truth));
-                    let hit = contacts.update(t1, &truth, self.self_sep(&segments, exclusion));
-                    if let (Some(reason), true) = (hit, cfg.stop_on_collision) {
-                        let out = self.control(ctl, t1, state, trig, segments, &truth);
-                        let s = self.sample(
-                            t1,
-                            &state,
-                            &segments,
-                            &truth,
-                            &out.observation,
-                            (tau, tau),
-                        );
-                        record(&s, &mut acc, &mut trajectory);
-                        break 'run Ending {
-                            reason,
-                            settled_since: None,
-                        };
+                    cur = self.pose_at(t1, state);
+                    let hit = self.contact_stop(ctl, &cur, Some(tau), &mut contacts, &mut rec);
+                    if let Some(reason) = hit {
+                        break 'run Ending::at(reason);
                     }
                 }
                 k += 1;
@@ -723,45 +577,18 @@ impl<C: Controller> Simulator<C> {
         };
 
         let final_error = (self.goal - state.q).amax();
-        let metrics = acc.finish(
+        let metrics = rec.acc.finish(
             ending.reason,
             ending.settled_since,
             stalled_at,
             final_error,
-            contacts.events,
+            contacts.into_events(),
         );
         SimResult {
             metrics,
-            trajectory,
+            trajectory: rec.trajectory,
             final_state: state,
             controller: self.controller.name(),
         }
     }
-}
-
-/// The largest speed (m/s) an obstacle ever has under `motion`: 0, `|v|`, `radius |w|`,
-/// or the fastest waypoint segment.
-fn max_speed(motion: &Motion) -> f64 {
-    match motion {
-        Motion::Static => 0.0,
-        Motion::ConstantVelocity { velocity } => velocity.norm(),
-        Motion::Circular {
-            radius,
-            angular_velocity,
-            ..
-        } => radius * angular_velocity.abs(),
-        Motion::Waypoints { times, points } => times
-            .windows(2)
-            .zip(points.windows(2))
-            .map(|(t, p)| (p[1] - p[0]).norm() / (t[1] - t[0]))
-            .fold(0.0, f64::max),
-    }
-}
-
-/// The smaller of the two links' gaps (m), `INFINITY` without obstacles.
-#[inline]
-fn min_gap(p: &Proximity) -> f64 {
-    p.links.iter().fold(f64::INFINITY, |m, l| {
-        m.min(l.map_or(f64::INFINITY, |l| l.separation.distance))
-    })
 }
