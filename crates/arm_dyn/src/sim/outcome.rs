@@ -158,6 +158,9 @@ mod tests {
         let Node::Map(c) = part_to_node(&all[1]).unwrap() else {
             unreachable!()
         };
-        assert!(c.contains(&("link".to_owned(), Node::Int(1))), "links by index: {c:?}");
+        assert!(
+            c.contains(&("link".to_owned(), Node::Int(1))),
+            "links by index: {c:?}"
+        );
     }
 }
