@@ -8,7 +8,8 @@
 //! (`{ disk = { radius = 0.1 } }`) and nested structs as nested tables, while scenario files
 //! are flat (`{ shape = "disk", radius = 0.1 }`, `torque_rate_limit` directly under
 //! `[limits]`). This serializer sees each enum's and struct's name and applies the layout:
-//! a tagged enum becomes its variant's table with the tag key in front, a flattened field's
+//! a tagged enum becomes its variant's table with the tag key in front (a unit variant is
+//! its name, a string, except as a flattened field: `{ tag = name }`), a flattened field's
 //! table is merged into its parent.
 //!
 //! Errors are plain messages ([`SerError`]); with the crate's own types they cannot happen
@@ -48,7 +49,7 @@ pub fn to_node<T: Serialize + ?Sized>(
     value: &T,
     layout: &'static Layout,
 ) -> Result<Node, SerError> {
-    value.serialize(ValueSer { layout })
+    value.serialize(ValueSer::of(layout))
 }
 
 /// `value` as a TOML value in the layout `layout`, `None` fields left out; `None` for a
@@ -130,6 +131,20 @@ impl ser::Error for SerError {
 #[derive(Clone, Copy)]
 struct ValueSer {
     layout: &'static Layout,
+    /// The value of a flattened field: a unit variant of a tagged enum is then written as
+    /// `{ tag = variant }`, so that its tag lands in the parent's table (`stop =
+    /// "inelastic"` beside a joint limit's `min` and `max`); elsewhere it stays a string.
+    flattened: bool,
+}
+
+impl ValueSer {
+    /// The serializer of a value that is not a flattened field's.
+    fn of(layout: &'static Layout) -> Self {
+        Self {
+            layout,
+            flattened: false,
+        }
+    }
 }
 
 /// Builds the table of a variant in the file layout: tagged (`{ tag = variant, ..fields }`)
@@ -231,11 +246,15 @@ impl ser::Serializer for ValueSer {
     }
     fn serialize_unit_variant(
         self,
-        _name: &'static str,
+        name: &'static str,
         _index: u32,
         variant: &'static str,
     ) -> Result<Value, SerError> {
-        Ok(Node::Str(variant.to_owned()))
+        let v = Node::Str(variant.to_owned());
+        match self.layout.tag_of(name) {
+            Some(tag) if self.flattened => Ok(Node::Map(vec![(tag.to_owned(), v)])),
+            _ => Ok(v),
+        }
     }
     fn serialize_newtype_struct<T: Serialize + ?Sized>(
         self,
@@ -251,7 +270,7 @@ impl ser::Serializer for ValueSer {
         variant: &'static str,
         value: &T,
     ) -> Result<Value, SerError> {
-        let inner = value.serialize(self)?;
+        let inner = value.serialize(ValueSer::of(self.layout))?;
         variant_table(self.layout, name, variant, inner)
     }
     fn serialize_seq(self, len: Option<usize>) -> Result<SeqSer, SerError> {
@@ -315,9 +334,7 @@ struct SeqSer {
 
 impl SeqSer {
     fn push<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), SerError> {
-        let v = value.serialize(ValueSer {
-            layout: self.layout,
-        })?;
+        let v = value.serialize(ValueSer::of(self.layout))?;
         self.items.push(v);
         Ok(())
     }
@@ -353,9 +370,7 @@ impl ser::SerializeMap for MapSer {
     type Ok = Value;
     type Error = SerError;
     fn serialize_key<T: Serialize + ?Sized>(&mut self, key: &T) -> Result<(), SerError> {
-        match key.serialize(ValueSer {
-            layout: self.layout,
-        })? {
+        match key.serialize(ValueSer::of(self.layout))? {
             Node::Str(s) => {
                 self.key = Some(s);
                 Ok(())
@@ -368,9 +383,7 @@ impl ser::SerializeMap for MapSer {
             .key
             .take()
             .ok_or_else(|| SerError("map value before its key".to_owned()))?;
-        let v = value.serialize(ValueSer {
-            layout: self.layout,
-        })?;
+        let v = value.serialize(ValueSer::of(self.layout))?;
         insert(&mut self.table, key, v);
         Ok(())
     }
@@ -392,10 +405,12 @@ impl StructSer {
         key: &'static str,
         value: &T,
     ) -> Result<(), SerError> {
+        let flattened = self.variant.is_none() && self.layout.is_flattened(self.name, key);
         let v = value.serialize(ValueSer {
             layout: self.layout,
+            flattened,
         })?;
-        if self.variant.is_none() && self.layout.is_flattened(self.name, key) {
+        if flattened {
             match v {
                 Node::Map(t) => {
                     for (k, x) in t {
