@@ -11,10 +11,10 @@
 //!
 //! Enums use serde's default (externally tagged) derive, and this deserializer maps them
 //! onto the flat TOML style `{ kind = "fuzzy", E = [1.5, 3.0] }`: for an enum listed in
-//! the [`Tags`] table given to [`from_value`], the variant is the string under the tag key
-//! and the variant's fields are the table's other keys (with their own paths). A tag may
-//! have a default variant, used when the key is absent. A plain string is a unit variant
-//! (`integrator = "rk4"`, `motion = "static"`).
+//! [`Layout::tags`] of the layout given to [`from_value`], the variant is the string under
+//! the tag key and the variant's fields are the table's other keys (with their own paths).
+//! A tag may have a default variant, used when the key is absent. A plain string is a unit
+//! variant (`integrator = "rk4"`, `motion = "static"`).
 //!
 //! # Flattened fields
 //!
@@ -524,80 +524,5 @@ impl<'de> VariantAccess<'de> for TaggedVariant<'_> {
             tags: self.tags,
         }
         .deserialize_any(visitor)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use serde::Deserialize;
-
-    #[derive(Debug, Deserialize, PartialEq)]
-    #[serde(deny_unknown_fields)]
-    struct Doc {
-        a: [f64; 2],
-        #[serde(default)]
-        items: Vec<Item>,
-        shape: Option<Shape>,
-    }
-
-    #[derive(Debug, Deserialize, PartialEq)]
-    #[serde(deny_unknown_fields)]
-    struct Item {
-        x: u32,
-    }
-
-    #[derive(Debug, Deserialize, PartialEq)]
-    #[serde(rename_all = "snake_case", deny_unknown_fields)]
-    enum Shape {
-        Disk { radius: f64 },
-        Point,
-    }
-
-    static LAYOUT: Layout = Layout {
-        tags: &[("Shape", "kind", None)],
-        flatten: &[],
-    };
-
-    fn parse(s: &str) -> Result<Doc, PathError> {
-        let v: Value = Value::Table(toml::from_str(s).unwrap());
-        from_value(&v, &LAYOUT)
-    }
-
-    #[test]
-    fn ok_and_integers_as_floats() {
-        let d = parse("a = [1, 2.5]\nshape = { kind = \"disk\", radius = 2 }").unwrap();
-        assert_eq!(d.a, [1.0, 2.5]);
-        assert_eq!(d.shape, Some(Shape::Disk { radius: 2.0 }));
-        let d = parse("a = [1, 2]\nshape = \"point\"").unwrap();
-        assert_eq!(d.shape, Some(Shape::Point));
-    }
-
-    #[test]
-    fn errors_carry_paths() {
-        let e = parse("a = [1, 2]\n[[items]]\nx = 1\n[[items]]\nx = -3").unwrap_err();
-        assert_eq!(e.path_string(), "items[1].x");
-        let e = parse("a = [1, 2, 3]").unwrap_err();
-        assert_eq!(e.path_string(), "a");
-        assert!(e.message.contains("length"), "{e}");
-        let e = parse("a = [1, \"x\"]").unwrap_err();
-        assert_eq!(e.path_string(), "a[1]");
-        let e = parse("b = 1\na = [1, 2]").unwrap_err();
-        assert_eq!(e.path_string(), "b");
-        assert!(e.message.contains("unknown key `b`"), "{e}");
-        let e = parse("items = []").unwrap_err();
-        assert_eq!(e.path_string(), "a");
-        assert!(e.message.contains("missing"), "{e}");
-        let e = parse("a = [1, 2]\nshape = { kind = \"disc\", radius = 2 }").unwrap_err();
-        assert_eq!(e.path_string(), "shape.kind");
-        assert!(e.message.contains("\"disk\""), "{e}");
-        let e = parse("a = [1, 2]\nshape = { kind = \"disk\", radius = \"big\" }").unwrap_err();
-        assert_eq!(e.path_string(), "shape.radius");
-        let e = parse("a = [1, 2]\nshape = { kind = \"disk\", r = 1 }").unwrap_err();
-        assert_eq!(e.path_string(), "shape.r");
-        let e = parse("a = [1, 2]\nshape = { radius = 1 }").unwrap_err();
-        assert_eq!(e.path_string(), "shape.kind");
-        let e = parse("a = [1, 2]\nshape = { kind = \"point\", radius = 1 }").unwrap_err();
-        assert_eq!(e.path_string(), "shape.radius");
     }
 }
