@@ -42,25 +42,11 @@ LENGTH_MARK_WINDOW = 15
 
 # Overlong files that are being split by their owners right now. One comment line per
 # entry; remove the entry once the file is split (the check says when it is stale).
-ALLOW_LONG: dict[str, str] = {
-    # being split into scenario/ files by the scenario owner
-    "crates/arm_dyn/src/scenario/mod.rs": "scenario owner",
-    # being split (settings, loop, contacts) by the sim owner
-    "crates/arm_dyn/src/sim/simulator.rs": "sim owner",
-    # being split by the scenario owner (serialisation moving to value_ser.rs; 601 lines now)
-    "crates/arm_dyn/src/scenario/value_de.rs": "scenario owner",
-}
+ALLOW_LONG: dict[str, str] = {}
 
 # File references (from, to) left out of the cycle check, in files of other owners who
 # are fixing them right now. One comment line per entry; remove it once fixed.
-ALLOW_EDGES: dict[tuple[str, str], str] = {
-    # fuzzy_core owner: float.rs names `crate::FuzzyError` (lib.rs) instead of crate::error
-    ("crates/fuzzy_core/src/float.rs", "crates/fuzzy_core/src/lib.rs"): "fuzzy_core owner",
-    # fuzzy_core owner: DynEvaluation is defined in dynamic/mod.rs, which re-exports grid.rs
-    ("crates/fuzzy_core/src/dynamic/grid.rs", "crates/fuzzy_core/src/dynamic/mod.rs"): "fuzzy_core owner",
-    # fuzzy_core owner: the same DynEvaluation, from dynamic/rules.rs
-    ("crates/fuzzy_core/src/dynamic/rules.rs", "crates/fuzzy_core/src/dynamic/mod.rs"): "fuzzy_core owner",
-}
+ALLOW_EDGES: dict[tuple[str, str], str] = {}
 
 IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
 
