@@ -4,26 +4,22 @@
 
 static inline double nmin(double a, double b) { return (isnan(a) || isnan(b)) ? NAN : (a < b ? a : b); }
 static inline double nmax(double a, double b) { return (isnan(a) || isnan(b)) ? NAN : (a > b ? a : b); }
-static inline double clip(double x, double lo, double hi) { return nmin(nmax(x, lo), hi); }
+static inline double clip(double x, double lo, double hi) { double y = x < lo ? lo : x; return y > hi ? hi : y; }
 static inline double scaled(double x, double h, double y) { return isnan(x) ? NAN : h * y; }
 
 static inline double triangle(double x, double a, double b, double c, double h) {
-    double y;
+    double rise = (x - a) / (b - a), fall = (c - x) / (c - b);
+    double y = x < b ? rise : fall;
+    if (x == b || (a == -INFINITY && x < b) || (c == INFINITY && x > b)) y = 1.0;
     if (x < a || x > c) y = 0.0;
-    else if (x == b || (a == -INFINITY && x < b) || (c == INFINITY && x > b)) y = 1.0;
-    else if (x < b) y = (x - a) / (b - a);
-    else if (x > b) y = (c - x) / (c - b);
-    else y = NAN;
-    return scaled(x, h, y);
+    return h * y;
 }
 static inline double trapezoid(double x, double a, double b, double c, double d, double h) {
-    double y;
+    double rise = (x - a) / (b - a), fall = (d - x) / (d - c);
+    double y = x < b ? rise : fall;
+    if ((b <= x && x <= c) || (a == -INFINITY && x < b) || (d == INFINITY && x > c)) y = 1.0;
     if (x < a || x > d) y = 0.0;
-    else if ((b <= x && x <= c) || (a == -INFINITY && x < b) || (d == INFINITY && x > c)) y = 1.0;
-    else if (x < b) y = (x - a) / (b - a);
-    else if (x > c) y = (d - x) / (d - c);
-    else y = NAN;
-    return scaled(x, h, y);
+    return h * y;
 }
 static inline double rectangle(double x, double start, double end, double h) {
     double s = start < end ? start : end;

@@ -66,10 +66,16 @@ pub fn nmax(a: F, b: F) -> F {
         b
     }
 }
-/// `np.clip(x, lo, hi)` = `min(max(x, lo), hi)`: NaN stays NaN.
+/// `np.clip(x, lo, hi)` = `min(max(x, lo), hi)` for non-NaN bounds: NaN stays NaN (it
+/// fails both comparisons), and `lo > hi` gives `hi` as numpy does.
 #[inline(always)]
 pub fn clip(x: F, lo: F, hi: F) -> F {
-    nmin(nmax(x, lo), hi)
+    let y = if x < lo { lo } else { x };
+    if y > hi {
+        hi
+    } else {
+        y
+    }
 }
 /// `h * where(isnan(x), nan, 1) * y` for the common case.
 #[inline(always)]
@@ -84,47 +90,30 @@ fn scaled(x: F, h: F, y: F) -> F {
 // ---- membership functions (fuzzylite 8 parameter order, height last) ----
 
 pub fn triangle(x: F, a: F, b: F, c: F, h: F) -> F {
-    // Both slopes are computed before choosing (the same values as fuzzylite's nested
-    // `where`), so the choice compiles to selects rather than unpredictable branches.
+    // fuzzylite's nested `where`, with both slopes computed first so that the choice
+    // compiles to selects: below `b` the rising slope, above it the falling one, 1 at
+    // `b` (and on the flat side of an infinite vertex), 0 outside `[a, c]`. A NaN `x`
+    // fails every comparison and lands on `(c - x) / (c - b)`, which is NaN, as in
+    // fuzzylite; so does `h * y`.
     let rise = (x - a) / (b - a);
     let fall = (c - x) / (c - b);
-    let slope = if x < b {
-        rise
-    } else if x > b {
-        fall
-    } else {
-        NAN
-    };
+    let slope = if x < b { rise } else { fall };
     let one = x == b || (a == -INF && x < b) || (c == INF && x > b);
-    let y = if x < a || x > c {
-        0.0
-    } else if one {
-        1.0
-    } else {
-        slope
-    };
-    scaled(x, h, y)
+    let y = if one { 1.0 } else { slope };
+    let y = if x < a || x > c { 0.0 } else { y };
+    h * y
 }
 
 pub fn trapezoid(x: F, a: F, b: F, c: F, d: F, h: F) -> F {
+    // As `triangle`: a NaN `x` lands on the falling slope (NaN); between `b` and `c` the
+    // top (1), where the slope chosen would be the falling one and is overridden.
     let rise = (x - a) / (b - a);
     let fall = (d - x) / (d - c);
-    let slope = if x < b {
-        rise
-    } else if x > c {
-        fall
-    } else {
-        NAN
-    };
+    let slope = if x < b { rise } else { fall };
     let one = (b <= x && x <= c) || (a == -INF && x < b) || (d == INF && x > c);
-    let y = if x < a || x > d {
-        0.0
-    } else if one {
-        1.0
-    } else {
-        slope
-    };
-    scaled(x, h, y)
+    let y = if one { 1.0 } else { slope };
+    let y = if x < a || x > d { 0.0 } else { y };
+    h * y
 }
 
 pub fn rectangle(x: F, start: F, end: F, h: F) -> F {
