@@ -6,8 +6,7 @@
 //! Inputs cycle through 1024 precomputed pseudo-random points in [-1.2, 1.2]^4 (range
 //! locked, so the edges saturate) and pass through `black_box`.
 //!
-//! `exported_f64` is the default x86-64 build (SSE2), `exported_f64_avx2` the same code
-//! compiled for AVX2 + FMA (bit-identical, asserted before timing).
+//! `exported_f64` is the default x86-64 build (SSE2 only).
 //!
 //! Run: `cargo bench -p fuzzy_core --bench engine -- --warm-up-time 1 --measurement-time 3`
 
@@ -21,14 +20,6 @@ use std::hint::black_box;
 mod exported;
 
 const N: usize = 1024;
-
-/// The same exported code compiled for AVX2 + FMA (Rust never fuses `a * b + c`, so
-/// the bits are those of the baseline build; only the instruction selection differs).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn evaluate_avx2(x: [f64; 4]) -> [f64; 1] {
-    exported::evaluate(x)
-}
 
 fn points() -> Vec<[f64; 4]> {
     let mut s = 0x2545_F491_4F6C_DD1D_u64;
@@ -45,7 +36,9 @@ fn bench(c: &mut Criterion) {
     let pts = points();
     let engine = fuzzy_core::format::from_fll(include_str!("four_by_three.fll")).unwrap();
     let mut g = c.benchmark_group("engine_4x3");
-    g.sampling_mode(SamplingMode::Flat);
+    // Many short samples (about 3 ms each): on a shared machine the median is then the
+    // cost of the evaluation, not of the time the process was descheduled.
+    g.sampling_mode(SamplingMode::Flat).sample_size(1000);
     let mut k = 0;
     g.bench_function("exported_f64", |b| {
         b.iter(|| {
@@ -53,21 +46,6 @@ fn bench(c: &mut Criterion) {
             black_box(exported::evaluate(black_box(pts[k])))
         })
     });
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-        for p in &pts {
-            // SAFETY: the CPU has AVX2 and FMA (checked above).
-            let y = unsafe { evaluate_avx2(*p) };
-            assert_eq!(y[0].to_bits(), exported::evaluate(*p)[0].to_bits());
-        }
-        g.bench_function("exported_f64_avx2", |b| {
-            b.iter(|| {
-                k = (k + 1) & (N - 1);
-                // SAFETY: as above.
-                black_box(unsafe { evaluate_avx2(black_box(pts[k])) })
-            })
-        });
-    }
     let mut s = Scratch::default();
     let mut out = [0.0];
     g.bench_function("engine_dynamic", |b| {
