@@ -29,6 +29,7 @@ GOALS = {
     "sense_joint_distances_2links_4obstacles": 150.0,
     "control_tick/fuzzy": 200.0,
     "simulate_case2_20s_1khz_rk4/record": 10e6,
+    "engine_4x3/exported_f64": 50.0,
 }
 
 
