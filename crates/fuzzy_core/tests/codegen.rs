@@ -337,5 +337,9 @@ fn bench_export_is_current() {
         std::fs::write(&path, &code).unwrap();
     }
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(committed == code, "{} is stale: rerun with UPDATE_EXPORTED=1", path.display());
+    assert!(
+        committed == code,
+        "{} is stale: rerun with UPDATE_EXPORTED=1",
+        path.display()
+    );
 }

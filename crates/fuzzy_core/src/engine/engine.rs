@@ -18,7 +18,8 @@
 
 use super::error::EngineError;
 use super::kernels;
-use super::rule::{Antecedent, RuleBlock};
+use super::program::Programs;
+use super::rule::RuleBlock;
 use super::variable::{Defuzzifier, InputVariable, OutputVariable};
 use alloc::format;
 use alloc::string::String;
@@ -41,6 +42,8 @@ pub struct Engine {
     offsets: Vec<usize>,
     /// Offset of each input's terms in `Scratch::mu`.
     input_offsets: Vec<usize>,
+    /// The antecedents as postfix programs.
+    programs: Programs,
 }
 
 /// Reusable buffers of [`Engine::evaluate_with`].
@@ -51,6 +54,7 @@ pub struct Scratch {
     x: Vec<f64>,
     /// Every input term's membership at the clamped inputs, flat by input.
     mu: Vec<f64>,
+    stack: Vec<f64>,
 }
 
 fn check_names<'a>(
@@ -226,7 +230,9 @@ impl Engine {
             input_offsets.push(total);
             total += v.terms.len();
         }
+        let programs = Programs::new(&inputs, &input_offsets, &blocks);
         Ok(Engine {
+            programs,
             input_offsets,
             name: name.into(),
             inputs,
@@ -323,9 +329,11 @@ impl Engine {
         for (v, &xi) in self.inputs.iter().zip(&s.x) {
             s.mu.extend(v.terms.iter().map(|(_, t)| t.membership(xi)));
         }
+        let mut k = 0;
         for b in self.blocks.iter().filter(|b| b.enabled) {
             for r in &b.rules {
-                let mut w = r.weight * self.degree(&r.antecedent, b, &s.mu);
+                let mut w = r.weight * self.programs.run(k, &s.mu, &mut s.stack);
+                k += 1;
                 for c in &r.conclusions {
                     let o = &self.outputs[c.output];
                     if !o.enabled {
@@ -379,32 +387,5 @@ impl Engine {
             out[j] = y;
         }
         fired
-    }
-
-    fn degree(&self, a: &Antecedent, b: &RuleBlock, mu: &[f64]) -> f64 {
-        match a {
-            Antecedent::Is(p) => {
-                let v = &self.inputs[p.input];
-                if !v.enabled {
-                    return 0.0;
-                }
-                let mut m = match p.term {
-                    Some(t) => mu[self.input_offsets[p.input] + t],
-                    None => f64::NAN, // `any`: its hedge gives 1
-                };
-                for h in p.hedges.iter().rev() {
-                    m = h.apply(m);
-                }
-                m
-            }
-            Antecedent::And(l, r) => {
-                let (l, r) = (self.degree(l, b, mu), self.degree(r, b, mu));
-                b.conjunction.map_or(f64::NAN, |t| t.compute(l, r))
-            }
-            Antecedent::Or(l, r) => {
-                let (l, r) = (self.degree(l, b, mu), self.degree(r, b, mu));
-                b.disjunction.map_or(f64::NAN, |t| t.compute(l, r))
-            }
-        }
     }
 }

@@ -52,6 +52,8 @@ pub mod norm;
 #[cfg(feature = "alloc")]
 mod paper;
 #[cfg(feature = "alloc")]
+mod program;
+#[cfg(feature = "alloc")]
 pub mod rule;
 #[cfg(feature = "alloc")]
 pub mod term;
