@@ -11,7 +11,8 @@ Commands::
 
 Exit status: 0 on success, 1 when a run did not reach its goal where that is the point
 (``run --check``), 2 on bad input (a scenario error names the file, the key and what
-was expected).
+was expected) or an output that cannot be written (``--plot``, ``--csv``, ``--out``...:
+checked before the work starts), 130 on Ctrl-C.
 """
 
 from __future__ import annotations
@@ -51,12 +52,44 @@ def _json_safe(v: Any) -> Any:
     return v
 
 
+class OutputError(OSError):
+    """An output path that cannot be written (checked before any work is done)."""
+
+
+def check_output(path: str | Path, what: str) -> Path:
+    """Checks that ``path`` can be written as a file (its directory exists and is writable,
+    it is not a directory) before any work is done; raises :class:`OutputError` naming
+    the option and the path. A file that did not exist is not left behind."""
+    p = Path(path)
+    if p.is_dir():
+        raise OutputError(f"{what} {str(p)!r} is a directory")
+    existed = p.exists()
+    try:
+        with p.open("a"):
+            pass
+    except OSError as e:
+        raise OutputError(f"{what} {str(p)!r} cannot be written: {e.strerror or e}") from None
+    if not existed:
+        p.unlink(missing_ok=True)
+    return p
+
+
+def check_output_dir(path: str | Path, what: str) -> Path:
+    """Creates the directory ``path`` if needed and checks that files can be written in it."""
+    p = Path(path)
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"{what} {str(p)!r} cannot be created: {e.strerror or e}") from None
+    check_output(p / ".pyfuzzy-write-check", what)
+    return p
+
+
 def cmd_reproduce(args: argparse.Namespace) -> int:
     _need_plots()
     from . import plots
 
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = check_output_dir(args.out, "--out")
     frames = 12 if args.quick else args.frames
     rows = []
     summary: dict[str, Any] = {}
@@ -120,9 +153,13 @@ def _notes(summary: dict[str, Any]) -> list[str]:
 
 def cmd_run(args: argparse.Namespace) -> int:
     scn = load_scenario(args.file)
-    res = _native.simulate(scn)
+    for option in ("plot", "workspace", "gif"):
+        if getattr(args, option):
+            check_output(getattr(args, option), f"--{option}")
     if args.plot or args.gif or args.workspace:
         _need_plots()
+    res = _native.simulate(scn)
+    if args.plot or args.gif or args.workspace:
         from . import plots
 
         if args.plot:
@@ -143,6 +180,9 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def cmd_surface(args: argparse.Namespace) -> int:
     import numpy as np
+
+    if args.png:
+        check_output(args.png, "--png")
 
     fis = _native.paper_fis(args.E, args.Dm, args.Df)
     e = np.linspace(-1.2 * args.E, 1.2 * args.E, args.rows)
@@ -246,6 +286,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
+    except OSError as e:
+        # An output that cannot be written (checked before the work) or that failed
+        # during it: one line, no traceback.
+        print(f"error: {e}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -14,7 +14,8 @@ from typing import Any, Callable, Iterable, Sequence, TextIO
 from . import _native
 from .report import format_value
 
-__all__ = ["random_scenes", "sweep", "summarize", "write_csv", "run_sweep", "CSV_COLUMNS"]
+__all__ = ["random_scenes", "sweep", "summarize", "summarize_metrics", "write_csv", "run_sweep",
+           "CSV_COLUMNS", "CHUNK"]
 
 #: Columns of the sweep CSV (metric keys; peak/rms torques are split per joint).
 CSV_COLUMNS = [
@@ -81,9 +82,17 @@ def write_csv(
 
 def summarize(results: Iterable[_native.SimResult]) -> dict[str, Any]:
     """Rates and medians over a batch of results."""
-    results = list(results)
-    n = len(results)
-    ms = [r.metrics for r in results]
+    return summarize_metrics([r.metrics for r in results])
+
+
+#: The metrics :func:`summarize_metrics` reads (all a streamed sweep keeps per scene).
+SUMMARY_KEYS = ("success", "collided", "self_collided", "stop_reason", "time_to_goal",
+                "final_error", "min_clearance", "joint_path_length")
+
+
+def summarize_metrics(ms: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """:func:`summarize` over metrics dicts (only :data:`SUMMARY_KEYS` are read)."""
+    n = len(ms)
 
     def rate(pred: Callable[[dict[str, Any]], bool]) -> float:
         return sum(1 for m in ms if pred(m)) / n if n else math.nan
@@ -106,6 +115,11 @@ def summarize(results: Iterable[_native.SimResult]) -> dict[str, Any]:
     }
 
 
+#: Scenes generated and run at a time by :func:`run_sweep`: memory stays bounded by one
+#: chunk of scenes and results (recording off), whatever ``count`` is.
+CHUNK = 256
+
+
 def run_sweep(
     count: int = 100,
     seed: int = 1,
@@ -116,19 +130,73 @@ def run_sweep(
     duration: float | None = None,
     out: TextIO | None = None,
 ) -> int:
-    """The ``pyfuzzy sweep`` command: run, print a summary table, write the CSV."""
+    """The ``pyfuzzy sweep`` command: run, print a summary table, write the CSV.
+
+    The CSV is opened before any work (an unwritable path fails at once) and every chunk
+    of :data:`CHUNK` scenes is written and flushed as it finishes; the scenes record no
+    trajectory (nothing here reports one), so memory does not grow with ``count``. On
+    Ctrl-C the rows written so far stay in the file and ``KeyboardInterrupt`` propagates.
+    """
+    if count < 0:
+        raise ValueError(f"count must be >= 0, got {count}")
     out = sys.stdout if out is None else out
-    sim = {"duration": float(duration)} if duration is not None else None
+    sim: dict[str, Any] = {"record": False}
+    if duration is not None:
+        sim["duration"] = float(duration)
+    f = None
+    if csv_path:
+        p = Path(csv_path)
+        if p.is_dir():
+            raise IsADirectoryError(f"--csv {str(p)!r} is a directory")
+        f = p.open("w", newline="")
+    kept: list[dict[str, Any]] = []
     t0 = time.perf_counter()
-    seeds, scenes, results = sweep(count, seed, threads=threads, progress=progress,
-                                   controller=controller, sim=sim)
+    try:
+        w = None
+        if f is not None:
+            w = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
+            w.writeheader()
+            f.flush()
+        for start in range(0, count, CHUNK):
+            n = min(CHUNK, count - start)
+            seeds = [seed + start + i for i in range(n)]
+            scenes = [_native.random_scene(s, controller=controller, sim=sim) for s in seeds]
+            report: Callable[[int, int], Any] | bool = False
+            if progress:
+                done_before = start
+
+                def report(done: int, _total: int, _base: int = done_before) -> None:
+                    _progress_bar(_base + done, count)
+
+            results = _native.simulate_batch(scenes, threads=threads, progress=report)
+            for s, sc, r in zip(seeds, scenes, results):
+                if w is not None:
+                    w.writerow({k: ("" if v is None else v) for k, v in _row(s, sc, r).items()})
+                kept.append({k: r.metrics[k] for k in SUMMARY_KEYS})
+            if f is not None:
+                f.flush()
+    except KeyboardInterrupt:
+        if f is not None:
+            print(f"\ninterrupted after {len(kept)} of {count} scenes; their rows are in {csv_path}",
+                  file=sys.stderr)
+        raise
+    finally:
+        if f is not None:
+            f.close()
+    if progress:
+        print(file=sys.stderr)
     dt = time.perf_counter() - t0
-    s = summarize(results)
+    s = summarize_metrics(kept)
     print(f"{count} random scenes (seeds {seed}..{seed + count - 1}, controller {controller}) in {dt:.2f} s", file=out)
     width = max(len(k) for k in s)
     for k, v in s.items():
         print(f"  {k.ljust(width)}  {format_value(v)}", file=out)
     if csv_path:
-        p = write_csv(csv_path, seeds, scenes, results)
-        print(f"wrote {p}", file=out)
+        print(f"wrote {csv_path}", file=out)
     return 0
+
+
+def _progress_bar(done: int, total: int) -> None:
+    width = 30
+    filled = width * done // total if total else width
+    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total}", end="", file=sys.stderr, flush=True)

@@ -151,9 +151,21 @@ pub fn raise(
     }
 }
 
-/// A bad value at the boundary (`InputError`, a `ValueError`).
+/// The argument a message is about: the name in backticks it starts with
+/// ("`q` must have shape (..., 2), ..." -> `q`), so that every argument error fills
+/// `param` (issue 17 item 10).
+fn leading_param(msg: &str) -> Option<&str> {
+    let rest = msg.strip_prefix('`')?;
+    let name = &rest[..rest.find('`')?];
+    (!name.is_empty()).then_some(name)
+}
+
+/// A bad value at the boundary (`InputError`, a `ValueError`); `param` is the argument
+/// named in backticks at the start of the message.
 pub fn input_err(msg: impl Into<String>) -> PyErr {
-    Python::attach(|py| raise(py, Class::Input, msg.into(), "Input", None, None))
+    let msg = msg.into();
+    let param = leading_param(&msg).map(str::to_owned);
+    Python::attach(|py| raise(py, Class::Input, msg, "Input", param.as_deref(), None))
 }
 
 /// A bad value naming the parameter and its value (`InputError`).
@@ -170,9 +182,11 @@ pub fn input_value_err(param: &str, value: f64, msg: impl Into<String>) -> PyErr
     })
 }
 
-/// A wrong type or dtype (`InputTypeError`, a `TypeError`).
+/// A wrong type or dtype (`InputTypeError`, a `TypeError`); `param` as for [`input_err`].
 pub fn type_err(msg: impl Into<String>) -> PyErr {
-    Python::attach(|py| raise(py, Class::InputType, msg.into(), "Type", None, None))
+    let msg = msg.into();
+    let param = leading_param(&msg).map(str::to_owned);
+    Python::attach(|py| raise(py, Class::InputType, msg, "Type", param.as_deref(), None))
 }
 
 /// `fuzzy_core::FuzzyError` -> `pyfuzzy.FuzzyError`. The single mapping of that enum.

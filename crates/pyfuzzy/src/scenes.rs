@@ -2,12 +2,14 @@
 
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::scenario::part_from_value;
-use arm_dyn::scenario::scene_gen::{random_scene as rust_random_scene, SceneGenConfig};
+use arm_dyn::scenario::scene_gen::{
+    random_scene as rust_random_scene, SceneGenConfig, MAX_SCENE_ATTEMPTS, MAX_SCENE_OBSTACLES,
+};
 use arm_dyn::sim::config::SimConfig;
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 
-use crate::convert::{count_arg, index_arg};
+use crate::convert::index_arg;
 use crate::errors::{arm_err, type_err};
 use crate::scenario::{scenario_err, PyScenario};
 use crate::value::{from_kwargs, to_toml};
@@ -83,11 +85,13 @@ pub fn random_scene(
         let (lo, hi): (Bound<'_, PyAny>, Bound<'_, PyAny>) = o
             .extract()
             .map_err(|_| type_err("`obstacles` must be a (min, max) pair of integers"))?;
-        count_arg("obstacles[0]", &lo)?;
-        count_arg("obstacles[1]", &hi)?;
+        // Bounded here (InputError naming the entry) so that no count reaches the
+        // generator's allocation or the i64 range of the schema reader.
+        index_arg("obstacles[0]", &lo, MAX_SCENE_OBSTACLES as u64)?;
+        index_arg("obstacles[1]", &hi, MAX_SCENE_OBSTACLES as u64)?;
     }
     if let Some(o) = max_attempts.filter(|o| !o.is_none()) {
-        count_arg("max_attempts", o)?;
+        index_arg("max_attempts", o, MAX_SCENE_ATTEMPTS as u64)?;
     }
     let f = |v: Option<f64>| v.map(|x| PyFloat::new(py, x).into_any());
     let (bp, mp, ms, mgd, cl) = (

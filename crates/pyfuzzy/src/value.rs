@@ -23,6 +23,12 @@ fn parse_err(py: Python<'_>, msg: String, key: &str) -> PyErr {
     raise(py, Class::Scenario, msg, "Parse", Some(key), None)
 }
 
+/// Deepest nesting of tables and arrays [`to_toml`] reads (the deepest scenario key is 4
+/// levels down; the TOML parser's own limit is about 80). Deeper values, a list that
+/// contains itself included, are a `ScenarioError` naming the key path, never a stack
+/// overflow.
+pub const MAX_DEPTH: usize = 64;
+
 /// A Python value (as `tomllib` returns it; tuples and numpy arrays and scalars accepted)
 /// -> `toml::Value`; `path` is the key path and `source` the prefix of error messages.
 pub fn to_toml(
@@ -31,6 +37,25 @@ pub fn to_toml(
     path: &str,
     source: &str,
 ) -> PyResult<toml::Value> {
+    to_toml_at(py, obj, path, source, 0)
+}
+
+fn to_toml_at(
+    py: Python<'_>,
+    obj: &Bound<'_, PyAny>,
+    path: &str,
+    source: &str,
+    depth: usize,
+) -> PyResult<toml::Value> {
+    if depth > MAX_DEPTH {
+        return Err(parse_err(
+            py,
+            format!(
+                "{source}: {path}: nested deeper than {MAX_DEPTH} tables or arrays (or a value that contains itself)"
+            ),
+            path,
+        ));
+    }
     if let Ok(b) = obj.cast::<PyBool>() {
         return Ok(toml::Value::Boolean(b.is_true()));
     }
@@ -65,14 +90,20 @@ pub fn to_toml(
             } else {
                 format!("{path}.{k}")
             };
-            t.insert(k, to_toml(py, &v, &sub, source)?);
+            t.insert(k, to_toml_at(py, &v, &sub, source, depth + 1)?);
         }
         return Ok(toml::Value::Table(t));
     }
     if obj.cast::<PyList>().is_ok() || obj.cast::<PyTuple>().is_ok() {
         let mut a = toml::value::Array::new();
         for (i, v) in obj.try_iter()?.enumerate() {
-            a.push(to_toml(py, &v?, &format!("{path}[{i}]"), source)?);
+            a.push(to_toml_at(
+                py,
+                &v?,
+                &format!("{path}[{i}]"),
+                source,
+                depth + 1,
+            )?);
         }
         return Ok(toml::Value::Array(a));
     }
@@ -80,7 +111,7 @@ pub fn to_toml(
     if obj.hasattr("tolist")? {
         let l = obj.call_method0("tolist")?;
         if !l.is(obj) {
-            return to_toml(py, &l, path, source);
+            return to_toml_at(py, &l, path, source, depth + 1);
         }
     }
     Err(parse_err(

@@ -132,10 +132,20 @@ impl Default for SceneGenConfig {
     }
 }
 
+/// Most obstacles [`random_scene`] draws ([`SceneGenConfig::validate`] refuses more).
+pub const MAX_SCENE_OBSTACLES: usize = 256;
+/// Largest [`SceneGenConfig::max_attempts`]: with at most [`MAX_SCENE_OBSTACLES`]
+/// obstacles and one shared budget for start and goal, a scene takes at most
+/// `(3 + MAX_SCENE_OBSTACLES) * MAX_SCENE_ATTEMPTS` draws (about 2.6e8 in the worst case;
+/// each draw is a few distance queries).
+pub const MAX_SCENE_ATTEMPTS: usize = 1_000_000;
+
 impl SceneGenConfig {
     /// Checks the settings: finite values, ranges with `lo <= hi`, positive sizes,
-    /// probabilities in [0, 1], non-negative speed, distances and clearance, and
-    /// `obstacles.0 <= obstacles.1`. The error names the field (`"disk_radius[0]"`, ...).
+    /// probabilities in [0, 1], non-negative speed, distances and clearance,
+    /// `obstacles.0 <= obstacles.1 <= MAX_SCENE_OBSTACLES` and
+    /// `max_attempts <= MAX_SCENE_ATTEMPTS`. The error names the field
+    /// (`"disk_radius[0]"`, ...).
     pub fn validate(&self) -> Result<(), ArmError> {
         fn ordered(name: [&'static str; 2], (lo, hi): (f64, f64)) -> Result<(), ArmError> {
             finite(name[0], lo)?;
@@ -164,6 +174,20 @@ impl SceneGenConfig {
                 name: "obstacles[0]",
                 value: self.obstacles.0 as f64,
                 expected: "<= obstacles[1]",
+            });
+        }
+        if self.obstacles.1 > MAX_SCENE_OBSTACLES {
+            return Err(ArmError::OutOfRange {
+                name: "obstacles[1]",
+                value: self.obstacles.1 as f64,
+                expected: "<= 256 (MAX_SCENE_OBSTACLES)",
+            });
+        }
+        if self.max_attempts > MAX_SCENE_ATTEMPTS {
+            return Err(ArmError::OutOfRange {
+                name: "max_attempts",
+                value: self.max_attempts as f64,
+                expected: "<= 1000000 (MAX_SCENE_ATTEMPTS)",
             });
         }
         probability("box_probability", self.box_probability)?;
@@ -206,7 +230,11 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
     let arm = TwoLinkArm::paper();
     let exclusion = DEFAULT_EXCLUSION_RADII * arm.radius();
     let [r1, r2] = config.q_range;
-    let draw_q = |rng: &mut SplitMix64| {
+    // One budget of redraws for the start and the goal together (linear in
+    // `max_attempts`, never its square): while it lasts the draws are exactly those of a
+    // separate budget per draw, so scenes that find their start and goal are unchanged.
+    let mut redraws = 3 * config.max_attempts;
+    let mut draw_q = |rng: &mut SplitMix64| {
         let mut q = Vec2::new(rng.uniform(r1.0, r1.1), rng.uniform(r2.0, r2.1));
         // Never start or aim folded onto link 1; after `max_attempts` draws (a `q_range`
         // with only folded configurations) the last draw stands, and the scenario fails
@@ -215,6 +243,10 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
             if self_separation(&arm.link_segments(q), arm.radius(), exclusion) > 0.0 {
                 break;
             }
+            if redraws == 0 {
+                break;
+            }
+            redraws -= 1;
             q = Vec2::new(rng.uniform(r1.0, r1.1), rng.uniform(r2.0, r2.1));
         }
         q
@@ -229,7 +261,7 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
     }
 
     let n = rng.range_inclusive(config.obstacles.0, config.obstacles.1);
-    let mut obstacles = Vec::with_capacity(n);
+    let mut obstacles = Vec::with_capacity(n.min(MAX_SCENE_OBSTACLES));
     for _ in 0..n {
         for _ in 0..config.max_attempts {
             let dist = rng.uniform(config.center_distance.0, config.center_distance.1);
@@ -312,6 +344,50 @@ mod tests {
         assert_eq!(r.next_u64(), 0xE220_A839_7B1D_CDAF);
         assert_eq!(r.next_u64(), 0x6E78_9E6A_A1B9_65F4);
         assert_eq!(r.next_u64(), 0x06C4_5D18_8009_454F);
+    }
+
+    #[test]
+    fn hopeless_search_is_linear_in_max_attempts() {
+        // Issue 17 item 6: only folded start/goal configurations and an unreachable goal
+        // distance used to cost max_attempts^2 draws (4e8 here: minutes); now 4e4.
+        let config = SceneGenConfig {
+            q_range: [(0.0, 0.0), (3.1, 3.13)],
+            min_goal_distance: 100.0,
+            max_attempts: 10_000,
+            obstacles: (0, 0),
+            ..SceneGenConfig::default()
+        };
+        config.validate().unwrap();
+        let t = std::time::Instant::now();
+        let _ = random_scene(1, &config);
+        assert!(t.elapsed().as_secs_f64() < 5.0, "{:?}", t.elapsed());
+    }
+
+    #[test]
+    fn huge_counts_are_refused_by_name() {
+        // Issue 17 item 5: (2^64 - 1) obstacles overflowed the capacity (a panic).
+        let huge = SceneGenConfig {
+            obstacles: (usize::MAX, usize::MAX),
+            ..SceneGenConfig::default()
+        };
+        assert!(matches!(
+            huge.validate(),
+            Err(ArmError::OutOfRange {
+                name: "obstacles[1]",
+                ..
+            })
+        ));
+        let attempts = SceneGenConfig {
+            max_attempts: MAX_SCENE_ATTEMPTS + 1,
+            ..SceneGenConfig::default()
+        };
+        assert!(matches!(
+            attempts.validate(),
+            Err(ArmError::OutOfRange {
+                name: "max_attempts",
+                ..
+            })
+        ));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use numpy::PyUntypedArray;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt};
 
-use crate::errors::{input_err, input_value_err, type_err};
+use crate::errors::{input_value_err, type_err};
 
 /// The Python type name of `obj` (for messages).
 pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
@@ -45,9 +45,11 @@ pub fn index_arg(name: &str, obj: &Bound<'_, PyAny>, max: u64) -> PyResult<u64> 
         )));
     }
     let out_of_range = |shown: String| {
-        input_err(format!(
-            "`{name}` must be an integer in [0, {max}], got {shown}"
-        ))
+        input_value_err(
+            name,
+            obj.extract::<f64>().unwrap_or(f64::INFINITY),
+            format!("`{name}` must be an integer in [0, {max}], got {shown}"),
+        )
     };
     match obj.extract::<u64>() {
         Ok(v) if v <= max => Ok(v),

@@ -381,6 +381,11 @@ pub fn signed_area2(poly: &[Vec2]) -> f64 {
 /// The orientation is kept. A loop that would collapse below 3 vertices is returned
 /// unsimplified (only split), so small C-obstacles are never dropped.
 pub fn simplify_closed(poly: &[Vec2], tol: f64, max_len: f64) -> Vec<Vec2> {
+    split_long_edges(&simplify_loop(poly, tol), max_len)
+}
+
+/// The Douglas-Peucker step of [`simplify_closed`] alone (no edge is split).
+pub fn simplify_loop(poly: &[Vec2], tol: f64) -> Vec<Vec2> {
     let n = poly.len();
     if n < 3 {
         return poly.to_vec();
@@ -404,7 +409,24 @@ pub fn simplify_closed(poly: &[Vec2], tol: f64, max_len: f64) -> Vec<Vec2> {
     if simplified.len() < 3 {
         simplified = poly.to_vec();
     }
-    split_long_edges(&simplified, max_len)
+    simplified
+}
+
+/// How many vertices [`simplify_closed`] gives the closed loop `poly` (already simplified
+/// by [`simplify_loop`]) when it splits edges longer than `max_len`: counted without
+/// allocating, as `f64` so that no count overflows.
+pub fn split_count(poly: &[Vec2], max_len: f64) -> f64 {
+    let n = poly.len();
+    (0..n)
+        .map(|k| {
+            let (a, b) = (poly[k], poly[(k + 1) % n]);
+            if max_len > 0.0 && max_len.is_finite() {
+                ((b - a).norm() / max_len).ceil().max(1.0)
+            } else {
+                1.0
+            }
+        })
+        .sum()
 }
 
 fn douglas_peucker(poly: &[Vec2], chain: &[usize], tol: f64, keep: &mut [bool]) {
@@ -439,7 +461,7 @@ pub fn point_segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
     (p - (a + ab * t)).norm()
 }
 
-fn split_long_edges(poly: &[Vec2], max_len: f64) -> Vec<Vec2> {
+pub(crate) fn split_long_edges(poly: &[Vec2], max_len: f64) -> Vec<Vec2> {
     let n = poly.len();
     let mut out = Vec::with_capacity(n);
     for k in 0..n {

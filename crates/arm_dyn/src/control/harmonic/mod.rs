@@ -66,7 +66,8 @@ pub mod panels;
 use serde::{Deserialize, Serialize};
 
 use crate::control::harmonic::cspace::{
-    arm_clearance, point_segment_distance, simplify_closed, CSpaceScale, ClearanceGrid, Domain,
+    arm_clearance, point_segment_distance, simplify_loop, split_count, split_long_edges,
+    CSpaceScale, ClearanceGrid, Domain,
 };
 use crate::control::harmonic::panels::{PanelSet, SolveReport, SourcePanel};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
@@ -124,6 +125,9 @@ impl Default for HarmonicParams {
 
 /// Largest clearance grid per axis accepted by [`HarmonicParams::validate`].
 pub const MAX_GRID: usize = 512;
+/// Most source panels [`HarmonicField::from_clearance`] builds (the dense density solve:
+/// 32 MiB and about 3e9 flops at this size); more is refused naming `panels`.
+pub const MAX_PANELS: usize = 2048;
 /// Smallest `max_panel_len` (rad) accepted by [`HarmonicParams::validate`].
 pub const MIN_PANEL_LEN: f64 = 0.01;
 
@@ -238,13 +242,30 @@ impl HarmonicField {
         }
 
         let grid = ClearanceGrid::sample(dom, [params.grid, params.grid], &clearance)?;
-        let loops: Vec<Vec<Vec2>> = grid
+        let simplified: Vec<Vec<Vec2>> = grid
             .contours(params.contour_level)
             .iter()
             .map(|l| {
                 let lz: Vec<Vec2> = l.iter().map(|&q| scale.to_z(q)).collect();
-                simplify_closed(&lz, params.simplify_tol, params.max_panel_len)
+                simplify_loop(&lz, params.simplify_tol)
             })
+            .collect();
+        // The dense solve needs N^2 floats and N^3 / 3 flops: count the panels before
+        // splitting any edge (a wide `domain` holds many copies of every C-obstacle).
+        let panel_count: f64 = simplified
+            .iter()
+            .map(|l| split_count(l, params.max_panel_len))
+            .sum();
+        if panel_count > MAX_PANELS as f64 {
+            return Err(ArmError::OutOfRange {
+                name: "panels",
+                value: panel_count,
+                expected: "<= 2048 (MAX_PANELS: a smaller domain or a larger max_panel_len)",
+            });
+        }
+        let loops: Vec<Vec<Vec2>> = simplified
+            .iter()
+            .map(|l| split_long_edges(l, params.max_panel_len))
             .collect();
         let mut panels = PanelSet::from_loops(&loops);
 

@@ -1,5 +1,6 @@
 //! The harmonic-potential controller (`arm_dyn::control::harmonic`).
 
 mod alloc;
+mod bounds;
 mod closed_loop;
 mod field;

@@ -1,0 +1,212 @@
+"""Hostile input, huge requests and Ctrl-C (issue 17): every reproducer runs in its own
+Python process with a memory cap (``RLIMIT_AS``) and a time limit, since the failure modes
+being guarded against are crashes (segfaults, aborts), runaway memory and hangs.
+
+Each test names the issue item it guards. A reproducer prints one line that the test
+checks; a crash, a MemoryError, an abort or a timeout fails the test.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+#: Address-space cap of every reproducer (the interpreter, numpy and the wheel need about
+#: 0.5 GB of it; the rest is what the reproducer may allocate).
+MEMORY_CAP = 1536 * 1024 * 1024
+#: Wall-clock limit of every reproducer (seconds).
+TIME_LIMIT = 60.0
+
+
+def _cap_memory() -> None:
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env.update(OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    return env
+
+
+def run_capped(args: list[str], timeout: float = TIME_LIMIT, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    """Runs ``args`` under the memory cap and the time limit (a timeout fails the test)."""
+    try:
+        return subprocess.run(args, capture_output=True, text=True, timeout=timeout,
+                              preexec_fn=_cap_memory, env=_env(), cwd=cwd)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"timed out after {timeout} s: {args}")
+
+
+def reproduce(code: str, timeout: float = TIME_LIMIT) -> str:
+    """Runs ``code`` (after ``import pyfuzzy as pf``) in a capped subprocess; returns its
+    stdout, failing on a non-zero exit (a crash, an abort, an uncaught exception)."""
+    src = "import pyfuzzy as pf\nimport numpy as np\n" + textwrap.dedent(code)
+    p = run_capped([sys.executable, "-c", src], timeout=timeout)
+    assert p.returncode == 0, f"exit {p.returncode}\nstdout: {p.stdout[-2000:]}\nstderr: {p.stderr[-2000:]}"
+    return p.stdout.strip()
+
+
+#: Prints the class, kind and param of the exception `call()` raises (or "returned").
+EXPECT = """
+def refusal(call):
+    try:
+        call()
+    except pf.PyfuzzyError as e:
+        print(type(e).__name__, e.kind, e.param, e.value is not None)
+        return
+    print("returned")
+"""
+
+
+def refusal(expr: str, timeout: float = TIME_LIMIT) -> list[str]:
+    return reproduce(EXPECT + f"refusal(lambda: {expr})\n", timeout=timeout).split()
+
+
+# -- item 1: unbounded recursion -------------------------------------------------------------
+
+def test_item1_self_containing_list_is_a_scenario_error() -> None:
+    out = reproduce(EXPECT + """
+d = {"obstacles": []}
+d["obstacles"].append(d["obstacles"])
+refusal(lambda: pf.scenario_from_dict(d))
+""")
+    assert out.startswith("ScenarioError Parse obstacles[0]"), out
+
+
+def test_item1_list_nested_50000_deep_is_a_scenario_error() -> None:
+    out = reproduce(EXPECT + """
+x = []
+for _ in range(50_000):
+    x = [x]
+refusal(lambda: pf.scenario_from_dict({"obstacles": x}))
+""")
+    assert out.startswith("ScenarioError Parse obstacles[0]"), out
+
+
+def test_item1_toml_nested_10000_deep_names_the_file(tmp_path: Path) -> None:
+    f = tmp_path / "deep.toml"
+    f.write_text("x = " + "[" * 10_000 + "]" * 10_000 + "\n")
+    out = reproduce(f"""
+try:
+    pf.load_scenario({str(f)!r})
+except pf.ScenarioError as e:
+    print(type(e).__name__, {str(f)!r} in str(e))
+""")
+    assert out == "ScenarioError True", out
+    p = run_capped([sys.executable, "-m", "pyfuzzy", "run", str(f)])
+    assert p.returncode == 2 and "Traceback" not in p.stderr and str(f) in p.stderr, p.stderr
+
+
+# -- item 2: unbounded work from harmonic settings -------------------------------------------
+
+@pytest.mark.parametrize("half", [20.0, 1000.0])
+def test_item2_wide_harmonic_domain_is_refused_naming_the_panel_limit(half: float) -> None:
+    t = time.perf_counter()
+    out = reproduce(EXPECT + f"""
+s = pf.paper_scenario("1a").to_dict()
+s["controller"] = {{"kind": "harmonic", "domain": {{"lo": [-{half}, -{half}], "hi": [{half}, {half}]}}}}
+refusal(lambda: pf.simulate(pf.scenario_from_dict(s)))
+""")
+    assert out.split()[:3] == ["ScenarioError", "Invalid", "controller.panels"], out
+    assert time.perf_counter() - t < 20.0
+
+
+def test_item2_wide_harmonic_domain_through_the_cli(tmp_path: Path) -> None:
+    src = Path(__file__).resolve().parent.parent / "scenarios" / "paper_case1a.toml"
+    text = src.read_text()
+    text = text.replace('kind = "fuzzy"', 'kind = "harmonic"\ndomain = { lo = [-1000.0, -1000.0], hi = [1000.0, 1000.0] }')
+    text = "\n".join(line for line in text.splitlines() if not line.startswith(("E ", "Dm ", "Df ", "E=", "gains")))
+    f = tmp_path / "wide.toml"
+    f.write_text(text)
+    p = run_capped([sys.executable, "-m", "pyfuzzy", "run", str(f)])
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    assert "Traceback" not in p.stderr and p.stderr.count("\n") == 1, p.stderr
+
+
+# -- item 5: panics and aborts on huge sizes -------------------------------------------------
+
+@pytest.mark.parametrize("obstacles, cls", [
+    ("(2**64 - 1, 2**64 - 1)", "InputError"),
+    ("(10**8, 10**8)", "InputError"),
+    ("(2**70, 2**70)", "InputError"),
+])
+def test_item5_huge_obstacle_counts_are_refused(obstacles: str, cls: str) -> None:
+    out = refusal(f"pf.random_scene(1, obstacles={obstacles})")
+    assert out[:3] == [cls, "Input", "obstacles[0]"], out
+
+
+def test_item5_huge_broadcast_is_refused_before_allocating() -> None:
+    out = refusal("pf.TwoLinkArm.paper().coriolis_matrix(np.zeros((30000, 1, 2)), np.zeros((1, 30000, 2)))")
+    assert out[:2] == ["InputError", "Input"] and out[3] == "True", out
+
+
+# -- item 6: quadratic random_scene search ---------------------------------------------------
+
+def test_item6_hopeless_search_is_linear_in_max_attempts() -> None:
+    t = time.perf_counter()
+    out = refusal("pf.random_scene(1, q_range=((0, 0), (3.1, 3.14)), min_goal_distance=100.0, "
+                  "max_attempts=10**6, obstacles=(0, 0))", timeout=30)
+    assert out[0] == "ScenarioError", out  # a folded start: refused, after bounded work
+    assert time.perf_counter() - t < 30.0
+
+
+def test_item6_max_attempts_beyond_the_bound_is_refused() -> None:
+    out = refusal("pf.random_scene(1, max_attempts=10**7)")
+    assert out[:3] == ["InputError", "Input", "max_attempts"], out
+
+
+# -- item 11: the CLI checks its outputs first -----------------------------------------------
+
+def _cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return run_capped([sys.executable, "-m", "pyfuzzy", *args])
+
+
+@pytest.mark.parametrize("option", ["--plot", "--workspace", "--gif"])
+def test_item11_run_with_an_unwritable_output_fails_first(option: str, tmp_path: Path) -> None:
+    src = Path(__file__).resolve().parent.parent / "scenarios" / "paper_case1a.toml"
+    t = time.perf_counter()
+    p = _cli("run", str(src), option, str(tmp_path / "missing" / "out.png"))
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    assert "Traceback" not in p.stderr and p.stderr.count("\n") == 1 and option in p.stderr, p.stderr
+    assert time.perf_counter() - t < 10.0
+
+
+def test_item11_sweep_with_an_unwritable_csv_fails_before_the_sweep(tmp_path: Path) -> None:
+    t = time.perf_counter()
+    p = _cli("sweep", "--count", "100000", "--no-progress", "--csv", str(tmp_path / "missing" / "x.csv"))
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    assert "Traceback" not in p.stderr and p.stderr.count("\n") == 1, p.stderr
+    assert time.perf_counter() - t < 10.0
+
+
+def test_item11_reproduce_into_an_unwritable_directory_fails_first(tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    p = _cli("reproduce", "--no-gif", "--out", str(blocker / "out"))
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    assert "Traceback" not in p.stderr and p.stderr.count("\n") == 1 and "--out" in p.stderr, p.stderr
+
+
+def test_item11_surface_png_unwritable(tmp_path: Path) -> None:
+    p = _cli("surface", "--png", str(tmp_path / "missing" / "s.png"))
+    assert p.returncode == 2 and "Traceback" not in p.stderr and "--png" in p.stderr, p.stderr
+
+
+# -- item 4: sweeps stream their rows and keep no trajectory ---------------------------------
+
+def test_item4_sweep_streams_rows_and_memory_does_not_grow_with_count(tmp_path: Path) -> None:
+    # 2,000 scenes of 5 s kept with their trajectories (0.9 MB each) needed about 2 GB; streamed with
+    # recording off they fit the cap with room to spare.
+    csv_path = tmp_path / "sweep.csv"
+    p = _cli("sweep", "--count", "2000", "--duration", "5", "--no-progress", "--csv", str(csv_path))
+    assert p.returncode == 0, p.stderr[-2000:]
+    lines = csv_path.read_text().splitlines()
+    assert len(lines) == 2001 and lines[0].startswith("seed,"), len(lines)
