@@ -28,6 +28,20 @@ pub(crate) enum Op {
     And(TNormKind),
     /// Pop two, push the disjunction.
     Or(SNormKind),
+    /// The whole program of a rule `x1 is A and x2 is B and ...` (left to right, no
+    /// hedges, one operator): `t(t(mu[s0], mu[s1]), mu[s2])...` over
+    /// `slots[start..start + len]`, the same operations as the tree, without the stack.
+    AndChain {
+        t: TNormKind,
+        start: usize,
+        len: usize,
+    },
+    /// As `AndChain` for `... or ... or ...`.
+    OrChain {
+        s: SNormKind,
+        start: usize,
+        len: usize,
+    },
 }
 
 /// The compiled antecedents of an engine: one program per rule, hedges in one pool.
@@ -38,6 +52,39 @@ pub(crate) struct Programs {
     /// in evaluation order).
     bounds: Vec<usize>,
     hedges: Vec<Hedge>,
+    /// Membership slots of the chains.
+    slots: Vec<usize>,
+}
+
+/// The slots of a left-deep chain of one operator (`want_and`) over plain propositions on
+/// enabled inputs, or `None` if the antecedent is not of that shape.
+fn chain(
+    a: &Antecedent,
+    want_and: bool,
+    inputs: &[InputVariable],
+    offsets: &[usize],
+    out: &mut Vec<usize>,
+) -> bool {
+    match a {
+        Antecedent::Is(p) => match p.term {
+            Some(t) if p.hedges.is_empty() && inputs[p.input].enabled => {
+                out.push(offsets[p.input] + t);
+                true
+            }
+            _ => false,
+        },
+        Antecedent::And(l, r) if want_and => {
+            matches!(**r, Antecedent::Is(_))
+                && chain(l, want_and, inputs, offsets, out)
+                && chain(r, want_and, inputs, offsets, out)
+        }
+        Antecedent::Or(l, r) if !want_and => {
+            matches!(**r, Antecedent::Is(_))
+                && chain(l, want_and, inputs, offsets, out)
+                && chain(r, want_and, inputs, offsets, out)
+        }
+        _ => false,
+    }
 }
 
 impl Programs {
@@ -53,7 +100,31 @@ impl Programs {
         };
         for b in blocks.iter().filter(|b| b.enabled) {
             for r in &b.rules {
-                p.compile(&r.antecedent, b, inputs, input_offsets);
+                let mut slots = Vec::new();
+                let start = p.slots.len();
+                match &r.antecedent {
+                    a @ Antecedent::And(..)
+                        if chain(a, true, inputs, input_offsets, &mut slots) =>
+                    {
+                        p.slots.extend_from_slice(&slots);
+                        p.ops.push(Op::AndChain {
+                            t: b.conjunction.expect("validated"),
+                            start,
+                            len: slots.len(),
+                        });
+                    }
+                    a @ Antecedent::Or(..)
+                        if chain(a, false, inputs, input_offsets, &mut slots) =>
+                    {
+                        p.slots.extend_from_slice(&slots);
+                        p.ops.push(Op::OrChain {
+                            s: b.disjunction.expect("validated"),
+                            start,
+                            len: slots.len(),
+                        });
+                    }
+                    a => p.compile(a, b, inputs, input_offsets),
+                }
                 p.bounds.push(p.ops.len());
             }
         }
@@ -115,6 +186,22 @@ impl Programs {
     /// Runs rule `r`'s program on the memberships `mu` (`stack` is scratch space).
     #[inline]
     pub(crate) fn run(&self, r: usize, mu: &[f64], stack: &mut Vec<f64>) -> f64 {
+        let ops = &self.ops[self.bounds[r]..self.bounds[r + 1]];
+        match ops {
+            [Op::AndChain { t, start, len }] => {
+                let sl = &self.slots[*start..*start + *len];
+                return sl[1..]
+                    .iter()
+                    .fold(mu[sl[0]], |acc, &k| t.compute(acc, mu[k]));
+            }
+            [Op::OrChain { s, start, len }] => {
+                let sl = &self.slots[*start..*start + *len];
+                return sl[1..]
+                    .iter()
+                    .fold(mu[sl[0]], |acc, &k| s.compute(acc, mu[k]));
+            }
+            _ => {}
+        }
         stack.clear();
         let hedged = |mut v: f64, start: usize, len: usize| {
             for h in self.hedges[start..start + len].iter().rev() {
@@ -122,7 +209,7 @@ impl Programs {
             }
             v
         };
-        for op in &self.ops[self.bounds[r]..self.bounds[r + 1]] {
+        for op in ops {
             match *op {
                 Op::Mu { slot, start, len } => stack.push(hedged(mu[slot], start, len)),
                 Op::Const { value, start, len } => stack.push(hedged(value, start, len)),
@@ -136,6 +223,7 @@ impl Programs {
                     let x = stack.pop().unwrap_or(f64::NAN);
                     stack.push(s.compute(x, y));
                 }
+                Op::AndChain { .. } | Op::OrChain { .. } => unreachable!("a whole program"),
             }
         }
         stack.pop().unwrap_or(f64::NAN)
