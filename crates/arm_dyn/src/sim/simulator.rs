@@ -74,6 +74,7 @@ use crate::sim::config::{Limits, SimConfig};
 use crate::sim::contacts::{max_obstacle_speed, sweep_checks, travel_bound, ContactTracker};
 use crate::sim::metrics::MetricsAccumulator;
 use crate::sim::outcome::StopReason;
+use crate::sim::result::Recorder;
 pub use crate::sim::result::SimResult;
 use crate::sim::torque_shaping::TorqueShaper;
 use crate::sim::trajectory::{Sample, Trajectory};
@@ -101,23 +102,6 @@ struct Pose {
     trig: Trig,
     segments: [(Point, Point); 2],
     truth: Proximity,
-}
-
-/// What a run writes row by row: the streaming metrics and, if `record`, the trajectory.
-struct Recorder {
-    acc: MetricsAccumulator,
-    trajectory: Trajectory,
-    record: bool,
-}
-
-impl Recorder {
-    #[inline]
-    fn row(&mut self, s: &Sample) {
-        self.acc.observe(s);
-        if self.record {
-            self.trajectory.push(s);
-        }
-    }
 }
 
 /// Where a run's loop ended.
@@ -280,12 +264,20 @@ impl<C: Controller> Simulator<C> {
         }
     }
 
-    /// The one contact check of the loop (at the start, at the end of every substep and at
-    /// the intermediate instants of a long one): records the contacts of `pose`
-    /// ([`ContactTracker::record`]); when they stop the run, also records the run's last
-    /// row, at `pose`, with the torque `held` over the substep (`None` at the start: the
-    /// controller's command at `pose`), and returns the reason.
+    /// Moves `pose` to `state` at `t` in place (no copy of a whole new pose).
     #[inline]
+    fn move_to(&self, pose: &mut Pose, t: f64, state: ArmState) {
+        pose.t = t;
+        pose.state = state;
+        pose.trig = Trig::new(state.q);
+        pose.segments = self.arm.link_segments_at(&pose.trig);
+        pose.truth = self.sense_all(&pose.segments, t);
+    }
+
+    /// The loop's one contact check (start, substep ends, sweep instants): records the
+    /// contacts of `pose` ([`ContactTracker::record`]); if they stop the run, also its last
+    /// row (torque `held`, or at the start the command at `pose`) and returns the reason.
+    #[inline(always)]
     fn contact_stop(
         &self,
         controller: &C,
@@ -480,7 +472,6 @@ impl<C: Controller> Simulator<C> {
             let mut k = 0usize;
             loop {
                 let t = k as f64 * dt;
-                // `cur` is the pose at the end of the previous tick's last substep, `t`.
                 debug_assert!(cur.t.to_bits() == t.to_bits() && cur.state == state);
                 if replan_ticks.is_some_and(|n| k > 0 && k % n == 0) {
                     let current = replanned.as_ref().unwrap_or(&self.controller);
@@ -566,7 +557,7 @@ impl<C: Controller> Simulator<C> {
                             break 'run Ending::at(reason);
                         }
                     }
-                    cur = self.pose_at(t1, state);
+                    self.move_to(&mut cur, t1, state);
                     let hit = self.contact_stop(ctl, &cur, Some(tau), &mut contacts, &mut rec);
                     if let Some(reason) = hit {
                         break 'run Ending::at(reason);
