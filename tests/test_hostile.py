@@ -210,3 +210,91 @@ def test_item4_sweep_streams_rows_and_memory_does_not_grow_with_count(tmp_path: 
     assert p.returncode == 0, p.stderr[-2000:]
     lines = csv_path.read_text().splitlines()
     assert len(lines) == 2001 and lines[0].startswith("seed,"), len(lines)
+
+
+# -- item 3: recording is bounded --------------------------------------------------------------
+
+def test_item3_a_recording_beyond_the_row_bound_is_refused_before_the_run() -> None:
+    # duration = 1e5 s at 1 kHz with the default recording needed about 20 GB and aborted.
+    out = reproduce(EXPECT + """
+s = pf.paper_scenario("2").to_dict()
+s["sim"] = dict(s.get("sim", {}), duration=1e5)
+refusal(lambda: pf.simulate(pf.scenario_from_dict(s)))
+try:
+    pf.scenario_from_dict(s)
+except pf.ScenarioError as e:
+    print("bytes" in str(e) and "20000000400" in str(e))
+""")
+    assert out.splitlines()[0].split()[:3] == ["ScenarioError", "Invalid", "sim.record"], out
+    assert out.splitlines()[1] == "True", out
+
+
+def test_item3_the_same_run_without_recording_is_accepted() -> None:
+    out = reproduce("""
+s = pf.paper_scenario("2").to_dict()
+s["sim"] = dict(s.get("sim", {}), duration=1e5, record=False)
+print(pf.scenario_from_dict(s).sim["duration"])
+""")
+    assert out == "100000.0", out
+
+
+# -- item 7: Ctrl-C ----------------------------------------------------------------------------
+
+#: A run of about a minute or more (no stop rule fires), started after "ready".
+LONG_RUN = r'''
+import sys
+import pyfuzzy as pf
+s = pf.paper_scenario("2").to_dict()
+s["sim"] = dict(s.get("sim", {}), duration=30000.0, record=False, stop_on_settle=False,
+                stop_on_stall=False, stop_on_collision=False)
+scn = pf.scenario_from_dict(s)
+print("ready", flush=True)
+try:
+    if sys.argv[1] == "simulate":
+        pf.simulate(scn)
+    else:
+        pf.simulate_batch([scn] * 4, threads=2, progress=False)
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+    sys.exit(0)
+print("finished", flush=True)
+'''
+
+
+def sigint_latency(args: list[str]) -> tuple[float, int, str]:
+    """Seconds from SIGINT to the exit of a process that printed "ready" first."""
+    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=_cap_memory, env=_env())
+    try:
+        assert p.stdout is not None
+        assert p.stdout.readline().strip() == "ready"
+        time.sleep(0.3)
+        t = time.perf_counter()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=20)
+        return time.perf_counter() - t, p.returncode, out.strip() + err
+    finally:
+        p.kill()
+
+
+@pytest.mark.parametrize("mode", ["simulate", "batch"])
+def test_item7_ctrl_c_stops_a_long_run_within_a_fraction_of_a_second(mode: str) -> None:
+    latency, code, out = sigint_latency([sys.executable, "-c", LONG_RUN, mode])
+    assert code == 0 and out.startswith("KeyboardInterrupt"), (code, out)
+    assert "panic" not in out.lower()
+    assert latency < 0.5, latency
+
+
+def test_item7_pyfuzzy_run_exits_130_on_ctrl_c(tmp_path: Path) -> None:
+    import pyfuzzy as pf
+
+    s = pf.paper_scenario("2").to_dict()
+    s["sim"] = dict(s.get("sim", {}), duration=30000.0, record=False, stop_on_settle=False,
+                    stop_on_stall=False, stop_on_collision=False)
+    f = pf.save_scenario(pf.scenario_from_dict(s), tmp_path / "long.toml")
+    wrapper = ("import sys\nimport pyfuzzy.cli as c\nprint('ready', flush=True)\n"
+               "sys.exit(c.main(['run', sys.argv[1]]))\n")
+    latency, code, out = sigint_latency([sys.executable, "-c", wrapper, str(f)])
+    assert code == 130, (code, out)
+    assert "Traceback" not in out and "interrupted" in out, out
+    assert latency < 0.5, latency

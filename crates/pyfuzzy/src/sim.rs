@@ -3,14 +3,18 @@
 
 use core::ops::ControlFlow;
 
-use arm_dyn::scenario::Scenario;
-use arm_dyn::sim::batch::{default_threads, progress_bar, run_batch};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Condvar, Mutex, PoisonError};
+
+use arm_dyn::scenario::{Scenario, ScenarioError};
+use arm_dyn::sim::batch::{default_threads, progress_bar, run_batch_polling, POLL};
 use arm_dyn::sim::simulator::SimResult;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict};
 
 use crate::convert::{array_out, count_arg, type_name};
+use crate::errors::input_err;
 use crate::scenario::{scenario_err, PyScenario};
 use crate::value::to_py;
 
@@ -157,10 +161,69 @@ pub fn simulate(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<PySimRe
         ))
     })?;
     let sc = s.get();
-    let inner = sc.inner.clone();
-    let r = py.detach(move || inner.run());
+    let r = run_interruptible(py, &sc.inner)?;
     let r = r.map_err(|e| scenario_err(py, &e, sc.source.as_deref()))?;
     result_object(py, r, Some(s.clone().unbind()))
+}
+
+/// Runs `scenario` on a worker thread while this one, the GIL released, waits in slices
+/// of [`POLL`] and checks for signals between them: Ctrl-C sets the run's cancel flag
+/// (read every few thousand plant steps by arm_dyn), the worker ends within
+/// milliseconds, and the signal's exception (`KeyboardInterrupt`) is raised.
+fn run_interruptible(
+    py: Python<'_>,
+    scenario: &Scenario,
+) -> PyResult<Result<SimResult, ScenarioError>> {
+    type Outcome = Result<Option<SimResult>, ScenarioError>;
+    let cancel = AtomicBool::new(false);
+    let slot: Mutex<Option<Outcome>> = Mutex::new(None);
+    let ready = Condvar::new();
+    std::thread::scope(|scope| {
+        let worker = std::thread::Builder::new()
+            .name("pyfuzzy-simulate".to_owned())
+            .spawn_scoped(scope, || {
+                let r = scenario.run_cancellable(&cancel);
+                *slot.lock().unwrap_or_else(PoisonError::into_inner) = Some(r);
+                ready.notify_all();
+            })
+            .map_err(|e| input_err(format!("cannot start the simulation thread: {e}")))?;
+        loop {
+            let got = py.detach(|| {
+                let guard = slot.lock().unwrap_or_else(PoisonError::into_inner);
+                let (mut guard, _) = ready
+                    .wait_timeout_while(guard, POLL, |r| r.is_none())
+                    .unwrap_or_else(PoisonError::into_inner);
+                guard.take()
+            });
+            match got {
+                Some(Ok(Some(r))) => {
+                    let _ = worker.join();
+                    py.check_signals()?;
+                    return Ok(Ok(r));
+                }
+                Some(Err(e)) => {
+                    let _ = worker.join();
+                    return Ok(Err(e));
+                }
+                // Cancelled runs end only after a signal, which returned below.
+                Some(Ok(None)) => {
+                    let _ = worker.join();
+                    return Err(input_err("internal: the simulation stopped early"));
+                }
+                None if worker.is_finished() => {
+                    let _ = worker.join();
+                    return Err(input_err("internal: the simulation thread failed"));
+                }
+                None => {
+                    if let Err(e) = py.check_signals() {
+                        cancel.store(true, Ordering::Relaxed);
+                        let _ = worker.join();
+                        return Err(e);
+                    }
+                }
+            }
+        }
+    })
 }
 
 /// simulate_batch(scenarios, threads=None, progress=None) -> list of SimResult, in input
@@ -168,8 +231,8 @@ pub fn simulate(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<PySimRe
 /// the number of CPUs) with the GIL released. `progress`: a callable is called as
 /// progress(done, total) from the calling thread; True draws a bar on stderr; None (the
 /// default) draws it only when stderr is a terminal and there is more than one scenario;
-/// False draws nothing. Ctrl-C (or an exception from the callable) stops after the runs
-/// in progress and is raised. The first failing scenario raises its ScenarioError.
+/// False draws nothing. Ctrl-C (checked every 50 ms) or an exception from the callable
+/// stops the runs in progress within milliseconds and is raised. The first failing scenario raises its ScenarioError.
 #[pyfunction]
 #[pyo3(signature = (scenarios, threads = None, progress = None))]
 pub fn simulate_batch(
@@ -222,9 +285,15 @@ pub fn simulate_batch(
     };
     let stderr = stderr.unbind();
     let mut interrupted: Option<PyErr> = None;
-    let report = |d: usize, n: usize| -> PyResult<()> {
+    let mut last = usize::MAX;
+    // Called every POLL: signals are checked each time, the progress only when it moved.
+    let mut report = |d: usize, n: usize| -> PyResult<()> {
         Python::attach(|py| {
             py.check_signals()?;
+            if d == last {
+                return Ok(());
+            }
+            last = d;
             if let Some(cb) = &callback {
                 cb.bind(py).call1((d, n))?;
             } else if bar {
@@ -240,7 +309,8 @@ pub fn simulate_batch(
     };
     let results = py
         .detach(|| {
-            run_batch(&inners, threads, Scenario::run, |d, n| match report(d, n) {
+            let run = |s: &Scenario, cancel: &AtomicBool| s.run_cancellable(cancel);
+            run_batch_polling(&inners, threads, run, |d, n| match report(d, n) {
                 Ok(()) => ControlFlow::Continue(()),
                 Err(e) => {
                     interrupted.get_or_insert(e);
@@ -255,7 +325,7 @@ pub fn simulate_batch(
     let mut out = Vec::with_capacity(n);
     for (i, (r, obj)) in results.into_iter().zip(objs).enumerate() {
         match r {
-            Some(Ok(r)) => out.push(result_object(py, r, Some(obj))?),
+            Some(Ok(Some(r))) => out.push(result_object(py, r, Some(obj))?),
             Some(Err(e)) => {
                 let src = obj
                     .get()
@@ -264,7 +334,7 @@ pub fn simulate_batch(
                     .unwrap_or_else(|| format!("scenarios[{i}]"));
                 return Err(scenario_err(py, &e, Some(&src)));
             }
-            None => {
+            Some(Ok(None)) | None => {
                 return Err(crate::errors::input_err(format!(
                     "scenarios[{i}] did not run"
                 )))

@@ -439,6 +439,24 @@ impl Scenario {
         }))
     }
 
+    /// [`Scenario::run`] that ends early once `cancel` is set from another thread (read
+    /// every few thousand plant steps, [`crate::sim::cancel`]): `Ok(None)` then.
+    pub fn run_cancellable(
+        &self,
+        cancel: &std::sync::atomic::AtomicBool,
+    ) -> Result<Option<SimResult>, ScenarioError> {
+        let sim = self.simulator()?;
+        Ok(sim.run_replanning_cancellable(
+            |c, obstacles, t| match c {
+                AnyController::Harmonic(h) => h.rebuilt_at(obstacles, t).ok().map(Into::into),
+                AnyController::Fuzzy(_)
+                | AnyController::PdGravity(_)
+                | AnyController::Khatib(_) => None,
+            },
+            cancel,
+        ))
+    }
+
     /// The scenario as a TOML table in the file layout, keys at their defaults left out
     /// (an empty name or description, default settings, default gains of the chosen
     /// controller, a zero start velocity...). [`Scenario::from_value`] reads it back equal.

@@ -54,6 +54,40 @@ where
     F: Fn(&T) -> R + Sync,
     P: FnMut(usize, usize) -> ControlFlow<()>,
 {
+    let mut last = usize::MAX;
+    run_batch_polling(
+        jobs,
+        threads,
+        |job, _| run(job),
+        |d, n| {
+            if d == last {
+                return ControlFlow::Continue(());
+            }
+            last = d;
+            progress(d, n)
+        },
+    )
+}
+
+/// [`run_batch`] for jobs that can stop early: `run` also gets the batch's cancel flag
+/// (e.g. for [`crate::sim::simulator::Simulator::run_cancellable`]), and `poll(done,
+/// total)` is called every [`POLL`] whether or not a job finished (and once at the end),
+/// so that a front can check for Ctrl-C at that rate. `poll` returning
+/// [`ControlFlow::Break`] sets the flag: the runs in progress see it within their poll
+/// interval and the others are skipped (`None`; what a cancelled run returns is
+/// `run`'s business).
+pub fn run_batch_polling<T, R, F, P>(
+    jobs: &[T],
+    threads: usize,
+    run: F,
+    mut poll: P,
+) -> Result<Vec<Option<R>>, BatchError>
+where
+    T: Sync,
+    R: Send,
+    F: Fn(&T, &AtomicBool) -> R + Sync,
+    P: FnMut(usize, usize) -> ControlFlow<()>,
+{
     let n = jobs.len();
     let threads = threads.clamp(1, n.max(1));
     let pool = rayon::ThreadPoolBuilder::new()
@@ -71,7 +105,7 @@ where
                     if cancel.load(Ordering::Relaxed) {
                         return None;
                     }
-                    let r = run(job);
+                    let r = run(job, &cancel);
                     done.fetch_add(1, Ordering::Release);
                     Some(r)
                 })
@@ -80,15 +114,11 @@ where
     };
     let out = std::thread::scope(|s| {
         let worker = s.spawn(work);
-        let mut last = usize::MAX;
         loop {
             let finished = worker.is_finished();
             let d = done.load(Ordering::Acquire);
-            if d != last {
-                last = d;
-                if progress(d, n).is_break() {
-                    cancel.store(true, Ordering::Relaxed);
-                }
+            if poll(d, n).is_break() {
+                cancel.store(true, Ordering::Relaxed);
             }
             if finished {
                 break;
@@ -158,6 +188,35 @@ mod tests {
         .unwrap();
         let skipped = out.iter().filter(|r| r.is_none()).count();
         assert!(skipped > 300, "{skipped} skipped");
+    }
+
+    #[test]
+    fn a_cancel_reaches_the_runs_in_progress() {
+        // Issue 17 item 7: jobs that would run for a minute stop within a poll or two.
+        let jobs = vec![(); 4];
+        let t = std::time::Instant::now();
+        let mut polls = 0;
+        let out = run_batch_polling(
+            &jobs,
+            2,
+            |_, cancel| {
+                let end = std::time::Instant::now() + Duration::from_secs(60);
+                while std::time::Instant::now() < end && !cancel.load(Ordering::Relaxed) {
+                    std::thread::sleep(Duration::from_millis(1));
+                }
+            },
+            |_, _| {
+                polls += 1;
+                if polls >= 2 {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
+            },
+        )
+        .unwrap();
+        assert!(t.elapsed() < Duration::from_secs(5), "{:?}", t.elapsed());
+        assert!(out.iter().filter(|r| r.is_none()).count() >= 2);
     }
 
     #[test]

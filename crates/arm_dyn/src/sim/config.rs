@@ -21,6 +21,16 @@ pub const MAX_TICKS: f64 = 1.0e8;
 /// `u32::MAX` would otherwise make a run of 4e12 steps per simulated second).
 pub const MAX_PLANT_STEPS: f64 = 1.0e9;
 
+/// Most rows a recorded run may hold (`duration * control_rate + 2` with `record = true`):
+/// 4e6 rows of [`RECORDED_ROW_BYTES`] are 800 MB (66 minutes at 1 kHz). Longer runs must
+/// set `record = false` (metrics are computed either way); the error states the bytes
+/// the run would have needed, before anything is allocated.
+pub const MAX_RECORDED_ROWS: f64 = 4.0e6;
+
+/// Bytes of one recorded row ([`crate::sim::trajectory::Trajectory`]: 5 scalar and 10
+/// pair columns of `f64`).
+pub const RECORDED_ROW_BYTES: f64 = 200.0;
+
 /// Simulation settings: the `[sim]` table of a scenario file, every key optional.
 /// `Default` gives the documented defaults ([`crate::sim::simulator`] module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -118,6 +128,14 @@ impl SimConfig {
                 name: "substeps",
                 value: f64::from(self.substeps),
                 expected: "<= 1e9 plant steps per run (duration * control_rate * substeps)",
+            });
+        }
+        if self.record && ticks + 2.0 > MAX_RECORDED_ROWS {
+            return Err(ArmError::OutOfRange {
+                name: "record",
+                value: (ticks + 2.0).ceil() * RECORDED_ROW_BYTES,
+                expected: "false for runs of more than 4e6 control ticks (200 bytes a recorded \
+                           row, 800 MB at most); the bytes this run would record",
             });
         }
         positive("goal_tolerance", self.goal_tolerance)?;

@@ -8,9 +8,11 @@
 //! * [`torque_shaping`]: optional low-pass filter and rate limit of the commanded torque.
 //! * [`trajectory`]: the columnar record of a run.
 //! * [`batch`]: many runs on a thread pool, in input order, with progress and cancel.
+//! * [`cancel`]: a run that a flag set from another thread (Ctrl-C) ends within ticks.
 //! * [`metrics`], [`outcome`]: what a run measured, and why it stopped.
 
 pub mod batch;
+pub mod cancel;
 pub mod config;
 mod contacts;
 pub mod metrics;

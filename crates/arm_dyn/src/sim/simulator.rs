@@ -60,6 +60,9 @@
 //! dynamics evaluations for RK4, ~15 ns each) each followed by a `sense`, and 14 column
 //! pushes into preallocated vectors. No allocation in the loop, except for a new entry
 //! in the contact list.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{finite, ArmError};
 use crate::geometry::distance::point_obstacle;
@@ -70,6 +73,7 @@ use crate::model::arm::TwoLinkArm;
 use crate::model::joint_limit::StopModel;
 use crate::model::state::{ArmState, Point, Vec2};
 use crate::model::trig::Trig;
+use crate::sim::cancel::cancel_poll_ticks;
 use crate::sim::config::{Limits, SimConfig};
 use crate::sim::contacts::{max_obstacle_speed, sweep_checks, travel_bound, ContactTracker};
 use crate::sim::metrics::MetricsAccumulator;
@@ -412,7 +416,7 @@ impl<C: Controller> Simulator<C> {
     where
         F: FnMut(&C, &[Obstacle], f64) -> Option<C>,
     {
-        self.run_impl(replan, Trajectory::default())
+        self.run_impl(replan, Trajectory::default(), None)
     }
 
     /// [`Simulator::run`] recording into `buffer`'s storage: the buffer is cleared and its
@@ -421,10 +425,17 @@ impl<C: Controller> Simulator<C> {
     /// (20 s at 1 kHz is 20 001 rows, about 3.7 MB). Pass the previous result's
     /// `trajectory` back in. Same results as [`Simulator::run`], bit for bit.
     pub fn run_reusing(&self, buffer: Trajectory) -> SimResult {
-        self.run_impl(|_, _, _| None, buffer)
+        self.run_impl(|_, _, _| None, buffer, None)
     }
 
-    fn run_impl<F>(&self, mut replan: F, mut buffer: Trajectory) -> SimResult
+    /// The loop; with `cancel`, the flag is read every [`cancel_poll_ticks`] ticks and a
+    /// set flag ends the run there (the partial result is the caller's to drop).
+    pub(crate) fn run_impl<F>(
+        &self,
+        mut replan: F,
+        mut buffer: Trajectory,
+        cancel: Option<&AtomicBool>,
+    ) -> SimResult
     where
         F: FnMut(&C, &[Obstacle], f64) -> Option<C>,
     {
@@ -436,6 +447,7 @@ impl<C: Controller> Simulator<C> {
         let dt = cfg.dt();
         let n_ticks = cfg.ticks();
         let substeps = cfg.substeps as usize;
+        let poll = cancel_poll_ticks(substeps);
         let h = dt / substeps as f64;
         let radius = self.arm.radius();
         let settle_ticks = (cfg.settle_time * cfg.control_rate).round() as usize;
@@ -516,6 +528,9 @@ impl<C: Controller> Simulator<C> {
                     if cfg.stop_on_stall {
                         break 'run Ending::at(StopReason::Stalled { time: t, error });
                     }
+                }
+                if cancel.is_some_and(|c| k % poll == 0 && c.load(Ordering::Relaxed)) {
+                    break 'run Ending::at(StopReason::TimeLimit { time: t });
                 }
                 if k >= n_ticks {
                     break 'run Ending {
