@@ -1,5 +1,5 @@
 """Type stubs of the Rust extension module ``pyfuzzy._native`` (PyO3 bindings of
-fuzzy_core and arm_dyn). Units SI; frames and signs as in SPEC.md section 1.
+fuzzy_core and arm_dyn). Units SI; frames and signs as in docs/design.md section 1.
 
 Array arguments accept floats, tuples/lists or numpy float64 arrays of any layout;
 other dtypes raise InputTypeError, NaN/inf raise InputError, and so does a result that

@@ -165,7 +165,7 @@ impl SimConfig {
     }
 }
 
-/// Optional limits of the plant and the actuators; all off by default (SPEC.md
+/// Optional limits of the plant and the actuators; all off by default (docs/design.md
 /// section 6). The arm's own torque limits ([`crate::model::arm::TwoLinkArm::with_torque_limits`]) apply in
 /// any case. The `[limits]` table of a scenario file: `q2 = { min, max, stop, stiffness,
 /// damping }`, and the torque shaping keys (`torque_rate_limit`,

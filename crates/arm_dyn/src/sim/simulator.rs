@@ -409,7 +409,7 @@ impl<C: Controller> Simulator<C> {
     /// tick at or after each multiple of it, `t > 0`) offers the current controller, the
     /// obstacles and the time to `replan`; a returned controller replaces the current one
     /// from that tick on (e.g. a harmonic field rebuilt for the obstacles' poses at `t`,
-    /// SPEC.md section 4). The recorded potential and Lyapunov function are the current
+    /// docs/design.md section 4). The recorded potential and Lyapunov function are the current
     /// controller's, so they jump at a replan. Replanning is the only place the loop may
     /// allocate heavily; it is the caller's choice.
     pub fn run_replanning<F>(&self, replan: F) -> SimResult

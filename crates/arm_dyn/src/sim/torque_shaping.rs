@@ -1,4 +1,4 @@
-//! Torque post-processing between the controller and the plant (SPEC.md section 6: the
+//! Torque post-processing between the controller and the plant (docs/design.md section 6: the
 //! fuzzy law steps its torque by up to 12 N m per 1 ms tick when the nearest obstacle
 //! changes side, a chattering risk on hardware).
 //!

@@ -9,7 +9,7 @@
 //!
 //! Missing values: `observed_d` is `f64::INFINITY` for a joint that sensed nothing;
 //! clearances are `f64::INFINITY` without obstacles; `potential` and `lyapunov` are NaN
-//! for controllers without a potential (the fuzzy law, SPEC.md section 6).
+//! for controllers without a potential (the fuzzy law, docs/design.md section 6).
 
 /// Every recorded column (module docs). All columns have [`Trajectory::len`] rows.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -28,7 +28,7 @@ pub struct Trajectory {
     /// Tracking error `e = q_d - q` (rad), eq. (12).
     pub e: Vec<[f64; 2]>,
     /// The error input the controller reported using (rad): `e_f = q - q_d` for the fuzzy
-    /// controller (SPEC.md section 1 erratum), `q_d - q` for the baselines.
+    /// controller (docs/design.md section 1 erratum), `q_d - q` for the baselines.
     pub observed_e: Vec<[f64; 2]>,
     /// The distance input per joint the controller reported (m): the fuzzy controller's
     /// signed clipped distance (negative = obstacle on the left), `f64::INFINITY` when

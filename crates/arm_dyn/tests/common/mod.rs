@@ -59,15 +59,15 @@ pub fn shipped() -> Vec<PathBuf> {
     files
 }
 
-/// The start configuration of the paper's cases, `q = (1.0, 0.3)` rad (SPEC.md section 5).
+/// The start configuration of the paper's cases, `q = (1.0, 0.3)` rad (docs/design.md section 5).
 pub const PAPER_START: Vec2 = Vec2::new(1.0, 0.3);
 
-/// The goal of the paper's cases, `q_d = (-1.0, 0.3)` rad (SPEC.md section 5).
+/// The goal of the paper's cases, `q_d = (-1.0, 0.3)` rad (docs/design.md section 5).
 pub const PAPER_GOAL: Vec2 = Vec2::new(-1.0, 0.3);
 
 /// The obstacles of a paper case as shipped (`scenarios/paper_case*.toml`): Case 1a a box
 /// at (0.739, -1.531) and a disk, Case 1b the box moved to (1.3, 0.5), Case 2 Case 1b plus
-/// a disk rising at 0.3 m/s. `scenario::paper_cases` checks them against SPEC.md.
+/// a disk rising at 0.3 m/s. `scenario::paper_cases` checks them against docs/design.md.
 pub fn paper_obstacles(case: PaperCase) -> Vec<Obstacle> {
     case.scenario()
         .build_obstacles()

@@ -1,4 +1,4 @@
-//! Laws the fuzzy reactive controller (eq. 17, Table 2, SPEC.md sections 1 and 3) must
+//! Laws the fuzzy reactive controller (eq. 17, Table 2, docs/design.md sections 1 and 3) must
 //! obey. Each test is named after the law it guards. Scenes are built from real
 //! obstacles and sensed with `proximity::sense`, as the simulator does.
 
@@ -29,7 +29,7 @@ const ERRORS: [f64; 11] = [
 ];
 
 /// Unit vector along link 1 / link 2 and its left normal (the direction a positive torque
-/// of the joint moves the link's points, SPEC.md section 1): `rot90(u) = (-u.y, u.x)`.
+/// of the joint moves the link's points, docs/design.md section 1): `rot90(u) = (-u.y, u.x)`.
 fn link_frame(angle: f64) -> (Vec2, Vec2) {
     let u = Vec2::new(angle.sin(), -angle.cos());
     (u, Vec2::new(-u.y, u.x))
@@ -88,7 +88,7 @@ fn fuzzy_torque_equals_gravity_at_goal_at_rest_without_obstacles() {
 
 #[test]
 fn fuzzy_far_field_pushes_toward_goal() {
-    // The erratum of SPEC.md section 1: with e_f = q - q_d fed to Table 2 every joint is
+    // The erratum of docs/design.md section 1: with e_f = q - q_d fed to Table 2 every joint is
     // pushed toward its goal when nothing is sensed.
     let arm = TwoLinkArm::paper();
     let c = FuzzyReactive::paper();
@@ -287,7 +287,7 @@ fn expected(
     (tau, ds)
 }
 
-/// Case 2 of SPEC.md section 5 plus a fourth, rotated box.
+/// Case 2 of docs/design.md section 5 plus a fourth, rotated box.
 fn case2() -> Vec<Obstacle> {
     let mut o = paper_obstacles(PaperCase::Case2);
     o.push(Obstacle::boxed(Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap());

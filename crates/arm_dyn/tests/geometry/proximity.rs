@@ -1,5 +1,5 @@
 //! Laws of sensing (proximity.rs): nearest obstacle per link and per joint, the side
-//! rule of SPEC sections 1 and 3, and eq. (11)'s signed clipped distance.
+//! rule of docs/design.md sections 1 and 3, and eq. (11)'s signed clipped distance.
 
 use std::f64::consts::PI;
 
@@ -21,7 +21,7 @@ const L1: f64 = 0.8938;
 const L2: f64 = 0.9;
 const R: f64 = 0.05;
 
-/// SPEC section 1: elbow = l1 (sin q1, -cos q1), tip = elbow + l2 (sin(q1+q2), -cos(q1+q2)).
+/// docs/design.md section 1: elbow = l1 (sin q1, -cos q1), tip = elbow + l2 (sin(q1+q2), -cos(q1+q2)).
 fn segments(q1: f64, q2: f64) -> [(Point, Point); 2] {
     let base = pt(0.0, 0.0);
     let elbow = pt(L1 * q1.sin(), -L1 * q1.cos());

@@ -1,4 +1,4 @@
-//! Laws the arm's dynamics and integrators must obey (paper eq. 1-3, section V; SPEC.md
+//! Laws the arm's dynamics and integrators must obey (paper eq. 1-3, section V; docs/design.md
 //! section 2). Each test is named after the law it guards.
 
 use arm_dyn::integrate::rk4::Rk4;

@@ -1,4 +1,4 @@
-//! Laws of the arm's forward kinematics and Jacobians (SPEC.md section 1 frames).
+//! Laws of the arm's forward kinematics and Jacobians (docs/design.md section 1 frames).
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

@@ -1,5 +1,5 @@
-//! The paper's section V cases as shipped in `scenarios/` (SPEC.md section 5), run with the
-//! fuzzy controller and the prototype gains of SPEC.md section 3, plus the baselines on the
+//! The paper's section V cases as shipped in `scenarios/` (docs/design.md section 5), run with the
+//! fuzzy controller and the prototype gains of docs/design.md section 3, plus the baselines on the
 //! same scenes. Run with `cargo test -p arm_dyn --test scenario paper_cases:: -- --nocapture` to read
 //! the measured metrics.
 
@@ -153,7 +153,7 @@ fn the_same_scenario_twice_gives_bit_identical_trajectories() {
 }
 
 /// The scenes the other targets take from `PaperCase` (`common::paper_obstacles`,
-/// `PAPER_START`, `PAPER_GOAL`) are SPEC.md section 5's, and the compiled-in files are
+/// `PAPER_START`, `PAPER_GOAL`) are docs/design.md section 5's, and the compiled-in files are
 /// the shipped ones.
 #[test]
 fn the_paper_cases_are_spec_section_5() {

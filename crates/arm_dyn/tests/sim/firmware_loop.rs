@@ -1,6 +1,6 @@
 //! Zero allocations per control tick, for every controller of the crate: the loop of
 //! `examples/firmware_loop.rs` (read state, sense, torque, write; 1 kHz, RK4 plant of the
-//! paper's arm, SPEC.md section 5's Case 2 scene), re-implemented with the public API
+//! paper's arm, docs/design.md section 5's Case 2 scene), re-implemented with the public API
 //! under the target's counting allocator (`common::counting_alloc`).
 //!
 //! The counter is per thread (the test harness runs tests on several threads), so only

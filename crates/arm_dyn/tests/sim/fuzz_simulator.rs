@@ -133,7 +133,7 @@ fn assert_ticks_allocate_nothing<C: Controller + Clone>(controller: &C, obstacle
 
 #[test]
 fn simulator_tick_allocates_nothing_fuzzy() {
-    // Case 2 (SPEC.md section 5): the fuzzy arm avoids all three obstacles.
+    // Case 2 (docs/design.md section 5): the fuzzy arm avoids all three obstacles.
     assert_ticks_allocate_nothing(&FuzzyReactive::paper(), &paper_obstacles(PaperCase::Case2));
 }
 

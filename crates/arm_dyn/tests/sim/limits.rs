@@ -1,4 +1,4 @@
-//! The known limits of the method (SPEC.md section 6), each with its scenario in
+//! The known limits of the method (docs/design.md section 6), each with its scenario in
 //! `scenarios/limits/` (and the Khatib U trap in `scenarios/u_trap.toml`), tested *as
 //! limits*: each must show the failure it documents, never a success. Run with
 //! `cargo test -p arm_dyn --test sim limits:: -- --nocapture` to read the numbers.
@@ -45,7 +45,7 @@ fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
         m.stop_reason
     );
     assert!(!m.success && !m.collided);
-    // SPEC.md: about 0.23 rad off for a goal 0.15 m from the obstacle.
+    // docs/design.md: about 0.23 rad off for a goal 0.15 m from the obstacle.
     assert!(
         (0.1..0.4).contains(&m.final_error),
         "final error {}",
@@ -110,7 +110,7 @@ fn the_torque_steps_when_the_nearest_obstacle_changes_side() {
     let s = load("limits/torque_steps_side_change.toml");
     let r = run(&s);
     report("torque steps", &r);
-    // SPEC.md: up to 12 N m per 1 ms tick.
+    // docs/design.md: up to 12 N m per 1 ms tick.
     assert!(
         r.metrics.max_torque_step >= 8.0,
         "max step {}",

@@ -1,4 +1,4 @@
-//! Closed-loop laws of the harmonic-potential controller (eq. 16) on SPEC.md section 5's
+//! Closed-loop laws of the harmonic-potential controller (eq. 16) on docs/design.md section 5's
 //! static scenes: paper arm, RK4, h = 1 ms, torque held over each tick (zero-order hold,
 //! as a 1 kHz digital controller applies it).
 //!
@@ -128,7 +128,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
 
 /// Appendix B on static scenes: V = j_art + qdot^T M qdot / 2 never rises (within the
 /// zero-order-hold bound of the module docs), V(0) - V(T) equals the energy K_D
-/// dissipated, and (the outcome SPEC section 5 asks for) the arm reaches the goal
+/// dissipated, and (the outcome docs/design.md section 5 asks for) the arm reaches the goal
 /// within 0.05 rad without touching an obstacle.
 #[test]
 fn lyapunov_v_never_rises_on_static_scenes() {
@@ -185,7 +185,7 @@ fn lyapunov_v_never_rises_on_static_scenes() {
     }
 }
 
-/// SPEC section 5's qualitative contrast: in 1a the arm folds its elbow and goes the long
+/// docs/design.md section 5's qualitative contrast: in 1a the arm folds its elbow and goes the long
 /// way round, in 1b it goes (nearly) straight; the path to the goal is longer in 1a.
 #[test]
 fn case_1a_path_is_longer_than_case_1b() {

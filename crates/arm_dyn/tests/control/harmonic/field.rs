@@ -1,4 +1,4 @@
-//! The laws the harmonic field obeys (paper eq. 9, Kim-Khosla panels, SPEC.md section 4):
+//! The laws the harmonic field obeys (paper eq. 9, Kim-Khosla panels, docs/design.md section 4):
 //! closed-form panel gradients, a C1 regularised sink, a streamline boundary after the
 //! density solve, and a potential whose minimum over free space is the goal.
 
@@ -17,7 +17,7 @@ use proptest::prelude::*;
 
 use crate::common::{paper_obstacles, PAPER_GOAL};
 
-/// SPEC.md section 5's Case 1a: box obstacle 1 across the straight path, disk obstacle 2.
+/// docs/design.md section 5's Case 1a: box obstacle 1 across the straight path, disk obstacle 2.
 fn case_1a() -> Vec<Obstacle> {
     paper_obstacles(PaperCase::Case1a)
 }
