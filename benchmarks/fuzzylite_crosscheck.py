@@ -51,12 +51,14 @@ except ImportError:
     pf = None
 
 
-def engines() -> list[tuple[str, str]]:
-    """(file name, FLL text) of every test engine."""
+def engines(extra: list[Path]) -> list[tuple[str, str]]:
+    """(file name, FLL text) of every test engine, and of the FLL files in `extra`."""
     out = [(p.name, p.read_text()) for p in sorted((DATA / "fll").glob("*.fll"))]
     if pf is not None:
         for p in sorted((DATA / "fis").glob("*.fis")):
             out.append((p.name, pf.Engine.from_fis(p.read_text()).to_fll()))
+    for d in extra:
+        out.extend((f"{d.name}/{p.name}", p.read_text()) for p in sorted(d.glob("*.fll")))
     return out
 
 
@@ -130,14 +132,30 @@ def read_reference() -> dict[str, list[tuple[list[float], list[float]]]]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--write", action="store_true", help="regenerate the reference file")
+    ap.add_argument(
+        "--extra",
+        type=Path,
+        action="append",
+        default=[],
+        help="also compare the FLL files of this folder (e.g. fuzzylite's examples/takagi_sugeno;"
+        " not stored in the reference); files pyfuzzy refuses are listed with the reason",
+    )
     args = ap.parse_args()
+    if args.write and args.extra:
+        ap.error("--extra is for comparing only")
     lines = [
         f"# fuzzylite {fl.__version__} outputs of the engines in tests/data (written by",
         "# benchmarks/fuzzylite_crosscheck.py --write): file | inputs | outputs",
     ]
     worst_ref = worst_pf = 0.0
     ref = {} if args.write or not REFERENCE.exists() else read_reference()
-    for seed, (name, text) in enumerate(engines()):
+    for seed, (name, text) in enumerate(engines(args.extra)):
+        if pf is not None:
+            try:
+                pf.Engine.from_fll(text)
+            except pf.FuzzyError as e:
+                print(f"{name:32s} refused by pyfuzzy: {e}")
+                continue
         engine = fl.FllImporter().from_string(text)
         pts = sample_points(engine, seed)
         ys = evaluate_fl(engine, pts)

@@ -320,26 +320,10 @@ fn fis_errors_name_the_line_and_what_was_expected() {
             10,
             "expected 2 parameters for gaussmf",
         ),
-        (format!("{sys}[Input2]\n"), 7, "expected [Input1]"),
         (
-            format!("{sys}{input}{output}[Rules]\n1 1 1, 1 (1) : 1\n"),
+            format!("{sys}{input}{output}[Rules]\n1, 1.99 (1) : 1\n"),
             18,
-            "expected 1 input and 1 output codes, found '4 codes'",
-        ),
-        (
-            format!("{sys}{input}{output}[Rules]\n2, 1 (1) : 1\n"),
-            18,
-            "a term index of input 'x' (1 to 1)",
-        ),
-        (
-            format!("{sys}{input}{output}[Rules]\n1, 1 (1) : 3\n"),
-            18,
-            "connector 1 (AND) or 2 (OR)",
-        ),
-        (
-            format!("{sys}{input}{output}[Rules]\n1, -1 (1) : 1\n"),
-            18,
-            "unsupported: a negative (NOT) output code",
+            "unsupported: 'any' (code .99) on an output",
         ),
         (
             format!("{sys}{input}{output}[Rules]\n1.7, 1 (1) : 1\n"),
@@ -374,4 +358,27 @@ fn fis_export_refuses_what_fis_cannot_express() {
         .replace("lock-range: true", "lock-range: false");
     let err = to_fis(&from_fll(&two).unwrap()).unwrap_err();
     assert!(err.to_string().contains("2 rule blocks"), "{err}");
+}
+
+#[test]
+fn fis_reads_matlab_padding_names_and_fuzzylite_keys() {
+    // MATLAB pads parameter vectors with zeros; names become identifiers as in fuzzylite;
+    // fuzzylite's FIS keys Enabled / Default / LockRange are honoured.
+    let text = "[System]\nName='pad'\nType='sugeno'\nNumInputs=1\nNumOutputs=1\nNumRules=1\n\
+                AndMethod='prod'\nDefuzzMethod='wtaver'\n\n[Input1]\nName='Food-Quality'\n\
+                Enabled=1\nRange=[0 1]\nNumMFs=1\nMF1='so-so':'gbellmf',[0.5 2 0.5 0]\n\n\
+                [Output1]\nName='tip'\nRange=[0 30]\nDefault=7\nLockRange=1\nNumMFs=1\n\
+                MF1='k':'constant',[40 0 0]\n\n[Rules]\n1, 1 (1) : 1\n";
+    let e = from_fis(text).unwrap();
+    assert_eq!(e.inputs()[0].name, "FoodQuality");
+    assert_eq!(e.inputs()[0].terms[0].0, "soso");
+    assert_eq!(e.inputs()[0].terms[0].1.params(), &[0.5, 0.5, 2.0]);
+    let o = &e.outputs()[0];
+    assert_eq!((o.default, o.lock_range), (7.0, true));
+    assert_eq!(e.evaluate(&[0.5]).unwrap(), vec![30.0], "40, clamped into [0, 30]");
+    let bad = text.replace("[0.5 2 0.5 0]", "[0.5 2 0.5 1]");
+    let err = from_fis(&bad).unwrap_err();
+    assert!(err.to_string().contains("line 15: expected 3 parameters for gbellmf"), "{err}");
+    let err = from_fis(&text.replace("LockRange=1", "LockPrevious=1")).unwrap_err();
+    assert!(err.to_string().contains("unsupported: LockPrevious=1"), "{err}");
 }

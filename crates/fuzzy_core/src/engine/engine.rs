@@ -80,6 +80,23 @@ fn check_names<'a>(
     Ok(())
 }
 
+/// A name as fuzzylite's importers make it (`Op.as_identifier`): characters other than
+/// ASCII letters, digits and `_` dropped, `_` for an empty result, `_` prefixed to a
+/// leading digit (`"Food-Quality"` -> `"FoodQuality"`, `"1st"` -> `"_1st"`).
+pub fn as_identifier(s: &str) -> String {
+    let mut out: String = s
+        .chars()
+        .filter(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect();
+    if out.is_empty() {
+        out.push('_');
+    }
+    if out.starts_with(|c: char| c.is_ascii_digit()) {
+        out.insert(0, '_');
+    }
+    out
+}
+
 /// fuzzylite's identifiers: ASCII letters, digits and `_`, not starting with a digit.
 pub fn is_identifier(s: &str) -> bool {
     !s.is_empty()

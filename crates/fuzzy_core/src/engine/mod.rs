@@ -61,7 +61,7 @@ pub mod term;
 pub mod variable;
 
 #[cfg(feature = "alloc")]
-pub use engine::{is_identifier, Engine, Scratch, MAX_INPUTS};
+pub use engine::{as_identifier, is_identifier, Engine, Scratch, MAX_INPUTS};
 #[cfg(feature = "alloc")]
 pub use error::EngineError;
 #[cfg(feature = "alloc")]

@@ -109,16 +109,9 @@ fn bracketed(line: usize, s: &str, what: &str) -> Result<Vec<f64>, EngineError> 
         .collect()
 }
 
-fn identifier(line: usize, s: &str, what: &str) -> Result<String, EngineError> {
-    if crate::engine::is_identifier(s) {
-        Ok(s.into())
-    } else {
-        Err(syn(
-            line,
-            format_args!("{what} name (letters, digits, '_')"),
-            s,
-        ))
-    }
+/// The name as fuzzylite's importers make it (see [`crate::engine::as_identifier`]).
+fn identifier(_line: usize, s: &str, _what: &str) -> Result<String, EngineError> {
+    Ok(crate::engine::as_identifier(s))
 }
 
 struct Var {
@@ -127,6 +120,27 @@ struct Var {
     range: Option<(f64, f64)>,
     num_mfs: Option<usize>,
     mfs: Vec<(usize, String, String, Vec<f64>)>,
+    /// fuzzylite's FIS extensions: `Enabled=0|1`, and on outputs `Default=`, `LockRange=`.
+    enabled: bool,
+    default: Option<f64>,
+    lock_range: bool,
+}
+
+fn flag(line: usize, v: &str) -> Result<bool, EngineError> {
+    match v.trim() {
+        "1" => Ok(true),
+        "0" => Ok(false),
+        _ => Err(syn(line, "0 or 1", v)),
+    }
+}
+
+/// MATLAB pads the parameter vectors of a file to one length with zeros: drop the padding
+/// beyond the `n` parameters a function takes (anything else there is an error).
+fn unpadded(line: usize, ty: &str, p: &[f64], n: usize) -> Result<Vec<f64>, EngineError> {
+    if p.len() < n || p[n..].iter().any(|v| *v != 0.0) {
+        return Err(syn(line, format_args!("{n} parameters for {ty}"), p.len()));
+    }
+    Ok(p[..n].to_vec())
 }
 
 /// Parses FIS text into an engine.
@@ -172,6 +186,9 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                     range: None,
                     num_mfs: None,
                     mfs: Vec::new(),
+                    enabled: true,
+                    default: None,
+                    lock_range: false,
                 });
                 Sec::Input
             } else if let Some(r) = numbered("Output", &outs) {
@@ -182,6 +199,9 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                     range: None,
                     num_mfs: None,
                     mfs: Vec::new(),
+                    enabled: true,
+                    default: None,
+                    lock_range: false,
                 });
                 Sec::Output
             } else {
@@ -243,7 +263,20 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                         }
                         v.mfs.push((line, name, unquote(ty).into(), params));
                     }
-                    _ => return Err(syn(line, "Name, Range, NumMFs or MFi", key)),
+                    "Enabled" => v.enabled = flag(line, value)?,
+                    "Default" if sec == Sec::Output => {
+                        v.default = Some(number::parse(value, "default").map_err(|e| e.at(line))?)
+                    }
+                    "LockRange" if sec == Sec::Output => v.lock_range = flag(line, value)?,
+                    "LockPrevious" if sec == Sec::Output => {
+                        if flag(line, value)? {
+                            return Err(EngineError::unsupported(
+                                "LockPrevious=1 (the output would depend on the previous evaluation)",
+                            )
+                            .at(line));
+                        }
+                    }
+                    _ => return Err(syn(line, "Name, Range, NumMFs or MFi (or fuzzylite's Enabled; Default, LockRange, LockPrevious on outputs)", key)),
                 }
             }
             Sec::Rules => unreachable!(),
@@ -326,6 +359,7 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
     for v in &ins {
         let (n, (lo, hi)) = check(v, "input")?;
         let mut var = InputVariable::new(n, lo, hi);
+        var.enabled = v.enabled;
         for (line, tn, ty, p) in &v.mfs {
             let Some((_, kind, perm)) = MF_NAMES.iter().find(|m| m.0 == ty) else {
                 return Err(if ty == "constant" || ty == "linear" {
@@ -334,13 +368,7 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
                     syn(*line, "a membership function (trimf, trapmf, gaussmf, gauss2mf, gbellmf, sigmf, dsigmf, psigmf, smf, zmf, pimf, rampmf, rectmf, cosinemf, spikemf, concavemf, binarymf)", ty)
                 });
             };
-            if p.len() != perm.len() {
-                return Err(syn(
-                    *line,
-                    format_args!("{} parameters for {ty}", perm.len()),
-                    p.len(),
-                ));
-            }
+            let p = unpadded(*line, ty, p, perm.len())?;
             let fl: Vec<f64> = perm.iter().map(|&i| p[i]).collect();
             var.terms.push((
                 tn.clone(),
@@ -355,8 +383,16 @@ pub fn from_fis(text: &str) -> Result<Engine, EngineError> {
         let (name, (lo, hi)) = check(v, "output")?;
         let mut var = OutputVariable::new(name, lo, hi);
         var.defuzzifier = defuzz;
-        var.default = 0.5 * (lo + hi);
+        var.default = v.default.unwrap_or(0.5 * (lo + hi));
+        var.enabled = v.enabled;
+        var.lock_range = v.lock_range;
         for (line, tn, ty, p) in &v.mfs {
+            let want = match ty.as_str() {
+                "constant" => 1,
+                "linear" => n + 1,
+                _ => p.len(),
+            };
+            let p = &unpadded(*line, ty, p, want)?;
             let term = match ty.as_str() {
                 "constant" if p.len() == 1 => OutputTerm::Constant(p[0]),
                 "linear" if p.len() == n + 1 => OutputTerm::Linear {
@@ -491,15 +527,13 @@ fn parse_rule(
     };
     let mut conclusions = Vec::new();
     for (j, &c) in codes[ni..].iter().enumerate() {
-        if c < 0.0 {
-            return Err(
-                EngineError::unsupported("a negative (NOT) output code in a Sugeno rule").at(line),
-            );
+        // As fuzzylite (and Octave's toolkit): NOT and the hedge codes on an output
+        // modify the rule's activation degree for that conclusion.
+        let hedges = hedges_of(line, c)?;
+        if hedges.contains(&Hedge::Any) {
+            return Err(EngineError::unsupported("'any' (code .99) on an output").at(line));
         }
-        if c.fract_free() != c {
-            return Err(EngineError::unsupported("a hedge on an output code").at(line));
-        }
-        let idx = c as usize;
+        let idx = c.abs() as usize;
         if idx == 0 {
             continue;
         }
@@ -516,7 +550,7 @@ fn parse_rule(
         }
         conclusions.push(Conclusion {
             output: j,
-            hedges: Vec::new(),
+            hedges,
             term: idx - 1,
         });
     }
@@ -528,14 +562,4 @@ fn parse_rule(
         conclusions,
         weight,
     })
-}
-
-trait FractFree {
-    fn fract_free(self) -> f64;
-}
-impl FractFree for f64 {
-    /// `trunc` for the small non-negative codes of a rule (no libm).
-    fn fract_free(self) -> f64 {
-        (self as u64) as f64
-    }
 }

@@ -1,7 +1,7 @@
 //! Writing an engine as MATLAB `.fis` text. Refused by name ([`EngineError::Unsupported`])
 //! when the FIS format cannot carry a feature: more than one (or a disabled) rule block,
 //! a rule mixing `and` and `or` or not a left-to-right chain, an input used twice in a
-//! rule, hedges other than fuzzylite's FIS codes, hedges in conclusions, terms with a
+//! rule, hedges other than fuzzylite's FIS codes, terms with a
 //! height, range locking, disabled variables, an aggregation other than none, a default
 //! other than NaN or the middle of the range (MATLAB's no-rule-fired value, which the
 //! import sets), a rule without conclusion on some output is fine (code 0).
@@ -76,13 +76,12 @@ fn rule_line(e: &Engine, r: &Rule) -> Result<String, EngineError> {
     }
     let mut outs = vec![String::from("0"); e.outputs().len()];
     for c in &r.conclusions {
-        if !c.hedges.is_empty() {
-            return Err(unsupported("a hedge in a conclusion"));
-        }
         if outs[c.output] != "0" {
             return Err(unsupported("an output set twice in one rule"));
         }
-        outs[c.output] = alloc::format!("{}", c.term + 1);
+        let (neg, frac) = hedge_code(&c.hedges)?;
+        let code = (c.term + 1) as f64 + frac;
+        outs[c.output] = num(if neg { -code } else { code });
     }
     Ok(alloc::format!(
         "{}, {} ({}) : {}",

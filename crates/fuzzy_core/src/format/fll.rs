@@ -83,16 +83,9 @@ fn names<'a>(it: impl Iterator<Item = &'a str>) -> String {
 
 const UNSUPPORTED_TERMS: [&str; 5] = ["Discrete", "Function", "Arc", "SemiEllipse", "Aggregated"];
 
-fn identifier(line: usize, s: &str, what: &str) -> Result<String, EngineError> {
-    if crate::engine::is_identifier(s) {
-        Ok(s.into())
-    } else {
-        Err(syn(
-            line,
-            format_args!("{what} name (letters, digits, '_')"),
-            s,
-        ))
-    }
+/// The name as fuzzylite's importers make it (see [`crate::engine::as_identifier`]).
+fn identifier(_line: usize, s: &str, _what: &str) -> Result<String, EngineError> {
+    Ok(crate::engine::as_identifier(s))
 }
 
 fn floats(line: usize, s: &str, what: &str) -> Result<Vec<f64>, EngineError> {
