@@ -375,10 +375,21 @@ fn fis_reads_matlab_padding_names_and_fuzzylite_keys() {
     assert_eq!(e.inputs()[0].terms[0].1.params(), &[0.5, 0.5, 2.0]);
     let o = &e.outputs()[0];
     assert_eq!((o.default, o.lock_range), (7.0, true));
-    assert_eq!(e.evaluate(&[0.5]).unwrap(), vec![30.0], "40, clamped into [0, 30]");
+    assert_eq!(
+        e.evaluate(&[0.5]).unwrap(),
+        vec![30.0],
+        "40, clamped into [0, 30]"
+    );
     let bad = text.replace("[0.5 2 0.5 0]", "[0.5 2 0.5 1]");
     let err = from_fis(&bad).unwrap_err();
-    assert!(err.to_string().contains("line 15: expected 3 parameters for gbellmf"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("line 15: expected 3 parameters for gbellmf"),
+        "{err}"
+    );
     let err = from_fis(&text.replace("LockRange=1", "LockPrevious=1")).unwrap_err();
-    assert!(err.to_string().contains("unsupported: LockPrevious=1"), "{err}");
+    assert!(
+        err.to_string().contains("unsupported: LockPrevious=1"),
+        "{err}"
+    );
 }
