@@ -284,7 +284,9 @@ impl PyFuzzyController {
 fn fuzzy(c: &AnyController) -> PyResult<&FuzzyReactive> {
     match c {
         AnyController::Fuzzy(f) => Ok(f),
-        _ => Err(type_err("not a fuzzy controller")),
+        AnyController::PdGravity(_) | AnyController::Khatib(_) | AnyController::Harmonic(_) => {
+            Err(type_err("not a fuzzy controller"))
+        }
     }
 }
 
@@ -318,7 +320,9 @@ impl PyPdGravity {
             AnyController::PdGravity(c) => {
                 Ok(c.goal_potential(vec2("q", q)?, vec2("q_goal", q_goal)?))
             }
-            _ => Err(type_err("not a PdGravity controller")),
+            AnyController::Fuzzy(_) | AnyController::Khatib(_) | AnyController::Harmonic(_) => {
+                Err(type_err("not a PdGravity controller"))
+            }
         }
     }
 }
@@ -381,7 +385,9 @@ impl PyKhatib {
 fn khatib(c: &AnyController) -> PyResult<&Khatib> {
     match c {
         AnyController::Khatib(k) => Ok(k),
-        _ => Err(type_err("not a Khatib controller")),
+        AnyController::Fuzzy(_) | AnyController::PdGravity(_) | AnyController::Harmonic(_) => {
+            Err(type_err("not a Khatib controller"))
+        }
     }
 }
 
@@ -502,7 +508,9 @@ impl PyHarmonic {
 fn harmonic(c: &AnyController) -> PyResult<&HarmonicController> {
     match c {
         AnyController::Harmonic(h) => Ok(h),
-        _ => Err(type_err("not a Harmonic controller")),
+        AnyController::Fuzzy(_) | AnyController::PdGravity(_) | AnyController::Khatib(_) => {
+            Err(type_err("not a Harmonic controller"))
+        }
     }
 }
 

@@ -128,7 +128,7 @@ impl PyObstacle {
     fn radius(&self) -> Option<f64> {
         match self.inner.shape() {
             Shape::Disk { radius } => Some(*radius),
-            _ => None,
+            Shape::Box { .. } | Shape::Polygon { .. } => None,
         }
     }
 
@@ -137,7 +137,7 @@ impl PyObstacle {
     fn half_extents<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         match self.inner.shape() {
             Shape::Box { half_extents, .. } => Some(vec2_out(py, *half_extents)),
-            _ => None,
+            Shape::Disk { .. } | Shape::Polygon { .. } => None,
         }
     }
 
@@ -155,7 +155,7 @@ impl PyObstacle {
                 let flat: Vec<f64> = vertices.iter().flat_map(|p| [p.x, p.y]).collect();
                 Ok(Some(array_out(py, &[vertices.len(), 2], flat)?))
             }
-            _ => Ok(None),
+            Shape::Disk { .. } | Shape::Box { .. } => Ok(None),
         }
     }
 
