@@ -7,18 +7,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::control::Controller;
 use crate::geometry::obstacle::Obstacle;
+pub use crate::sim::config::{cancel_poll_ticks, CANCEL_POLL_STEPS};
 use crate::sim::result::SimResult;
 use crate::sim::simulator::Simulator;
 use crate::sim::trajectory::Trajectory;
-
-/// Plant steps between two reads of the flag (a few milliseconds of simulation at most:
-/// a plant step with contact checks costs well under a microsecond).
-pub const CANCEL_POLL_STEPS: usize = 4096;
-
-/// Ticks between two reads of the flag for `substeps` plant steps per tick (at least 1).
-pub fn cancel_poll_ticks(substeps: usize) -> usize {
-    (CANCEL_POLL_STEPS / substeps.max(1)).max(1)
-}
 
 impl<C: Controller> Simulator<C> {
     /// [`Simulator::run_replanning`] that ends early once `cancel` is set: `None` then

@@ -188,3 +188,12 @@ impl Limits {
         self.torque.validate()
     }
 }
+
+/// Plant steps between two reads of a run's cancel flag ([`crate::sim::cancel`]) (a few milliseconds of simulation at most:
+/// a plant step with contact checks costs well under a microsecond).
+pub const CANCEL_POLL_STEPS: usize = 4096;
+
+/// Ticks between two reads of the cancel flag for `substeps` plant steps per tick (at least 1).
+pub fn cancel_poll_ticks(substeps: usize) -> usize {
+    (CANCEL_POLL_STEPS / substeps.max(1)).max(1)
+}

@@ -73,7 +73,7 @@ use crate::model::arm::TwoLinkArm;
 use crate::model::joint_limit::StopModel;
 use crate::model::state::{ArmState, Point, Vec2};
 use crate::model::trig::Trig;
-use crate::sim::cancel::cancel_poll_ticks;
+use crate::sim::config::cancel_poll_ticks;
 use crate::sim::config::{Limits, SimConfig};
 use crate::sim::contacts::{max_obstacle_speed, sweep_checks, travel_bound, ContactTracker};
 use crate::sim::metrics::MetricsAccumulator;
