@@ -16,6 +16,9 @@
 use crate::error::{finite, non_negative, ArmError};
 use crate::model::state::{Point, Vec2};
 
+/// Largest `|angular_velocity|` of a circular motion (rad/s).
+pub const MAX_ANGULAR_VELOCITY: f64 = 1.0e6;
+
 /// How an obstacle's reference point moves. In a file: `motion = "static"` or a table
 /// `{ kind = "constant_velocity", velocity = [..] }` (keys as the variant's fields).
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -150,6 +153,14 @@ impl Motion {
                 }
                 non_negative("circular.radius", *radius)?;
                 finite("circular.angular_velocity", *angular_velocity)?;
+                // |w t| stays finite for every t below 1e302 s (1e308 rad/s made NaN).
+                if angular_velocity.abs() > MAX_ANGULAR_VELOCITY {
+                    return Err(ArmError::OutOfRange {
+                        name: "circular.angular_velocity",
+                        value: *angular_velocity,
+                        expected: "within +-1e6 rad/s",
+                    });
+                }
                 finite("circular.phase", *phase)?;
                 Ok(())
             }
@@ -194,6 +205,25 @@ impl Motion {
                 let (sin, cos) = (phase + angular_velocity * t).sin_cos();
                 center + Vec2::new(cos, sin) * *radius
             }
+        }
+    }
+
+    /// The largest speed (m/s) the reference point ever has: 0, `|v|`, `radius |w|`, or
+    /// the fastest waypoint segment.
+    pub fn max_speed(&self) -> f64 {
+        match self {
+            Motion::Static => 0.0,
+            Motion::ConstantVelocity { velocity } => velocity.norm(),
+            Motion::Circular {
+                radius,
+                angular_velocity,
+                ..
+            } => radius * angular_velocity.abs(),
+            Motion::Waypoints { times, points } => times
+                .windows(2)
+                .zip(points.windows(2))
+                .map(|(t, p)| (p[1] - p[0]).norm() / (t[1] - t[0]))
+                .fold(0.0, f64::max),
         }
     }
 

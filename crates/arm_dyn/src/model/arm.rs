@@ -213,7 +213,7 @@ impl PhysicalParams {
         const FRICTION: [&str; 2] = ["friction[0]", "friction[1]"];
         for i in 0..2 {
             positive(MASS[i], self.masses[i])?;
-            positive(LENGTH[i], self.lengths[i])?;
+            at_most_length(LENGTH[i], self.lengths[i])?;
             let lc = finite(COM[i], self.com[i])?;
             if !(0.0..=self.lengths[i]).contains(&lc) {
                 return Err(ArmError::OutOfRange {
@@ -324,15 +324,15 @@ impl TwoLinkArm {
     /// dynamic coefficients are unchanged (for the paper preset only `l2` is really free;
     /// for a physical arm rebuild it with [`TwoLinkArm::from_physical`] instead).
     pub fn with_lengths(mut self, lengths: [f64; 2]) -> Result<Self, ArmError> {
-        positive("lengths[0]", lengths[0])?;
-        positive("lengths[1]", lengths[1])?;
+        at_most_length("lengths[0]", lengths[0])?;
+        at_most_length("lengths[1]", lengths[1])?;
         self.lengths = lengths;
         Ok(self)
     }
 
     /// Sets the capsule radius of both links (m, finite and > 0).
     pub fn with_radius(mut self, radius: f64) -> Result<Self, ArmError> {
-        self.radius = positive("radius", radius)?;
+        self.radius = at_most_length("radius", radius)?;
         Ok(self)
     }
 
@@ -436,4 +436,21 @@ impl Default for TwoLinkArm {
     fn default() -> Self {
         Self::paper()
     }
+}
+
+/// Longest link (m) accepted: the distance maths squares lengths, and at 1e155 m that
+/// overflowed (a 0.17 m penetration went unreported). A kilometre arm is already absurd.
+pub const MAX_LINK_LENGTH: f64 = 1.0e6;
+
+/// `> 0`, finite and at most [`MAX_LINK_LENGTH`].
+fn at_most_length(name: &'static str, v: f64) -> Result<f64, ArmError> {
+    positive(name, v)?;
+    if v > MAX_LINK_LENGTH {
+        return Err(ArmError::OutOfRange {
+            name,
+            value: v,
+            expected: "<= 1e6 m (MAX_LINK_LENGTH)",
+        });
+    }
+    Ok(v)
 }

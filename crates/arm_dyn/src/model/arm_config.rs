@@ -112,17 +112,21 @@ impl ArmConfig {
         }
     }
 
-    /// The same preset with every field at its default (for leaving defaults out of saved
-    /// files); a physical arm keeps its required parameters.
+    /// The same preset with every optional field at its default, for leaving defaults out
+    /// of saved files. A physical arm's required parameters are NaN here, which equals
+    /// nothing, so a writer comparing against this never drops them.
     pub fn defaults_of_preset(&self) -> Self {
         match self {
             ArmConfig::Paper(_) => ArmConfig::Paper(PaperArm::default()),
-            ArmConfig::Physical(p) => ArmConfig::Physical(PhysicalArm {
+            ArmConfig::Physical(_) => ArmConfig::Physical(PhysicalArm {
                 params: PhysicalParams {
+                    masses: [f64::NAN; 2],
+                    lengths: [f64::NAN; 2],
+                    com: [f64::NAN; 2],
+                    inertias: [f64::NAN; 2],
                     rotor_inertias: [0.0; 2],
                     friction: [0.0; 2],
                     gravity: PAPER_GRAVITY,
-                    ..p.params
                 },
                 radius: DEFAULT_RADIUS,
                 torque_limits: None,

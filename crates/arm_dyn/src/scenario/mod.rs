@@ -91,6 +91,7 @@ pub mod paper;
 pub mod scene_gen;
 pub mod value_de;
 pub mod value_ser;
+mod write;
 
 use std::path::Path;
 
@@ -104,11 +105,10 @@ use crate::geometry::proximity;
 use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::model::arm::TwoLinkArm;
 use crate::model::arm_config::ArmConfig;
-use crate::model::joint_limit::{JointLimit, StopModel};
+use crate::model::joint_limit::JointLimit;
 use crate::model::state::{ArmState, Point, Vec2};
-use crate::sim::config::{Limits, SimConfig};
+use crate::sim::config::{Limits, SimConfig, MAX_SWEEP_CHECKS};
 use crate::sim::simulator::{SimResult, Simulator};
-use crate::sim::torque_shaping::TorqueShaping;
 use error::arm_error;
 pub use error::ScenarioError;
 use value_de::Layout;
@@ -139,6 +139,11 @@ pub struct Goal {
     /// Goal joint angles `q_d` (rad).
     pub q: Vec2,
 }
+
+/// Largest `|q|` (rad) of a start or goal: a million radians; beyond, `q_d - q` loses
+/// the precision the controller and the metrics need (a goal at 1e200 rad made
+/// `approach_rate_far` NaN).
+pub const MAX_ANGLE: f64 = 1.0e6;
 
 /// A complete scenario (module docs for the TOML layout and the defaults). Plain data:
 /// edit the fields freely, then [`Scenario::validate`] or [`Scenario::run`].
@@ -276,6 +281,7 @@ impl Scenario {
         let config = self.sim_config()?;
         let limits = self.plant_limits()?;
         self.check_start(&arm, &obstacles, &config)?;
+        self.check_reach(&arm, &obstacles, &config, &limits)?;
         Ok(Parts {
             arm,
             obstacles,
@@ -333,6 +339,57 @@ impl Scenario {
                 "start.q",
                 "link 2 overlaps link 1 at the start (self-collision)",
             ));
+        }
+        Ok(())
+    }
+
+    /// What the simulator cannot honour, refused up front (issue 17): an obstacle so fast
+    /// that the contact checks of one substep ([`MAX_SWEEP_CHECKS`], half of them kept for
+    /// the arm's own travel) could not follow it: `speed * h <= 512 * radius`, so no
+    /// collision can pass between two checks unseen; angles beyond [`MAX_ANGLE`] (rad),
+    /// whose errors lose all precision; a start or goal `q2` outside `limits.q2`.
+    fn check_reach(
+        &self,
+        arm: &TwoLinkArm,
+        obstacles: &[Obstacle],
+        cfg: &SimConfig,
+        limits: &Limits,
+    ) -> Result<(), ScenarioError> {
+        let h = cfg.dt() / f64::from(cfg.substeps);
+        let fastest = (MAX_SWEEP_CHECKS / 2) as f64 * arm.radius() / h;
+        for (i, o) in obstacles.iter().enumerate() {
+            let v = o.motion().max_speed();
+            if !(v <= fastest) {
+                return Err(ScenarioError::invalid(
+                    format!("obstacles[{i}].motion"),
+                    format!(
+                        "moves at up to {v:e} m/s, faster than the {fastest:e} m/s the contact \
+                         checks follow (512 link radii per substep); raise sim.substeps or \
+                         sim.control_rate"
+                    ),
+                ));
+            }
+        }
+        for (key, q) in [("start.q", self.start.q), ("goal.q", self.goal.q)] {
+            for (k, x) in q.iter().enumerate() {
+                if x.abs() > MAX_ANGLE {
+                    return Err(ScenarioError::invalid(
+                        format!("{key}[{k}]"),
+                        format!("must be within +-{MAX_ANGLE:e} rad, got {x:e}"),
+                    ));
+                }
+            }
+            if let Some(l) = &limits.q2 {
+                if !(l.min..=l.max).contains(&q.y) {
+                    return Err(ScenarioError::invalid(
+                        format!("{key}[1]"),
+                        format!(
+                            "must be within limits.q2 [{}, {}], got {}",
+                            l.min, l.max, q.y
+                        ),
+                    ));
+                }
+            }
         }
         Ok(())
     }
@@ -456,64 +513,6 @@ impl Scenario {
             cancel,
         ))
     }
-
-    /// The scenario as a TOML table in the file layout, keys at their defaults left out
-    /// (an empty name or description, default settings, default gains of the chosen
-    /// controller, a zero start velocity...). [`Scenario::from_value`] reads it back equal.
-    /// Errors only for values TOML cannot hold (an integer setting beyond `i64::MAX`).
-    pub fn to_value(&self) -> Result<toml::Value, ScenarioError> {
-        let write = |s: &Scenario| match value_ser::to_value(s, &LAYOUT) {
-            Ok(Some(v)) => Ok(v),
-            Ok(None) => Err(ScenarioError::invalid("", "the scenario wrote nothing")),
-            Err(e) => Err(ScenarioError::invalid("", e.0)),
-        };
-        let mut v = write(self)?;
-        let defaults = Scenario {
-            name: String::new(),
-            description: String::new(),
-            arm: self.arm.defaults_of_preset(),
-            controller: self.controller.kind().default_config(),
-            start: self.start,
-            goal: self.goal,
-            obstacles: Vec::new(),
-            sim: SimConfig::default(),
-            limits: Limits {
-                q2: self.limits.q2.map(|l| JointLimit {
-                    model: match l.model {
-                        StopModel::SpringDamper { .. } => StopModel::default(),
-                        StopModel::Inelastic => StopModel::Inelastic,
-                    },
-                    ..l
-                }),
-                torque: TorqueShaping::default(),
-            },
-        };
-        let d = write(&defaults)?;
-        if let (toml::Value::Table(t), toml::Value::Table(dt)) = (&mut v, &d) {
-            for key in ["name", "description", "arm", "sim", "limits"] {
-                if t.get(key).is_some() && t.get(key) == dt.get(key) {
-                    t.remove(key);
-                }
-            }
-            for key in ["arm", "controller", "sim", "limits"] {
-                if let (Some(sub), Some(dsub)) = (t.get_mut(key), dt.get(key)) {
-                    prune_defaults(sub, dsub);
-                }
-            }
-            if self.start.qdot == Vec2::zeros() {
-                if let Some(toml::Value::Table(start)) = t.get_mut("start") {
-                    start.remove("qdot");
-                }
-            }
-        }
-        Ok(v)
-    }
-
-    /// The scenario as TOML text ([`Scenario::to_value`]).
-    pub fn to_toml_string(&self) -> Result<String, ScenarioError> {
-        toml::to_string_pretty(&self.to_value()?)
-            .map_err(|e| ScenarioError::invalid("", e.to_string()))
-    }
 }
 
 /// Reads one part of a scenario from a TOML value in the file layout (a `[controller]` or
@@ -543,29 +542,4 @@ pub fn part_from_value<T: serde::de::DeserializeOwned>(
 /// kept), for fronts that have a null (Python).
 pub fn part_to_node<T: Serialize + ?Sized>(value: &T) -> Result<value_ser::Node, ScenarioError> {
     value_ser::to_node(value, &LAYOUT).map_err(|e| ScenarioError::invalid("", e.0))
-}
-
-/// Tag keys stay in a pruned table even when they equal the default's.
-fn is_tag_key(k: &str) -> bool {
-    LAYOUT.tags.iter().any(|(_, tag, _)| *tag == k)
-}
-
-/// Removes from table `v` every key whose value equals `d`'s, except tag keys; a
-/// sub-table that differs is pruned the same way, key by key.
-fn prune_defaults(v: &mut toml::Value, d: &toml::Value) {
-    let (toml::Value::Table(t), toml::Value::Table(dt)) = (v, d) else {
-        return;
-    };
-    let keys: Vec<String> = t.keys().cloned().collect();
-    for k in keys {
-        if is_tag_key(&k) {
-            continue;
-        }
-        let Some(dv) = dt.get(&k) else { continue };
-        if t.get(&k) == Some(dv) {
-            t.remove(&k);
-        } else if let Some(sub) = t.get_mut(&k) {
-            prune_defaults(sub, dv);
-        }
-    }
 }

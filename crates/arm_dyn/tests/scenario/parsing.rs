@@ -390,3 +390,42 @@ fn scenarios_round_trip_through_to_value_and_to_toml_string() {
         assert_eq!(again, s, "{}", path.display());
     }
 }
+
+#[test]
+fn writing_keeps_every_required_key_of_limits_physical_arms_polygons_and_motions() {
+    let text = r#"
+[arm]
+preset = "physical"
+masses = [4.0, 2.0]
+lengths = [0.9, 0.8]
+com = [0.45, 0.4]
+inertias = [0.3, 0.1]
+[controller]
+kind = "pd_gravity"
+[start]
+q = [1.0, 0.3]
+[goal]
+q = [-1.0, 0.3]
+[[obstacles]]
+shape = "polygon"
+vertices = [[1.5, 0.5], [1.8, 0.5], [1.7, 0.9]]
+[[obstacles]]
+shape = "disk"
+center = [-1.3, 0.25]
+radius = 0.15
+motion = { kind = "waypoints", times = [0.0, 2.0], points = [[-1.3, 0.25], [-1.2, 0.3]] }
+[sim]
+duration = 1.0
+"#;
+    for q2 in [
+        "q2 = { min = -2.6, max = 2.6 }",
+        "q2 = { min = -2.6, max = 2.6, stiffness = 2e4 }",
+        "q2 = { min = -2.5, max = 2.5, stop = \"inelastic\" }",
+    ] {
+        let s = Scenario::from_toml_str(&format!("{text}[limits]\n{q2}\n")).unwrap();
+        let written = s.to_toml_string().unwrap();
+        let back = Scenario::from_toml_str(&written).unwrap_or_else(|e| panic!("{e}\n{written}"));
+        assert_eq!(back, s, "{q2}\n{written}");
+        assert!(written.contains("min = "), "{written}");
+    }
+}
