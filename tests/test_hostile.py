@@ -298,3 +298,100 @@ def test_item7_pyfuzzy_run_exits_130_on_ctrl_c(tmp_path: Path) -> None:
     assert code == 130, (code, out)
     assert "Traceback" not in out and "interrupted" in out, out
     assert latency < 0.5, latency
+
+
+# -- item 8: collisions the checks could not follow are refused up front ------------------------
+
+def _case1a_with(**changes: object) -> str:
+    return EXPECT + f"""
+s = pf.paper_scenario("1a").to_dict()
+changes = {changes!r}
+if "motion" in changes:
+    s["obstacles"][0]["motion"] = changes["motion"]
+if "arm" in changes:
+    s["arm"] = changes["arm"]
+if "limits" in changes:
+    s["limits"] = changes["limits"]
+if "goal" in changes:
+    s["goal"] = changes["goal"]
+refusal(lambda: pf.simulate(pf.scenario_from_dict(s)))
+"""
+
+
+@pytest.mark.parametrize("motion", [
+    {"kind": "constant_velocity", "velocity": [1e6, 0.0]},  # crosses link 1 between checks
+    {"kind": "waypoints", "times": [0.0, 1e-9], "points": [[1.3, 0.5], [-1.3, 0.5]]},  # 1 ns jump
+])
+def test_item8_obstacles_faster_than_the_checks_are_refused(motion: dict) -> None:
+    out = reproduce(_case1a_with(motion=motion)).split()
+    assert out[:3] == ["ScenarioError", "Invalid", "obstacles[0].motion"], out
+
+
+def test_item8_absurd_link_lengths_are_refused() -> None:
+    out = reproduce(_case1a_with(arm={"lengths": [1e155, 1e155]})).split()
+    assert out[:3] == ["ScenarioError", "Invalid", "arm.lengths[0]"], out
+
+
+# -- item 9: no NaN from finite inputs ------------------------------------------------------
+
+def test_item9_a_huge_step_is_refused_not_nan() -> None:
+    out = refusal("pf.TwoLinkArm.paper().step([0.0, 0.0], [0.0, 0.0], [1.0, 1.0], 1e200)")
+    assert out == ["InputError", "Input", "h", "True"], out
+
+
+def test_item9_circular_motion_beyond_the_bound_is_refused() -> None:
+    out = reproduce(_case1a_with(motion={"kind": "circular", "center": [0.0, 0.0], "radius": 1.0,
+                                         "angular_velocity": 1e308})).split()
+    assert out[:3] == ["ScenarioError", "Invalid", "obstacles[0].motion.angular_velocity"], out
+
+
+def test_item9_a_goal_at_1e200_rad_is_refused() -> None:
+    out = reproduce(_case1a_with(goal={"q": [1e200, 0.3]})).split()
+    assert out[:3] == ["ScenarioError", "Invalid", "goal.q[0]"], out
+
+
+def test_item9_a_diverged_run_has_no_nan_metric() -> None:
+    out = reproduce("""
+import math
+s = pf.paper_scenario("2").to_dict()
+s["controller"] = {"kind": "pd_gravity", "kp": [1e150, 1e150]}
+s["sim"] = dict(s.get("sim", {}), duration=1.0)
+m = pf.simulate(pf.scenario_from_dict(s)).metrics
+def nans(v):
+    if isinstance(v, float):
+        return v != v
+    if isinstance(v, dict):
+        return any(nans(x) for x in v.values())
+    if isinstance(v, list):
+        return any(nans(x) for x in v)
+    return False
+print(m["stop_reason"], nans(m))
+""")
+    assert out == "diverged False", out
+
+
+# -- item 10: every refusal is a documented class with param (and value) -------------------
+
+def test_item10_bool_is_not_a_number() -> None:
+    out = refusal("pf.random_scene(1, box_probability=True)")
+    assert out[:3] == ["InputTypeError", "Type", "box_probability"], out
+
+
+def test_item10_unknown_integrator_names_the_argument() -> None:
+    out = reproduce(EXPECT + """
+try:
+    pf.TwoLinkArm.paper().step([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], 0.001, integrator="bogus")
+except pf.ArmError as e:
+    print(e.param, "nan" not in str(e).lower(), "bogus" in str(e))
+""")
+    assert out == "integrator True True", out
+
+
+def test_item10_start_outside_the_q2_limits_is_refused() -> None:
+    out = reproduce(_case1a_with(limits={"q2": {"min": -1.0, "max": 0.1}})).split()
+    assert out[:3] == ["ScenarioError", "Invalid", "start.q[1]"], out
+
+
+def test_item10_shape_errors_fill_param() -> None:
+    out = refusal("pf.TwoLinkArm.paper().mass_matrix(np.zeros((3, 3)))")
+    assert out[:3] == ["InputError", "Input", "q"], out

@@ -9,7 +9,7 @@ use arm_dyn::sim::config::SimConfig;
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 
-use crate::convert::index_arg;
+use crate::convert::{float_any, index_arg};
 use crate::errors::{arm_err, type_err};
 use crate::scenario::{scenario_err, PyScenario};
 use crate::value::{from_kwargs, to_toml};
@@ -65,15 +65,15 @@ pub fn random_scene(
     py: Python<'_>,
     seed: &Bound<'_, PyAny>,
     obstacles: Option<&Bound<'_, PyAny>>,
-    box_probability: Option<f64>,
+    box_probability: Option<&Bound<'_, PyAny>>,
     disk_radius: Option<&Bound<'_, PyAny>>,
     box_half_extent: Option<&Bound<'_, PyAny>>,
     center_distance: Option<&Bound<'_, PyAny>>,
-    moving_probability: Option<f64>,
-    max_speed: Option<f64>,
+    moving_probability: Option<&Bound<'_, PyAny>>,
+    max_speed: Option<&Bound<'_, PyAny>>,
     q_range: Option<&Bound<'_, PyAny>>,
-    min_goal_distance: Option<f64>,
-    clearance: Option<f64>,
+    min_goal_distance: Option<&Bound<'_, PyAny>>,
+    clearance: Option<&Bound<'_, PyAny>>,
     max_attempts: Option<&Bound<'_, PyAny>>,
     controller: Option<&Bound<'_, PyAny>>,
     sim: Option<&Bound<'_, PyAny>>,
@@ -93,13 +93,19 @@ pub fn random_scene(
     if let Some(o) = max_attempts.filter(|o| !o.is_none()) {
         index_arg("max_attempts", o, MAX_SCENE_ATTEMPTS as u64)?;
     }
-    let f = |v: Option<f64>| v.map(|x| PyFloat::new(py, x).into_any());
+    // Numbers checked here (a bool or a str is an InputTypeError naming the argument).
+    let f = |name: &str, v: Option<&Bound<'_, PyAny>>| -> PyResult<Option<Bound<'_, PyAny>>> {
+        match v.filter(|v| !v.is_none()) {
+            None => Ok(None),
+            Some(v) => Ok(Some(PyFloat::new(py, float_any(name, v)?).into_any())),
+        }
+    };
     let (bp, mp, ms, mgd, cl) = (
-        f(box_probability),
-        f(moving_probability),
-        f(max_speed),
-        f(min_goal_distance),
-        f(clearance),
+        f("box_probability", box_probability)?,
+        f("moving_probability", moving_probability)?,
+        f("max_speed", max_speed)?,
+        f("min_goal_distance", min_goal_distance)?,
+        f("clearance", clearance)?,
     );
     let mut config: SceneGenConfig = from_kwargs(
         py,

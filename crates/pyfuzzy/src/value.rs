@@ -131,6 +131,8 @@ pub fn node_to_py<'py>(py: Python<'py>, n: &Node) -> PyResult<Bound<'py, PyAny>>
         Node::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
         Node::Int(i) => i.into_pyobject(py)?.into_any(),
         Node::UInt(u) => u.into_pyobject(py)?.into_any(),
+        // NaN is "not defined" (a metric of a diverged run): None, never a silent NaN.
+        Node::Float(f) if f.is_nan() => py.None().into_bound(py),
         Node::Float(f) => PyFloat::new(py, *f).into_any(),
         Node::Str(s) => PyString::new(py, s).into_any(),
         Node::Seq(items) => {

@@ -359,7 +359,7 @@ impl Scenario {
         let fastest = (MAX_SWEEP_CHECKS / 2) as f64 * arm.radius() / h;
         for (i, o) in obstacles.iter().enumerate() {
             let v = o.motion().max_speed();
-            if !(v <= fastest) {
+            if v.is_nan() || v > fastest {
                 return Err(ScenarioError::invalid(
                     format!("obstacles[{i}].motion"),
                     format!(

@@ -32,5 +32,5 @@ mod vec2_batch;
 pub use arrays::{array_out, floats, points, table};
 pub use elementwise::{apply, map_elementwise, map_elementwise_kernel};
 pub use pairs::{pair, pair_any, point, point_out, vec2, vec2_out};
-pub use scalars::{count_arg, finite, float, index_arg, type_name};
+pub use scalars::{count_arg, finite, float, float_any, index_arg, type_name};
 pub use vec2_batch::map_vec2;

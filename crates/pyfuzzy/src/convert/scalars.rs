@@ -76,6 +76,10 @@ pub fn float(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
 
 /// A float (possibly non-finite) from a Python number.
 pub fn float_any(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    // True is an int to Python, not a number to pyfuzzy (it was read as 1.0).
+    if obj.is_instance_of::<PyBool>() {
+        return Err(type_err(format!("`{name}` must be a number, got bool")));
+    }
     if let Ok(f) = obj.cast::<PyFloat>() {
         return Ok(f.value());
     }
