@@ -1,6 +1,6 @@
 # pyfuzzy: everything a fresh machine needs is installed by these targets.
 #   make demo   - create .venv, build + install the release wheel, reproduce the paper into ./out/
-#   make test   - fmt, clippy, cargo test, no_std build, wheel into .venv, pytest
+#   make test   - fmt, clippy, layout check (tools/check_layout.py), stubtest + mypy, cargo test, no_std build, wheel into .venv, pytest
 #   make bench  - criterion benches of the Rust crates + the Python bench script
 #   make bench-peers - pyfuzzy against ferrifuzz, pyfuzzylite, simpful, scikit-fuzzy, numpy, Pinocchio
 
