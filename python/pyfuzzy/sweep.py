@@ -186,10 +186,10 @@ def run_sweep(
     if progress:
         print(file=sys.stderr)
     dt = time.perf_counter() - t0
-    s = summarize_metrics(kept)
+    summary = summarize_metrics(kept)
     print(f"{count} random scenes (seeds {seed}..{seed + count - 1}, controller {controller}) in {dt:.2f} s", file=out)
-    width = max(len(k) for k in s)
-    for k, v in s.items():
+    width = max(len(k) for k in summary)
+    for k, v in summary.items():
         print(f"  {k.ljust(width)}  {format_value(v)}", file=out)
     if csv_path:
         print(f"wrote {csv_path}", file=out)

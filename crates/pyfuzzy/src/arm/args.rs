@@ -1,12 +1,41 @@
 //! The arguments of `TwoLinkArm`'s constructors and methods that are more than a
 //! 2-vector: the physical parameters with their defaults (arm_dyn's), the link index.
 
+use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm::PhysicalParams;
 use arm_dyn::model::kinematics::Link;
+use arm_dyn::ArmState;
 use pyo3::prelude::*;
 
 use crate::convert::pair;
-use crate::errors::input_err;
+use crate::errors::{input_err, input_value_err, raise, Class};
+
+/// `step`'s `integrator`: an `ArmError` naming the argument and its text (not "got NaN").
+pub fn integrator_arg(py: Python<'_>, integrator: &str) -> PyResult<Scheme> {
+    integrator.parse().map_err(|_| {
+        raise(
+            py,
+            Class::Arm,
+            format!("integrator must be 'rk4' or 'semi_implicit_euler', got {integrator:?}"),
+            "OutOfRange",
+            Some("integrator"),
+            None,
+        )
+    })
+}
+
+/// A step from finite inputs whose state is not finite (h = 1e200) is refused naming
+/// `h`: never NaN out.
+pub fn check_step(next: &ArmState, h: f64) -> PyResult<()> {
+    if next.is_finite() {
+        return Ok(());
+    }
+    Err(input_value_err(
+        "h",
+        h,
+        format!("`h` = {h:e} makes the step diverge (non-finite state): take smaller steps"),
+    ))
+}
 
 /// A pair argument that may be left out (None): `default` then.
 fn pair_or(name: &str, obj: Option<&Bound<'_, PyAny>>, default: [f64; 2]) -> PyResult<[f64; 2]> {

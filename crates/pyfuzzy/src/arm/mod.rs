@@ -11,16 +11,15 @@
 mod args;
 mod outputs;
 
-use arm_dyn::integrate::Scheme;
 use arm_dyn::model::arm::{Coefficients, TwoLinkArm};
 use arm_dyn::{ArmState, Vec2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::convert::{finite, float, map_vec2, pair, vec2, vec2_out};
-use crate::errors::{arm_err, input_err, input_value_err, raise, Class};
+use crate::errors::{arm_err, input_err};
 use crate::geometry;
-use args::{link_arg, physical_params};
+use args::{check_step, integrator_arg, link_arg, physical_params};
 use outputs::{coefficients_dict, mat, ArrayPair};
 
 /// A planar two-link arm in a vertical plane (docs/design.md sections 1-2).
@@ -488,17 +487,7 @@ impl PyArm {
         h: &Bound<'py, PyAny>,
         integrator: &str,
     ) -> PyResult<ArrayPair<'py>> {
-        // An ArmError as before, naming the argument and its text (not "got NaN").
-        let scheme: Scheme = integrator.parse().map_err(|_| {
-            raise(
-                py,
-                Class::Arm,
-                format!("integrator must be 'rk4' or 'semi_implicit_euler', got {integrator:?}"),
-                "OutOfRange",
-                Some("integrator"),
-                None,
-            )
-        })?;
+        let scheme = integrator_arg(py, integrator)?;
         let h = float("h", h)?;
         if h <= 0.0 {
             return Err(input_err(format!("`h` must be > 0, got {h}")));
@@ -506,16 +495,7 @@ impl PyArm {
         let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
         let tau: Vec2 = vec2("tau", tau)?;
         let n = self.inner.step(&scheme, &s, tau, h);
-        if !n.is_finite() {
-            // Finite inputs, non-finite step (h = 1e200): refused, never NaN out.
-            return Err(input_value_err(
-                "h",
-                h,
-                format!(
-                    "`h` = {h:e} makes the step diverge (non-finite state): take smaller steps"
-                ),
-            ));
-        }
+        check_step(&n, h)?;
         Ok((vec2_out(py, n.q), vec2_out(py, n.qdot)))
     }
 
