@@ -215,7 +215,7 @@ def test_item4_sweep_streams_rows_and_memory_does_not_grow_with_count(tmp_path: 
 # -- item 3: recording is bounded --------------------------------------------------------------
 
 def test_item3_a_recording_beyond_the_row_bound_is_refused_before_the_run() -> None:
-    # duration = 1e5 s at 1 kHz with the default recording needed about 20 GB and aborted.
+    # duration = 1e5 s at 1 kHz with the default recording needed about 18 GB and aborted.
     out = reproduce(EXPECT + """
 s = pf.paper_scenario("2").to_dict()
 s["sim"] = dict(s.get("sim", {}), duration=1e5)
@@ -223,7 +223,7 @@ refusal(lambda: pf.simulate(pf.scenario_from_dict(s)))
 try:
     pf.scenario_from_dict(s)
 except pf.ScenarioError as e:
-    print("bytes" in str(e) and "20000000400" in str(e))
+    print("bytes" in str(e) and "18400000368" in str(e))
 """)
     assert out.splitlines()[0].split()[:3] == ["ScenarioError", "Invalid", "sim.record"], out
     assert out.splitlines()[1] == "True", out

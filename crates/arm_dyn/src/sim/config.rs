@@ -22,14 +22,14 @@ pub const MAX_TICKS: f64 = 1.0e8;
 pub const MAX_PLANT_STEPS: f64 = 1.0e9;
 
 /// Most rows a recorded run may hold (`duration * control_rate + 2` with `record = true`):
-/// 4e6 rows of [`RECORDED_ROW_BYTES`] are 800 MB (66 minutes at 1 kHz). Longer runs must
+/// 4e6 rows of [`RECORDED_ROW_BYTES`] are 736 MB (66 minutes at 1 kHz). Longer runs must
 /// set `record = false` (metrics are computed either way); the error states the bytes
 /// the run would have needed, before anything is allocated.
 pub const MAX_RECORDED_ROWS: f64 = 4.0e6;
 
-/// Bytes of one recorded row ([`crate::sim::trajectory::Trajectory`]: 5 scalar and 10
+/// Bytes of one recorded row ([`crate::sim::trajectory::Trajectory`]: 5 scalar and 9
 /// pair columns of `f64`).
-pub const RECORDED_ROW_BYTES: f64 = 200.0;
+pub const RECORDED_ROW_BYTES: f64 = 184.0;
 
 /// Simulation settings: the `[sim]` table of a scenario file, every key optional.
 /// `Default` gives the documented defaults ([`crate::sim::simulator`] module docs).
@@ -134,8 +134,8 @@ impl SimConfig {
             return Err(ArmError::OutOfRange {
                 name: "record",
                 value: (ticks + 2.0).ceil() * RECORDED_ROW_BYTES,
-                expected: "false for runs of more than 4e6 control ticks (200 bytes a recorded \
-                           row, 800 MB at most); the bytes this run would record",
+                expected: "false for runs of more than 4e6 control ticks (184 bytes a recorded \
+                           row, 736 MB at most); the bytes this run would record",
             });
         }
         positive("goal_tolerance", self.goal_tolerance)?;
@@ -196,4 +196,39 @@ pub const CANCEL_POLL_STEPS: usize = 4096;
 /// Ticks between two reads of the cancel flag for `substeps` plant steps per tick (at least 1).
 pub fn cancel_poll_ticks(substeps: usize) -> usize {
     (CANCEL_POLL_STEPS / substeps.max(1)).max(1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_recording_beyond_the_row_bound_is_refused_with_its_bytes() {
+        // Issue 17 item 3: duration = 1e5 s at 1 kHz recorded needed about 20 GB.
+        let long = SimConfig {
+            duration: 1e5,
+            ..SimConfig::default()
+        };
+        match long.validate() {
+            Err(ArmError::OutOfRange {
+                name: "record",
+                value,
+                ..
+            }) => {
+                assert_eq!(value, (1e8 + 2.0) * RECORDED_ROW_BYTES);
+            }
+            other => panic!("{other:?}"),
+        }
+        let unrecorded = SimConfig {
+            record: false,
+            ..long
+        };
+        unrecorded.validate().unwrap();
+        // The bound leaves room: an hour at 1 kHz is recorded.
+        let hour = SimConfig {
+            duration: 3600.0,
+            ..SimConfig::default()
+        };
+        hour.validate().unwrap();
+    }
 }
