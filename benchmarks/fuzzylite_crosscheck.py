@@ -62,6 +62,67 @@ def engines(extra: list[Path]) -> list[tuple[str, str]]:
     return out
 
 
+KINDS = [
+    ("Triangle", 3), ("Trapezoid", 4), ("Rectangle", 2), ("Ramp", 2), ("Gaussian", 2),
+    ("GaussianProduct", 4), ("Bell", 3), ("Sigmoid", 2), ("SigmoidDifference", 4),
+    ("SigmoidProduct", 4), ("SShape", 2), ("ZShape", 2), ("PiShape", 4), ("Cosine", 2),
+    ("Spike", 2), ("Concave", 2), ("Binary", 2),
+]
+TNORMS = ["Minimum", "AlgebraicProduct", "BoundedDifference", "DrasticProduct",
+          "EinsteinProduct", "HamacherProduct", "NilpotentMinimum"]
+SNORMS = ["Maximum", "AlgebraicSum", "BoundedSum", "DrasticSum", "EinsteinSum",
+          "HamacherSum", "NilpotentMaximum", "NormalizedSum", "UnboundedSum"]
+HEDGES = ["", "not ", "very ", "somewhat ", "extremely ", "seldom ", "very not "]
+NUMS = ["-2", "-1", "-0.5", "0", "0.25", "0.5", "1", "1.5", "3", "0.1", "-inf", "inf"]
+
+
+def random_fll(seed: int) -> str:
+    """A random engine with every feature (degenerate parameters included)."""
+    r = random.Random(seed)
+    ni = r.randint(1, 4)
+    out = [f"Engine: random{seed}"]
+    nterms = []
+    for i in range(ni):
+        out += [f"InputVariable: x{i}", "  range: -1 1", f"  lock-range: {r.choice(['true', 'false'])}"]
+        nt = r.randint(1, 3)
+        for k in range(nt):
+            kind, ar = r.choice(KINDS)
+            ps = " ".join(r.choice(NUMS[:10] if kind not in ("Triangle", "Trapezoid") else NUMS) for _ in range(ar))
+            h = " 0.75" if r.random() < 0.3 else ""
+            out.append(f"  term: t{k} {kind} {ps}{h}")
+        nterms.append(nt)
+    no = r.randint(1, 2)
+    for o in range(no):
+        agg = "none" if r.random() < 0.5 else r.choice(SNORMS)
+        out += [f"OutputVariable: y{o}", "  range: -1 1", f"  lock-range: {r.choice(['true', 'false'])}",
+                f"  aggregation: {agg}", f"  defuzzifier: {r.choice(['WeightedAverage', 'WeightedSum'])} TakagiSugeno",
+                f"  default: {r.choice(['nan', '0', '2'])}", f"  term: c0 Constant {r.choice(NUMS[:10])}",
+                f"  term: c1 Linear {' '.join(r.choice(NUMS[:10]) for _ in range(ni))} 0.5"]
+    out += ["RuleBlock: b", f"  conjunction: {r.choice(TNORMS)}", f"  disjunction: {r.choice(SNORMS)}",
+            "  activation: General"]
+
+    def prop() -> str:
+        i = r.randrange(ni)
+        if r.random() < 0.12:
+            return f"x{i} is {r.choice(HEDGES[:2])}any"
+        return f"x{i} is {r.choice(HEDGES)}t{r.randrange(nterms[i])}"
+
+    for _ in range(r.randint(1, 7)):
+        ante = prop()
+        for _ in range(r.randint(0, 2)):
+            op = r.choice(["and", "or"])
+            if r.random() < 0.33:
+                ante = f"({ante}) {op} {prop()}"
+            else:
+                ante = f"{ante} {op} ({prop()} {r.choice(['and', 'or'])} {prop()})"
+        w = " with 0.5" if r.random() < 0.3 else ""
+        conc = f"y{r.randrange(no)} is {r.choice(HEDGES[:3])}c{r.randrange(2)}"
+        if no > 1 and r.random() < 0.3:
+            conc += f" and y{1 - int(conc[1])} is c{r.randrange(2)}"
+        out.append(f"  rule: if {ante} then {conc}{w}")
+    return "\n".join(out) + "\n"
+
+
 def sample_points(engine: "fl.Engine", seed: int, n: int = 100) -> list[list[float]]:
     rng = random.Random(seed)
     ivs = engine.input_variables
@@ -140,16 +201,19 @@ def main() -> int:
         help="also compare the FLL files of this folder (e.g. fuzzylite's examples/takagi_sugeno;"
         " not stored in the reference); files pyfuzzy refuses are listed with the reason",
     )
+    ap.add_argument("--random", type=int, default=0, metavar="N",
+                    help="also compare N random engines (every feature, degenerate parameters)")
     args = ap.parse_args()
-    if args.write and args.extra:
-        ap.error("--extra is for comparing only")
+    if args.write and (args.extra or args.random):
+        ap.error("--extra and --random are for comparing only")
     lines = [
         f"# fuzzylite {fl.__version__} outputs of the engines in tests/data (written by",
         "# benchmarks/fuzzylite_crosscheck.py --write): file | inputs | outputs",
     ]
     worst_ref = worst_pf = 0.0
     ref = {} if args.write or not REFERENCE.exists() else read_reference()
-    for seed, (name, text) in enumerate(engines(args.extra)):
+    todo = engines(args.extra) + [(f"random/{k}", random_fll(k)) for k in range(args.random)]
+    for seed, (name, text) in enumerate(todo):
         if pf is not None:
             try:
                 pf.Engine.from_fll(text)

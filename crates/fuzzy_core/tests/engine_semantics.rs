@@ -290,3 +290,32 @@ fn engine_limits() {
     inputs.truncate(8);
     assert!(Engine::new("e", inputs, out, vec![]).is_ok());
 }
+
+#[test]
+fn nan_and_infinite_activations_are_stored_as_fuzzylite_stores_them() {
+    // Ramp 0.5 0.5 is NaN everywhere (fuzzylite's formula); fuzzylite's Activated.degree
+    // setter turns a NaN activation into 0 (and -inf into 0, +inf into 1), so the rule
+    // activates nothing instead of making the output NaN.
+    let e = from_fll(
+        "InputVariable: x\n  range: 0 1\n  term: broken Ramp 0.5 0.5\n  term: up Ramp 0 1\n\
+         OutputVariable: y\n  range: 0 10\n  defuzzifier: WeightedAverage\n  \
+         term: a Constant 2\n  term: b Constant 8\nRuleBlock:\n  \
+         rule: if x is broken then y is a\n  rule: if x is up then y is b\n  \
+         rule: if x is broken then y is b\n",
+    )
+    .unwrap();
+    assert!(t(TermKind::Ramp, &[0.5, 0.5]).membership(0.3).is_nan());
+    // a: NaN -> 0; b: 0.3, then + (NaN -> 0): 0.3 (checked against pyfuzzylite: 8.0)
+    close(e.evaluate(&[0.3]).unwrap()[0], 8.0);
+    let e2 = from_fll(
+        "InputVariable: x\n  range: 0 1\n  term: broken Ramp 0.5 0.5\n  term: up Ramp 0 1\n\
+         OutputVariable: y\n  range: 0 10\n  defuzzifier: WeightedAverage\n  \
+         term: a Constant 2\n  term: b Constant 8\nRuleBlock:\n  \
+         rule: if x is broken then y is a\n  rule: if x is up then y is b\n",
+    )
+    .unwrap();
+    close(e2.evaluate(&[0.3]).unwrap()[0], 8.0);
+    close(kernels::activation(f64::INFINITY), 1.0);
+    close(kernels::activation(f64::NEG_INFINITY), 0.0);
+    close(kernels::activation(f64::NAN), 0.0);
+}

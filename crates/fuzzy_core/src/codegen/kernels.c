@@ -127,5 +127,6 @@ static inline double nilpotent_maximum(double a, double b) { return a + b < 1.0 
 static inline double normalized_sum(double a, double b) { return (a + b) / nmax(1.0, a + b); }
 static inline double unbounded_sum(double a, double b) { return a + b; }
 
+static inline double activation(double w) { return (isnan(w) || w == -INFINITY) ? 0.0 : (w == INFINITY ? 1.0 : w); }
 static inline double weighted_average(double ws, double sw) { return ws / sw; }
 static inline double weighted_sum(double ws, double sw) { return (ws / sw) * sw; }

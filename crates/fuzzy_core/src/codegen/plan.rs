@@ -185,13 +185,13 @@ pub fn body(e: &Engine, l: &dyn Lang) -> String {
                 let g = format!("g{}_{}", c.output, c.term);
                 if declared[c.output][c.term] {
                     let agg = match o.aggregation {
-                        Some(a) => format!("{}({g}, w)", a.kernel()),
-                        None => format!("{g} + w"),
+                        Some(a) => format!("{}({g}, activation(w))", a.kernel()),
+                        None => format!("{g} + activation(w)"),
                     };
-                    let _ = writeln!(s, "{ind}{g} = {agg};");
+                    let _ = writeln!(s, "{ind}{g} = activation({agg});");
                 } else {
                     declared[c.output][c.term] = true;
-                    let _ = writeln!(s, "{ind}{}", l.var(&g, "w"));
+                    let _ = writeln!(s, "{ind}{}", l.var(&g, "activation(w)"));
                 }
             }
         }

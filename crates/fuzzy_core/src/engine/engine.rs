@@ -7,8 +7,10 @@
 //!    proposition on a disabled input is 0; hedges apply right to left; `any` is 1);
 //!    each conclusion on an enabled output applies its hedges to the degree (the
 //!    modified degree carries over to later conclusions) and activates its term;
-//! 3. per output, the activations of one term are aggregated in rule order (the first
-//!    as is, each further one with the output's aggregation, or summed without one);
+//! 3. each activation is stored as fuzzylite's `Activated` stores it (NaN and -inf
+//!    become 0, +inf 1); per output, the activations of one term are aggregated in rule
+//!    order (the first as is, each further one with the output's aggregation, or summed
+//!    without one), the result stored the same way;
 //! 4. the terms are visited in the order they were first activated: `z` = the term's
 //!    value (Linear: at the clamped inputs), `sum(w z) / sum(w)` (WeightedAverage) or
 //!    `(sum(w z) / sum(w)) sum(w)` (WeightedSum); NaN if no term was activated or all
@@ -359,15 +361,18 @@ impl Engine {
                     for h in c.hedges.iter().rev() {
                         w = h.apply(w);
                     }
+                    // fuzzylite stores activations through `Activated.degree`'s setter
+                    // (NaN and -inf -> 0, +inf -> 1), aggregated degrees too.
+                    let a = kernels::activation(w);
                     let k = self.offsets[c.output] + c.term;
                     if s.seen[k] {
-                        s.degree[k] = match o.aggregation {
-                            Some(agg) => agg.compute(s.degree[k], w),
-                            None => s.degree[k] + w,
-                        };
+                        s.degree[k] = kernels::activation(match o.aggregation {
+                            Some(agg) => agg.compute(s.degree[k], a),
+                            None => s.degree[k] + a,
+                        });
                     } else {
                         s.seen[k] = true;
-                        s.degree[k] = w;
+                        s.degree[k] = a;
                     }
                 }
             }

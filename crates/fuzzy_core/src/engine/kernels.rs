@@ -368,7 +368,21 @@ pub fn unbounded_sum(a: F, b: F) -> F {
     a + b
 }
 
-// ---- defuzzification (fuzzylite's WeightedAverage / WeightedSum) ----
+// ---- activations and defuzzification (fuzzylite's WeightedAverage / WeightedSum) ----
+
+/// fuzzylite's `Activated.degree` setter, `np.nan_to_num(w, nan=0, neginf=0, posinf=1)`:
+/// applied to every activation and to every aggregated degree, so that a NaN (a NaN input,
+/// a degenerate term) activates nothing instead of poisoning the output.
+#[inline(always)]
+pub fn activation(w: F) -> F {
+    if w.is_nan() || w == -INF {
+        0.0
+    } else if w == INF {
+        1.0
+    } else {
+        w
+    }
+}
 
 /// `weighted_sum / weights`: NaN when nothing was activated or all weights are zero.
 pub fn weighted_average(weighted_sum: F, weights: F) -> F {
