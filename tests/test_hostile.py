@@ -120,15 +120,16 @@ refusal(lambda: pf.simulate(pf.scenario_from_dict(s)))
 
 
 def test_item2_wide_harmonic_domain_through_the_cli(tmp_path: Path) -> None:
-    src = Path(__file__).resolve().parent.parent / "scenarios" / "paper_case1a.toml"
-    text = src.read_text()
-    text = text.replace('kind = "fuzzy"', 'kind = "harmonic"\ndomain = { lo = [-1000.0, -1000.0], hi = [1000.0, 1000.0] }')
-    text = "\n".join(line for line in text.splitlines() if not line.startswith(("E ", "Dm ", "Df ", "E=", "gains")))
     f = tmp_path / "wide.toml"
-    f.write_text(text)
+    reproduce(f"""
+s = pf.paper_scenario("1a").to_dict()
+s["controller"] = {{"kind": "harmonic", "domain": {{"lo": [-1000.0, -1000.0], "hi": [1000.0, 1000.0]}}}}
+pf.save_scenario(pf.Scenario.from_dict(s), {str(f)!r})
+""")
     p = run_capped([sys.executable, "-m", "pyfuzzy", "run", str(f)])
     assert p.returncode == 2, (p.returncode, p.stderr)
     assert "Traceback" not in p.stderr and p.stderr.count("\n") == 1, p.stderr
+    assert "controller.panels" in p.stderr, p.stderr
 
 
 # -- item 5: panics and aborts on huge sizes -------------------------------------------------
