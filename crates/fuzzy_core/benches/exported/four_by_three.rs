@@ -21,6 +21,444 @@ pub const OUTPUT_NAMES: [&str; 1] = ["y"];
 
 /// Evaluates the engine at `x` (one value per input).
 pub fn evaluate(x: [F; 4]) -> [F; 1] {
+    match fast(x) {
+        Some(y) => y,
+        None => exact(x),
+    }
+}
+
+/// `evaluate` when every activation is finite (see `exact`), else `None`.
+#[inline(always)]
+fn fast(x: [F; 4]) -> Option<[F; 1]> {
+    use kernels::*;
+    let mut out: [F; 1] = [0.0; 1];
+    let mut x0: F = clip(x[0], (-1.0 as F), 1.0 as F);
+    let mut x1: F = clip(x[1], (-1.0 as F), 1.0 as F);
+    let mut x2: F = clip(x[2], (-1.0 as F), 1.0 as F);
+    let mut x3: F = clip(x[3], (-1.0 as F), 1.0 as F);
+    let mut m0_0: F = triangle(x0, (-2.0 as F), (-1.0 as F), 0.0 as F, 1.0 as F);
+    let mut m0_1: F = triangle(x0, (-1.0 as F), 0.0 as F, 1.0 as F, 1.0 as F);
+    let mut m0_2: F = triangle(x0, 0.0 as F, 1.0 as F, 2.0 as F, 1.0 as F);
+    let mut m1_0: F = triangle(x1, (-2.0 as F), (-1.0 as F), 0.0 as F, 1.0 as F);
+    let mut m1_1: F = triangle(x1, (-1.0 as F), 0.0 as F, 1.0 as F, 1.0 as F);
+    let mut m1_2: F = triangle(x1, 0.0 as F, 1.0 as F, 2.0 as F, 1.0 as F);
+    let mut m2_0: F = triangle(x2, (-2.0 as F), (-1.0 as F), 0.0 as F, 1.0 as F);
+    let mut m2_1: F = triangle(x2, (-1.0 as F), 0.0 as F, 1.0 as F, 1.0 as F);
+    let mut m2_2: F = triangle(x2, 0.0 as F, 1.0 as F, 2.0 as F, 1.0 as F);
+    let mut m3_0: F = triangle(x3, (-2.0 as F), (-1.0 as F), 0.0 as F, 1.0 as F);
+    let mut m3_1: F = triangle(x3, (-1.0 as F), 0.0 as F, 1.0 as F, 1.0 as F);
+    let mut m3_2: F = triangle(x3, 0.0 as F, 1.0 as F, 2.0 as F, 1.0 as F);
+    let mut w: F = 0.0 as F;
+    let mut chk0: F = 0.0 as F;
+    let mut chk1: F = 0.0 as F;
+    let mut chk2: F = 0.0 as F;
+    let mut chk3: F = 0.0 as F;
+    let mut chk4: F = 0.0 as F;
+    let mut chk5: F = 0.0 as F;
+    let mut chk6: F = 0.0 as F;
+    let mut chk7: F = 0.0 as F;
+    // block 0, rule 0
+    let mut c0_0: F = algebraic_product(m0_0, m1_0);
+    let mut c0_1: F = algebraic_product(c0_0, m2_0);
+    let mut c0_2: F = algebraic_product(c0_1, m3_0);
+    w = 1.0 as F * c0_2;
+    let mut g0_0: F = w;
+    // block 0, rule 1
+    let mut c0_3: F = algebraic_product(c0_1, m3_1);
+    w = 1.0 as F * c0_3;
+    let mut g0_1: F = w;
+    // block 0, rule 2
+    let mut c0_4: F = algebraic_product(c0_1, m3_2);
+    w = 1.0 as F * c0_4;
+    let mut g0_2: F = w;
+    // block 0, rule 3
+    let mut c0_5: F = algebraic_product(c0_0, m2_1);
+    let mut c0_6: F = algebraic_product(c0_5, m3_0);
+    w = 1.0 as F * c0_6;
+    g0_1 = g0_1 + w;
+    // block 0, rule 4
+    let mut c0_7: F = algebraic_product(c0_5, m3_1);
+    w = 1.0 as F * c0_7;
+    g0_2 = g0_2 + w;
+    // block 0, rule 5
+    let mut c0_8: F = algebraic_product(c0_5, m3_2);
+    w = 1.0 as F * c0_8;
+    let mut g0_3: F = w;
+    // block 0, rule 6
+    let mut c0_9: F = algebraic_product(c0_0, m2_2);
+    let mut c0_10: F = algebraic_product(c0_9, m3_0);
+    w = 1.0 as F * c0_10;
+    g0_2 = g0_2 + w;
+    // block 0, rule 7
+    let mut c0_11: F = algebraic_product(c0_9, m3_1);
+    w = 1.0 as F * c0_11;
+    g0_3 = g0_3 + w;
+    // block 0, rule 8
+    let mut c0_12: F = algebraic_product(c0_9, m3_2);
+    w = 1.0 as F * c0_12;
+    let mut g0_4: F = w;
+    // block 0, rule 9
+    let mut c0_13: F = algebraic_product(m0_0, m1_1);
+    let mut c0_14: F = algebraic_product(c0_13, m2_0);
+    let mut c0_15: F = algebraic_product(c0_14, m3_0);
+    w = 1.0 as F * c0_15;
+    g0_1 = g0_1 + w;
+    // block 0, rule 10
+    let mut c0_16: F = algebraic_product(c0_14, m3_1);
+    w = 1.0 as F * c0_16;
+    g0_2 = g0_2 + w;
+    // block 0, rule 11
+    let mut c0_17: F = algebraic_product(c0_14, m3_2);
+    w = 1.0 as F * c0_17;
+    g0_3 = g0_3 + w;
+    // block 0, rule 12
+    let mut c0_18: F = algebraic_product(c0_13, m2_1);
+    let mut c0_19: F = algebraic_product(c0_18, m3_0);
+    w = 1.0 as F * c0_19;
+    g0_2 = g0_2 + w;
+    // block 0, rule 13
+    let mut c0_20: F = algebraic_product(c0_18, m3_1);
+    w = 1.0 as F * c0_20;
+    g0_3 = g0_3 + w;
+    // block 0, rule 14
+    let mut c0_21: F = algebraic_product(c0_18, m3_2);
+    w = 1.0 as F * c0_21;
+    g0_4 = g0_4 + w;
+    // block 0, rule 15
+    let mut c0_22: F = algebraic_product(c0_13, m2_2);
+    let mut c0_23: F = algebraic_product(c0_22, m3_0);
+    w = 1.0 as F * c0_23;
+    g0_3 = g0_3 + w;
+    // block 0, rule 16
+    let mut c0_24: F = algebraic_product(c0_22, m3_1);
+    w = 1.0 as F * c0_24;
+    g0_4 = g0_4 + w;
+    // block 0, rule 17
+    let mut c0_25: F = algebraic_product(c0_22, m3_2);
+    w = 1.0 as F * c0_25;
+    let mut g0_5: F = w;
+    // block 0, rule 18
+    let mut c0_26: F = algebraic_product(m0_0, m1_2);
+    let mut c0_27: F = algebraic_product(c0_26, m2_0);
+    let mut c0_28: F = algebraic_product(c0_27, m3_0);
+    w = 1.0 as F * c0_28;
+    g0_2 = g0_2 + w;
+    // block 0, rule 19
+    let mut c0_29: F = algebraic_product(c0_27, m3_1);
+    w = 1.0 as F * c0_29;
+    g0_3 = g0_3 + w;
+    // block 0, rule 20
+    let mut c0_30: F = algebraic_product(c0_27, m3_2);
+    w = 1.0 as F * c0_30;
+    g0_4 = g0_4 + w;
+    // block 0, rule 21
+    let mut c0_31: F = algebraic_product(c0_26, m2_1);
+    let mut c0_32: F = algebraic_product(c0_31, m3_0);
+    w = 1.0 as F * c0_32;
+    g0_3 = g0_3 + w;
+    // block 0, rule 22
+    let mut c0_33: F = algebraic_product(c0_31, m3_1);
+    w = 1.0 as F * c0_33;
+    g0_4 = g0_4 + w;
+    // block 0, rule 23
+    let mut c0_34: F = algebraic_product(c0_31, m3_2);
+    w = 1.0 as F * c0_34;
+    g0_5 = g0_5 + w;
+    // block 0, rule 24
+    let mut c0_35: F = algebraic_product(c0_26, m2_2);
+    let mut c0_36: F = algebraic_product(c0_35, m3_0);
+    w = 1.0 as F * c0_36;
+    g0_4 = g0_4 + w;
+    // block 0, rule 25
+    let mut c0_37: F = algebraic_product(c0_35, m3_1);
+    w = 1.0 as F * c0_37;
+    g0_5 = g0_5 + w;
+    // block 0, rule 26
+    let mut c0_38: F = algebraic_product(c0_35, m3_2);
+    w = 1.0 as F * c0_38;
+    let mut g0_6: F = w;
+    // block 0, rule 27
+    let mut c0_39: F = algebraic_product(m0_1, m1_0);
+    let mut c0_40: F = algebraic_product(c0_39, m2_0);
+    let mut c0_41: F = algebraic_product(c0_40, m3_0);
+    w = 1.0 as F * c0_41;
+    g0_1 = g0_1 + w;
+    // block 0, rule 28
+    let mut c0_42: F = algebraic_product(c0_40, m3_1);
+    w = 1.0 as F * c0_42;
+    g0_2 = g0_2 + w;
+    // block 0, rule 29
+    let mut c0_43: F = algebraic_product(c0_40, m3_2);
+    w = 1.0 as F * c0_43;
+    g0_3 = g0_3 + w;
+    // block 0, rule 30
+    let mut c0_44: F = algebraic_product(c0_39, m2_1);
+    let mut c0_45: F = algebraic_product(c0_44, m3_0);
+    w = 1.0 as F * c0_45;
+    g0_2 = g0_2 + w;
+    // block 0, rule 31
+    let mut c0_46: F = algebraic_product(c0_44, m3_1);
+    w = 1.0 as F * c0_46;
+    g0_3 = g0_3 + w;
+    // block 0, rule 32
+    let mut c0_47: F = algebraic_product(c0_44, m3_2);
+    w = 1.0 as F * c0_47;
+    g0_4 = g0_4 + w;
+    // block 0, rule 33
+    let mut c0_48: F = algebraic_product(c0_39, m2_2);
+    let mut c0_49: F = algebraic_product(c0_48, m3_0);
+    w = 1.0 as F * c0_49;
+    g0_3 = g0_3 + w;
+    // block 0, rule 34
+    let mut c0_50: F = algebraic_product(c0_48, m3_1);
+    w = 1.0 as F * c0_50;
+    g0_4 = g0_4 + w;
+    // block 0, rule 35
+    let mut c0_51: F = algebraic_product(c0_48, m3_2);
+    w = 1.0 as F * c0_51;
+    g0_5 = g0_5 + w;
+    // block 0, rule 36
+    let mut c0_52: F = algebraic_product(m0_1, m1_1);
+    let mut c0_53: F = algebraic_product(c0_52, m2_0);
+    let mut c0_54: F = algebraic_product(c0_53, m3_0);
+    w = 1.0 as F * c0_54;
+    g0_2 = g0_2 + w;
+    // block 0, rule 37
+    let mut c0_55: F = algebraic_product(c0_53, m3_1);
+    w = 1.0 as F * c0_55;
+    g0_3 = g0_3 + w;
+    // block 0, rule 38
+    let mut c0_56: F = algebraic_product(c0_53, m3_2);
+    w = 1.0 as F * c0_56;
+    g0_4 = g0_4 + w;
+    // block 0, rule 39
+    let mut c0_57: F = algebraic_product(c0_52, m2_1);
+    let mut c0_58: F = algebraic_product(c0_57, m3_0);
+    w = 1.0 as F * c0_58;
+    g0_3 = g0_3 + w;
+    // block 0, rule 40
+    let mut c0_59: F = algebraic_product(c0_57, m3_1);
+    w = 1.0 as F * c0_59;
+    g0_4 = g0_4 + w;
+    // block 0, rule 41
+    let mut c0_60: F = algebraic_product(c0_57, m3_2);
+    w = 1.0 as F * c0_60;
+    g0_5 = g0_5 + w;
+    // block 0, rule 42
+    let mut c0_61: F = algebraic_product(c0_52, m2_2);
+    let mut c0_62: F = algebraic_product(c0_61, m3_0);
+    w = 1.0 as F * c0_62;
+    g0_4 = g0_4 + w;
+    // block 0, rule 43
+    let mut c0_63: F = algebraic_product(c0_61, m3_1);
+    w = 1.0 as F * c0_63;
+    g0_5 = g0_5 + w;
+    // block 0, rule 44
+    let mut c0_64: F = algebraic_product(c0_61, m3_2);
+    w = 1.0 as F * c0_64;
+    g0_6 = g0_6 + w;
+    // block 0, rule 45
+    let mut c0_65: F = algebraic_product(m0_1, m1_2);
+    let mut c0_66: F = algebraic_product(c0_65, m2_0);
+    let mut c0_67: F = algebraic_product(c0_66, m3_0);
+    w = 1.0 as F * c0_67;
+    g0_3 = g0_3 + w;
+    // block 0, rule 46
+    let mut c0_68: F = algebraic_product(c0_66, m3_1);
+    w = 1.0 as F * c0_68;
+    g0_4 = g0_4 + w;
+    // block 0, rule 47
+    let mut c0_69: F = algebraic_product(c0_66, m3_2);
+    w = 1.0 as F * c0_69;
+    g0_5 = g0_5 + w;
+    // block 0, rule 48
+    let mut c0_70: F = algebraic_product(c0_65, m2_1);
+    let mut c0_71: F = algebraic_product(c0_70, m3_0);
+    w = 1.0 as F * c0_71;
+    g0_4 = g0_4 + w;
+    // block 0, rule 49
+    let mut c0_72: F = algebraic_product(c0_70, m3_1);
+    w = 1.0 as F * c0_72;
+    g0_5 = g0_5 + w;
+    // block 0, rule 50
+    let mut c0_73: F = algebraic_product(c0_70, m3_2);
+    w = 1.0 as F * c0_73;
+    g0_6 = g0_6 + w;
+    // block 0, rule 51
+    let mut c0_74: F = algebraic_product(c0_65, m2_2);
+    let mut c0_75: F = algebraic_product(c0_74, m3_0);
+    w = 1.0 as F * c0_75;
+    g0_5 = g0_5 + w;
+    // block 0, rule 52
+    let mut c0_76: F = algebraic_product(c0_74, m3_1);
+    w = 1.0 as F * c0_76;
+    g0_6 = g0_6 + w;
+    // block 0, rule 53
+    let mut c0_77: F = algebraic_product(c0_74, m3_2);
+    w = 1.0 as F * c0_77;
+    let mut g0_7: F = w;
+    // block 0, rule 54
+    let mut c0_78: F = algebraic_product(m0_2, m1_0);
+    let mut c0_79: F = algebraic_product(c0_78, m2_0);
+    let mut c0_80: F = algebraic_product(c0_79, m3_0);
+    w = 1.0 as F * c0_80;
+    g0_2 = g0_2 + w;
+    // block 0, rule 55
+    let mut c0_81: F = algebraic_product(c0_79, m3_1);
+    w = 1.0 as F * c0_81;
+    g0_3 = g0_3 + w;
+    // block 0, rule 56
+    let mut c0_82: F = algebraic_product(c0_79, m3_2);
+    w = 1.0 as F * c0_82;
+    g0_4 = g0_4 + w;
+    // block 0, rule 57
+    let mut c0_83: F = algebraic_product(c0_78, m2_1);
+    let mut c0_84: F = algebraic_product(c0_83, m3_0);
+    w = 1.0 as F * c0_84;
+    g0_3 = g0_3 + w;
+    // block 0, rule 58
+    let mut c0_85: F = algebraic_product(c0_83, m3_1);
+    w = 1.0 as F * c0_85;
+    g0_4 = g0_4 + w;
+    // block 0, rule 59
+    let mut c0_86: F = algebraic_product(c0_83, m3_2);
+    w = 1.0 as F * c0_86;
+    g0_5 = g0_5 + w;
+    // block 0, rule 60
+    let mut c0_87: F = algebraic_product(c0_78, m2_2);
+    let mut c0_88: F = algebraic_product(c0_87, m3_0);
+    w = 1.0 as F * c0_88;
+    g0_4 = g0_4 + w;
+    // block 0, rule 61
+    let mut c0_89: F = algebraic_product(c0_87, m3_1);
+    w = 1.0 as F * c0_89;
+    g0_5 = g0_5 + w;
+    // block 0, rule 62
+    let mut c0_90: F = algebraic_product(c0_87, m3_2);
+    w = 1.0 as F * c0_90;
+    g0_6 = g0_6 + w;
+    // block 0, rule 63
+    let mut c0_91: F = algebraic_product(m0_2, m1_1);
+    let mut c0_92: F = algebraic_product(c0_91, m2_0);
+    let mut c0_93: F = algebraic_product(c0_92, m3_0);
+    w = 1.0 as F * c0_93;
+    g0_3 = g0_3 + w;
+    // block 0, rule 64
+    let mut c0_94: F = algebraic_product(c0_92, m3_1);
+    w = 1.0 as F * c0_94;
+    g0_4 = g0_4 + w;
+    // block 0, rule 65
+    let mut c0_95: F = algebraic_product(c0_92, m3_2);
+    w = 1.0 as F * c0_95;
+    g0_5 = g0_5 + w;
+    // block 0, rule 66
+    let mut c0_96: F = algebraic_product(c0_91, m2_1);
+    let mut c0_97: F = algebraic_product(c0_96, m3_0);
+    w = 1.0 as F * c0_97;
+    g0_4 = g0_4 + w;
+    // block 0, rule 67
+    let mut c0_98: F = algebraic_product(c0_96, m3_1);
+    w = 1.0 as F * c0_98;
+    g0_5 = g0_5 + w;
+    // block 0, rule 68
+    let mut c0_99: F = algebraic_product(c0_96, m3_2);
+    w = 1.0 as F * c0_99;
+    g0_6 = g0_6 + w;
+    // block 0, rule 69
+    let mut c0_100: F = algebraic_product(c0_91, m2_2);
+    let mut c0_101: F = algebraic_product(c0_100, m3_0);
+    w = 1.0 as F * c0_101;
+    g0_5 = g0_5 + w;
+    // block 0, rule 70
+    let mut c0_102: F = algebraic_product(c0_100, m3_1);
+    w = 1.0 as F * c0_102;
+    g0_6 = g0_6 + w;
+    // block 0, rule 71
+    let mut c0_103: F = algebraic_product(c0_100, m3_2);
+    w = 1.0 as F * c0_103;
+    g0_7 = g0_7 + w;
+    // block 0, rule 72
+    let mut c0_104: F = algebraic_product(m0_2, m1_2);
+    let mut c0_105: F = algebraic_product(c0_104, m2_0);
+    let mut c0_106: F = algebraic_product(c0_105, m3_0);
+    w = 1.0 as F * c0_106;
+    g0_4 = g0_4 + w;
+    // block 0, rule 73
+    let mut c0_107: F = algebraic_product(c0_105, m3_1);
+    w = 1.0 as F * c0_107;
+    g0_5 = g0_5 + w;
+    // block 0, rule 74
+    let mut c0_108: F = algebraic_product(c0_105, m3_2);
+    w = 1.0 as F * c0_108;
+    g0_6 = g0_6 + w;
+    // block 0, rule 75
+    let mut c0_109: F = algebraic_product(c0_104, m2_1);
+    let mut c0_110: F = algebraic_product(c0_109, m3_0);
+    w = 1.0 as F * c0_110;
+    g0_5 = g0_5 + w;
+    // block 0, rule 76
+    let mut c0_111: F = algebraic_product(c0_109, m3_1);
+    w = 1.0 as F * c0_111;
+    g0_6 = g0_6 + w;
+    // block 0, rule 77
+    let mut c0_112: F = algebraic_product(c0_109, m3_2);
+    w = 1.0 as F * c0_112;
+    g0_7 = g0_7 + w;
+    // block 0, rule 78
+    let mut c0_113: F = algebraic_product(c0_104, m2_2);
+    let mut c0_114: F = algebraic_product(c0_113, m3_0);
+    w = 1.0 as F * c0_114;
+    g0_6 = g0_6 + w;
+    // block 0, rule 79
+    let mut c0_115: F = algebraic_product(c0_113, m3_1);
+    w = 1.0 as F * c0_115;
+    g0_7 = g0_7 + w;
+    // block 0, rule 80
+    let mut c0_116: F = algebraic_product(c0_113, m3_2);
+    w = 1.0 as F * c0_116;
+    let mut g0_8: F = w;
+    chk0 += g0_0 - g0_0;
+    chk1 += g0_1 - g0_1;
+    chk2 += g0_2 - g0_2;
+    chk3 += g0_3 - g0_3;
+    chk4 += g0_4 - g0_4;
+    chk5 += g0_5 - g0_5;
+    chk6 += g0_6 - g0_6;
+    chk7 += g0_7 - g0_7;
+    chk0 += g0_8 - g0_8;
+    if (!((((chk0 + chk1) + (chk2 + chk3)) + ((chk4 + chk5) + (chk6 + chk7))) == 0.0 as F)) { return None; }
+    // output 0: y
+    {
+        let mut ws: F = 0.0 as F;
+        let mut sw: F = 0.0 as F;
+        ws += g0_0 * (-4.0 as F);
+        sw += g0_0;
+        ws += g0_1 * (-3.0 as F);
+        sw += g0_1;
+        ws += g0_2 * (-2.0 as F);
+        sw += g0_2;
+        ws += g0_3 * (-1.0 as F);
+        sw += g0_3;
+        ws += g0_4 * 0.0 as F;
+        sw += g0_4;
+        ws += g0_5 * 1.0 as F;
+        sw += g0_5;
+        ws += g0_6 * 2.0 as F;
+        sw += g0_6;
+        ws += g0_7 * 3.0 as F;
+        sw += g0_7;
+        ws += g0_8 * 4.0 as F;
+        sw += g0_8;
+        let mut v: F = weighted_average(ws, sw);
+        if (v.is_nan()) { v = 0.0 as F; }
+        out[0] = v;
+    }
+    Some(out)
+}
+
+/// `evaluate` with fuzzylite's `nan_to_num` of every activation (NaN inputs...).
+#[inline(never)]
+fn exact(x: [F; 4]) -> [F; 1] {
     use kernels::*;
     let mut out: [F; 1] = [0.0; 1];
     let mut x0: F = clip(x[0], (-1.0 as F), 1.0 as F);

@@ -30,6 +30,9 @@ impl Lang for CLang {
     fn set_out(&self, j: usize, e: &str) -> String {
         format!("y[{j}] = {e};")
     }
+    fn bail(&self) -> String {
+        "return 0;".into()
+    }
 }
 
 const KERNELS_C: &str = include_str!("kernels.c");
@@ -94,9 +97,24 @@ pub fn to_c(e: &Engine, file_stem: &str) -> (String, String) {
     c.push_str(KERNELS_C);
     let _ = writeln!(
         c,
+        "\n/* Every activation finite: the exact body's results without its nan_to_num. */"
+    );
+    let _ = writeln!(
+        c,
+        "static int {id}_fast(const double x[{n}], double y[{m}]) {{"
+    );
+    c.push_str(&body(e, &CLang, true));
+    let _ = writeln!(c, "    return 1;\n}}");
+    let _ = writeln!(
+        c,
+        "\nstatic void {id}_exact(const double x[{n}], double y[{m}]) {{"
+    );
+    c.push_str(&body(e, &CLang, false));
+    let _ = writeln!(c, "}}");
+    let _ = writeln!(
+        c,
         "\nvoid {id}_evaluate(const double x[{n}], double y[{m}]) {{"
     );
-    c.push_str(&body(e, &CLang));
-    let _ = writeln!(c, "}}");
+    let _ = writeln!(c, "    if (!{id}_fast(x, y)) {id}_exact(x, y);\n}}");
     (h, c)
 }

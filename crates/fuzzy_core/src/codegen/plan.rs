@@ -2,7 +2,7 @@
 //! same names and signatures in both, so only declarations, literals and the NaN test
 //! differ ([`Lang`]). The statements follow `Engine::evaluate` operation for operation.
 
-use crate::engine::{Antecedent, Defuzzifier, Engine, Hedge, OutputTerm, RuleBlock};
+use crate::engine::{Antecedent, Defuzzifier, Engine, Hedge, OutputTerm, RuleBlock, SNormKind};
 use alloc::collections::BTreeMap;
 use alloc::format;
 use alloc::string::String;
@@ -20,6 +20,8 @@ pub trait Lang {
     fn is_nan(&self, e: &str) -> String;
     /// Writes output `j`.
     fn set_out(&self, j: usize, e: &str) -> String;
+    /// Leaves the fast body: a value was not finite, the exact body must run.
+    fn bail(&self) -> String;
 }
 
 fn membership_name(i: usize, t: usize) -> String {
@@ -116,9 +118,43 @@ fn linear(coefficients: &[f64], constant: f64, l: &dyn Lang) -> String {
     format!("{s} + {}", l.lit(constant))
 }
 
+/// Whether aggregating a NaN or infinite activation always leaves the aggregated degree
+/// NaN or infinite for good (then checking the final degree is enough): the sum (no
+/// aggregation), AlgebraicSum, EinsteinSum, HamacherSum, NormalizedSum, UnboundedSum. Not
+/// Maximum (it drops a -inf), BoundedSum (+inf becomes 1), DrasticSum, NilpotentMaximum.
+fn propagates(agg: Option<SNormKind>) -> bool {
+    matches!(
+        agg,
+        None | Some(
+            SNormKind::UnboundedSum
+                | SNormKind::AlgebraicSum
+                | SNormKind::EinsteinSum
+                | SNormKind::HamacherSum
+                | SNormKind::NormalizedSum
+        )
+    )
+}
+
 /// The statements of `evaluate`, given `x[i]` (inputs) and `set_out` (outputs), indented
 /// by four spaces.
-pub fn body(e: &Engine, l: &dyn Lang) -> String {
+///
+/// `fast`: without fuzzylite's `nan_to_num` of every activation and aggregated degree,
+/// which is the identity on finite values; instead the body adds `g - g` (0 if finite,
+/// NaN otherwise) of every final aggregated degree, and `w - w` of every activation of an
+/// output whose aggregation can swallow a non-finite value (see [`propagates`]), into
+/// eight checksums and bails out (to the exact body) unless they are all 0. Without a
+/// non-finite activation the aggregated degrees only become non-finite by overflow, which
+/// then lasts to the final value; so the fast body returns only results that the exact
+/// body gives too, bit for bit.
+pub fn body(e: &Engine, l: &dyn Lang, fast: bool) -> String {
+    let act = |v: &str| -> String {
+        if fast {
+            String::from(v)
+        } else {
+            format!("activation({v})")
+        }
+    };
+    let mut nchk = 0usize;
     let mut s = String::new();
     let ind = "    ";
     for (i, v) in e.inputs().iter().enumerate() {
@@ -151,6 +187,11 @@ pub fn body(e: &Engine, l: &dyn Lang) -> String {
         .map(|o| vec![false; o.terms.len()])
         .collect();
     let _ = writeln!(s, "{ind}{}", l.var("w", &l.lit(0.0)));
+    if fast {
+        for k in 0..8 {
+            let _ = writeln!(s, "{ind}{}", l.var(&format!("chk{k}"), &l.lit(0.0)));
+        }
+    }
     for (bi, b) in e.blocks().iter().enumerate().filter(|(_, b)| b.enabled) {
         // Subexpressions are shared within a block (its operators are fixed).
         let mut seen = BTreeMap::new();
@@ -182,19 +223,39 @@ pub fn body(e: &Engine, l: &dyn Lang) -> String {
                         }
                     }
                 }
+                if fast && !propagates(o.aggregation) {
+                    let _ = writeln!(s, "{ind}chk{} += w - w;", nchk % 8);
+                    nchk += 1;
+                }
                 let g = format!("g{}_{}", c.output, c.term);
                 if declared[c.output][c.term] {
                     let agg = match o.aggregation {
-                        Some(a) => format!("{}({g}, activation(w))", a.kernel()),
-                        None => format!("{g} + activation(w)"),
+                        Some(a) => format!("{}({g}, {})", a.kernel(), act("w")),
+                        None => format!("{g} + {}", act("w")),
                     };
-                    let _ = writeln!(s, "{ind}{g} = activation({agg});");
+                    let _ = writeln!(s, "{ind}{g} = {};", act(&agg));
                 } else {
                     declared[c.output][c.term] = true;
-                    let _ = writeln!(s, "{ind}{}", l.var(&g, "activation(w)"));
+                    let _ = writeln!(s, "{ind}{}", l.var(&g, &act("w")));
                 }
             }
         }
+    }
+    if fast {
+        for (j, d) in declared.iter().enumerate() {
+            for (t, used) in d.iter().enumerate() {
+                if *used {
+                    let _ = writeln!(s, "{ind}chk{} += g{j}_{t} - g{j}_{t};", nchk % 8);
+                    nchk += 1;
+                }
+            }
+        }
+        let _ = writeln!(
+            s,
+            "{ind}if (!((((chk0 + chk1) + (chk2 + chk3)) + ((chk4 + chk5) + (chk6 + chk7))) == {})) {{ {} }}",
+            l.lit(0.0),
+            l.bail()
+        );
     }
     for (j, o) in e.outputs().iter().enumerate() {
         let _ = writeln!(s, "{ind}// output {j}: {}", o.name);

@@ -55,6 +55,9 @@ impl Lang for RustLang {
     fn set_out(&self, j: usize, e: &str) -> String {
         format!("out[{j}] = {e};")
     }
+    fn bail(&self) -> String {
+        "return None;".into()
+    }
 }
 
 const MATH: &str = include_str!("../engine/math.rs");
@@ -125,9 +128,29 @@ pub fn to_rust(e: &Engine, float: FloatType) -> String {
     );
     let _ = writeln!(s, "/// Evaluates the engine at `x` (one value per input).");
     let _ = writeln!(s, "pub fn evaluate(x: [F; {n}]) -> [F; {m}] {{");
+    let _ = writeln!(
+        s,
+        "    match fast(x) {{\n        Some(y) => y,\n        None => exact(x),\n    }}\n}}\n"
+    );
+    let _ = writeln!(
+        s,
+        "/// `evaluate` when every activation is finite (see `exact`), else `None`."
+    );
+    let _ = writeln!(
+        s,
+        "#[inline(always)]\nfn fast(x: [F; {n}]) -> Option<[F; {m}]> {{"
+    );
     let _ = writeln!(s, "    use kernels::*;");
     let _ = writeln!(s, "    let mut out: [F; {m}] = [0.0; {m}];");
-    s.push_str(&body(e, &RustLang));
+    s.push_str(&body(e, &RustLang, true));
+    let _ = writeln!(s, "    Some(out)\n}}\n");
+    let _ = writeln!(
+        s,
+        "/// `evaluate` with fuzzylite's `nan_to_num` of every activation (NaN inputs...).\n#[inline(never)]\nfn exact(x: [F; {n}]) -> [F; {m}] {{"
+    );
+    let _ = writeln!(s, "    use kernels::*;");
+    let _ = writeln!(s, "    let mut out: [F; {m}] = [0.0; {m}];");
+    s.push_str(&body(e, &RustLang, false));
     let _ = writeln!(s, "    out\n}}\n");
     let _ = writeln!(
         s,
