@@ -396,3 +396,12 @@ def test_item10_start_outside_the_q2_limits_is_refused() -> None:
 def test_item10_shape_errors_fill_param() -> None:
     out = refusal("pf.TwoLinkArm.paper().mass_matrix(np.zeros((3, 3)))")
     assert out[:3] == ["InputError", "Input", "q"], out
+
+
+@pytest.mark.parametrize("count, cls", [("x", "InputTypeError"), (True, "InputTypeError"),
+                                        (2.0, "InputTypeError"), (-5, "InputError"),
+                                        ("-10**400", "InputError")])
+def test_item10_the_scenes_helper_names_its_count(count: object, cls: str) -> None:
+    arg = count if isinstance(count, str) and count.startswith("-10") else repr(count)
+    out = refusal(f"__import__('pyfuzzy.sweep').sweep.random_scenes({arg})")
+    assert out[:1] == [cls] and out[2] == "count", out

@@ -27,11 +27,25 @@ CSV_COLUMNS = [
 ]
 
 
+def _count(name: str, value: Any) -> int:
+    """A non-negative integer argument, or the documented errors naming it
+    (``InputTypeError`` for a bool or a non-integer, ``InputError`` below 0)."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        e: Exception = _native.InputTypeError(f"`{name}` must be an integer, got {type(value).__name__}")
+        kind, bad = "Type", None
+    elif value < 0:
+        e = _native.InputError(f"`{name}` must be >= 0, got {value}")
+        kind, bad = "Input", float(value) if value > -1e308 else -math.inf
+    else:
+        return value
+    e.kind, e.param, e.value = kind, name, bad  # type: ignore[attr-defined]
+    raise e
+
+
 def random_scenes(count: int, seed: int = 1, **config: Any) -> list[_native.Scenario]:
     """``count`` scenes from consecutive seeds ``seed, seed + 1, ...``; ``config`` goes to
     :func:`pyfuzzy.random_scene` (controller=, sim=, obstacles=, ...)."""
-    if count < 0:
-        raise ValueError(f"count must be >= 0, got {count}")
+    count = _count("count", count)
     return [_native.random_scene(seed + i, **config) for i in range(count)]
 
 
@@ -137,8 +151,7 @@ def run_sweep(
     trajectory (nothing here reports one), so memory does not grow with ``count``. On
     Ctrl-C the rows written so far stay in the file and ``KeyboardInterrupt`` propagates.
     """
-    if count < 0:
-        raise ValueError(f"count must be >= 0, got {count}")
+    count = _count("count", count)
     out = sys.stdout if out is None else out
     sim: dict[str, Any] = {"record": False}
     if duration is not None:
