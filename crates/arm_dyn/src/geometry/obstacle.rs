@@ -168,15 +168,39 @@ pub struct ObstacleConfig {
     pub name: Option<String>,
 }
 
+/// Why an [`ObstacleConfig`] could not be built, by the part it is about (so a scenario
+/// can name the key).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ObstacleConfigError {
+    /// A disk or a box without a `center`.
+    MissingCenter,
+    /// The center or the shape ([`Obstacle::new`]).
+    Shape(ArmError),
+    /// The motion ([`Obstacle::with_motion`]).
+    Motion(ArmError),
+}
+
 impl ObstacleConfig {
-    /// The validated obstacle (errors as [`Obstacle::new`] and [`Obstacle::with_motion`]).
-    pub fn build(&self) -> Result<Obstacle, ArmError> {
-        let center = self.center.unwrap_or_else(Point::origin);
-        let o = Obstacle::new(center, self.shape.clone())?;
-        match self.motion {
-            Motion::Static => Ok(o),
-            ref m => o.with_motion(m.clone()),
+    /// The reference point at `t = 0`: `center`, or the origin for a polygon without one;
+    /// `None` for a disk or a box without a center.
+    pub fn reference_point(&self) -> Option<Point> {
+        match (self.center, &self.shape) {
+            (Some(c), _) => Some(c),
+            (None, Shape::Polygon { .. }) => Some(Point::origin()),
+            (None, Shape::Disk { .. } | Shape::Box { .. }) => None,
         }
+    }
+
+    /// The validated obstacle (errors as [`Obstacle::new`] and [`Obstacle::with_motion`],
+    /// by part).
+    pub fn build(&self) -> Result<Obstacle, ObstacleConfigError> {
+        let center = self
+            .reference_point()
+            .ok_or(ObstacleConfigError::MissingCenter)?;
+        Obstacle::new(center, self.shape.clone())
+            .map_err(ObstacleConfigError::Shape)?
+            .with_motion(self.motion.clone())
+            .map_err(ObstacleConfigError::Motion)
     }
 }
 

@@ -100,13 +100,13 @@ use serde::{Deserialize, Serialize};
 use crate::control::any_controller::AnyController;
 use crate::control::config::ControllerConfig;
 use crate::error::ArmError;
-use crate::geometry::obstacle::{Obstacle, ObstacleConfig, Shape};
+use crate::geometry::obstacle::{Obstacle, ObstacleConfig, ObstacleConfigError};
 use crate::geometry::proximity;
 use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::model::arm::TwoLinkArm;
 use crate::model::arm_config::ArmConfig;
 use crate::model::joint_limit::JointLimit;
-use crate::model::state::{ArmState, Point, Vec2};
+use crate::model::state::{ArmState, Vec2};
 use crate::sim::config::{Limits, SimConfig, MAX_SWEEP_CHECKS};
 use crate::sim::simulator::{SimResult, Simulator};
 use error::arm_error;
@@ -407,22 +407,16 @@ impl Scenario {
             .enumerate()
             .map(|(i, o)| {
                 let prefix = format!("obstacles[{i}]");
-                let center = match (o.center, &o.shape) {
-                    (Some(c), _) => c,
-                    (None, Shape::Polygon { .. }) => Point::origin(),
-                    (None, _) => {
-                        return Err(ScenarioError::Parse {
-                            key: format!("{prefix}.center"),
-                            message: "missing required key (a disk and a box need a center)"
-                                .to_owned(),
-                        })
+                o.build().map_err(|e| match e {
+                    ObstacleConfigError::MissingCenter => ScenarioError::Parse {
+                        key: format!("{prefix}.center"),
+                        message: "missing required key (a disk and a box need a center)".to_owned(),
+                    },
+                    ObstacleConfigError::Shape(e) => arm_error(&prefix, &[], e),
+                    ObstacleConfigError::Motion(e) => {
+                        arm_error(&format!("{prefix}.motion"), MOTION_KEYS, e)
                     }
-                };
-                let built = Obstacle::new(center, o.shape.clone())
-                    .map_err(|e| arm_error(&prefix, &[], e))?;
-                built
-                    .with_motion(o.motion.clone())
-                    .map_err(|e| arm_error(&format!("{prefix}.motion"), MOTION_KEYS, e))
+                })
             })
             .collect()
     }

@@ -401,3 +401,41 @@ fn obstacles_compare_by_shape_center_and_motion() {
         a
     );
 }
+
+#[test]
+fn an_obstacle_config_needs_a_center_except_for_a_polygon() {
+    use arm_dyn::geometry::obstacle::{ObstacleConfig, ObstacleConfigError};
+    let disk = ObstacleConfig {
+        center: None,
+        shape: Shape::Disk { radius: 0.1 },
+        motion: Motion::Static,
+        name: None,
+    };
+    assert_eq!(
+        disk.build().unwrap_err(),
+        ObstacleConfigError::MissingCenter
+    );
+    let polygon = ObstacleConfig {
+        shape: Shape::Polygon {
+            vertices: vec![
+                Point::new(1.0, 0.0),
+                Point::new(1.2, 0.0),
+                Point::new(1.1, 0.2),
+            ],
+        },
+        ..disk.clone()
+    };
+    assert_eq!(polygon.build().unwrap().center(), Point::origin());
+    let bad_motion = ObstacleConfig {
+        center: Some(Point::new(1.0, 1.0)),
+        motion: Motion::Waypoints {
+            times: vec![1.0, 0.0],
+            points: vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)],
+        },
+        ..disk
+    };
+    assert!(matches!(
+        bad_motion.build(),
+        Err(ObstacleConfigError::Motion(_))
+    ));
+}
