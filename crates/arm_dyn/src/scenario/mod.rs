@@ -105,7 +105,6 @@ use crate::geometry::proximity;
 use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
 use crate::model::arm::TwoLinkArm;
 use crate::model::arm_config::ArmConfig;
-use crate::model::joint_limit::JointLimit;
 use crate::model::state::{ArmState, Vec2};
 use crate::sim::config::{Limits, SimConfig, MAX_SWEEP_CHECKS};
 use crate::sim::simulator::{SimResult, Simulator};
@@ -441,9 +440,6 @@ impl Scenario {
 
     /// The validated limits; errors keyed under `limits`.
     pub fn plant_limits(&self) -> Result<Limits, ScenarioError> {
-        if let Some(l) = &self.limits.q2 {
-            JointLimit::new(l.min, l.max, l.model).map_err(|e| arm_error("limits", &[], e))?;
-        }
         self.limits
             .validate()
             .map_err(|e| arm_error("limits", &[], e))?;
