@@ -21,8 +21,13 @@ def test_reproduce_writes_figures_and_gifs(tmp_path, capsys):
             assert len(data) > 1000 and data.startswith(PNG), name
         gif = (out / f"case{case}.gif").read_bytes()
         assert len(gif) > 1000 and gif[:6] in (b"GIF89a", b"GIF87a")
-    text = capsys.readouterr().out
+    captured = capsys.readouterr()
+    text = captured.out
     assert "success" in text and "pd_gravity" in text
+    # Progress and rates: one line per case with its simulation rate, the total rate;
+    # no bar, since the captured stderr is not a terminal.
+    assert text.count("M ticks/s") == 3 and "cases/s" in text
+    assert captured.err == ""
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["1a"]["metrics"]["success"] is True
     assert metrics["2_pd_gravity"]["metrics"]["collided"] is True
@@ -70,3 +75,69 @@ def test_no_command_is_an_error():
     with pytest.raises(SystemExit) as info:
         main([])
     assert info.value.code != 0
+
+
+# --- issue 13: --version, run options, outputs checked first, help lists what it writes
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0
+    out = capsys.readouterr().out.strip()
+    assert out == f"pyfuzzy {pf.cli.version()}" and out.split()[1][0].isdigit()
+
+
+def test_run_controller_and_duration_options(capsys):
+    scn = pf.paper_scenario_path("2")
+    assert main(["run", str(scn), "--controller", "pd_gravity", "--duration", "2.5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    # PD plus gravity ignores obstacles; the run is cut at the new duration unless it collides first.
+    assert data["controller"] == "pd_gravity"
+    assert data["metrics"]["final_time"] <= 2.5 + 1e-9
+    assert main(["run", str(scn), "--duration", "1", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["controller"] == "fuzzy" and data["metrics"]["final_time"] == pytest.approx(1.0)
+    assert main(["run", str(scn), "--controller", "magic"]) == 2
+    err = capsys.readouterr().err
+    assert "magic" in err and "controller" in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("argv", [
+    ["run", "{scn}", "--plot", "{missing}/r.png"],
+    ["run", "{scn}", "--gif", "{tmp}"],
+    ["sweep", "--count", "3", "--csv", "{missing}/s.csv"],
+    ["surface", "--png", "{missing}/s.png"],
+    ["reproduce", "--out", "{file}"],
+])
+def test_outputs_are_checked_before_any_work(argv, tmp_path, capsys, monkeypatch):
+    # The work would fail loudly: the check must come first, as one line and exit 2.
+    def no_work(*a, **k):
+        raise AssertionError("work started before the output check")
+
+    monkeypatch.setattr(pf._native, "simulate", no_work)
+    monkeypatch.setattr(pf._native, "simulate_batch", no_work)
+    monkeypatch.setattr(pf._native, "random_scene", no_work)
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    subs = {"scn": str(pf.paper_scenario_path("1b")), "missing": str(tmp_path / "no" / "such"),
+            "tmp": str(tmp_path), "file": str(a_file / "sub")}
+    assert main([a.format(**subs) for a in argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("error: --"), err
+    assert not (tmp_path / "no").exists()
+
+
+def test_every_subcommand_help_lists_what_it_writes(capsys):
+    from pyfuzzy.commands import COMMANDS
+
+    names = [c.__name__.rsplit(".", 1)[1] for c in COMMANDS]
+    assert {"reproduce", "run", "surface", "sweep"} <= set(names)
+    for name in names:
+        with pytest.raises(SystemExit):
+            main([name, "--help"])
+        text = capsys.readouterr().out
+        assert "writes:" in text, name
+        block = text.split("writes:", 1)[1]
+        assert any(w in block for w in ("PNG", "CSV", "stdout", "GIF")), (name, block)
+

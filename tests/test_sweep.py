@@ -59,3 +59,63 @@ def test_sweep_summary_and_csv(tmp_path, capsys):
     s = sweep.summarize(pf.simulate_batch([pf.random_scene(i, sim={"duration": 2.0}) for i in range(3)],
                                           progress=False))
     assert s["scenes"] == 3 and 0.0 <= s["success_rate"] <= 1.0
+
+
+# --- issue 13: `sweep --controller harmonic`, streamed rows, Ctrl-C
+
+
+def test_harmonic_sweep_fits_the_goal_ball_it_was_failing_on(tmp_path, capsys):
+    # Seeds 1 and 3 failed with the default eps = 0.4 (the goal sink does not dominate /
+    # a C-obstacle is inside the goal ball): a key the user never set.
+    for seed in (1, 3):
+        scene = pf.random_scene(seed, controller="harmonic", sim={"duration": 0.2})
+        with pytest.raises(pf.ArmError) as info:
+            pf.Harmonic(scene.obstacles, scene.goal, scene.arm)
+        assert info.value.param == "eps"
+        fitted, eps = sweep.fit_harmonic_eps(scene)
+        assert eps is not None and eps < 0.4 and fitted.to_dict()["controller"]["eps"] == eps
+        pf.Harmonic(fitted.obstacles, fitted.goal, fitted.arm, eps=eps)  # builds
+        assert pf.simulate(fitted).metrics["final_time"] > 0
+        # The largest such eps of the halving sequence: twice it fails.
+        with pytest.raises(pf.ArmError):
+            pf.Harmonic(scene.obstacles, scene.goal, scene.arm, eps=2 * eps)
+    fuzzy = pf.random_scene(1, sim={"duration": 0.2})
+    assert sweep.fit_harmonic_eps(fuzzy) == (fuzzy, None)
+    path = tmp_path / "h.csv"
+    assert main(["sweep", "--controller", "harmonic", "--count", "4", "--duration", "0.3",
+                 "--csv", str(path), "--no-progress"]) == 0
+    rows = list(csv.DictReader(path.open()))
+    assert [r["controller"] for r in rows] == ["harmonic"] * 4
+    assert rows[0]["harmonic_eps"] != "" and rows[1]["harmonic_eps"] == ""  # seed 2 fits as is
+    assert "eps was reduced in 2 of 4" in capsys.readouterr().out
+
+
+def test_interrupted_sweep_keeps_its_rows_and_exits_130(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    path = tmp_path / "big.csv"
+    p = subprocess.Popen([sys.executable, "-m", "pyfuzzy", "sweep", "--count", "100000",
+                          "--duration", "1", "--csv", str(path), "--threads", "2"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            if path.exists() and path.read_text().count("\n") > 1 + sweep.CHUNK:
+                break
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    assert p.returncode == 130, err
+    text = path.read_text()
+    assert text.endswith("\n")
+    rows = list(csv.DictReader(text.splitlines()))
+    # Every row written before the signal is kept, complete, in seed order.
+    assert len(rows) >= sweep.CHUNK
+    assert [int(r["seed"]) for r in rows] == list(range(1, len(rows) + 1))
+    assert all(r["stop_reason"] for r in rows)
+    assert "interrupted after" in err and str(path) in err

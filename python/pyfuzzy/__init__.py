@@ -74,6 +74,7 @@ from ._native import (
     PAPER_KD,
     PAPER_GRAVITY,
 )
+from .batch import simulate_batch  # the native batch, plus progress rules and Dask
 from .scenario import (
     PAPER_CASES,
     load_scenario,

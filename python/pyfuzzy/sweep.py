@@ -12,10 +12,13 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence, TextIO
 
 from . import _native
+from ._errors import input_error, type_error
+from .progress import Progress, ProgressArg
 from .report import format_value
+from .scenario import with_changes
 
 __all__ = ["random_scenes", "sweep", "summarize", "summarize_metrics", "write_csv", "run_sweep",
-           "CSV_COLUMNS", "CHUNK"]
+           "fit_harmonic_eps", "CSV_COLUMNS", "CHUNK"]
 
 #: Columns of the sweep CSV (metric keys; peak/rms torques are split per joint).
 CSV_COLUMNS = [
@@ -24,6 +27,7 @@ CSV_COLUMNS = [
     "joint_path_length", "tip_path_length", "peak_torque_1", "peak_torque_2",
     "rms_torque_1", "rms_torque_2", "max_torque_step", "peak_speed_near", "peak_speed_far",
     "tip_speed_near", "tip_speed_far", "approach_rate_near", "approach_rate_far",
+    "harmonic_eps",
 ]
 
 
@@ -31,15 +35,10 @@ def _count(name: str, value: Any) -> int:
     """A non-negative integer argument, or the documented errors naming it
     (``InputTypeError`` for a bool or a non-integer, ``InputError`` below 0)."""
     if isinstance(value, bool) or not isinstance(value, int):
-        e: Exception = _native.InputTypeError(f"`{name}` must be an integer, got {type(value).__name__}")
-        kind, bad = "Type", None
-    elif value < 0:
-        e = _native.InputError(f"`{name}` must be >= 0, got {value}")
-        kind, bad = "Input", float(value) if value > -1e308 else -math.inf
-    else:
-        return value
-    e.kind, e.param, e.value = kind, name, bad  # type: ignore[attr-defined]
-    raise e
+        raise type_error(name, f"`{name}` must be an integer, got {type(value).__name__}")
+    if value < 0:
+        raise input_error(name, value, f"`{name}` must be >= 0, got {value}")
+    return value
 
 
 def random_scenes(count: int, seed: int = 1, **config: Any) -> list[_native.Scenario]:
@@ -53,23 +52,28 @@ def sweep(
     count: int,
     seed: int = 1,
     threads: int | None = None,
-    progress: bool | Callable[[int, int], Any] | None = True,
+    progress: ProgressArg = None,
     **config: Any,
 ) -> tuple[list[int], list[_native.Scenario], list[_native.SimResult]]:
-    """Runs ``count`` random scenes; returns (seeds, scenes, results)."""
+    """Runs ``count`` random scenes; returns (seeds, scenes, results). ``progress`` as in
+    :func:`pyfuzzy.simulate_batch` (a bar only when stderr is a terminal by default)."""
+    from .batch import simulate_batch
+
     scenes = random_scenes(count, seed, **config)
-    results = _native.simulate_batch(scenes, threads=threads, progress=progress)
+    results = simulate_batch(scenes, threads=threads, progress=progress)
     return [seed + i for i in range(count)], scenes, results
 
 
 def _row(seed: int, scene: _native.Scenario, result: _native.SimResult) -> dict[str, Any]:
     m = result.metrics
     row = {k: m.get(k) for k in CSV_COLUMNS if k in m}
+    ctrl = scene.to_dict()["controller"]
     row.update(
         seed=seed,
         name=scene.name,
         obstacles=len(scene.obstacles),
         controller=result.controller,
+        harmonic_eps=ctrl.get("eps") if ctrl.get("kind") == "harmonic" else None,
         peak_torque_1=m["peak_torque"][0],
         peak_torque_2=m["peak_torque"][1],
         rms_torque_1=m["rms_torque"][0],
@@ -130,8 +134,49 @@ def summarize_metrics(ms: Sequence[dict[str, Any]]) -> dict[str, Any]:
 
 
 #: Scenes generated and run at a time by :func:`run_sweep`: memory stays bounded by one
-#: chunk of scenes and results (recording off), whatever ``count`` is.
-CHUNK = 256
+#: chunk of scenes and results (recording off), whatever ``count`` is, and Ctrl-C loses
+#: at most the chunk in progress (its rows are not written; every finished chunk's are).
+CHUNK = 64
+
+#: :func:`fit_harmonic_eps` halves ``eps`` at most this many times (0.4 rad -> 0.4 mrad).
+EPS_HALVINGS = 10
+
+
+def fit_harmonic_eps(scene: _native.Scenario) -> tuple[_native.Scenario, float | None]:
+    """A harmonic-controller scene whose goal ball fits: the scene itself when its field
+    builds, else the scene with ``controller.eps`` halved until it does.
+
+    The field of a harmonic controller needs the goal ball (radius ``eps`` in the scaled
+    C-space, 0.4 rad by default) free of C-obstacles and dominated by the goal sink;
+    a random scene's goal is only guaranteed 0.1 m of link clearance, so a fixed default
+    fails for about 4 scenes in 10. Returns (scene, the eps used, None when unchanged);
+    a failure other than ``eps`` (or after :data:`EPS_HALVINGS`) is raised as is.
+    """
+    table = scene.to_dict()["controller"]
+    if table.get("kind") != "harmonic":
+        return scene, None
+    kept: dict[str, Any] = {k: v for k, v in table.items() if k in _HARMONIC_ARGS}
+    eps: float | None = None
+    for _ in range(EPS_HALVINGS + 1):
+        if eps is not None:
+            kept["eps"] = eps
+        try:
+            _native.Harmonic(scene.obstacles, scene.goal, scene.arm, **kept)
+        except _native.ArmError as e:
+            if e.param != "eps" or e.value is None:
+                raise
+            eps = float(e.value) / 2
+            continue
+        if eps is None:
+            return scene, None
+        return with_changes(scene, controller={"eps": eps}), eps
+    raise input_error("controller.eps", eps, f"{scene.name}: no goal ball down to eps = {eps} "
+                      "rad fits between the goal and the obstacles")
+
+
+#: The `[controller]` keys of a harmonic scene that `Harmonic(...)` takes as arguments.
+_HARMONIC_ARGS = ("kd", "sink_strength", "eps", "grid", "contour_level", "simplify_tol",
+                  "max_panel_len", "domain")
 
 
 def run_sweep(
@@ -140,7 +185,7 @@ def run_sweep(
     threads: int | None = None,
     csv_path: str | Path | None = "sweep.csv",
     controller: str = "fuzzy",
-    progress: bool = True,
+    progress: ProgressArg = None,
     duration: float | None = None,
     out: TextIO | None = None,
 ) -> int:
@@ -150,6 +195,9 @@ def run_sweep(
     of :data:`CHUNK` scenes is written and flushed as it finishes; the scenes record no
     trajectory (nothing here reports one), so memory does not grow with ``count``. On
     Ctrl-C the rows written so far stay in the file and ``KeyboardInterrupt`` propagates.
+    ``progress`` as in :func:`pyfuzzy.simulate_batch` (default: a bar only on a terminal).
+    A harmonic sweep fits each scene's goal ball (:func:`fit_harmonic_eps`; the CSV's
+    ``harmonic_eps`` column says which eps ran).
     """
     count = _count("count", count)
     out = sys.stdout if out is None else out
@@ -163,6 +211,7 @@ def run_sweep(
             raise IsADirectoryError(f"--csv {str(p)!r} is a directory")
         f = p.open("w", newline="")
     kept: list[dict[str, Any]] = []
+    fitted = 0
     t0 = time.perf_counter()
     try:
         w = None
@@ -170,24 +219,23 @@ def run_sweep(
             w = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
             w.writeheader()
             f.flush()
-        for start in range(0, count, CHUNK):
-            n = min(CHUNK, count - start)
-            seeds = [seed + start + i for i in range(n)]
-            scenes = [_native.random_scene(s, controller=controller, sim=sim) for s in seeds]
-            report: Callable[[int, int], Any] | bool = False
-            if progress:
-                done_before = start
-
-                def report(done: int, _total: int, _base: int = done_before) -> None:
-                    _progress_bar(_base + done, count)
-
-            results = _native.simulate_batch(scenes, threads=threads, progress=report)
-            for s, sc, r in zip(seeds, scenes, results):
-                if w is not None:
-                    w.writerow({k: ("" if v is None else v) for k, v in _row(s, sc, r).items()})
-                kept.append({k: r.metrics[k] for k in SUMMARY_KEYS})
-            if f is not None:
-                f.flush()
+        with Progress(progress, count, desc="sweep") as bar:
+            for start in range(0, count, CHUNK):
+                n = min(CHUNK, count - start)
+                seeds = [seed + start + i for i in range(n)]
+                scenes = []
+                for s in seeds:
+                    scene, eps = fit_harmonic_eps(
+                        _native.random_scene(s, controller=controller, sim=sim))
+                    fitted += eps is not None
+                    scenes.append(scene)
+                results = _native.simulate_batch(scenes, threads=threads, progress=bar.callback(start))
+                for s, sc, r in zip(seeds, scenes, results):
+                    if w is not None:
+                        w.writerow({k: ("" if v is None else v) for k, v in _row(s, sc, r).items()})
+                    kept.append({k: r.metrics[k] for k in SUMMARY_KEYS})
+                if f is not None:
+                    f.flush()
     except KeyboardInterrupt:
         if f is not None:
             print(f"\ninterrupted after {len(kept)} of {count} scenes; their rows are in {csv_path}",
@@ -196,20 +244,15 @@ def run_sweep(
     finally:
         if f is not None:
             f.close()
-    if progress:
-        print(file=sys.stderr)
     dt = time.perf_counter() - t0
     summary = summarize_metrics(kept)
     print(f"{count} random scenes (seeds {seed}..{seed + count - 1}, controller {controller}) in {dt:.2f} s", file=out)
     width = max(len(k) for k in summary)
     for k, v in summary.items():
         print(f"  {k.ljust(width)}  {format_value(v)}", file=out)
+    if fitted:
+        print(f"  (harmonic: the goal ball eps was reduced in {fitted} of {count} scenes to fit "
+              "between goal and obstacles; see the harmonic_eps column)", file=out)
     if csv_path:
         print(f"wrote {csv_path}", file=out)
     return 0
-
-
-def _progress_bar(done: int, total: int) -> None:
-    width = 30
-    filled = width * done // total if total else width
-    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total}", end="", file=sys.stderr, flush=True)

@@ -1,0 +1,45 @@
+"""``pyfuzzy.simulate_batch``: many scenarios on this machine's Rust threads, with the
+package's progress rule (:mod:`pyfuzzy.progress`)."""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+from . import _native
+from ._errors import type_error
+from .progress import Progress, ProgressArg, check_progress
+
+__all__ = ["simulate_batch"]
+
+
+def _scenes(scenarios: Iterable[_native.Scenario]) -> list[_native.Scenario]:
+    try:
+        items = list(scenarios)
+    except TypeError:
+        raise type_error("scenarios", "`scenarios` must be an iterable of Scenario, got "
+                         f"{type(scenarios).__name__}") from None
+    for i, s in enumerate(items):
+        if not isinstance(s, _native.Scenario):
+            raise type_error(f"scenarios[{i}]", f"`scenarios[{i}]` must be a Scenario, got {type(s).__name__}")
+    return items
+
+
+def simulate_batch(
+    scenarios: Iterable[_native.Scenario],
+    threads: int | None = None,
+    progress: ProgressArg = None,
+) -> list[_native.SimResult]:
+    """Runs every scenario and returns the results in input order.
+
+    On this machine, ``threads`` Rust worker threads (default: the number of CPUs) with
+    the GIL released, as ``pyfuzzy._native.simulate_batch``.
+
+    ``progress`` follows :mod:`pyfuzzy.progress`: None draws a bar only when stderr is a
+    terminal (tqdm's when installed), True always, False never; a callable is called as
+    ``progress(done, total)`` in this thread. Ctrl-C stops the runs in progress and
+    raises ``KeyboardInterrupt``; the first failing scenario raises its ``ScenarioError``.
+    """
+    progress = check_progress(progress)
+    scenes = _scenes(scenarios)
+    with Progress(progress, len(scenes), desc="simulate") as bar:
+        return _native.simulate_batch(scenes, threads=threads, progress=bar.callback())

@@ -1,0 +1,82 @@
+"""What the subcommands share: output checks before any work, the plotting extra, JSON."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+from typing import Any
+
+__all__ = ["OutputError", "check_output", "check_output_dir", "need_plots", "json_safe", "add_parser"]
+
+
+class OutputError(OSError):
+    """An output path that cannot be written (checked before any work is done)."""
+
+
+def check_output(path: str | Path, what: str) -> Path:
+    """Checks that ``path`` can be written as a file (its directory exists and is writable,
+    it is not a directory) before any work is done; raises :class:`OutputError` naming
+    the option and the path. A file that did not exist is not left behind."""
+    p = Path(path)
+    if p.is_dir():
+        raise OutputError(f"{what} {str(p)!r} is a directory")
+    existed = p.exists()
+    try:
+        with p.open("a"):
+            pass
+    except OSError as e:
+        raise OutputError(f"{what} {str(p)!r} cannot be written: {e.strerror or e}") from None
+    if not existed:
+        p.unlink(missing_ok=True)
+    return p
+
+
+def check_output_dir(path: str | Path, what: str) -> Path:
+    """Creates the directory ``path`` if needed and checks that files can be written in it."""
+    p = Path(path)
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"{what} {str(p)!r} cannot be created: {e.strerror or e}") from None
+    check_output(p / ".pyfuzzy-write-check", what)
+    return p
+
+
+def need_plots() -> None:
+    """Exits with one line when the ``plots`` extra (matplotlib, pillow) is missing."""
+    try:
+        import matplotlib  # noqa: F401
+        import PIL  # noqa: F401
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise SystemExit(
+            f"error: plotting needs matplotlib and pillow ({e}); install pyfuzzy[plots]"
+        ) from None
+
+
+def json_safe(v: Any) -> Any:
+    """``v`` with NaN as None and infinities as the strings "inf" / "-inf" (valid JSON)."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return None if v != v else ("inf" if v > 0 else "-inf")
+    if isinstance(v, dict):
+        return {k: json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [json_safe(x) for x in v]
+    return v
+
+
+def add_parser(
+    sub: argparse._SubParsersAction[argparse.ArgumentParser],
+    name: str,
+    summary: str,
+    writes: str,
+) -> argparse.ArgumentParser:
+    """A subcommand's parser whose help ends with what it writes (``writes``: one
+    line per output, already indented)."""
+    return sub.add_parser(
+        name,
+        help=summary,
+        description=summary[0].upper() + summary[1:] + ".",
+        epilog="writes:\n" + writes,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
