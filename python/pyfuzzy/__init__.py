@@ -74,7 +74,7 @@ from ._native import (
     PAPER_KD,
     PAPER_GRAVITY,
 )
-from .batch import simulate_batch  # the native batch, plus progress rules and Dask
+from .batch import simulate_batch  # the native batch, plus the progress rule
 from .scenario import (
     PAPER_CASES,
     load_scenario,
@@ -85,6 +85,7 @@ from .scenario import (
     shipped_scenarios,
     with_changes,
 )
+from .study import Study, StudyResults, plot_metric, to_dataframe
 
 __version__ = "0.1.0"
 
@@ -150,4 +151,9 @@ __all__ = [
     "scenario_from_dict",
     "shipped_scenarios",
     "with_changes",
+    # pyfuzzy.study (pandas and matplotlib: the `study` extra, imported when used)
+    "Study",
+    "StudyResults",
+    "to_dataframe",
+    "plot_metric",
 ]

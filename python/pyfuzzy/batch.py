@@ -36,10 +36,19 @@ def simulate_batch(
 
     ``progress`` follows :mod:`pyfuzzy.progress`: None draws a bar only when stderr is a
     terminal (tqdm's when installed), True always, False never; a callable is called as
-    ``progress(done, total)`` in this thread. Ctrl-C stops the runs in progress and
-    raises ``KeyboardInterrupt``; the first failing scenario raises its ``ScenarioError``.
+    ``progress(done, total)`` in this thread.
+    Ctrl-C stops the runs in progress and raises
+    ``KeyboardInterrupt``; the first failing scenario raises its ``ScenarioError``.
+
+    A :class:`pyfuzzy.Study` (from :func:`pyfuzzy.grid`) gives a :class:`pyfuzzy.StudyResults`
+    (a list that also keeps each scene's parameters, for :func:`pyfuzzy.to_dataframe`).
     """
     progress = check_progress(progress)
     scenes = _scenes(scenarios)
     with Progress(progress, len(scenes), desc="simulate") as bar:
-        return _native.simulate_batch(scenes, threads=threads, progress=bar.callback())
+        results = _native.simulate_batch(scenes, threads=threads, progress=bar.callback())
+    from .study.grid import Study, StudyResults
+
+    if isinstance(scenarios, Study):
+        return StudyResults(results, scenarios.params)
+    return results
