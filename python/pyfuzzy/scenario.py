@@ -24,6 +24,7 @@ __all__ = [
     "paper_scenario",
     "paper_scenario_path",
     "shipped_scenarios",
+    "scenario_file",
     "with_changes",
     "save_scenario",
     "PAPER_CASES",
@@ -58,8 +59,31 @@ def _scenario_dir() -> Path:
 
 
 def shipped_scenarios() -> dict[str, Path]:
-    """The scenario files shipped inside the package, by name (file stem)."""
-    return {p.stem: p for p in sorted(_scenario_dir().glob("*.toml"))}
+    """Every scenario file shipped inside the package (the repository's ``scenarios/``,
+    ``limits/`` included), by name: the path below ``scenarios/`` without ``.toml``, with
+    ``/`` as separator (``"paper_case2"``, ``"limits/stall_goal_near_obstacle"``). Sorted
+    by name; load one with ``pf.load_scenario(pf.shipped_scenarios()[name])``."""
+    root = _scenario_dir()
+    found = {p.relative_to(root).with_suffix("").as_posix(): p for p in root.rglob("*.toml")}
+    return dict(sorted(found.items()))
+
+
+def scenario_file(name_or_path: str | os.PathLike[str]) -> Path:
+    """The scenario file meant by ``name_or_path``: the path itself when it exists or ends
+    in ``.toml``; otherwise the shipped scenario of that name (a key of
+    :func:`shipped_scenarios`, e.g. ``"u_trap"`` or ``"limits/stall_goal_near_obstacle"``),
+    so that ``pyfuzzy run u_trap`` works from any folder. Raises ``ValueError`` naming the
+    value and the shipped names when it is neither."""
+    p = Path(name_or_path)
+    if p.exists() or p.suffix == ".toml":
+        return p
+    shipped = shipped_scenarios()
+    key = p.as_posix()
+    if key in shipped:
+        return shipped[key]
+    raise ValueError(
+        f"{str(name_or_path)!r} is neither a file nor a shipped scenario; shipped: {', '.join(shipped)}"
+    )
 
 
 def paper_scenario_path(case: str) -> Path:
