@@ -3,8 +3,8 @@ subcommands of :mod:`pyfuzzy.commands` (each one's ``--help`` lists what it writ
 
 Commands::
 
-    pyfuzzy reproduce [--out DIR] [--frames N] [--quick] [--no-gif] [--no-progress]
-    pyfuzzy run FILE.toml [--controller KIND] [--duration S] [--plot PNG] [--workspace PNG]
+    pyfuzzy reproduce [--out DIR] [--frames N] [--quick] [--no-gif] [--formats png,pdf] [--no-progress]
+    pyfuzzy run FILE.toml|NAME [--controller KIND] [--duration S] [--plot PNG|PDF|SVG] [--workspace ...]
                           [--gif GIF] [--frames N] [--json] [--check]
     pyfuzzy surface [--E 1.5] [--Dm 0.05] [--Df 0.15] [--png PNG] [--rows 9] [--cols 9]
     pyfuzzy sweep [--count N] [--seed S] [--threads T] [--csv CSV] [--controller KIND]

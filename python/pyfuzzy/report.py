@@ -1,10 +1,21 @@
-"""Plain-text tables of metrics (for the CLI and the sweeps)."""
+"""Plain-text tables of metrics (for the CLI and the sweeps) and the words figures and
+tables use for metrics, controllers and stop reasons."""
 
 from __future__ import annotations
 
 from typing import Any, Iterable, Mapping, Sequence
 
-__all__ = ["METRIC_COLUMNS", "format_value", "metrics_table", "metrics_row"]
+__all__ = [
+    "METRIC_COLUMNS",
+    "METRIC_WORDS",
+    "CONTROLLER_WORDS",
+    "format_value",
+    "metrics_table",
+    "metrics_row",
+    "metric_label",
+    "controller_label",
+    "stop_label",
+]
 
 #: (key, header, unit) of the metrics shown in tables.
 METRIC_COLUMNS: list[tuple[str, str, str]] = [
@@ -26,6 +37,69 @@ METRIC_COLUMNS: list[tuple[str, str, str]] = [
     ("approach_rate_near", "appr_near", "rad/s"),
     ("approach_rate_far", "appr_far", "rad/s"),
 ]
+
+#: Metric key -> (words, unit) for axis labels and captions (crates/arm_dyn/src/sim/metrics.rs
+#: defines each: e.g. ``min_clearance`` is over every plant substep, 0 at contact).
+METRIC_WORDS: dict[str, tuple[str, str]] = {
+    "success": ("reached the goal without collision", ""),
+    "collided": ("collided with an obstacle", ""),
+    "self_collided": ("self-collision", ""),
+    "time_to_goal": ("time to goal", "s"),
+    "stalled_at": ("stall detected at", "s"),
+    "final_time": ("simulated time", "s"),
+    "final_error": ("final joint error", "rad"),
+    "min_clearance": ("minimum link clearance", "m"),
+    "min_tip_clearance": ("minimum end-effector clearance", "m"),
+    "max_penetration": ("deepest penetration", "m"),
+    "collision_count": ("number of collisions", ""),
+    "self_collision_count": ("number of self-collisions", ""),
+    "joint_path_length": ("joint-space path length", "rad"),
+    "tip_path_length": ("end-effector path length", "m"),
+    "peak_torque": ("peak torque", "N m"),
+    "rms_torque": ("RMS torque", "N m"),
+    "max_torque_step": ("largest torque step in one tick", "N m"),
+    "time_near": ("time near obstacles", "s"),
+    "time_far": ("time far from obstacles", "s"),
+    "peak_speed_near": ("peak joint speed near obstacles", "rad/s"),
+    "peak_speed_far": ("peak joint speed far from obstacles", "rad/s"),
+    "peak_tip_speed_near": ("peak end-effector speed near obstacles", "m/s"),
+    "peak_tip_speed_far": ("peak end-effector speed far from obstacles", "m/s"),
+    "tip_speed_near": ("mean end-effector speed near obstacles", "m/s"),
+    "tip_speed_far": ("mean end-effector speed far from obstacles", "m/s"),
+    "approach_rate_near": ("approach rate to the goal near obstacles", "rad/s"),
+    "approach_rate_far": ("approach rate to the goal far from obstacles", "rad/s"),
+    "max_lyapunov_rise": ("largest rise of the Lyapunov function", "J"),
+    "ticks": ("control ticks", ""),
+}
+
+#: Controller kind (``SimResult.controller``, ``[controller] kind``) -> words (paper equation).
+CONTROLLER_WORDS: dict[str, str] = {
+    "fuzzy": "fuzzy reactive, eq. (17)",
+    "pd_gravity": "PD plus gravity, eq. (14)",
+    "khatib": "Khatib potential field",
+    "harmonic": "harmonic potential, eq. (16)",
+}
+
+
+def _words(identifier: str) -> str:
+    return identifier.replace("_", " ")
+
+
+def metric_label(key: str, unit: bool = True) -> str:
+    """A metric in words with its unit: ``'minimum link clearance (m)'``. Unknown keys read
+    as their words (``'a_b'`` -> ``'a b'``)."""
+    words, u = METRIC_WORDS.get(key, (_words(key), ""))
+    return f"{words} ({u})" if unit and u else words
+
+
+def controller_label(kind: str) -> str:
+    """A controller kind in words: ``'pd_gravity'`` -> ``'PD plus gravity, eq. (14)'``."""
+    return CONTROLLER_WORDS.get(kind, _words(kind))
+
+
+def stop_label(reason: str) -> str:
+    """A stop reason in words: ``'goal_reached'`` -> ``'goal reached'``."""
+    return _words(reason)
 
 
 def format_value(v: Any) -> str:

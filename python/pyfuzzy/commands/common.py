@@ -7,7 +7,15 @@ import math
 from pathlib import Path
 from typing import Any
 
-__all__ = ["OutputError", "check_output", "check_output_dir", "need_plots", "json_safe", "add_parser"]
+__all__ = [
+    "OutputError",
+    "check_output",
+    "check_output_dir",
+    "figure_formats",
+    "need_plots",
+    "json_safe",
+    "add_parser",
+]
 
 
 class OutputError(OSError):
@@ -41,6 +49,18 @@ def check_output_dir(path: str | Path, what: str) -> Path:
         raise OutputError(f"{what} {str(p)!r} cannot be created: {e.strerror or e}") from None
     check_output(p / ".pyfuzzy-write-check", what)
     return p
+
+
+def figure_formats(text: str, what: str = "--formats") -> list[str]:
+    """The figure extensions of a comma-separated list ("png,pdf" -> [".png", ".pdf"]);
+    ``ValueError`` naming the option and the value for anything but png, pdf and svg
+    (checked before any work, like the output paths)."""
+    from ..plots import FIGURE_FORMATS
+
+    exts = ["." + f.strip().lower().lstrip(".") for f in text.split(",") if f.strip()]
+    if not exts or any(e not in FIGURE_FORMATS for e in exts):
+        raise ValueError(f"{what}: figure formats are png (300 dpi), pdf and svg (vector), got {text!r}")
+    return list(dict.fromkeys(exts))
 
 
 def need_plots() -> None:

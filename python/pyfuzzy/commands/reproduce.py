@@ -11,12 +11,13 @@ from .. import _native
 from ..progress import Progress
 from ..report import format_value, metrics_table
 from ..scenario import PAPER_CASES, paper_scenario, with_changes
-from .common import add_parser, check_output_dir, json_safe, need_plots
+from .common import add_parser, check_output_dir, figure_formats, json_safe, need_plots
 
 WRITES = """\
-  OUT/caseC_timeseries.png  joint positions, tracking errors, tip clearance (C = 1a, 1b, 2)
-  OUT/caseC_workspace.png   the workspace with arm snapshots and obstacle tracks
-  OUT/caseC.gif             an animation (not with --no-gif)
+  OUT/caseC_timeseries.EXT  joint angles, tracking errors, link clearances, tip distance
+                            (C = 1a, 1b, 2; EXT per --formats: .png at 300 dpi, .pdf, .svg)
+  OUT/caseC_workspace.EXT   the workspace: arm snapshots as capsules, obstacle tracks
+  OUT/caseC.gif             an animation stating its playback speed (not with --no-gif)
   OUT/metrics.json          every run's metrics (plus PD plus gravity in Case 2)
   stdout                    per case a line with its rate, then the metrics table and notes
   stderr                    a progress bar when stderr is a terminal (--no-progress: none)
@@ -29,6 +30,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     r.add_argument("--frames", type=int, default=80, help="GIF frames per case (default 80)")
     r.add_argument("--quick", action="store_true", help="few GIF frames (fast, for tests)")
     r.add_argument("--no-gif", action="store_true", help="skip the GIF animations")
+    r.add_argument("--formats", default="png,pdf",
+                   help="figure formats, comma-separated: png (300 dpi), pdf, svg (default png,pdf)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.set_defaults(func=run)
 
@@ -38,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
     from .. import plots
 
     out = check_output_dir(args.out, "--out")
+    formats = figure_formats(args.formats)
     frames = 12 if args.quick else args.frames
     rows = []
     summary: dict[str, Any] = {}
@@ -50,8 +54,9 @@ def run(args: argparse.Namespace) -> int:
             res = _native.simulate(scn)
             dt = time.perf_counter() - t0
             stem = f"case{case}"
-            plots.plot_time_series(res, out / f"{stem}_timeseries.png", title=f"Case {case}: {scn.name}")
-            plots.plot_workspace(res, out / f"{stem}_workspace.png", title=f"Case {case}: workspace")
+            for ext in formats:
+                plots.plot_time_series(res, out / f"{stem}_timeseries{ext}", title=f"Case {case}: {scn.name}")
+                plots.plot_workspace(res, out / f"{stem}_workspace{ext}", title=f"Case {case}: workspace")
             if not args.no_gif:
                 plots.animate(res, out / f"{stem}.gif", frames=frames)
             total = time.perf_counter() - t0

@@ -4,28 +4,30 @@ from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 
 from .. import _native
 from ..report import metrics_table
-from ..scenario import load_scenario, with_changes
-from .common import add_parser, check_output, json_safe, need_plots
+from ..scenario import load_scenario, scenario_file, with_changes
+from .common import add_parser, check_output, figure_formats, json_safe, need_plots
 
 WRITES = """\
   stdout  the metrics table (--json: the scenario name, controller and metrics as JSON)
-  PNG     the figures 11-14 layout (--plot) and the workspace view (--workspace)
-  GIF     an animation (--gif)
+  figure  the figures 11-14 layout plus link clearances (--plot) and the workspace view
+          (--workspace): .png at 300 dpi, .pdf or .svg (vector), by extension
+  GIF     an animation (--gif) stating its playback speed
 """
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     r = add_parser(sub, "run", "simulate one scenario file", WRITES)
-    r.add_argument("file", help="scenario TOML file")
+    r.add_argument("file", help="scenario TOML file, or the name of a shipped one (u_trap, limits/...)")
     r.add_argument("--controller", metavar="KIND",
                    help="replace the file's controller by KIND with its default gains "
                         "(fuzzy, pd_gravity, khatib, harmonic)")
     r.add_argument("--duration", type=float, metavar="S", help="simulated seconds (sim.duration)")
-    r.add_argument("--plot", help="write the figures 11-14 layout to this PNG")
-    r.add_argument("--workspace", help="write the workspace view to this PNG")
+    r.add_argument("--plot", help="write the figures 11-14 layout (+ link clearances) to this .png/.pdf/.svg")
+    r.add_argument("--workspace", help="write the workspace view to this .png/.pdf/.svg")
     r.add_argument("--gif", help="write an animation to this GIF")
     r.add_argument("--frames", type=int, default=80, help="GIF frames (default 80)")
     r.add_argument("--json", action="store_true", help="print the metrics as JSON")
@@ -36,7 +38,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 def scenario_of(args: argparse.Namespace) -> _native.Scenario:
     """The file's scenario with ``--controller`` (a whole new ``[controller]`` table of
     that kind) and then ``--duration`` applied."""
-    scn = load_scenario(args.file)
+    scn = load_scenario(scenario_file(args.file))
     if args.controller is not None:
         scn = with_changes(scn, replace=True, controller={"kind": args.controller})
     if args.duration is not None:
@@ -48,6 +50,9 @@ def run(args: argparse.Namespace) -> int:
     for option in ("plot", "workspace", "gif"):
         if getattr(args, option):
             check_output(getattr(args, option), f"--{option}")
+    for option in ("plot", "workspace"):
+        if getattr(args, option):
+            figure_formats(Path(getattr(args, option)).suffix, f"--{option} {getattr(args, option)!r}")
     scn = scenario_of(args)
     if args.plot or args.gif or args.workspace:
         need_plots()
