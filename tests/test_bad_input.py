@@ -42,10 +42,10 @@ def test_fis_error_attributes(fis):
 
 
 def test_fis_rejects_wrong_dtypes_and_types(fis):
-    with pytest.raises(pf.InputTypeError, match="int64"):
-        fis.evaluate(np.array([1, 2]), 0.0)
-    with pytest.raises(pf.InputTypeError, match="float32"):
-        fis.evaluate(np.zeros(3, dtype=np.float32), 0.0)
+    with pytest.raises(pf.InputTypeError, match="complex128"):
+        fis.evaluate(np.array([1, 2], dtype=complex), 0.0)
+    with pytest.raises(pf.InputTypeError, match="bool"):
+        fis.evaluate(np.zeros(3, dtype=bool), 0.0)
     with pytest.raises(TypeError):
         fis.evaluate("abc", 0.0)
     with pytest.raises(TypeError):
@@ -134,7 +134,7 @@ def test_arm_rejects_wrong_shapes(arm):
     with pytest.raises(pf.InputError, match="broadcast"):
         arm.forward_dynamics(np.zeros((3, 2)), np.zeros((4, 2)), np.zeros(2))
     with pytest.raises(pf.InputTypeError):
-        arm.tip(np.zeros(2, dtype=np.int32))
+        arm.tip(np.zeros(2, dtype=np.complex64))
     with pytest.raises(TypeError):
         arm.tip("q")
 
@@ -315,3 +315,109 @@ def test_arm_results_that_overflow_raise_instead_of_returning_inf():
         arm.forward_dynamics((0.1, 0.2), (1e200, 0.0), (0.0, 0.0))
     with pytest.raises(pf.InputError, match="not finite"):
         arm.kinetic_energy(np.array([[0.1, 0.2]] * 3), np.array([[1e200, 0.0]] * 3))
+
+
+# -- arrays of any real dtype (issue 13 "Arrays") ---------------------------------------------
+
+#: Real dtypes numpy casts to float64 safely: accepted, converted exactly as astype does.
+ACCEPTED_DTYPES = [np.int8, np.int16, np.int32, np.int64, np.uint8, np.uint16, np.uint32,
+                   np.uint64, np.float16, np.float32, np.float64]
+#: Refused with an InputTypeError naming the argument and the dtype.
+REFUSED_DTYPES = [np.bool_, np.complex64, np.complex128, object, np.longdouble, "U3",
+                  "datetime64[s]", "timedelta64[s]"]
+
+
+@pytest.mark.parametrize("dtype", ACCEPTED_DTYPES)
+def test_real_dtypes_are_accepted_and_agree_with_float64(dtype):
+    arm, fis = pf.TwoLinkArm.paper(), pf.paper_fis(1.5, 0.05, 0.15)
+    q = np.array([[0, 1], [2, 3]], dtype=dtype)
+    qf = q.astype(np.float64)
+    np.testing.assert_array_equal(arm.mass_matrix(q), arm.mass_matrix(qf))
+    np.testing.assert_array_equal(arm.tip(q[0]), arm.tip(qf[0]))
+    np.testing.assert_array_equal(fis.evaluate(q[:, 0], q[:, 1]), fis.evaluate(qf[:, 0], qf[:, 1]))
+    a = arm.step(q[0], q[1], q[0], 0.001)
+    b = arm.step(qf[0], qf[1], qf[0], 0.001)
+    np.testing.assert_array_equal(a, b)
+    assert pf.Disk(q[1], 1).center.tolist() == [2.0, 3.0]
+    m = pf.Motion.waypoints(np.array([0, 1], dtype=dtype), q)
+    np.testing.assert_array_equal(m.position_at(qf[0], 0.5), [1.0, 2.0])
+    c = pf.PdGravity()
+    np.testing.assert_array_equal(c.torque(q[0], q[0], q[1]), c.torque(qf[0], qf[0], qf[1]))
+
+
+@pytest.mark.parametrize("dtype", REFUSED_DTYPES)
+def test_non_real_dtypes_are_refused_naming_argument_and_dtype(dtype):
+    bad = np.zeros(2, dtype=dtype)
+    for call in (lambda: pf.TwoLinkArm.paper().tip(bad),
+                 lambda: pf.TwoLinkArm.paper().step((0, 0), bad, (0, 0), 0.001),
+                 lambda: pf.Disk(bad, 0.1)):
+        with pytest.raises(pf.InputTypeError) as info:
+            call()
+        e = info.value
+        assert e.param in ("q", "qdot", "center"), e.param
+        assert e.value == str(np.dtype(dtype)), (e.value, str(e))
+        assert "bool, complex, object" in str(e)
+
+
+@pytest.mark.parametrize("bad", [[True, False], (np.True_, 0.0), [0.0, True]])
+def test_booleans_are_not_numbers_in_pairs(bad):
+    with pytest.raises(pf.InputTypeError) as info:
+        pf.TwoLinkArm.paper().mass_matrix(bad)
+    assert info.value.param.startswith("q") and info.value.value == "bool"
+
+
+# -- float arguments typed in the signature (issue 17 item 10) ---------------------------------
+
+@pytest.mark.parametrize("call, param, cls", [
+    (lambda: pf.TwoLinkArm.paper().link_clearances((0, 0), [], t="x"), "t", pf.InputTypeError),
+    (lambda: pf.TwoLinkArm.paper().tip_clearance((0, 0), [], t=10**400), "t", pf.InputError),
+    (lambda: pf.TwoLinkArm.paper().sense((0, 0), [], sensing_range="far"),
+     "sensing_range", pf.InputTypeError),
+    (lambda: pf.TwoLinkArm.paper().with_gravity(True), "g", pf.InputTypeError),
+    (lambda: pf.TwoLinkArm.paper().point_on_link((0, 0), 10**400, 0.5), "link", pf.InputError),
+    (lambda: pf.TwoLinkArm.paper().point_on_link((0, 0), 1, "s"), "s", pf.InputTypeError),
+    (lambda: pf.Disk((0, 0), True), "radius", pf.InputTypeError),
+    (lambda: pf.Disk((0, 0), -(10**400)), "radius", pf.InputError),
+    (lambda: pf.Motion.circular((0, 0), 1.0, "fast"), "angular_velocity", pf.InputTypeError),
+    (lambda: pf.Membership.triangle(10**400, 1, 2), "a", pf.InputError),
+    (lambda: pf.paper_fis("1.5", 0.05, 0.15), "E", pf.InputTypeError),
+    (lambda: pf.paper_fis(1.5, 0.05, 0.15).evaluate(True, 0.1), "e", pf.InputTypeError),
+    (lambda: pf.PdGravity().torque((0, 0), (0, 0), (1, 1), t="now"), "t", pf.InputTypeError),
+    (lambda: pf.PdGravity().control((0, 0), (0, 0), (1, 1), sensing_range=10**400 * -1),
+     "sensing_range", pf.InputError),
+])
+def test_float_arguments_raise_documented_errors_with_param_and_value(call, param, cls):
+    with pytest.raises(pf.PyfuzzyError) as info:
+        call()
+    e = info.value
+    assert type(e) is cls, (type(e), str(e))
+    assert e.param == param and e.value is not None, (e.param, e.value, str(e))
+
+
+# -- batched controller torque (issue 13 "Arrays") ---------------------------------------------
+
+@pytest.mark.parametrize("make", [lambda: pf.FuzzyController(), lambda: pf.PdGravity(),
+                                  lambda: pf.Khatib()])
+def test_controller_torque_batches_like_the_arm_methods(make):
+    c = make()
+    obs = [pf.Disk((1.0, 0.6), 0.1)]
+    rng = np.random.default_rng(3)
+    q = rng.uniform(-1, 1, (4, 1, 2))
+    qdot = rng.uniform(-1, 1, (1, 3, 2))
+    goal = np.array([-1.0, 0.3])
+    out = c.torque(q, qdot, goal, 0.5, obs)
+    assert out.shape == (4, 3, 2) and out.dtype == np.float64
+    for i in range(4):
+        for j in range(3):
+            # each element is an independent tick, bit-identical to the unbatched call
+            np.testing.assert_array_equal(out[i, j], c.torque(q[i, 0], qdot[0, j], goal, 0.5, obs))
+    assert c.torque((0.1, 0.2), (0, 0), goal).shape == (2,)
+    with pytest.raises(pf.InputError) as info:
+        c.torque(np.zeros((3, 2)), np.zeros((4, 2)), goal)
+    assert "broadcast" in str(info.value)
+    with pytest.raises(pf.InputError) as info:
+        c.torque(np.zeros((3, 3)), (0, 0), goal)
+    assert info.value.param == "q"
+    with pytest.raises(pf.InputError) as info:
+        c.torque(np.array([[0.0, np.nan]]), (0, 0), goal)
+    assert info.value.param == "q"

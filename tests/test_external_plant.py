@@ -70,7 +70,8 @@ def test_control_output_reports_observation(arm):
     c = pf.FuzzyController(arm)
     obs = [pf.Disk((0.6, -0.6), 0.1)]
     out = c.control((0.5, 0.2), (0.0, 0.0), (-1.0, 0.3), 0.0, obs)
-    np.testing.assert_allclose(out.e, [1.5, -0.1])  # e_f = q - q_d
+    # e = q_d - q for every controller; the fuzzy law's own input is e_f = -e.
+    np.testing.assert_allclose(out.e, [-1.5, 0.1])
     ld = arm.link_distances((0.5, 0.2), obs, approach=0.15)
     np.testing.assert_allclose(out.d, ld.d)
     assert out.potential is None

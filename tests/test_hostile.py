@@ -328,6 +328,24 @@ def test_item8_obstacles_faster_than_the_checks_are_refused(motion: dict) -> Non
     assert out[:3] == ["ScenarioError", "Invalid", "obstacles[0].motion"], out
 
 
+def test_item8_an_arm_spinning_faster_than_the_checks_stops_as_too_fast() -> None:
+    # 6.45e6 rad/s about joint 1 through a disk on link 1's circle: 1,024 checks per substep
+    # alias to nearly the same angle and the run used to end at its time limit with no
+    # collision logged (main before this fix: stop_reason "time_limit", 0 collisions).
+    out = reproduce('''
+s = pf.paper_scenario("1a").to_dict()
+s["controller"] = {"kind": "pd_gravity", "kp": [0.0, 0.0]}
+s["sim"] = dict(s.get("sim", {}), duration=0.001, detect_self_collision=False)
+s["obstacles"] = [{"shape": "disk", "center": [0.0, 0.5], "radius": 0.02}]
+s["start"] = {"q": [0.0, 0.0], "qdot": [6451973.244147157, 0.0]}
+r = pf.simulate(pf.scenario_from_dict(s))
+m = r.metrics
+print(m["stop_reason"], m["success"], m["stop"]["travel"] > 1024 * 0.05,
+      bool(np.isfinite(r.final_q).all()), r.final_q.tolist() == [0.0, 0.0])
+''')
+    assert out == "too_fast False True True True", out
+
+
 def test_item8_absurd_link_lengths_are_refused() -> None:
     out = reproduce(_case1a_with(arm={"lengths": [1e155, 1e155]})).split()
     assert out[:3] == ["ScenarioError", "Invalid", "arm.lengths[0]"], out
@@ -367,11 +385,33 @@ def nans(v):
         return any(nans(x) for x in v)
     return False
 print(m["stop_reason"], nans(m))
+r = pf.simulate(pf.scenario_from_dict(s))
+finite = all(bool(np.isfinite(getattr(r, c)).all()) for c in ("final_q", "final_qdot", "q", "qdot", "tau", "e"))
+fe = r.metrics["final_error"]
+print(finite, fe is None or math.isfinite(fe))
 """)
-    assert out == "diverged False", out
+    # Before the fix: final_q and final_qdot were inf/NaN and the last row non-finite.
+    assert out.splitlines() == ["diverged False", "True True"], out
 
 
 # -- item 10: every refusal is a documented class with param (and value) -------------------
+
+@pytest.mark.parametrize("expr, cls, param", [
+    ("pf.TwoLinkArm.paper().link_clearances((0, 0), [], t='x')", "InputTypeError", "t"),
+    ("pf.TwoLinkArm.paper().tip_clearance((0, 0), [], t=10**400)", "InputError", "t"),
+    ("pf.TwoLinkArm.paper().sense((0, 0), [], sensing_range='far')", "InputTypeError", "sensing_range"),
+    ("pf.Disk((0, 0), True)", "InputTypeError", "radius"),
+    ("pf.Motion.circular((0, 0), 1.0, 10**400)", "InputError", "angular_velocity"),
+    ("pf.TwoLinkArm.paper().point_on_link((0, 0), 2**70, 0.5)", "InputError", "link"),
+    ("pf.TwoLinkArm.paper().mass_matrix([True, False])", "InputTypeError", "q[0]"),
+])
+def test_item10_float_arguments_are_typed_errors_with_param_and_value(expr: str, cls: str,
+                                                                      param: str) -> None:
+    # Before the fix: PyO3's plain TypeError / OverflowError (no param, no value), and
+    # [True, False] was read as (1.0, 0.0).
+    out = refusal(expr)
+    assert out == [cls, "Input" if cls == "InputError" else "Type", param, "True"], out
+
 
 def test_item10_bool_is_not_a_number() -> None:
     out = refusal("pf.random_scene(1, box_probability=True)")

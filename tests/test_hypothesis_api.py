@@ -81,11 +81,16 @@ def finite_or_documented(f, *args, **kwargs):
     return out
 
 
+def refused_dtype(*xs):
+    """True if some input has a dtype pyfuzzy refuses (bool, complex: not real)."""
+    return any(np.asarray(x).dtype.kind not in "iuf" for x in xs)
+
+
 def is_bad_input(*xs):
-    """True if some input is not a float64-compatible finite array."""
+    """True if some input is refused: not of a real dtype, or not finite as float64."""
     for x in xs:
         a = np.asarray(x)
-        if a.dtype != np.float64 or not np.isfinite(a).all():
+        if refused_dtype(a) or not np.isfinite(a.astype(np.float64)).all():
             return True
     return False
 
@@ -103,7 +108,7 @@ def test_paper_fis_evaluate(e, d, E, Dm, Df):
         try:
             y = method(e, d)
         except pf.InputTypeError:
-            assert e.dtype != np.float64 or d.dtype != np.float64
+            assert refused_dtype(e, d)
             continue
         except pf.InputError:
             assert is_bad_input(e, d) or _not_broadcastable(e, d)

@@ -73,8 +73,9 @@ def test_result_arrays_are_consistent(paper_results, case):
         assert getattr(r, name).shape == (n,), name
     assert np.all(np.diff(r.t) > 0)
     np.testing.assert_allclose(r.e, r.scenario.goal - r.q, atol=1e-12)
-    # the fuzzy law reports e_f = q - q_d (erratum, docs/design.md section 1)
-    np.testing.assert_allclose(r.observed_e, -r.e, atol=1e-12)
+    # One sign convention for every recorded error (docs/design.md section 1): the fuzzy
+    # law's own input e_f = q - q_d (erratum) is recorded as observed_e = -e_f = e.
+    np.testing.assert_array_equal(r.observed_e, r.e)
     arm = r.scenario.arm
     np.testing.assert_allclose(r.tip, arm.tip(r.q), atol=1e-9)
     assert np.all(np.isnan(r.V))  # no potential for the fuzzy law

@@ -1,9 +1,11 @@
 """Type stubs of the Rust extension module ``pyfuzzy._native`` (PyO3 bindings of
 fuzzy_core and arm_dyn). Units SI; frames and signs as in docs/design.md section 1.
 
-Array arguments accept floats, tuples/lists or numpy float64 arrays of any layout;
-other dtypes raise InputTypeError, NaN/inf raise InputError, and so does a result that
-overflows for finite inputs (e.g. qdot = 1e200). Bad random_scene settings raise ArmError
+Array arguments accept floats, tuples/lists or numpy arrays of any layout and of any real
+dtype numpy casts to float64 safely (int8..int64, uint8..uint64, float16, float32,
+float64); bool, complex, object, string, datetime and float128 arrays (and bool scalars)
+raise InputTypeError, NaN/inf raise InputError, and so does a result that overflows for
+finite inputs (e.g. qdot = 1e200). Bad random_scene settings raise ArmError
 naming the setting.
 """
 
@@ -70,11 +72,13 @@ __all__ = [
 ]
 
 FloatArray = npt.NDArray[np.float64]
-ArrayLike = float | Sequence[float] | Sequence[Sequence[float]] | FloatArray
-Vec2Like = Sequence[float] | FloatArray
+# Arguments: any real dtype numpy casts to float64 safely (module docs).
+RealArray = npt.NDArray[np.floating[Any] | np.integer[Any]]
+ArrayLike = float | Sequence[float] | Sequence[Sequence[float]] | RealArray
+Vec2Like = Sequence[float] | RealArray
 # Array-likes that are not a bare float: a fis returns an array for them (a 0-d numpy
 # array counts as a float at runtime, which the types cannot tell apart).
-_Arrays = Sequence[float] | Sequence[Sequence[float]] | FloatArray
+_Arrays = Sequence[float] | Sequence[Sequence[float]] | RealArray
 # Joint vectors of shape (2,) or batches (..., 2).
 _Vec2s = _Arrays
 
@@ -92,7 +96,8 @@ class PyfuzzyError(Exception):
 
     kind: str
     param: str | None
-    value: float | None
+    # The offending value; for an InputTypeError the type or dtype given (e.g. "str").
+    value: float | str | None
 
 class FuzzyError(PyfuzzyError, ValueError): ...
 class ArmError(PyfuzzyError, ValueError): ...
@@ -172,7 +177,7 @@ class SugenoGrid:
         cls,
         sets_a: Sequence[Membership],
         sets_b: Sequence[Membership],
-        table: Sequence[Sequence[float]] | FloatArray,
+        table: Sequence[Sequence[float]] | RealArray,
         fallback: float = 0.0,
     ) -> Self: ...
     @overload
@@ -438,7 +443,7 @@ class Motion:
     @staticmethod
     def constant_velocity(velocity: Vec2Like) -> Motion: ...
     @staticmethod
-    def waypoints(times: Sequence[float] | FloatArray, points: Sequence[Vec2Like] | FloatArray) -> Motion: ...
+    def waypoints(times: Sequence[float] | RealArray, points: Sequence[Vec2Like] | RealArray) -> Motion: ...
     @staticmethod
     def circular(center: Vec2Like, radius: float, angular_velocity: float, phase: float = 0.0) -> Motion: ...
     @property
@@ -485,7 +490,7 @@ class Box(Obstacle):
 @final
 class Polygon(Obstacle):
     def __new__(
-        cls, vertices: Sequence[Vec2Like] | FloatArray, center: Vec2Like | None = None, motion: Motion | None = None
+        cls, vertices: Sequence[Vec2Like] | RealArray, center: Vec2Like | None = None, motion: Motion | None = None
     ) -> Self: ...
 
 # --------------------------------------------------------------------------- controllers
@@ -503,11 +508,12 @@ class ControlOutput:
 
 @disjoint_base
 class Controller:
+    # (2,) for one state, (..., 2) for broadcast batches; each element an independent tick.
     def torque(
         self,
-        q: Vec2Like,
-        qdot: Vec2Like,
-        q_goal: Vec2Like,
+        q: _Vec2s,
+        qdot: _Vec2s,
+        q_goal: _Vec2s,
         t: float = 0.0,
         obstacles: Iterable[Obstacle] | None = None,
         sensing_range: float = ...,

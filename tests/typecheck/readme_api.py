@@ -233,10 +233,13 @@ def raised(call: Callable[[], object]) -> pf.PyfuzzyError:
 fuzzy_error: pf.PyfuzzyError = raised(lambda: pf.paper_fis(E=-1.0, Dm=0.05, Df=0.15))
 fuzzy_error_kind: str = fuzzy_error.kind
 fuzzy_error_param: str | None = fuzzy_error.param
-fuzzy_error_value: float | None = fuzzy_error.value
+fuzzy_error_value: float | str | None = fuzzy_error.value
 input_error: pf.PyfuzzyError = raised(lambda: arm.tip((float("nan"), 0.0)))
 q_float32 = np.zeros(2, dtype=np.float32)
-type_error: pf.PyfuzzyError = raised(lambda: arm.tip(q_float32))  # type: ignore[arg-type]
+tip_float32: npt.NDArray[np.float64] = arm.tip(q_float32)  # any real dtype is accepted
+q_complex = np.zeros(2, dtype=np.complex128)
+type_error: pf.PyfuzzyError = raised(lambda: arm.tip(q_complex))  # type: ignore[arg-type]
+assert type_error.value == "complex128" and type_error.param == "q"
 assert isinstance(fuzzy_error, pf.FuzzyError) and isinstance(fuzzy_error, ValueError)
 assert isinstance(input_error, pf.InputError)
 assert isinstance(type_error, pf.InputTypeError) and isinstance(type_error, TypeError)

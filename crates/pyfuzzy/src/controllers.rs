@@ -1,8 +1,9 @@
 //! arm_dyn's controllers in Python, usable in the user's own simulation loop.
 //!
 //! Every controller is a subclass of `Controller` and has
-//! `torque(q, qdot, q_goal, t=0.0, obstacles=(), sensing_range=inf)` -> numpy (2,) (N m)
-//! and `control(...)` -> `ControlOutput` (torque plus what the controller observed).
+//! `torque(q, qdot, q_goal, t=0.0, obstacles=(), sensing_range=inf)` -> numpy (2,) (N m),
+//! or (..., 2) for batched states (each element an independent tick), and
+//! `control(...)` -> `ControlOutput` (one tick: torque plus what the controller observed).
 //! Each tick the obstacles are posed at `t`, each link's nearest obstacle is sensed with
 //! the controller's arm model, and arm_dyn's `Controller::torque` is called, exactly as
 //! the simulator does.
@@ -13,6 +14,7 @@ use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::khatib::{Khatib, KhatibGains};
 use arm_dyn::control::pd_gravity::{PdGains, PdGravity};
 use arm_dyn::control::{control_tick, ControlOutput, Controller};
+use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::{ArmState, Vec2};
 use numpy::PyArray1;
@@ -20,7 +22,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::arm::PyArm;
-use crate::convert::{count_arg, finite, vec2, vec2_out};
+use crate::convert::{count_arg, finite, map_vec2, vec2, vec2_out};
 use crate::errors::{arm_err, input_err, type_err};
 use crate::fis::PyPaperFis;
 use crate::geometry::{obstacle_list, sensing_range_arg};
@@ -40,8 +42,8 @@ fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
 }
 
 /// What a controller computed in one tick: `tau` (N m, before any limit or filter),
-/// `e` the error input it used (rad; the fuzzy controller reports e_f = q - q_d, the
-/// baselines e = q_d - q), `d` its distance input per joint (m; signed clipped for the
+/// `e` the joint error it acted on (rad, e = q_d - q for every controller: the fuzzy law's
+/// own input e_f = q - q_d is -e), `d` its distance input per joint (m; signed clipped for the
 /// fuzzy controller, inf where nothing is sensed), `potential` j_art(q) (J) or None.
 #[pyclass(frozen, module = "pyfuzzy", name = "ControlOutput")]
 pub struct PyControlOutput {
@@ -74,6 +76,20 @@ pub struct PyController {
     pub inner: AnyController,
 }
 
+/// The scene arguments of a tick: `t` (s, finite), `sensing_range` (m, >= 0, inf =
+/// unlimited) and the obstacles.
+fn scene_args(
+    t: f64,
+    obstacles: Option<&Bound<'_, PyAny>>,
+    sensing_range: f64,
+) -> PyResult<(f64, f64, Vec<Obstacle>)> {
+    let obs = match obstacles {
+        None => Vec::new(),
+        Some(o) => obstacle_list(o)?,
+    };
+    Ok((finite("t", t)?, sensing_range_arg(sensing_range)?, obs))
+}
+
 impl PyController {
     fn tick(
         &self,
@@ -86,12 +102,7 @@ impl PyController {
     ) -> PyResult<ControlOutput> {
         let state = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
         let goal: Vec2 = vec2("q_goal", q_goal)?;
-        let t = finite("t", t)?;
-        let sensing_range = sensing_range_arg(sensing_range)?;
-        let obs = match obstacles {
-            None => Vec::new(),
-            Some(o) => obstacle_list(o)?,
-        };
+        let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
         let out = control_tick(
             &self.inner,
             self.inner.arm(),
@@ -114,10 +125,12 @@ impl PyController {
 #[allow(clippy::too_many_arguments)]
 #[pymethods]
 impl PyController {
-    /// The joint torques (N m), numpy (2,), for state q (rad), qdot (rad/s), goal q_goal
-    /// (rad) at time t (s) among `obstacles` (posed at t; only those within
-    /// `sensing_range` m of a link are sensed). Drives an external plant: apply it with a
-    /// zero-order hold over your control period.
+    /// The joint torques (N m) for state q (rad), qdot (rad/s), goal q_goal (rad) at time
+    /// t (s) among `obstacles` (posed at t; only those within `sensing_range` m of a link
+    /// are sensed): numpy (2,) for one state, or (..., 2) for batches of shape (..., 2)
+    /// whose leading dimensions broadcast as in the `TwoLinkArm` methods. Each element is
+    /// an independent tick of the controller (the same obstacles and t for all). Drives an
+    /// external plant: apply it with a zero-order hold over your control period.
     #[pyo3(signature = (q, qdot, q_goal, t = 0.0, obstacles = None, sensing_range = f64::INFINITY))]
     fn torque<'py>(
         &self,
@@ -125,12 +138,23 @@ impl PyController {
         q: &Bound<'py, PyAny>,
         qdot: &Bound<'py, PyAny>,
         q_goal: &Bound<'py, PyAny>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
         obstacles: Option<&Bound<'py, PyAny>>,
-        sensing_range: f64,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let out = self.tick(q, qdot, q_goal, t, obstacles, sensing_range)?;
-        Ok(vec2_out(py, out.tau))
+        #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
+        let c = &self.inner;
+        map_vec2(
+            py,
+            ["q", "qdot", "q_goal"],
+            [q, qdot, q_goal],
+            &[2],
+            |[q, qdot, goal]| {
+                let s = ArmState::new(q, qdot);
+                let out = control_tick(c, c.arm(), s, goal, &obs, t, sensing_range);
+                [out.tau.x, out.tau.y]
+            },
+        )
     }
 
     /// Like `torque`, returning a `ControlOutput` with what the controller observed.
@@ -141,9 +165,9 @@ impl PyController {
         q: &Bound<'_, PyAny>,
         qdot: &Bound<'_, PyAny>,
         q_goal: &Bound<'_, PyAny>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
         obstacles: Option<&Bound<'_, PyAny>>,
-        sensing_range: f64,
+        #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
     ) -> PyResult<PyControlOutput> {
         let out = self.tick(q, qdot, q_goal, t, obstacles, sensing_range)?;
         let o = out.observation;
@@ -363,12 +387,18 @@ impl PyKhatib {
     }
 
     /// |F| (N) at signed clearance rho (m).
-    fn force_magnitude(self_: PyRef<'_, Self>, rho: f64) -> PyResult<f64> {
+    fn force_magnitude(
+        self_: PyRef<'_, Self>,
+        #[pyo3(from_py_with = crate::convert::real::rho)] rho: f64,
+    ) -> PyResult<f64> {
         Ok(khatib(&self_.as_super().inner)?.force_magnitude(finite("rho", rho)?))
     }
 
     /// U_rep (J) at signed clearance rho (m).
-    fn repulsive_potential(self_: PyRef<'_, Self>, rho: f64) -> PyResult<f64> {
+    fn repulsive_potential(
+        self_: PyRef<'_, Self>,
+        #[pyo3(from_py_with = crate::convert::real::rho)] rho: f64,
+    ) -> PyResult<f64> {
         Ok(khatib(&self_.as_super().inner)?.repulsive_potential(finite("rho", rho)?))
     }
 
@@ -414,7 +444,7 @@ impl PyHarmonic {
         obstacles: &Bound<'_, PyAny>,
         goal: &Bound<'_, PyAny>,
         arm: Option<&Bound<'_, PyAny>>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
         kd: Option<&Bound<'_, PyAny>>,
         sink_strength: Option<&Bound<'_, PyAny>>,
         eps: Option<&Bound<'_, PyAny>>,

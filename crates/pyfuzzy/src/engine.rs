@@ -76,7 +76,11 @@ impl PyEngine {
     /// Engine.paper(E, Dm, Df): the paper's rule base (paper_fis) as a general engine.
     #[staticmethod]
     #[allow(non_snake_case)]
-    fn paper(E: f64, Dm: f64, Df: f64) -> PyResult<Self> {
+    fn paper(
+        #[pyo3(from_py_with = crate::convert::real::E)] E: f64,
+        #[pyo3(from_py_with = crate::convert::real::Dm)] Dm: f64,
+        #[pyo3(from_py_with = crate::convert::real::Df)] Df: f64,
+    ) -> PyResult<Self> {
         Ok(PyEngine {
             inner: paper_engine(E, Dm, Df).map_err(|e| engine_err(e, None))?,
         })

@@ -14,7 +14,7 @@
 //! `create_exception!` cannot express: they are built once with `type(name, bases, ns)`
 //! and cached. Every mapped error carries attributes for programmatic use: `kind` (the
 //! Rust variant's name), `param` (the offending parameter, or `None`) and `value` (its
-//! value, or `None`).
+//! value, or `None`; for an `InputTypeError` the type or dtype given, a `str`).
 //!
 //! Each Rust error enum is mapped in exactly one `match` ([`fuzzy_err`], [`arm_err`],
 //! `scenario::scenario_err`).
@@ -182,11 +182,27 @@ pub fn input_value_err(param: &str, value: f64, msg: impl Into<String>) -> PyErr
     })
 }
 
-/// A wrong type or dtype (`InputTypeError`, a `TypeError`); `param` as for [`input_err`].
+/// What a type message says was given: the text after its last "got " up to the end or a
+/// parenthesised detail ("`h` must be a float, got str" -> "str").
+fn given_type(msg: &str) -> Option<&str> {
+    let rest = &msg[msg.rfind("got ")? + 4..];
+    let given = rest.split(" (").next()?.trim_end_matches(['.', ';']);
+    (!given.is_empty()).then_some(given)
+}
+
+/// A wrong type or dtype (`InputTypeError`, a `TypeError`); `param` as for [`input_err`],
+/// `value` the type or dtype given (a `str`, from the message's "got ...").
 pub fn type_err(msg: impl Into<String>) -> PyErr {
     let msg = msg.into();
     let param = leading_param(&msg).map(str::to_owned);
-    Python::attach(|py| raise(py, Class::InputType, msg, "Type", param.as_deref(), None))
+    let given = given_type(&msg).map(str::to_owned);
+    Python::attach(|py| {
+        let e = raise(py, Class::InputType, msg, "Type", param.as_deref(), None);
+        if let Some(g) = given {
+            let _ = e.value(py).setattr("value", g);
+        }
+        e
+    })
 }
 
 /// `fuzzy_core::FuzzyError` -> `pyfuzzy.FuzzyError`. The single mapping of that enum.

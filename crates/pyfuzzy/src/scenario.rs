@@ -32,7 +32,11 @@ pub fn scenario_err(py: Python<'_>, e: &ScenarioError, source: Option<&str>) -> 
         msg,
         kind,
         key.filter(|k| !k.is_empty()),
-        None,
+        // The number refused, or for TOML syntax the 1-based line (as for engine files).
+        match e {
+            ScenarioError::Syntax { line, .. } if *line > 0 => Some(*line as f64),
+            _ => e.value(),
+        },
     )
 }
 

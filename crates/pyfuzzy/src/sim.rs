@@ -23,7 +23,8 @@ use crate::value::to_py;
 ///
 /// Arrays: t (n,) s; q, qdot (n, 2) rad, rad/s; tau (n, 2) applied torque, tau_command
 /// (n, 2) commanded torque (N m); e (n, 2) = q_d - q (rad, eq. 12); observed_e (n, 2)
-/// the controller's error input (the fuzzy law's e_f = q - q_d); d (n, 2) the distance
+/// the error the controller acted on, also q_d - q (the fuzzy law's own input e_f = q - q_d
+/// is -observed_e); d (n, 2) the distance
 /// input per joint (m, signed clipped for the fuzzy law; inf = nothing sensed); tip
 /// (n, 2) m; tip_speed (n,) m/s; tip_clearance (n,) m (end effector to the nearest
 /// obstacle, figures 11-14); clearances (n, 2) each link's clearance (m); potential
@@ -141,7 +142,7 @@ fn result_object(
 /// simulate(scenario) -> SimResult: runs the scenario in Rust with the GIL released.
 ///
 /// `result.metrics` keys: success, collided, self_collided (bool); stop_reason (str:
-/// goal_reached, collision, self_collision, diverged, stalled, time_limit) and stop (a
+/// goal_reached, collision, self_collision, diverged, too_fast, stalled, time_limit) and stop (a
 /// dict with its details); time_to_goal (s or None); stalled_at (s or None); final_time
 /// (s); final_error (rad, |q_d - q|_inf at the end); min_clearance (m, links, every
 /// substep); min_tip_clearance (m); max_penetration (m); collisions (list of dicts);

@@ -319,7 +319,9 @@ impl Controller for FuzzyReactive {
         ControlOutput {
             tau,
             observation: Observation {
-                e: e_f,
+                // Reported in the one convention of every recorded error, e = q_d - q
+                // (docs/design.md section 1); the law's own input e_f is its negative.
+                e: input.goal - q,
                 d: [d[0].unwrap_or(f64::INFINITY), d[1].unwrap_or(f64::INFINITY)],
                 potential: None,
             },

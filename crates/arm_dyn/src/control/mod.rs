@@ -42,8 +42,10 @@ pub struct ControlInput<'a> {
 /// What a controller saw and used, for logging (one value per joint where it applies).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Observation {
-    /// The error input the controller used (rad). For the fuzzy controller this is
-    /// e_f = q - q_d (docs/design.md section 1 erratum); the baselines report e = q_d - q (eq. 12).
+    /// The joint error the controller acted on (rad), in the one convention of every
+    /// recorded or reported error, e = q_d - q (eq. 12; docs/design.md section 1). The
+    /// fuzzy controller's own Table 2 input is e_f = q - q_d = -e (the erratum); it is
+    /// reported here as e.
     pub e: Vec2,
     /// The distance input per joint (m): for the fuzzy controller the signed clipped
     /// distance of docs/design.md section 3; for the others the unsigned clearance used.

@@ -7,7 +7,7 @@ use std::fmt;
 use crate::error::ArmError;
 
 /// Why a scenario could not be read or built. Keys are paths like `obstacles[2].radius`.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum ScenarioError {
     /// The text is not valid TOML.
     Syntax {
@@ -33,6 +33,9 @@ pub enum ScenarioError {
         key: String,
         /// What was wrong and what was expected.
         message: String,
+        /// The offending number, when the refusal is about one (a speed, an angle, a
+        /// parameter of an [`ArmError`]); `None` for a structural refusal.
+        value: Option<f64>,
     },
     /// A scenario file could not be read.
     Io {
@@ -52,10 +55,32 @@ impl ScenarioError {
         }
     }
 
+    /// The offending number of an `Invalid` error, if it has one.
+    pub fn value(&self) -> Option<f64> {
+        match self {
+            ScenarioError::Invalid { value, .. } => *value,
+            _ => None,
+        }
+    }
+
     pub(crate) fn invalid(key: impl Into<String>, message: impl Into<String>) -> Self {
         ScenarioError::Invalid {
             key: key.into(),
             message: message.into(),
+            value: None,
+        }
+    }
+
+    /// An `Invalid` error about the number `value`.
+    pub(crate) fn invalid_value(
+        key: impl Into<String>,
+        message: impl Into<String>,
+        value: f64,
+    ) -> Self {
+        ScenarioError::Invalid {
+            key: key.into(),
+            message: message.into(),
+            value: Some(value),
         }
     }
 }
@@ -68,7 +93,7 @@ impl fmt::Display for ScenarioError {
                 line,
                 column,
             } => write!(f, "invalid TOML at line {line}, column {column}: {message}"),
-            ScenarioError::Parse { key, message } | ScenarioError::Invalid { key, message } => {
+            ScenarioError::Parse { key, message } | ScenarioError::Invalid { key, message, .. } => {
                 if key.is_empty() {
                     write!(f, "{message}")
                 } else {
@@ -81,6 +106,21 @@ impl fmt::Display for ScenarioError {
 }
 
 impl std::error::Error for ScenarioError {}
+
+/// The value an [`ArmError`] is about (a count or an index as a float), if any.
+fn arm_error_value(e: &ArmError) -> Option<f64> {
+    match *e {
+        ArmError::NonFinite { value, .. }
+        | ArmError::NotPositive { value, .. }
+        | ArmError::Negative { value, .. }
+        | ArmError::OutOfRange { value, .. } => Some(value),
+        ArmError::TooFew { got, .. } => Some(got as f64),
+        ArmError::NotConvex { index, .. } | ArmError::NotIncreasing { index, .. } => {
+            Some(index as f64)
+        }
+        ArmError::Singular { determinant } => Some(determinant),
+    }
+}
 
 /// The name an [`ArmError`] gives its parameter, if any.
 fn arm_error_name(e: &ArmError) -> Option<&'static str> {
@@ -122,5 +162,9 @@ pub(crate) fn arm_error(prefix: &str, renames: &[(&str, &str)], e: ArmError) -> 
         }
         _ => prefix.to_owned(),
     };
-    ScenarioError::Invalid { key, message }
+    ScenarioError::Invalid {
+        key,
+        message,
+        value: arm_error_value(&e),
+    }
 }

@@ -308,9 +308,10 @@ impl Scenario {
                     } else {
                         format!("{key}[{k}]")
                     };
-                    return Err(ScenarioError::invalid(
+                    return Err(ScenarioError::invalid_value(
                         key,
                         format!("must be finite, got {x}"),
+                        *x,
                     ));
                 }
             }
@@ -319,7 +320,7 @@ impl Scenario {
         let p = proximity::sense(&segments, arm.radius(), obstacles, 0.0, f64::INFINITY);
         for (i, l) in p.links.iter().enumerate() {
             if let Some(l) = l.filter(|l| l.separation.penetration > 0.0) {
-                return Err(ScenarioError::invalid(
+                return Err(ScenarioError::invalid_value(
                     "start.q",
                     format!(
                         "link {} overlaps obstacles[{}] at the start (depth {:.4} m)",
@@ -327,6 +328,7 @@ impl Scenario {
                         l.obstacle,
                         l.separation.penetration
                     ),
+                    l.separation.penetration,
                 ));
             }
         }
@@ -359,33 +361,36 @@ impl Scenario {
         for (i, o) in obstacles.iter().enumerate() {
             let v = o.motion().max_speed();
             if v.is_nan() || v > fastest {
-                return Err(ScenarioError::invalid(
+                return Err(ScenarioError::invalid_value(
                     format!("obstacles[{i}].motion"),
                     format!(
                         "moves at up to {v:e} m/s, faster than the {fastest:e} m/s the contact \
                          checks follow (512 link radii per substep); raise sim.substeps or \
                          sim.control_rate"
                     ),
+                    v,
                 ));
             }
         }
         for (key, q) in [("start.q", self.start.q), ("goal.q", self.goal.q)] {
             for (k, x) in q.iter().enumerate() {
                 if x.abs() > MAX_ANGLE {
-                    return Err(ScenarioError::invalid(
+                    return Err(ScenarioError::invalid_value(
                         format!("{key}[{k}]"),
                         format!("must be within +-{MAX_ANGLE:e} rad, got {x:e}"),
+                        *x,
                     ));
                 }
             }
             if let Some(l) = &limits.q2 {
                 if !(l.min..=l.max).contains(&q.y) {
-                    return Err(ScenarioError::invalid(
+                    return Err(ScenarioError::invalid_value(
                         format!("{key}[1]"),
                         format!(
                             "must be within limits.q2 [{}, {}], got {}",
                             l.min, l.max, q.y
                         ),
+                        q.y,
                     ));
                 }
             }

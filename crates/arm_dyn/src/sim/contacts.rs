@@ -209,13 +209,18 @@ pub(crate) fn travel_bound(
 }
 
 /// Into how many evenly spaced checks a substep that moves at most `travel` (m,
-/// [`travel_bound`]) is cut so that consecutive checks are less than `radius` apart: 1
-/// (its end only) unless `travel > radius`, at most [`MAX_SWEEP_CHECKS`].
+/// [`travel_bound`]) is cut so that consecutive checks are at most `radius` apart: 1
+/// (its end only) unless `travel > radius`; `None` when that would take more than
+/// [`MAX_SWEEP_CHECKS`] (`travel > 1024 * radius`, or NaN): a collision could then pass
+/// between two checks, and the simulator stops the run as
+/// [`crate::sim::outcome::StopReason::TooFast`] instead of reporting it collision-free.
 #[inline]
-pub(crate) fn sweep_checks(travel: f64, radius: f64) -> usize {
-    if travel > radius {
-        ((travel / radius).ceil() as usize).min(MAX_SWEEP_CHECKS)
+pub(crate) fn sweep_checks(travel: f64, radius: f64) -> Option<usize> {
+    if travel <= radius {
+        Some(1)
+    } else if travel <= MAX_SWEEP_CHECKS as f64 * radius {
+        Some(((travel / radius).ceil() as usize).min(MAX_SWEEP_CHECKS))
     } else {
-        1
+        None
     }
 }

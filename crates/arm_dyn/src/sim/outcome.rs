@@ -39,6 +39,18 @@ pub enum StopReason {
         /// Time (s) of the first non-finite value.
         time: f64,
     },
+    /// The arm (or an obstacle) would move farther within one plant substep than the
+    /// [`crate::sim::config::MAX_SWEEP_CHECKS`] contact checks of a substep can follow
+    /// (more than 1024 capsule radii, [`crate::sim::contacts`]): a collision could pass
+    /// between two checks, so the run stops at the last checked instant instead of being
+    /// reported collision-free. Raise `substeps` (or `control_rate`).
+    TooFast {
+        /// Time of the last checked state (s).
+        time: f64,
+        /// Bound on the travel of any arm point relative to any obstacle in the substep
+        /// that could not be followed (m).
+        travel: f64,
+    },
     /// Not at the goal and `|qdot|_inf < stall_speed` for `stall_time`: a local minimum or
     /// a deadlock. Reported as stuck, never as success.
     Stalled {
@@ -62,19 +74,21 @@ impl StopReason {
             | StopReason::Collision { time, .. }
             | StopReason::SelfCollision { time, .. }
             | StopReason::Diverged { time }
+            | StopReason::TooFast { time, .. }
             | StopReason::Stalled { time, .. }
             | StopReason::TimeLimit { time } => time,
         }
     }
 
     /// A short lowercase name: `"goal_reached"`, `"collision"`, `"self_collision"`,
-    /// `"diverged"`, `"stalled"`, `"time_limit"`.
+    /// `"diverged"`, `"too_fast"`, `"stalled"`, `"time_limit"`.
     pub fn name(&self) -> &'static str {
         match self {
             StopReason::GoalReached { .. } => "goal_reached",
             StopReason::Collision { .. } => "collision",
             StopReason::SelfCollision { .. } => "self_collision",
             StopReason::Diverged { .. } => "diverged",
+            StopReason::TooFast { .. } => "too_fast",
             StopReason::Stalled { .. } => "stalled",
             StopReason::TimeLimit { .. } => "time_limit",
         }
@@ -139,6 +153,10 @@ mod tests {
                 depth: 0.01,
             },
             StopReason::Diverged { time: 1.0 },
+            StopReason::TooFast {
+                time: 1.0,
+                travel: 2.0,
+            },
             StopReason::Stalled {
                 time: 1.0,
                 error: 0.2,

@@ -24,7 +24,8 @@
 //! obstacle may move more than one capsule radius is also checked at evenly spaced
 //! intermediate instants (the bound and the count: the `contacts` module, at most
 //! [`MAX_SWEEP_CHECKS`]). At the default 1 ms step this only triggers above about 28 rad/s
-//! or 50 m/s.
+//! or 50 m/s; a substep that would need more than 1,024 checks (about 28,000 rad/s) stops
+//! the run as **too fast** instead.
 //!
 //! # Stopping
 //!
@@ -35,7 +36,10 @@
 //! * **collision** / **self-collision**: the first substep with an overlap (if
 //!   `stop_on_collision`, the default; otherwise every episode is logged and the run goes
 //!   on);
-//! * **diverged**: a non-finite state or commanded torque;
+//! * **diverged**: a non-finite state or commanded torque (not recorded: the run ends on
+//!   the last finite state, so the final state and every row are finite);
+//! * **too fast**: a substep's travel bound exceeds [`MAX_SWEEP_CHECKS`] capsule radii, so
+//!   its contacts cannot be checked; the run ends on the last checked state;
 //! * **stalled**: `|e|_inf > goal_tolerance` and `|qdot|_inf < stall_speed` (default
 //!   0.01 rad/s) for `stall_time` (default 3 s): a local minimum or deadlock, reported as
 //!   stuck, never as success;
@@ -364,28 +368,6 @@ impl<C: Controller> Simulator<C> {
         best
     }
 
-    /// The row of a non-finite state: no geometric query is made on it.
-    fn diverged_sample(&self, t: f64, state: &ArmState, tau: Vec2) -> Sample {
-        let tip = self.arm.tip(state.q);
-        let e = self.goal - state.q;
-        Sample {
-            t,
-            q: state.q.into(),
-            qdot: state.qdot.into(),
-            tau: tau.into(),
-            tau_command: tau.into(),
-            e: e.into(),
-            observed_e: e.into(),
-            observed_d: [f64::INFINITY; 2],
-            tip: [tip.x, tip.y],
-            tip_speed: f64::NAN,
-            tip_clearance: f64::NAN,
-            link_clearance: [f64::NAN; 2],
-            potential: f64::NAN,
-            lyapunov: f64::NAN,
-        }
-    }
-
     fn control(&self, controller: &C, pose: &Pose) -> ControlOutput {
         let sensed = self.sensed(&pose.truth);
         controller.torque(&ControlInput {
@@ -494,6 +476,10 @@ impl<C: Controller> Simulator<C> {
                 let ctl = replanned.as_ref().unwrap_or(&self.controller);
                 let out = self.control(ctl, &cur);
                 let tau = shaper.apply(out.tau, &self.arm);
+                if !(tau.x.is_finite() && tau.y.is_finite()) {
+                    // Not recorded: every returned row and the final state stay finite.
+                    break 'run Ending::at(StopReason::Diverged { time: t });
+                }
                 rec.row(&self.sample(&cur, &out.observation, (out.tau, tau)));
 
                 let error = (self.goal - state.q).amax();
@@ -511,9 +497,6 @@ impl<C: Controller> Simulator<C> {
                 let settled_since = settle_start
                     .filter(|&s| k - s >= settle_ticks)
                     .map(|s| s as f64 * dt);
-                if !(tau.x.is_finite() && tau.y.is_finite()) {
-                    break 'run Ending::at(StopReason::Diverged { time: t });
-                }
                 if let (Some(since), true) = (settled_since, cfg.stop_on_settle) {
                     break 'run Ending {
                         reason: StopReason::GoalReached {
@@ -548,17 +531,19 @@ impl<C: Controller> Simulator<C> {
                         t + (j + 1) as f64 * h
                     };
                     let prev = state;
-                    state = self.plant_step(&prev, tau, h);
-                    if !state.is_finite() {
-                        // Recorded (the blow-up is worth seeing) but kept out of the metrics.
-                        if cfg.record {
-                            rec.trajectory.push(&self.diverged_sample(t1, &state, tau));
-                        }
+                    let next = self.plant_step(&prev, tau, h);
+                    if !next.is_finite() {
+                        // The run ends on the last finite state (the final state and every
+                        // row stay finite); the stop reason says when it blew up.
                         break 'run Ending::at(StopReason::Diverged { time: t1 });
                     }
-                    // Intermediate checks when the substep is long compared to the radius.
-                    let travel = travel_bound(self.arm.lengths(), &prev, &state, h, obstacle_speed);
-                    let n = sweep_checks(travel, radius);
+                    // Intermediate checks when the substep is long compared to the radius;
+                    // beyond what MAX_SWEEP_CHECKS can follow the run stops unverified.
+                    let travel = travel_bound(self.arm.lengths(), &prev, &next, h, obstacle_speed);
+                    let Some(n) = sweep_checks(travel, radius) else {
+                        break 'run Ending::at(StopReason::TooFast { time: t0, travel });
+                    };
+                    state = next;
                     for i in 1..n {
                         let f = i as f64 / n as f64;
                         let si = ArmState::new(
@@ -582,7 +567,10 @@ impl<C: Controller> Simulator<C> {
             }
         };
 
-        let final_error = (self.goal - state.q).amax();
+        // NaN ("not defined", None in Python) rather than an overflowed inf.
+        let final_error = Some((self.goal - state.q).amax())
+            .filter(|e| e.is_finite())
+            .unwrap_or(f64::NAN);
         let metrics = rec.acc.finish(
             ending.reason,
             ending.settled_since,

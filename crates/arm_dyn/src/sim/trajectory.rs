@@ -27,8 +27,9 @@ pub struct Trajectory {
     pub tau_command: Vec<[f64; 2]>,
     /// Tracking error `e = q_d - q` (rad), eq. (12).
     pub e: Vec<[f64; 2]>,
-    /// The error input the controller reported using (rad): `e_f = q - q_d` for the fuzzy
-    /// controller (docs/design.md section 1 erratum), `q_d - q` for the baselines.
+    /// The joint error the controller reported acting on (rad), in the convention of `e`,
+    /// `q_d - q`, for every controller (docs/design.md section 1; the fuzzy law's own input
+    /// is `e_f = q - q_d = -observed_e`, the erratum).
     pub observed_e: Vec<[f64; 2]>,
     /// The distance input per joint the controller reported (m): the fuzzy controller's
     /// signed clipped distance (negative = obstacle on the left), `f64::INFINITY` when

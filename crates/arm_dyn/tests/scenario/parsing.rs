@@ -43,7 +43,9 @@ fn parse_error(text: &str, key: &str, needle: &str) {
 #[track_caller]
 fn invalid(text: &str, key: &str, needle: &str) {
     match err(text) {
-        ScenarioError::Invalid { key: k, message } => {
+        ScenarioError::Invalid {
+            key: k, message, ..
+        } => {
             assert_eq!(k, key, "{message}");
             assert!(message.contains(needle), "{key}: {message}");
         }

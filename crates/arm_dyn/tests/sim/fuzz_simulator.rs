@@ -11,7 +11,8 @@
 //! * **Random simulations** (proptest, `PROPTEST_CASES`, default modest): random scenes
 //!   (`scene_gen`, moving obstacles up to 3 m/s) under random settings, controllers and
 //!   limits, start velocities up to 50 rad/s: no panic, the run stops by its duration,
-//!   a finite state and finite metrics unless it reports `Diverged`.
+//!   a finite final state and finite rows always, finite metrics unless it reports
+//!   `Diverged` or `TooFast`.
 //!
 //! The counter is per thread (`common::counting_alloc`, shared with `firmware_loop.rs`).
 
@@ -230,8 +231,15 @@ proptest! {
         };
         let m = &r.metrics;
         prop_assert!(m.stop_reason.time() <= 1.0 + 1.0 / rate + 1e-9);
-        if !matches!(m.stop_reason, StopReason::Diverged { .. }) {
-            prop_assert!(r.final_state.is_finite());
+        // Every run, diverged or not, ends on a finite state with finite rows (item 9).
+        prop_assert!(r.final_state.is_finite());
+        prop_assert!(!m.final_error.is_infinite());
+        for k in 0..r.trajectory.len() {
+            let traj = &r.trajectory;
+            let row = traj.q[k].iter().chain(&traj.qdot[k]).chain(&traj.tau[k]);
+            prop_assert!(row.clone().all(|v| v.is_finite()), "row {k}");
+        }
+        if !matches!(m.stop_reason, StopReason::Diverged { .. } | StopReason::TooFast { .. }) {
             let traj = &r.trajectory;
             for k in 0..traj.len() {
                 let row = traj.q[k].iter().chain(&traj.qdot[k]).chain(&traj.tau[k]).chain(&traj.tip[k]);

@@ -12,4 +12,5 @@ mod collision_thrown_obstacles;
 mod firmware_loop;
 mod fuzz_simulator;
 mod limits;
+mod reach;
 mod simulator_behaviour;

@@ -60,7 +60,7 @@ impl PyArm {
         inertias: Option<&Bound<'_, PyAny>>,
         rotor_inertias: Option<&Bound<'_, PyAny>>,
         friction: Option<&Bound<'_, PyAny>>,
-        gravity: f64,
+        #[pyo3(from_py_with = crate::convert::real::gravity)] gravity: f64,
     ) -> PyResult<Self> {
         let p = physical_params(
             masses,
@@ -82,12 +82,12 @@ impl PyArm {
     #[staticmethod]
     #[pyo3(signature = (*, a1, a2, a3, a4, b1, b2, lengths))]
     fn from_coefficients(
-        a1: f64,
-        a2: f64,
-        a3: f64,
-        a4: f64,
-        b1: f64,
-        b2: f64,
+        #[pyo3(from_py_with = crate::convert::real::a1)] a1: f64,
+        #[pyo3(from_py_with = crate::convert::real::a2)] a2: f64,
+        #[pyo3(from_py_with = crate::convert::real::a3)] a3: f64,
+        #[pyo3(from_py_with = crate::convert::real::a4)] a4: f64,
+        #[pyo3(from_py_with = crate::convert::real::b1)] b1: f64,
+        #[pyo3(from_py_with = crate::convert::real::b2)] b2: f64,
         lengths: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
         let c = Coefficients {
@@ -114,7 +114,10 @@ impl PyArm {
     }
 
     /// A copy with another capsule radius (m, > 0).
-    fn with_radius(&self, radius: f64) -> PyResult<Self> {
+    fn with_radius(
+        &self,
+        #[pyo3(from_py_with = crate::convert::real::radius)] radius: f64,
+    ) -> PyResult<Self> {
         Ok(Self {
             inner: self.inner.with_radius(radius).map_err(arm_err)?,
         })
@@ -131,7 +134,10 @@ impl PyArm {
     }
 
     /// A copy with gravitational acceleration g (m/s^2, along -y).
-    fn with_gravity(&self, g: f64) -> PyResult<Self> {
+    fn with_gravity(
+        &self,
+        #[pyo3(from_py_with = crate::convert::real::g)] g: f64,
+    ) -> PyResult<Self> {
         Ok(Self {
             inner: self.inner.with_gravity(g).map_err(arm_err)?,
         })
@@ -442,8 +448,8 @@ impl PyArm {
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-        link: i64,
-        s: f64,
+        #[pyo3(from_py_with = crate::convert::real::link)] link: i64,
+        #[pyo3(from_py_with = crate::convert::real::s)] s: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         let l = link_arg(link)?;
@@ -459,8 +465,8 @@ impl PyArm {
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-        link: i64,
-        s: f64,
+        #[pyo3(from_py_with = crate::convert::real::link)] link: i64,
+        #[pyo3(from_py_with = crate::convert::real::s)] s: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = self.inner;
         let l = link_arg(link)?;
@@ -507,8 +513,8 @@ impl PyArm {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         obstacles: &Bound<'py, PyAny>,
-        t: f64,
-        sensing_range: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
+        #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
     ) -> PyResult<Bound<'py, pyo3::types::PyList>> {
         geometry::sense(&self.inner, py, q, obstacles, t, sensing_range)
     }
@@ -525,9 +531,9 @@ impl PyArm {
         py: Python<'_>,
         q: &Bound<'_, PyAny>,
         obstacles: &Bound<'_, PyAny>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
         approach: Option<&Bound<'_, PyAny>>,
-        sensing_range: f64,
+        #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
     ) -> PyResult<geometry::PyLinkDistances> {
         geometry::link_distances(&self.inner, py, q, obstacles, t, approach, sensing_range)
     }
@@ -540,7 +546,7 @@ impl PyArm {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         obstacles: &Bound<'py, PyAny>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
     ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
         geometry::link_clearances(&self.inner, py, q, obstacles, t)
     }
@@ -552,7 +558,7 @@ impl PyArm {
         &self,
         q: &Bound<'_, PyAny>,
         obstacles: &Bound<'_, PyAny>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
     ) -> PyResult<f64> {
         geometry::tip_clearance(&self.inner, q, obstacles, t)
     }

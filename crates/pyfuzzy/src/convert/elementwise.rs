@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyInt};
 
 use super::arrays::{array, non_finite_at};
-use super::scalars::finite;
+use super::scalars::{finite, float_any, is_bool};
 use super::shape::broadcast_shape;
 use crate::errors::input_err;
 
@@ -20,7 +20,7 @@ pub const PARALLEL_MIN: usize = 1 << 16;
 pub enum Arg<'py> {
     /// A Python float or int.
     Scalar(f64),
-    /// A float64 array.
+    /// A real array, as float64.
     Array(PyReadonlyArrayDyn<'py, f64>),
 }
 
@@ -38,8 +38,9 @@ pub fn arg<'py>(name: &str, obj: &Bound<'py, PyAny>) -> PyResult<Arg<'py>> {
     if let Ok(f) = obj.cast::<PyFloat>() {
         return Ok(Arg::Scalar(f.value()));
     }
-    if obj.is_instance_of::<PyInt>() {
-        return Ok(Arg::Scalar(obj.extract::<f64>()?));
+    if obj.is_instance_of::<PyInt>() || is_bool(obj) {
+        // bool refused, an int beyond the float range an InputError (float_any).
+        return Ok(Arg::Scalar(float_any(name, obj)?));
     }
     Ok(Arg::Array(array(name, obj)?))
 }

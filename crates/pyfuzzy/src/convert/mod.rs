@@ -2,11 +2,17 @@
 //! checks every boundary needs (finite values, shapes, dtypes). No domain logic.
 //!
 //! Rules, the same for every function of the module:
-//! * a scalar argument accepts a Python `float` or `int` (and numpy float64 scalars);
-//! * an array argument accepts a numpy `float64` array of any layout (non-contiguous and
-//!   broadcast views included), or anything `numpy.asarray(x, dtype=float64)` accepts
-//!   that is not an ndarray (lists, tuples); an ndarray of another dtype is a
-//!   `InputTypeError` (no silent casts of ints or float32);
+//! * a scalar argument accepts a Python `float` or `int` and numpy real scalars; `bool`
+//!   (Python's or numpy's) is not a number (`InputTypeError`), an `int` beyond the float
+//!   range is an `InputError` (value +-inf);
+//! * an array argument accepts a numpy array of any layout (non-contiguous and broadcast
+//!   views included) whose dtype converts to float64 safely in numpy's sense
+//!   (`numpy.can_cast(dtype, float64, "safe")`: int8..int64, uint8..uint64, float16,
+//!   float32, float64), and lists/tuples whose numpy dtype is one of those. Refused with
+//!   an `InputTypeError` naming the argument and the dtype: bool, complex, object (after
+//!   numpy's float64 conversion fails), strings, bytes, datetimes, timedeltas, structured
+//!   dtypes and float128/longdouble (not safe to float64). int64 values beyond 2^53 round
+//!   to the nearest float64, as numpy's own cast does;
 //! * NaN or infinite values are an `InputError` naming the argument and the index.
 //!
 //! One file per kind of value:
@@ -32,5 +38,5 @@ mod vec2_batch;
 pub use arrays::{array_out, floats, points, table};
 pub use elementwise::{apply, map_elementwise, map_elementwise_kernel};
 pub use pairs::{pair, pair_any, point, point_out, vec2, vec2_out};
-pub use scalars::{count_arg, finite, float, float_any, index_arg, type_name};
+pub use scalars::{count_arg, finite, float, float_any, index_arg, real, type_name};
 pub use vec2_batch::map_vec2;

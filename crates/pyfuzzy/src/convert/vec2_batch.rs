@@ -10,6 +10,7 @@ use pyo3::types::{PyFloat, PyList, PyTuple};
 
 use super::arrays::{array, array_out, check_finite_view};
 use super::pairs::finite_pair;
+use super::scalars::is_bool;
 use super::shape::broadcast_shape;
 use crate::errors::input_err;
 
@@ -107,7 +108,8 @@ fn check_finite_result(names: &[&str], out: &[f64]) -> PyResult<()> {
     )))
 }
 
-/// A single 2-vector if `obj` is a length-2 tuple/list of numbers or a (2,) float64 array.
+/// A single 2-vector if `obj` is a length-2 tuple/list of numbers (not bools: those take
+/// the general path, which refuses them) or a (2,) float64 array.
 fn single_pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
     if let Ok(a) = obj.cast::<PyArray1<f64>>() {
         if a.len() != 2 {
@@ -121,19 +123,16 @@ fn single_pair(obj: &Bound<'_, PyAny>) -> Option<[f64; 2]> {
         let s = unsafe { a.as_slice() }.ok()?;
         return Some([s[0], s[1]]);
     }
+    let number = |x: Bound<'_, PyAny>| (!is_bool(&x)).then(|| x.extract::<f64>().ok())?;
     if let Ok(t) = obj.cast::<PyTuple>() {
         if t.len() == 2 {
-            let a = t.get_item(0).ok()?.extract::<f64>().ok()?;
-            let b = t.get_item(1).ok()?.extract::<f64>().ok()?;
-            return Some([a, b]);
+            return Some([number(t.get_item(0).ok()?)?, number(t.get_item(1).ok()?)?]);
         }
         return None;
     }
     if let Ok(l) = obj.cast::<PyList>() {
         if l.len() == 2 {
-            let a = l.get_item(0).ok()?.extract::<f64>().ok()?;
-            let b = l.get_item(1).ok()?.extract::<f64>().ok()?;
-            return Some([a, b]);
+            return Some([number(l.get_item(0).ok()?)?, number(l.get_item(1).ok()?)?]);
         }
     }
     None

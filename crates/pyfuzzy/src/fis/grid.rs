@@ -59,7 +59,7 @@ impl PySugenoGrid {
         sets_a: &Bound<'_, PyAny>,
         sets_b: &Bound<'_, PyAny>,
         table: &Bound<'_, PyAny>,
-        fallback: f64,
+        #[pyo3(from_py_with = crate::convert::real::fallback)] fallback: f64,
     ) -> PyResult<Self> {
         Ok(Self {
             inner: grid_from(sets_a, sets_b, table, fallback)?,
@@ -160,7 +160,10 @@ impl PySugenoGrid {
     }
 
     /// A copy with another fallback value.
-    fn with_fallback(&self, fallback: f64) -> PyResult<Self> {
+    fn with_fallback(
+        &self,
+        #[pyo3(from_py_with = crate::convert::real::fallback)] fallback: f64,
+    ) -> PyResult<Self> {
         Ok(Self {
             inner: self
                 .inner

@@ -104,37 +104,63 @@ fn kind_and_params(m: &Membership<f64>) -> (&'static str, Vec<(&'static str, f64
 impl PyMembership {
     /// Triangle (a, b, c): feet a, c, peak b.
     #[staticmethod]
-    fn triangle(py: Python<'_>, a: f64, b: f64, c: f64) -> PyResult<Py<PyAny>> {
+    fn triangle(
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+        #[pyo3(from_py_with = crate::convert::real::c)] c: f64,
+    ) -> PyResult<Py<PyAny>> {
         membership_object(py, Membership::triangle(a, b, c).map_err(fuzzy_err)?)
     }
 
     /// Trapezoid (a, b, c, d).
     #[staticmethod]
-    fn trapezoid(py: Python<'_>, a: f64, b: f64, c: f64, d: f64) -> PyResult<Py<PyAny>> {
+    fn trapezoid(
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+        #[pyo3(from_py_with = crate::convert::real::c)] c: f64,
+        #[pyo3(from_py_with = crate::convert::real::d)] d: f64,
+    ) -> PyResult<Py<PyAny>> {
         membership_object(py, Membership::trapezoid(a, b, c, d).map_err(fuzzy_err)?)
     }
 
     /// Left shoulder: 1 up to a, 0 from b on.
     #[staticmethod]
-    fn left_shoulder(py: Python<'_>, a: f64, b: f64) -> PyResult<Py<PyAny>> {
+    fn left_shoulder(
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+    ) -> PyResult<Py<PyAny>> {
         membership_object(py, Membership::left_shoulder(a, b).map_err(fuzzy_err)?)
     }
 
     /// Right shoulder: 0 up to a, 1 from b on.
     #[staticmethod]
-    fn right_shoulder(py: Python<'_>, a: f64, b: f64) -> PyResult<Py<PyAny>> {
+    fn right_shoulder(
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+    ) -> PyResult<Py<PyAny>> {
         membership_object(py, Membership::right_shoulder(a, b).map_err(fuzzy_err)?)
     }
 
     /// Singleton at x.
     #[staticmethod]
-    fn singleton(py: Python<'_>, x: f64) -> PyResult<Py<PyAny>> {
+    fn singleton(
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::real::x)] x: f64,
+    ) -> PyResult<Py<PyAny>> {
         membership_object(py, Membership::singleton(x).map_err(fuzzy_err)?)
     }
 
     /// Gaussian with mean and standard deviation sigma > 0.
     #[staticmethod]
-    fn gaussian(py: Python<'_>, mean: f64, sigma: f64) -> PyResult<Py<PyAny>> {
+    fn gaussian(
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::real::mean)] mean: f64,
+        #[pyo3(from_py_with = crate::convert::real::sigma)] sigma: f64,
+    ) -> PyResult<Py<PyAny>> {
         membership_object(py, Membership::gaussian(mean, sigma).map_err(fuzzy_err)?)
     }
 
@@ -223,7 +249,11 @@ impl PyMembership {
 #[pymethods]
 impl PyTriangle {
     #[new]
-    fn new(a: f64, b: f64, c: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+        #[pyo3(from_py_with = crate::convert::real::c)] c: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         Ok(mf(Membership::triangle(a, b, c))?.add_subclass(PyTriangle))
     }
 }
@@ -231,7 +261,12 @@ impl PyTriangle {
 #[pymethods]
 impl PyTrapezoid {
     #[new]
-    fn new(a: f64, b: f64, c: f64, d: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+        #[pyo3(from_py_with = crate::convert::real::c)] c: f64,
+        #[pyo3(from_py_with = crate::convert::real::d)] d: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         Ok(mf(Membership::trapezoid(a, b, c, d))?.add_subclass(PyTrapezoid))
     }
 }
@@ -239,7 +274,10 @@ impl PyTrapezoid {
 #[pymethods]
 impl PyLeftShoulder {
     #[new]
-    fn new(a: f64, b: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         Ok(mf(Membership::left_shoulder(a, b))?.add_subclass(PyLeftShoulder))
     }
 }
@@ -247,7 +285,10 @@ impl PyLeftShoulder {
 #[pymethods]
 impl PyRightShoulder {
     #[new]
-    fn new(a: f64, b: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::a)] a: f64,
+        #[pyo3(from_py_with = crate::convert::real::b)] b: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         Ok(mf(Membership::right_shoulder(a, b))?.add_subclass(PyRightShoulder))
     }
 }
@@ -255,7 +296,9 @@ impl PyRightShoulder {
 #[pymethods]
 impl PySingleton {
     #[new]
-    fn new(x: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::x)] x: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         Ok(mf(Membership::singleton(x))?.add_subclass(PySingleton))
     }
 }
@@ -263,7 +306,10 @@ impl PySingleton {
 #[pymethods]
 impl PyGaussian {
     #[new]
-    fn new(mean: f64, sigma: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::mean)] mean: f64,
+        #[pyo3(from_py_with = crate::convert::real::sigma)] sigma: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         Ok(mf(Membership::gaussian(mean, sigma))?.add_subclass(PyGaussian))
     }
 }

@@ -33,7 +33,12 @@ impl PyPaperFis {
     /// PaperFis(E, Dm, Df, fallback=0.0): E (rad) > 0, Dm (m) > 0, Df (m) > Dm.
     #[new]
     #[pyo3(signature = (E, Dm, Df, fallback = 0.0))]
-    fn new(E: f64, Dm: f64, Df: f64, fallback: f64) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::convert::real::E)] E: f64,
+        #[pyo3(from_py_with = crate::convert::real::Dm)] Dm: f64,
+        #[pyo3(from_py_with = crate::convert::real::Df)] Df: f64,
+        #[pyo3(from_py_with = crate::convert::real::fallback)] fallback: f64,
+    ) -> PyResult<Self> {
         let mut f = paper_rule_base(E, Dm, Df).map_err(fuzzy_err)?;
         if fallback != 0.0 {
             f = f.with_fallback(fallback).map_err(fuzzy_err)?;
@@ -222,6 +227,10 @@ type Reduced<'py> = (Bound<'py, PyAny>, (f64, f64, f64, f64));
 /// near distance Dm (m) and far distance Df (m). See `PaperFis`.
 #[pyfunction]
 #[allow(non_snake_case)]
-pub fn paper_fis(E: f64, Dm: f64, Df: f64) -> PyResult<PyPaperFis> {
+pub fn paper_fis(
+    #[pyo3(from_py_with = crate::convert::real::E)] E: f64,
+    #[pyo3(from_py_with = crate::convert::real::Dm)] Dm: f64,
+    #[pyo3(from_py_with = crate::convert::real::Df)] Df: f64,
+) -> PyResult<PyPaperFis> {
     PyPaperFis::new(E, Dm, Df, 0.0)
 }

@@ -104,7 +104,7 @@ impl PyRuleList {
         sets: &Bound<'_, PyAny>,
         rules: &Bound<'_, PyAny>,
         tnorm: &str,
-        fallback: f64,
+        #[pyo3(from_py_with = crate::convert::real::fallback)] fallback: f64,
     ) -> PyResult<Self> {
         let tnorm = parse_tnorm(tnorm)?;
         let mut set_lists = Vec::new();

@@ -59,9 +59,9 @@ impl PyMotion {
     #[pyo3(signature = (center, radius, angular_velocity, phase = 0.0))]
     fn circular(
         center: &Bound<'_, PyAny>,
-        radius: f64,
-        angular_velocity: f64,
-        phase: f64,
+        #[pyo3(from_py_with = crate::convert::real::radius)] radius: f64,
+        #[pyo3(from_py_with = crate::convert::real::angular_velocity)] angular_velocity: f64,
+        #[pyo3(from_py_with = crate::convert::real::phase)] phase: f64,
     ) -> PyResult<Self> {
         Ok(Self {
             inner: Motion::circular(point("center", center)?, radius, angular_velocity, phase)
@@ -109,7 +109,7 @@ impl PyMotion {
         &self,
         py: Python<'py>,
         start: &Bound<'py, PyAny>,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let t = finite("t", t)?;
         Ok(point_out(
@@ -119,7 +119,11 @@ impl PyMotion {
     }
 
     /// Velocity (m/s) at time t (s).
-    fn velocity_at<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn velocity_at<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let t = finite("t", t)?;
         Ok(vec2_out(py, self.inner.velocity_at(t)))
     }

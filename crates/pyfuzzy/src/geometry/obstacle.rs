@@ -62,7 +62,7 @@ impl PyDisk {
     #[pyo3(signature = (center, radius, motion = None))]
     fn new(
         center: &Bound<'_, PyAny>,
-        radius: f64,
+        #[pyo3(from_py_with = crate::convert::real::radius)] radius: f64,
         motion: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let c = point("center", center)?;
@@ -77,7 +77,7 @@ impl PyBox {
     fn new(
         center: &Bound<'_, PyAny>,
         half_extents: &Bound<'_, PyAny>,
-        angle: f64,
+        #[pyo3(from_py_with = crate::convert::real::angle)] angle: f64,
         motion: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let c = point("center", center)?;
@@ -209,8 +209,8 @@ impl PyObstacle {
         &self,
         a: &Bound<'_, PyAny>,
         b: &Bound<'_, PyAny>,
-        radius: f64,
-        t: f64,
+        #[pyo3(from_py_with = crate::convert::real::radius)] radius: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
     ) -> PyResult<PySeparation> {
         let cap = LinkCapsule::try_new(point("a", a)?, point("b", b)?, radius).map_err(arm_err)?;
         Ok(separation(capsule_obstacle(
@@ -223,7 +223,11 @@ impl PyObstacle {
     /// Separation of the point p (m) from the obstacle at t (s): `distance` is its
     /// clearance (0 inside), `penetration` its depth inside.
     #[pyo3(signature = (p, t = 0.0))]
-    fn point_separation(&self, p: &Bound<'_, PyAny>, t: f64) -> PyResult<PySeparation> {
+    fn point_separation(
+        &self,
+        p: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
+    ) -> PyResult<PySeparation> {
         Ok(separation(point_obstacle(
             point("p", p)?,
             &self.inner,

@@ -128,7 +128,10 @@ impl PyJointDistance {
     }
     /// eq. (11) clipped: side * max(clearance - approach, 0) (m); -0.0 on the left
     /// within the approach distance.
-    fn signed_clipped(&self, approach: f64) -> PyResult<f64> {
+    fn signed_clipped(
+        &self,
+        #[pyo3(from_py_with = crate::convert::real::approach)] approach: f64,
+    ) -> PyResult<f64> {
         let a = finite("approach", approach)?;
         if a < 0.0 {
             return Err(input_err(format!("`approach` must be >= 0, got {a}")));
