@@ -58,9 +58,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
     try:
+        # Inside the try: a Ctrl-C while the parser is built (regex compiles, lazy imports)
+        # also exits 130 without a traceback.
+        args = build_parser().parse_args(argv)
         return int(args.func(args) or 0)
     except _native.PyfuzzyError as e:
         print(f"error: {e}", file=sys.stderr)
