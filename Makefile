@@ -1,6 +1,7 @@
 # pyfuzzy: everything a fresh machine needs is installed by these targets.
 #   make demo   - create .venv, build + install the release wheel, reproduce the paper into ./out/
-#   make test   - fmt, clippy, layout check (tools/check_layout.py), stubtest + mypy, cargo test, no_std build, wheel into .venv, pytest
+#   make test   - fmt, clippy, layout check (tools/check_layout.py), stubtest + mypy, cargo test, no_std build, firmware in QEMU, wheel into .venv, pytest
+#   make firmware-test - the Case 2 loop on an emulated Cortex-M4F (QEMU) against the host simulator
 #   make bench  - criterion benches of the Rust crates + the Python bench script
 #   make bench-peers - pyfuzzy against ferrifuzz, pyfuzzylite, simpful, scikit-fuzzy, numpy, Pinocchio
 
@@ -13,7 +14,7 @@ export PYO3_PYTHON := $(abspath $(PY))
 WHEEL_DIR := target/wheels
 TYPECHECK := tests/typecheck
 
-.PHONY: all demo test bench bench-peers rust-test lint typecheck nostd wheel pytest clean
+.PHONY: all demo test bench bench-peers rust-test lint typecheck nostd firmware-test wheel pytest clean
 
 all: test
 
@@ -24,6 +25,7 @@ $(STAMP): requirements-dev.txt
 
 lint: $(STAMP) typecheck
 	cargo fmt --all --check
+	cargo fmt --manifest-path crates/arm_firmware/Cargo.toml --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	$(PYTHON) tools/check_layout.py --allow-list
 
@@ -39,8 +41,17 @@ typecheck: wheel
 rust-test:
 	cargo test
 
+# arm_dyn without std (the control tick, no allocator), linted as such; the target build
+# and its run are firmware-test's.
 nostd:
 	cargo build -p fuzzy_core --no-default-features
+	cargo clippy -p arm_dyn --no-default-features -- -D warnings
+
+# Installs the thumbv7em-none-eabihf target and QEMU when missing (apt-get as root), builds
+# crates/arm_firmware, runs Case 2 on qemu-system-arm -M mps2-an386 and compares with the
+# host simulator (tools/firmware_test.sh; outputs in target/firmware/).
+firmware-test:
+	bash tools/firmware_test.sh
 
 wheel: $(STAMP)
 	rm -rf $(WHEEL_DIR)
@@ -51,7 +62,7 @@ wheel: $(STAMP)
 pytest: wheel
 	cd tests && ../$(PY) -m pytest -q -p no:cacheprovider .
 
-test: lint rust-test nostd pytest
+test: lint rust-test nostd firmware-test pytest
 
 demo: wheel
 	$(PY) -m pyfuzzy reproduce --out out

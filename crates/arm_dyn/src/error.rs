@@ -92,7 +92,7 @@ impl fmt::Display for ArmError {
     }
 }
 
-impl std::error::Error for ArmError {}
+impl core::error::Error for ArmError {}
 
 /// `Ok(v)` when `v` is finite, else [`ArmError::NonFinite`] naming `name`.
 pub fn finite(name: &'static str, value: f64) -> Result<f64, ArmError> {

@@ -5,10 +5,18 @@
 //! Frames and signs (docs/design.md section 1): the arm moves in a vertical plane, base at the
 //! origin, x right, y up, gravity along -y. Joint angles are measured from the downward
 //! vertical, positive counter-clockwise. Units are SI (m, rad, s, kg, N m).
+//!
+//! Without the default `std` feature the crate is `no_std` with no allocator: the control
+//! tick (model/, integrate/, geometry/ with closed-form distances for every shape,
+//! control/ except the harmonic field and the configuration enum, sim/torque_shaping)
+//! stays; the simulator, scenarios, TOML, parry and rayon go (Cargo.toml `[features]`).
+#![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod error;
+
+pub mod elementary;
 
 pub mod model;
 
@@ -20,6 +28,7 @@ pub mod control;
 
 pub mod sim;
 
+#[cfg(feature = "std")]
 pub mod scenario;
 
 pub use error::ArmError;
@@ -27,6 +36,6 @@ pub use model::state::{ArmState, Mat2, Point, Vec2};
 pub use model::trig::Trig;
 
 /// The README's Rust examples, compiled and run as doctests so they stay true.
-#[cfg(doctest)]
+#[cfg(all(doctest, feature = "std"))]
 #[doc = include_str!("../../../README.md")]
 struct ReadmeDoctests;

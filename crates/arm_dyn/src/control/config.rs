@@ -102,7 +102,7 @@ impl fmt::Display for UnknownController {
     }
 }
 
-impl std::error::Error for UnknownController {}
+impl core::error::Error for UnknownController {}
 
 impl FromStr for ControllerKind {
     type Err = UnknownController;

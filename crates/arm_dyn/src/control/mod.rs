@@ -6,12 +6,18 @@
 //! It never sees obstacle motion. `torque` must not allocate (checked by a counting
 //! allocator in the firmware-loop example and tests).
 
-pub mod any_controller;
-pub mod config;
 pub mod fuzzy_reactive;
-pub mod harmonic;
 pub mod khatib;
 pub mod pd_gravity;
+
+// The harmonic field solves a dense panel system at construction (heap); the enums over
+// every controller include it. Without `std` the other laws are used directly.
+#[cfg(feature = "std")]
+pub mod any_controller;
+#[cfg(feature = "std")]
+pub mod config;
+#[cfg(feature = "std")]
+pub mod harmonic;
 
 use crate::geometry::proximity::Proximity;
 use crate::model::state::{ArmState, Point, Vec2};

@@ -8,6 +8,7 @@
 //! * `math`: the 2-D cross product, NaN-unaware `min`/`max`/`clamp`.
 //! * [`capsule`]: [`capsule::LinkCapsule`], a link as a capsule.
 //! * [`separation`]: [`separation::Separation`], the result of every query.
+//! * [`lists`]: `Vec`s with `std`, `'static` slices without (polygon vertices, waypoints).
 //! * `collider`: the collision data precomputed per obstacle (parry shapes, a box's
 //!   `cos`/`sin`, the bounding radius), built from a shape's parameters.
 //! * [`motion`], [`obstacle`]: how an obstacle moves; [`obstacle::Obstacle`], a validated
@@ -21,6 +22,7 @@
 pub mod capsule;
 pub(crate) mod collider;
 pub mod distance;
+pub mod lists;
 pub(crate) mod math;
 pub mod motion;
 pub mod obstacle;

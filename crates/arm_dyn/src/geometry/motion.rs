@@ -13,7 +13,9 @@
 //! [`Motion::waypoints`], [`Motion::circular`]) or call [`Motion::validate`].
 //! [`crate::geometry::obstacle::Obstacle::with_motion`] validates its argument in any case.
 
+use crate::elementary::sin_cos;
 use crate::error::{finite, non_negative, ArmError};
+use crate::geometry::lists::{PointList, TimeList};
 use crate::model::state::{Point, Vec2};
 
 /// Largest `|angular_velocity|` of a circular motion (rad/s).
@@ -21,8 +23,9 @@ pub const MAX_ANGULAR_VELOCITY: f64 = 1.0e6;
 
 /// How an obstacle's reference point moves. In a file: `motion = "static"` or a table
 /// `{ kind = "constant_velocity", velocity = [..] }` (keys as the variant's fields).
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "std", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "std", serde(rename_all = "snake_case", deny_unknown_fields))]
 pub enum Motion {
     /// Does not move: the reference point stays at the obstacle's initial center.
     #[default]
@@ -40,9 +43,9 @@ pub enum Motion {
     /// The obstacle's initial center is ignored (the path is absolute).
     Waypoints {
         /// Times (s), strictly increasing, finite, as many as `points`.
-        times: Vec<f64>,
+        times: TimeList,
         /// Positions (m), finite, at least one.
-        points: Vec<Point>,
+        points: PointList,
     },
     /// Uniform circular motion about an absolute `center`:
     /// `position(t) = center + radius * (cos(phase + w t), sin(phase + w t))`,
@@ -56,7 +59,7 @@ pub enum Motion {
         /// Angular velocity (rad/s), CCW positive.
         angular_velocity: f64,
         /// Angle at t = 0 (rad), measured CCW from +x.
-        #[serde(default)]
+        #[cfg_attr(feature = "std", serde(default))]
         phase: f64,
     },
 }
@@ -75,7 +78,7 @@ impl Motion {
     /// value is the number of times), `NonFinite` (`"waypoints.times"` /
     /// `"waypoints.points"`), `NotIncreasing` (`"waypoints.times"`, index of the first
     /// time not greater than its predecessor).
-    pub fn waypoints(times: Vec<f64>, points: Vec<Point>) -> Result<Self, ArmError> {
+    pub fn waypoints(times: TimeList, points: PointList) -> Result<Self, ArmError> {
         let m = Motion::Waypoints { times, points };
         m.validate()?;
         Ok(m)
@@ -126,10 +129,10 @@ impl Motion {
                         expected: "as many entries as waypoints.points",
                     });
                 }
-                for &ti in times {
+                for &ti in times.iter() {
                     finite("waypoints.times", ti)?;
                 }
-                for p in points {
+                for p in points.iter() {
                     for &c in p.coords.iter() {
                         finite("waypoints.points", c)?;
                     }
@@ -202,7 +205,7 @@ impl Motion {
                 angular_velocity,
                 phase,
             } => {
-                let (sin, cos) = (phase + angular_velocity * t).sin_cos();
+                let (sin, cos) = sin_cos(phase + angular_velocity * t);
                 center + Vec2::new(cos, sin) * *radius
             }
         }
@@ -247,7 +250,7 @@ impl Motion {
                 phase,
                 ..
             } => {
-                let (sin, cos) = (phase + angular_velocity * t).sin_cos();
+                let (sin, cos) = sin_cos(phase + angular_velocity * t);
                 Vec2::new(-sin, cos) * (radius * angular_velocity)
             }
         }

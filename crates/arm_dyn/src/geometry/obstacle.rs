@@ -15,16 +15,19 @@
 //! shape), so per-tick queries neither allocate nor rebuild anything. Construction may
 //! allocate (the polygon's vertex list).
 
+use crate::elementary::atan2;
 use crate::error::{finite, positive, ArmError};
 use crate::geometry::collider::Collider;
+use crate::geometry::lists::PointList;
 use crate::geometry::motion::Motion;
 use crate::model::state::{Point, Vec2};
 
 /// The geometry of an obstacle, in its local frame (see the module docs). In a file:
 /// `shape = "disk"` with `radius`, `shape = "box"` with `half_extents` and `angle` (0), or
 /// `shape = "polygon"` with `vertices`, beside the obstacle's `center`.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "std", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "std", serde(rename_all = "snake_case", deny_unknown_fields))]
 pub enum Shape {
     /// A disk centred on the reference point.
     Disk {
@@ -38,7 +41,7 @@ pub enum Shape {
         /// Half side lengths (m) along the box's local x and y axes, both > 0.
         half_extents: Vec2,
         /// Orientation (rad, CCW from +x), finite.
-        #[serde(default, skip_serializing_if = "is_zero")]
+        #[cfg_attr(feature = "std", serde(default, skip_serializing_if = "is_zero"))]
         angle: f64,
     },
     /// A convex polygon: vertices (m) relative to the reference point, counter-clockwise,
@@ -46,7 +49,7 @@ pub enum Shape {
     /// reference point need not be inside.
     Polygon {
         /// The vertices, counter-clockwise.
-        vertices: Vec<Point>,
+        vertices: PointList,
     },
 }
 
@@ -125,10 +128,10 @@ fn validate_convex_ccw(vertices: &[Point]) -> Result<(), ArmError> {
                 index,
             });
         }
-        turning += cross.atan2(e0.dot(&e1));
+        turning += atan2(cross, e0.dot(&e1));
         // One full turn is 2 pi; allow rounding, reject a second turn (>= 4 pi in exact
         // arithmetic for a star, since each turn is in (0, pi)).
-        if turning > 3.0 * std::f64::consts::PI {
+        if turning > 3.0 * core::f64::consts::PI {
             return Err(ArmError::NotConvex {
                 name: "vertices",
                 index,
@@ -138,10 +141,12 @@ fn validate_convex_ccw(vertices: &[Point]) -> Result<(), ArmError> {
     Ok(())
 }
 
+#[cfg(feature = "std")]
 fn is_zero(x: &f64) -> bool {
     *x == 0.0 && x.is_sign_positive()
 }
 
+#[cfg(feature = "std")]
 fn is_static(m: &Motion) -> bool {
     *m == Motion::Static
 }
@@ -152,6 +157,7 @@ fn is_static(m: &Motion) -> bool {
 /// `center` is the reference point at `t = 0` (m): required for a disk and a box (checked
 /// by the scenario, which names the key), `[0, 0]` for a polygon when absent. `name` is a
 /// label for plots and tables.
+#[cfg(feature = "std")]
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleConfig {
@@ -180,6 +186,7 @@ pub enum ObstacleConfigError {
     Motion(ArmError),
 }
 
+#[cfg(feature = "std")]
 impl ObstacleConfig {
     /// The reference point at `t = 0`: `center`, or the origin for a polygon without one;
     /// `None` for a disk or a box without a center.
@@ -268,7 +275,7 @@ impl Obstacle {
 
     /// A static convex polygon: `vertices` (m, counter-clockwise, strictly convex, >= 3)
     /// relative to the reference point `center` (m).
-    pub fn polygon(center: Point, vertices: impl Into<Vec<Point>>) -> Result<Self, ArmError> {
+    pub fn polygon(center: Point, vertices: impl Into<PointList>) -> Result<Self, ArmError> {
         Self::new(
             center,
             Shape::Polygon {

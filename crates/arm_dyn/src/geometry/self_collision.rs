@@ -86,7 +86,7 @@ pub fn self_separation(segments: &[(Point, Point); 2], radius: f64, exclusion: f
 mod tests {
     use super::*;
     use crate::model::arm::TwoLinkArm;
-    use std::f64::consts::PI;
+    use core::f64::consts::PI;
 
     #[test]
     fn segment_distance_cases() {

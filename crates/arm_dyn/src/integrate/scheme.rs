@@ -6,8 +6,8 @@ use crate::integrate::integrator::Integrator;
 use crate::integrate::rk4::Rk4;
 use crate::integrate::semi_implicit_euler::SemiImplicitEuler;
 use crate::model::state::{ArmState, Vec2};
+use core::str::FromStr;
 use serde::{Deserialize, Serialize};
-use std::str::FromStr;
 
 /// Run-time choice of an integrator (`"rk4"`, `"semi_implicit_euler"` in scenario files).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]

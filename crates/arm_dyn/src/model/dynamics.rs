@@ -28,6 +28,7 @@
 //! `#[inline]`; trigonometric functions are evaluated once per call: `sin_cos(q1)` and
 //! `sin_cos(q2)`, with `sin(q1 + q2)`, `cos(q1 + q2)` by the addition formulas.
 
+use crate::elementary::{cos, sin};
 use crate::model::arm::{Coefficients, TwoLinkArm};
 use crate::model::state::{Mat2, Vec2};
 use crate::model::trig::Trig;
@@ -46,7 +47,7 @@ impl TwoLinkArm {
     /// construction). Cost: one `cos`.
     #[inline]
     pub fn mass_matrix(&self, q: Vec2) -> Mat2 {
-        let (m11, m12, m22) = self.mass_entries(q.y.cos());
+        let (m11, m12, m22) = self.mass_entries(cos(q.y));
         Mat2::new(m11, m12, m12, m22)
     }
 
@@ -54,7 +55,7 @@ impl TwoLinkArm {
     /// Cost: one `cos`, one division.
     #[inline]
     pub fn inverse_mass_matrix(&self, q: Vec2) -> Mat2 {
-        let (m11, m12, m22) = self.mass_entries(q.y.cos());
+        let (m11, m12, m22) = self.mass_entries(cos(q.y));
         let inv_det = 1.0 / (m11 * m22 - m12 * m12);
         Mat2::new(m22 * inv_det, -m12 * inv_det, -m12 * inv_det, m11 * inv_det)
     }
@@ -63,7 +64,7 @@ impl TwoLinkArm {
     /// (kg m^2 / s) along a motion with velocity `qdot`.
     #[inline]
     pub fn mass_matrix_derivative(&self, q: Vec2, qdot: Vec2) -> Mat2 {
-        let k = -self.c.a2 * q.y.sin() * qdot.y;
+        let k = -self.c.a2 * sin(q.y) * qdot.y;
         Mat2::new(2.0 * k, k, k, 0.0)
     }
 
@@ -72,7 +73,7 @@ impl TwoLinkArm {
     /// `Mdot - 2C` is skew-symmetric. Cost: one `sin`.
     #[inline]
     pub fn coriolis_matrix(&self, q: Vec2, qdot: Vec2) -> Mat2 {
-        let h = self.c.a2 * q.y.sin();
+        let h = self.c.a2 * sin(q.y);
         Mat2::new(-h * qdot.y, -h * (qdot.x + qdot.y), h * qdot.x, 0.0)
     }
 
@@ -80,7 +81,7 @@ impl TwoLinkArm {
     /// a2 sin q2 [-(2 q1dot + q2dot) q2dot; q1dot^2]` (N m). Cost: one `sin`.
     #[inline]
     pub fn coriolis_torque(&self, q: Vec2, qdot: Vec2) -> Vec2 {
-        let h = self.c.a2 * q.y.sin();
+        let h = self.c.a2 * sin(q.y);
         Vec2::new(-h * (2.0 * qdot.x + qdot.y) * qdot.y, h * qdot.x * qdot.x)
     }
 
@@ -154,7 +155,7 @@ impl TwoLinkArm {
     /// Kinetic energy `K = 1/2 qdot^T M(q) qdot` (J). Cost: one `cos`.
     #[inline]
     pub fn kinetic_energy(&self, q: Vec2, qdot: Vec2) -> f64 {
-        let (m11, m12, m22) = self.mass_entries(q.y.cos());
+        let (m11, m12, m22) = self.mass_entries(cos(q.y));
         let (w1, w2) = (qdot.x, qdot.y);
         0.5 * (m11 * w1 * w1 + 2.0 * m12 * w1 * w2 + m22 * w2 * w2)
     }
@@ -164,8 +165,8 @@ impl TwoLinkArm {
     /// `2 g (b1 sin^2(q1/2) + b2 sin^2((q1+q2)/2))` to avoid cancellation near `q = 0`.
     #[inline]
     pub fn potential_energy(&self, q: Vec2) -> f64 {
-        let h1 = (0.5 * q.x).sin();
-        let h12 = (0.5 * (q.x + q.y)).sin();
+        let h1 = sin(0.5 * q.x);
+        let h12 = sin(0.5 * (q.x + q.y));
         2.0 * self.gravity * (self.c.b1 * h1 * h1 + self.c.b2 * h12 * h12)
     }
 

@@ -19,6 +19,7 @@
 //!
 //! Every function costs at most two `sin_cos` and allocates nothing.
 
+use crate::elementary::sin_cos;
 use crate::error::ArmError;
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::{Mat2, Point, Vec2};
@@ -75,7 +76,7 @@ impl TwoLinkArm {
     /// Elbow (joint 2) position `l1 (sin q1, -cos q1)` (m).
     #[inline]
     pub fn elbow(&self, q: Vec2) -> Point {
-        let (s1, c1) = q.x.sin_cos();
+        let (s1, c1) = sin_cos(q.x);
         Point::new(self.lengths[0] * s1, -self.lengths[0] * c1)
     }
 

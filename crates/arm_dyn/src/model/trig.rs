@@ -11,6 +11,7 @@
 //!
 //! A `Trig` depends on `q` only, not on the arm's parameters.
 
+use crate::elementary::sin_cos;
 use crate::model::state::Vec2;
 
 /// `sin`/`cos` of `q1`, `q2` and `q1 + q2` (angles in rad, docs/design.md section 1). Build it
@@ -37,8 +38,8 @@ impl Trig {
     /// About 15 to 25 ns. A non-finite `q` gives NaN entries.
     #[inline(always)]
     pub fn new(q: Vec2) -> Self {
-        let (s1, c1) = q.x.sin_cos();
-        let (s2, c2) = q.y.sin_cos();
+        let (s1, c1) = sin_cos(q.x);
+        let (s2, c2) = sin_cos(q.y);
         Self {
             s1,
             c1,

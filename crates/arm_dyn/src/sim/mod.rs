@@ -10,14 +10,27 @@
 //! * [`batch`]: many runs on a thread pool, in input order, with progress and cancel.
 //! * [`cancel`]: a run that a flag set from another thread (Ctrl-C) ends within ticks.
 //! * [`metrics`], [`outcome`]: what a run measured, and why it stopped.
+//!
+//! Without the `std` feature only [`torque_shaping`] is built (it is part of a control
+//! tick on a microcontroller); the rest records into vectors and runs on threads.
 
-pub mod batch;
-pub mod cancel;
-pub mod config;
-mod contacts;
-pub mod metrics;
-pub mod outcome;
-pub mod result;
-pub mod simulator;
 pub mod torque_shaping;
+
+#[cfg(feature = "std")]
+pub mod batch;
+#[cfg(feature = "std")]
+pub mod cancel;
+#[cfg(feature = "std")]
+pub mod config;
+#[cfg(feature = "std")]
+mod contacts;
+#[cfg(feature = "std")]
+pub mod metrics;
+#[cfg(feature = "std")]
+pub mod outcome;
+#[cfg(feature = "std")]
+pub mod result;
+#[cfg(feature = "std")]
+pub mod simulator;
+#[cfg(feature = "std")]
 pub mod trajectory;

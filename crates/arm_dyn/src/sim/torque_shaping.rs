@@ -19,6 +19,7 @@
 //! The state lives here, in the simulator, never in the controller (whose `torque` is
 //! `&self`). Everything is off by default; the cost is a handful of flops per tick.
 
+use crate::elementary::exp_m1;
 use crate::error::{positive, ArmError};
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
@@ -80,7 +81,7 @@ impl TorqueShaper {
     /// A fresh shaper for ticks of `dt` seconds (> 0). `shaping` should be validated.
     pub fn new(shaping: &TorqueShaping, dt: f64) -> Self {
         Self {
-            alpha: shaping.filter_time_constant.map(|tc| -(-dt / tc).exp_m1()),
+            alpha: shaping.filter_time_constant.map(|tc| -exp_m1(-dt / tc)),
             max_step: shaping.rate_limit.map(|r| Vec2::new(r[0] * dt, r[1] * dt)),
             filtered: None,
             output: None,

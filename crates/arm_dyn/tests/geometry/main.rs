@@ -3,6 +3,7 @@
 
 mod capsules;
 mod obstacles;
+mod polygon_closed_form;
 mod proximity;
 
 use arm_dyn::geometry::obstacle::Obstacle;

@@ -6,6 +6,7 @@
 //! them); otherwise the penetration depth is the smallest SAT overlap (exact for convex
 //! polygons in the plane).
 
+use crate::elementary::sqrt;
 use crate::geometry::distance::prepared::Prepared;
 use crate::geometry::math::{fclamp, fmax, fmin};
 use crate::geometry::separation::{finish, Separation};
@@ -88,7 +89,7 @@ fn segment_box_local(a: Vec2, d: Vec2, h: Vec2, inv_dd: f64) -> (f64, Vec2, Vec2
                 (best, p, o) = (dk, pk, k);
             }
         }
-        let delta = best.sqrt();
+        let delta = sqrt(best);
         let n = if delta > 0.0 {
             (o - p) / delta
         } else if separated_box {
@@ -96,7 +97,7 @@ fn segment_box_local(a: Vec2, d: Vec2, h: Vec2, inv_dd: f64) -> (f64, Vec2, Vec2
             let i = (0..4).find(|&i| sep[i] <= 0.0).unwrap_or(0);
             [-Vec2::x(), Vec2::x(), -Vec2::y(), Vec2::y()][i]
         } else {
-            let u = w * inv_dd.sqrt();
+            let u = w * sqrt(inv_dd);
             if sw > 0.0 {
                 -u
             } else {
@@ -115,7 +116,7 @@ fn segment_box_local(a: Vec2, d: Vec2, h: Vec2, inv_dd: f64) -> (f64, Vec2, Vec2
     }
     let mut u_axis = None;
     if proper {
-        let inv_len = inv_dd.sqrt();
+        let inv_len = sqrt(inv_dd);
         let (su, e) = (sw * inv_len, ew * inv_len);
         let u = w * inv_len;
         for (s, sign) in [(e - su, 1.0), (su + e, -1.0)] {

@@ -13,6 +13,9 @@
 //! * `capsule_polygon.rs`: parry2d-f64 (`contact` between a `Segment` and a
 //!   `ConvexPolygon`; GJK, and EPA when they intersect), about 0.2 us separated, 1 us
 //!   overlapping.
+//! * `capsule_polygon_closed.rs`: [`capsule_polygon_closed`], separating axes and
+//!   vertex-edge distances: the polygon path without `std`, and an independent check of
+//!   the parry path with it.
 //! * `parry_reference.rs`: [`capsule_obstacle_parry`], every shape through parry's
 //!   `Capsule`, the reference the fast paths are tested against.
 //!
@@ -29,10 +32,15 @@
 
 mod capsule_box;
 mod capsule_disk;
+#[cfg(feature = "std")]
 mod capsule_polygon;
+mod capsule_polygon_closed;
+#[cfg(feature = "std")]
 mod parry_reference;
 mod prepared;
 
+pub use capsule_polygon_closed::capsule_polygon_closed;
+#[cfg(feature = "std")]
 pub use parry_reference::capsule_obstacle_parry;
 pub(crate) use prepared::Prepared;
 
@@ -40,7 +48,10 @@ use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::collider::Kind;
 use crate::geometry::distance::capsule_box::capsule_box;
 use crate::geometry::distance::capsule_disk::capsule_disk;
+#[cfg(feature = "std")]
 use crate::geometry::distance::capsule_polygon::capsule_polygon;
+#[cfg(not(feature = "std"))]
+use crate::geometry::distance::capsule_polygon_closed::capsule_polygon_closed as capsule_polygon;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::separation::Separation;
 use crate::model::state::Point;
@@ -72,11 +83,17 @@ pub(crate) fn separation_prepared(
     position: Point,
 ) -> Separation {
     match obstacle.collider().kind() {
-        Kind::Disk { ball } => capsule_disk(prep, position, ball.radius),
+        Kind::Disk { radius } => capsule_disk(prep, position, *radius),
         Kind::Box {
-            cuboid, cos, sin, ..
-        } => capsule_box(prep, position, cuboid.half_extents, *cos, *sin),
+            half_extents,
+            cos,
+            sin,
+            ..
+        } => capsule_box(prep, position, *half_extents, *cos, *sin),
+        #[cfg(feature = "std")]
         Kind::Polygon { polygon } => capsule_polygon(&prep.cap, polygon, position),
+        #[cfg(not(feature = "std"))]
+        Kind::Polygon { vertices } => capsule_polygon(&prep.cap, vertices, position),
     }
 }
 
@@ -100,25 +117,37 @@ pub(crate) enum Quick {
 #[inline(always)]
 pub(crate) fn quick(prep: &Prepared, obstacle: &Obstacle, position: Point, cutoff: f64) -> Quick {
     match obstacle.collider().kind() {
-        Kind::Disk { ball } => {
-            Quick::Signed(capsule_disk(prep, position, ball.radius).signed_distance())
+        Kind::Disk { radius } => {
+            Quick::Signed(capsule_disk(prep, position, *radius).signed_distance())
         }
         Kind::Box {
-            cuboid, cos, sin, ..
+            half_extents,
+            cos,
+            sin,
+            ..
         } => {
             if beyond_cutoff(prep, obstacle, position, cutoff) {
                 Quick::Beyond
             } else {
                 Quick::Signed(
-                    capsule_box(prep, position, cuboid.half_extents, *cos, *sin).signed_distance(),
+                    capsule_box(prep, position, *half_extents, *cos, *sin).signed_distance(),
                 )
             }
         }
+        #[cfg(feature = "std")]
         Kind::Polygon { polygon } => {
             if beyond_cutoff(prep, obstacle, position, cutoff) {
                 Quick::Beyond
             } else {
                 Quick::Full(capsule_polygon(&prep.cap, polygon, position))
+            }
+        }
+        #[cfg(not(feature = "std"))]
+        Kind::Polygon { vertices } => {
+            if beyond_cutoff(prep, obstacle, position, cutoff) {
+                Quick::Beyond
+            } else {
+                Quick::Full(capsule_polygon(&prep.cap, vertices, position))
             }
         }
     }

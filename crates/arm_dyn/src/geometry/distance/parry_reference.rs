@@ -4,7 +4,7 @@
 
 use parry2d_f64::math::Isometry;
 use parry2d_f64::query::{self, ClosestPoints};
-use parry2d_f64::shape::Capsule;
+use parry2d_f64::shape::{Capsule, Shape};
 
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::obstacle::Obstacle;
@@ -22,13 +22,25 @@ pub fn capsule_obstacle_parry(
     obstacle: &Obstacle,
     t: f64,
 ) -> Option<Separation> {
-    let (shape, pose) = obstacle.collider().parry_posed(obstacle.position_at(t));
+    obstacle
+        .collider()
+        .with_parry(obstacle.position_at(t), |shape, pose| {
+            separation_parry(capsule, shape, pose)
+        })
+}
+
+/// [`capsule_obstacle_parry`] for a posed parry shape.
+fn separation_parry(
+    capsule: &LinkCapsule,
+    shape: &dyn Shape,
+    pose: &Isometry<f64>,
+) -> Option<Separation> {
     let cap = Capsule::new(capsule.a, capsule.b, capsule.radius);
     let id = Isometry::identity();
     let r = capsule.radius;
-    let gap = query::distance(&id, &cap, &pose, shape).ok()?;
+    let gap = query::distance(&id, &cap, pose, shape).ok()?;
     if gap > 0.0 {
-        match query::closest_points(&id, &cap, &pose, shape, f64::INFINITY).ok()? {
+        match query::closest_points(&id, &cap, pose, shape, f64::INFINITY).ok()? {
             ClosestPoints::WithinMargin(p1, p2) => {
                 let normal = (p2 - p1).try_normalize(0.0)?;
                 Some(Separation {
@@ -42,7 +54,7 @@ pub fn capsule_obstacle_parry(
             ClosestPoints::Intersecting | ClosestPoints::Disjoint => None,
         }
     } else {
-        let c = query::contact(&id, &cap, &pose, shape, 0.0).ok()??;
+        let c = query::contact(&id, &cap, pose, shape, 0.0).ok()??;
         Some(Separation {
             distance: 0.0,
             penetration: (-c.dist).max(0.0),
