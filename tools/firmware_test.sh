@@ -35,8 +35,9 @@ if ! command -v qemu-system-arm >/dev/null 2>&1; then
     fi
 fi
 
-cargo clippy --release --locked --manifest-path "$FW/Cargo.toml" -- -D warnings
-cargo build --release --locked --manifest-path "$FW/Cargo.toml"
+# From the crate's folder: its .cargo/config.toml (target, linker script) is found from
+# the working directory, not from --manifest-path.
+(cd "$FW" && cargo clippy --release --locked -- -D warnings && cargo build --release --locked)
 BIN="$FW/target/$TARGET/release"
 
 : >"$OUT/qemu.txt"

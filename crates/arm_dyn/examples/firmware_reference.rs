@@ -29,22 +29,22 @@ use arm_dyn::sim::simulator::SimResult;
 
 /// Bound for the default (glibc) maths against the firmware's libm: 1e-9 rad, rad/s, m, s.
 ///
-/// Why it holds and why it is this size: the two libraries' `sin`/`cos` differ by at most
-/// 1 ulp (2.2e-16 relative) where they differ at all; the loop is contracting near the goal
-/// (damping `K_D` and the settled window), and the trajectory is 17.5 k ticks of a stable
-/// closed loop, so one-ulp perturbations grow by the loop's finite-time sensitivity, which
-/// measured over the run (docs/design.md, "On a microcontroller") keeps the difference at
-/// or below 1e-12. The bound leaves three orders of magnitude of margin; a real change of
-/// the tick (a gain, a different obstacle, a branch taken differently) moves these values
-/// by 1e-4 or more, and a different stop tick fails the check outright.
+/// Why it holds: the two libraries' `sin`/`cos` differ by at most 1 ulp (2.2e-16 relative)
+/// where they differ at all, and everything else is correctly rounded on both; Case 2 is a
+/// damped, settling closed loop, so over its 17.5 k ticks such perturbations stay small:
+/// measured, the largest difference is 2.8e-16 (min clearance; the final `q` is identical)
+/// and the stop tick is the same. The bound leaves six orders of magnitude for other
+/// machines' maths libraries, while a real change of the tick (a gain, an obstacle, a branch
+/// taken differently) moves these values by 1e-4 or more, and a different stop tick fails
+/// the check outright.
 pub const STD_BOUND: f64 = 1e-9;
 
 /// Bound for the f32 tick against the f64 run (final `q`, `qdot`, time to goal, minimum
-/// clearance): 0.01 rad, rad/s, s, m. The f32 tick's rounding (6e-8 relative, about 1e-7 rad
-/// on `q`) perturbs the torque by well under 1e-4 N m per tick; the closed loop settles it,
-/// so the runs end a few milliseconds and a fraction of a milliradian apart (measured in
-/// the note); 0.01 bounds that with margin while still catching a wrong law.
-pub const F32_BOUND: f64 = 0.01;
+/// clearance): 1e-4 rad, rad/s, s, m. The f32 tick's rounding (6e-8 relative) perturbs the
+/// torque by about 1e-6 N m per tick; the damped loop does not amplify it: measured, the runs
+/// stop at the same tick and end 2.1e-7 rad apart (minimum clearance 5e-8 m apart), so the
+/// bound has a margin of 500 while a wrong law or a missed obstacle moves them by far more.
+pub const F32_BOUND: f64 = 1e-4;
 
 /// One parsed `result` line: its outcome name and key -> float values.
 struct Line {

@@ -92,9 +92,7 @@ impl Collider {
             )?,
         };
         #[cfg(not(feature = "std"))]
-        let kind = Kind::Polygon {
-            vertices,
-        };
+        let kind = Kind::Polygon { vertices };
         Ok(Self {
             kind,
             bounding_radius,
