@@ -2,6 +2,10 @@
 for byte: one copy in the repository (python/pyfuzzy/scenarios is a symlink to scenarios/),
 packaged by the build (pyproject.toml [tool.maturin] include)."""
 
+import shutil
+import subprocess
+import sys
+import tarfile
 import zipfile
 from pathlib import Path
 
@@ -39,6 +43,34 @@ def test_built_wheel_holds_every_repository_scenario(repo_root, repo_files):
     assert sorted(shipped) == sorted(repo_files)
     for name, data in repo_files.items():
         assert shipped[name] == data, f"{name} differs between the wheel and scenarios/"
+
+
+def test_sdist_holds_every_scenario_for_a_wheel_built_from_it(repo_root, repo_files, tmp_path):
+    """Law: the sdist carries every scenario as plain files at python/pyfuzzy/scenarios/
+    (a wheel built from it then ships them; the checkout's symlink is not packed) and at
+    scenarios/ (arm_dyn's include_str!), with the repository's bytes."""
+    maturin = Path(sys.executable).parent / "maturin"
+    if not maturin.exists() and not shutil.which("maturin"):
+        pytest.skip("maturin not installed")
+    r = subprocess.run(
+        [str(maturin) if maturin.exists() else "maturin", "sdist", "-o", str(tmp_path)],
+        cwd=repo_root, capture_output=True, text=True, timeout=300,
+    )
+    assert r.returncode == 0, r.stderr[-2000:]
+    (sdist,) = tmp_path.glob("pyfuzzy-*.tar.gz")
+    with tarfile.open(sdist) as tar:
+        top = tar.getnames()[0].split("/")[0]
+        for prefix in ("python/pyfuzzy/scenarios/", "scenarios/"):
+            members = {
+                m.name[len(top) + 1 + len(prefix):]: m
+                for m in tar.getmembers()
+                if m.name.startswith(f"{top}/{prefix}") and m.name.endswith(".toml")
+            }
+            assert sorted(members) == sorted(repo_files), prefix
+            for name, m in members.items():
+                assert m.isfile(), f"{prefix}{name} is not a plain file"
+                f = tar.extractfile(m)
+                assert f is not None and f.read() == repo_files[name], f"{prefix}{name}"
 
 
 def test_installed_package_lists_every_scenario(repo_files):
