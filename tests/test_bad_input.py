@@ -421,3 +421,26 @@ def test_controller_torque_batches_like_the_arm_methods(make):
     with pytest.raises(pf.InputError) as info:
         c.torque(np.array([[0.0, np.nan]]), (0, 0), goal)
     assert info.value.param == "q"
+
+
+def test_scenario_errors_carry_the_refused_number():
+    # issue 17 item 10: ScenarioError.value was always None.
+    s = pf.paper_scenario("1a").to_dict()
+    s["limits"] = {"q2": {"min": -1.0, "max": 0.1}}
+    with pytest.raises(pf.ScenarioError) as info:
+        pf.scenario_from_dict(s)
+    assert info.value.param == "start.q[1]" and info.value.value == 0.3
+    s = pf.paper_scenario("1a").to_dict()
+    s["arm"] = {"lengths": [1e155, 1e155]}
+    with pytest.raises(pf.ScenarioError) as info:
+        pf.scenario_from_dict(s)
+    assert info.value.param == "arm.lengths[0]" and info.value.value == 1e155
+    with pytest.raises(pf.ScenarioError) as info:
+        pf.Scenario.from_toml("a = 1\nb = = 2\n")
+    assert info.value.kind == "Syntax" and info.value.value == 2.0
+
+
+def test_an_unknown_paper_case_is_an_input_error_naming_it():
+    with pytest.raises(pf.InputError) as info:
+        pf.paper_scenario(5)
+    assert info.value.param == "case" and info.value.value == 5.0

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from . import _native
+from ._errors import input_error
 from ._native import Scenario
 
 __all__ = [
@@ -91,7 +92,9 @@ def paper_scenario_path(case: str) -> Path:
     try:
         name = PAPER_CASES[str(case)]
     except KeyError:
-        raise ValueError(f"unknown paper case {case!r}: expected one of {sorted(PAPER_CASES)}") from None
+        raise input_error(
+            "case", case, f"unknown paper case {case!r}: expected one of {sorted(PAPER_CASES)}"
+        ) from None
     return _scenario_dir() / name
 
 
