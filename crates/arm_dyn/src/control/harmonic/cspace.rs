@@ -177,6 +177,17 @@ impl ClearanceGrid {
         n: [usize; 2],
         clearance: impl Fn(Vec2) -> f64,
     ) -> Result<Self, ArmError> {
+        Self::sample_indexed(domain, n, |_, q| clearance(q))
+    }
+
+    /// [`ClearanceGrid::sample`] with the node's index `j n[0] + i` passed beside `q`
+    /// (the order of [`ClearanceGrid::values`]), so that a caller can combine cached
+    /// per-node data (the static obstacles' part) with fresh evaluations.
+    pub fn sample_indexed(
+        domain: Domain,
+        n: [usize; 2],
+        clearance: impl Fn(usize, Vec2) -> f64,
+    ) -> Result<Self, ArmError> {
         domain.validate()?;
         for (k, name) in [(0, "grid[0]"), (1, "grid[1]")] {
             if n[k] < 3 {
@@ -195,7 +206,7 @@ impl ClearanceGrid {
         for j in 0..n[1] {
             for i in 0..n[0] {
                 let q = domain.lo + Vec2::new(i as f64 * step.x, j as f64 * step.y);
-                let c = clearance(q);
+                let c = clearance(values.len(), q);
                 if c.is_nan() {
                     return Err(ArmError::NonFinite {
                         name: "clearance(q)",
@@ -236,6 +247,11 @@ impl ClearanceGrid {
     /// The sample at node `(i, j)` (m).
     pub fn value(&self, i: usize, j: usize) -> f64 {
         self.values[j * self.n[0] + i]
+    }
+
+    /// The samples (m, clamped), node `(i, j)` at index `j n[0] + i`.
+    pub fn values(&self) -> &[f64] {
+        &self.values
     }
 
     /// The smallest sample (m).

@@ -61,113 +61,27 @@
 //! * Angles are not wrapped and only C-obstacles inside the domain are represented.
 
 pub mod cspace;
+pub(crate) mod lu;
 pub mod panels;
+pub mod params;
+pub mod scene_clearance;
 
-use serde::{Deserialize, Serialize};
+pub use params::{HarmonicParams, MAX_GRID, MAX_PANELS, MIN_PANEL_LEN};
+
+use std::sync::Arc;
 
 use crate::control::harmonic::cspace::{
     arm_clearance, point_segment_distance, simplify_loop, split_count, split_long_edges,
     CSpaceScale, ClearanceGrid, Domain,
 };
-use crate::control::harmonic::panels::{PanelSet, SolveReport, SourcePanel};
+use crate::control::harmonic::panels::{KimKhoslaSystem, PanelSet, SolveReport, SourcePanel};
+use crate::control::harmonic::scene_clearance::SceneClearance;
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
-use crate::error::{non_negative, positive, ArmError};
+use crate::error::ArmError;
+use crate::geometry::motion::Motion;
 use crate::geometry::obstacle::Obstacle;
-use crate::model::arm::{TwoLinkArm, PAPER_KD};
-use crate::model::per_joint::per_joint;
+use crate::model::arm::TwoLinkArm;
 use crate::model::state::{ArmState, Vec2};
-
-/// Parameters of the harmonic field and controller: the `[controller]` table of
-/// `kind = "harmonic"` (every key optional, [`HarmonicParams::default`]).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct HarmonicParams {
-    /// Damping gains K_D (N m s / rad). They both damp the arm in (16) and define the
-    /// C-space scaling `z = diag(sqrt(K_D,i / K_D,1)) q`.
-    #[serde(deserialize_with = "per_joint")]
-    pub kd: [f64; 2],
-    /// Sink strength `c_g` (J): the torque far from the goal is about `c_g / r`.
-    pub sink_strength: f64,
-    /// Radius of the goal ball `eps` (rad, in `z`): the well's radius and the bump's.
-    pub eps: f64,
-    /// Clearance samples per axis over the domain (>= 8).
-    pub grid: usize,
-    /// The clearance level `c_0` (m) whose contour bounds the C-obstacles; a small
-    /// positive margin, since the arm's inertia lets it cut streamlines.
-    pub contour_level: f64,
-    /// Douglas-Peucker tolerance of the contour simplification (rad, in `z`).
-    pub simplify_tol: f64,
-    /// Longest panel after simplification (rad, in `z`).
-    pub max_panel_len: f64,
-    /// The joint box the C-obstacles are sampled on (default `[-pi, pi]^2`).
-    pub domain: Domain,
-}
-
-impl Default for HarmonicParams {
-    /// The values tuned on docs/design.md section 5's scenes (tests/harmonic_closed_loop.rs):
-    /// paper `K_D`, `c_g = 4 J`, `eps = 0.4 rad`, a 96 x 96 grid, a 0.06 m margin, panels
-    /// of at most 0.1 rad (about 200-250 panels for those scenes). Cases 1a and 1b reach
-    /// the goal (0.05 rad) in about 17.6 s and 13.3 s with 0.074 m and 0.196 m of
-    /// clearance.
-    fn default() -> Self {
-        Self {
-            kd: PAPER_KD,
-            sink_strength: 4.0,
-            eps: 0.4,
-            grid: 96,
-            contour_level: 0.06,
-            simplify_tol: 0.01,
-            max_panel_len: 0.1,
-            domain: Domain::default(),
-        }
-    }
-}
-
-/// Largest clearance grid per axis accepted by [`HarmonicParams::validate`].
-pub const MAX_GRID: usize = 512;
-/// Most source panels [`HarmonicField::from_clearance`] builds (the dense density solve:
-/// 32 MiB and about 3e9 flops at this size); more is refused naming `panels`.
-pub const MAX_PANELS: usize = 2048;
-/// Smallest `max_panel_len` (rad) accepted by [`HarmonicParams::validate`].
-pub const MIN_PANEL_LEN: f64 = 0.01;
-
-impl HarmonicParams {
-    /// Checks every parameter (finite, signs, counts, and the bounds [`MAX_GRID`] and
-    /// [`MIN_PANEL_LEN`] that keep construction within milliseconds to seconds).
-    pub fn validate(&self) -> Result<(), ArmError> {
-        positive("kd[0]", self.kd[0])?;
-        positive("kd[1]", self.kd[1])?;
-        positive("sink_strength", self.sink_strength)?;
-        positive("eps", self.eps)?;
-        if self.grid < 8 {
-            return Err(ArmError::TooFew {
-                name: "grid",
-                got: self.grid,
-                min: 8,
-            });
-        }
-        // Bounds that keep construction finite: the clearance grid is grid^2 samples and
-        // the density solve is dense in the panel count (about perimeter / max_panel_len).
-        if self.grid > MAX_GRID {
-            return Err(ArmError::OutOfRange {
-                name: "grid",
-                value: self.grid as f64,
-                expected: "<= 512 samples per axis",
-            });
-        }
-        non_negative("contour_level", self.contour_level)?;
-        non_negative("simplify_tol", self.simplify_tol)?;
-        positive("max_panel_len", self.max_panel_len)?;
-        if self.max_panel_len < MIN_PANEL_LEN {
-            return Err(ArmError::OutOfRange {
-                name: "max_panel_len",
-                value: self.max_panel_len,
-                expected: ">= 0.01 rad",
-            });
-        }
-        self.domain.validate()
-    }
-}
 
 /// What construction found (for logs and plots).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -213,6 +127,22 @@ impl HarmonicField {
         params: &HarmonicParams,
         clearance: impl Fn(Vec2) -> f64,
     ) -> Result<Self, ArmError> {
+        let sample = |dom, n| ClearanceGrid::sample(dom, n, &clearance).map(|g| (g, ()));
+        Self::from_sampled(goal, params, &clearance, sample, None).map(|(f, ..)| f)
+    }
+
+    /// [`HarmonicField::from_clearance`] with the grid sampled by `sample(domain, [grid,
+    /// grid])` (which also returns a value of the caller's, passed back), and the
+    /// Kim-Khosla solve reusing `previous` (see [`PanelSet::solve_kim_khosla_reusing`]).
+    /// `sample` must give the grid of `clearance`; then the field is bit-identical to
+    /// [`HarmonicField::from_clearance`]'s. Also returns the solved system.
+    pub(crate) fn from_sampled<S>(
+        goal: Vec2,
+        params: &HarmonicParams,
+        clearance: &impl Fn(Vec2) -> f64,
+        sample: impl FnOnce(Domain, [usize; 2]) -> Result<(ClearanceGrid, S), ArmError>,
+        previous: Option<&KimKhoslaSystem>,
+    ) -> Result<(Self, S, KimKhoslaSystem), ArmError> {
         params.validate()?;
         let scale = CSpaceScale::from_kd(params.kd)?;
         crate::error::finite("goal[0]", goal.x)?;
@@ -241,7 +171,7 @@ impl HarmonicField {
             });
         }
 
-        let grid = ClearanceGrid::sample(dom, [params.grid, params.grid], &clearance)?;
+        let (grid, sampled) = sample(dom, [params.grid, params.grid])?;
         let simplified: Vec<Vec<Vec2>> = grid
             .contours(params.contour_level)
             .iter()
@@ -287,7 +217,8 @@ impl HarmonicField {
         }
 
         let c_g = params.sink_strength;
-        let solve = panels.solve_kim_khosla(|z| sink_gradient(z, goal_z, c_g, eps))?;
+        let (solve, system) =
+            panels.solve_kim_khosla_reusing(|z| sink_gradient(z, goal_z, c_g, eps), previous)?;
         let obstacle_at_goal = panels.potential_gradient(goal_z).0;
         let field = Self {
             kd: Vec2::new(params.kd[0], params.kd[1]),
@@ -319,7 +250,7 @@ impl HarmonicField {
                     "small enough that the goal sink dominates the obstacle field in the goal ball",
             });
         }
-        Ok(field)
+        Ok((field, sampled, system))
     }
 
     /// The goal `q_d` (rad).
@@ -468,6 +399,21 @@ pub struct HarmonicController {
     arm: TwoLinkArm,
     params: HarmonicParams,
     field: HarmonicField,
+    /// What a rebuild reuses, for a field built among moving obstacles (None otherwise).
+    rebuild: Option<Arc<RebuildCache>>,
+}
+
+/// What [`HarmonicController::rebuilt_at`] reuses: the static obstacles' clearance grid
+/// and the last solved Kim-Khosla system. Construction data, never touched per tick.
+struct RebuildCache {
+    scene: Arc<SceneClearance>,
+    system: KimKhoslaSystem,
+}
+
+impl core::fmt::Debug for RebuildCache {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "RebuildCache {{ panels: {} }}", self.system.len())
+    }
 }
 
 impl HarmonicController {
@@ -484,6 +430,10 @@ impl HarmonicController {
 
     /// As [`HarmonicController::new`] with the obstacles posed at time `t` (s), frozen
     /// there: the field of a snapshot of a moving scene.
+    ///
+    /// When an obstacle moves, the controller keeps the static obstacles' clearance grid
+    /// and the solved panel system (about `N^2` floats for `N` panels) so that
+    /// [`HarmonicController::rebuilt_at`] is cheaper; the field is the same either way.
     pub fn with_obstacles_at(
         arm: TwoLinkArm,
         obstacles: &[Obstacle],
@@ -492,22 +442,82 @@ impl HarmonicController {
         params: HarmonicParams,
     ) -> Result<Self, ArmError> {
         crate::error::finite("t", t)?;
-        let field =
-            HarmonicField::from_clearance(goal, &params, |q| arm_clearance(&arm, obstacles, t, q))?;
-        Ok(Self { arm, params, field })
+        if obstacles.iter().all(|o| *o.motion() == Motion::Static) {
+            let field = HarmonicField::from_clearance(goal, &params, |q| {
+                arm_clearance(&arm, obstacles, t, q)
+            })?;
+            return Ok(Self {
+                arm,
+                params,
+                field,
+                rebuild: None,
+            });
+        }
+        Self::build_among_movers(arm, obstacles, t, goal, params, None)
+    }
+
+    /// The field for `obstacles` posed at `t` through a [`SceneClearance`] (reused from
+    /// `previous` when it was sampled for the same obstacles and grid), keeping what the
+    /// next rebuild reuses. Bit-identical to the plain construction.
+    fn build_among_movers(
+        arm: TwoLinkArm,
+        obstacles: &[Obstacle],
+        t: f64,
+        goal: Vec2,
+        params: HarmonicParams,
+        previous: Option<&RebuildCache>,
+    ) -> Result<Self, ArmError> {
+        let sample = |dom: Domain, n: [usize; 2]| {
+            let scene = match previous {
+                Some(p) if p.scene.matches(obstacles, dom, n) => Arc::clone(&p.scene),
+                _ => Arc::new(SceneClearance::new(&arm, obstacles, dom, n)?),
+            };
+            Ok((scene.grid_at(&arm, t)?, scene))
+        };
+        let clearance = |q| arm_clearance(&arm, obstacles, t, q);
+        let (field, scene, system) = HarmonicField::from_sampled(
+            goal,
+            &params,
+            &clearance,
+            sample,
+            previous.map(|p| &p.system),
+        )?;
+        Ok(Self {
+            arm,
+            params,
+            field,
+            rebuild: Some(Arc::new(RebuildCache { scene, system })),
+        })
     }
 
     /// A controller from a field built elsewhere (e.g. from a custom clearance closure
     /// with [`HarmonicField::from_clearance`]). `params` must be the ones the field was
     /// built with; its `kd` is the damping of (16).
     pub fn from_field(arm: TwoLinkArm, field: HarmonicField, params: HarmonicParams) -> Self {
-        Self { arm, params, field }
+        Self {
+            arm,
+            params,
+            field,
+            rebuild: None,
+        }
     }
 
     /// The same arm, goal and parameters with the field rebuilt for `obstacles` posed at
-    /// time `t` (s). Costs a full construction; not meant for every tick.
+    /// time `t` (s). Costs a construction; not meant for every tick. When this
+    /// controller was built among moving obstacles (the same `obstacles`), the rebuild
+    /// samples only the moving obstacles and reuses the matrix entries of the panels that
+    /// did not move (the whole solve when no panel moved): the field is bit-identical to
+    /// a construction from scratch, at a fraction of the cost
+    /// ([`crate::control::harmonic::scene_clearance`], [`PanelSet::solve_kim_khosla_reusing`]).
     pub fn rebuilt_at(&self, obstacles: &[Obstacle], t: f64) -> Result<Self, ArmError> {
-        Self::with_obstacles_at(self.arm, obstacles, t, self.field.goal(), self.params)
+        match &self.rebuild {
+            Some(cache) => {
+                crate::error::finite("t", t)?;
+                let goal = self.field.goal();
+                Self::build_among_movers(self.arm, obstacles, t, goal, self.params, Some(cache))
+            }
+            None => Self::with_obstacles_at(self.arm, obstacles, t, self.field.goal(), self.params),
+        }
     }
 
     /// The goal `q_d` (rad) the field was built for.

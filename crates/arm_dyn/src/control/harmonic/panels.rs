@@ -49,6 +49,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::control::harmonic::lu;
 use crate::error::ArmError;
 use crate::model::state::Vec2;
 
@@ -282,32 +283,81 @@ impl PanelSet {
         &mut self,
         external_gradient: impl Fn(Vec2) -> Vec2,
     ) -> Result<SolveReport, ArmError> {
+        self.solve_kim_khosla_reusing(external_gradient, None)
+            .map(|(report, _)| report)
+    }
+
+    /// [`PanelSet::solve_kim_khosla`] that reuses what it can of the system `previous`
+    /// solved for an earlier panel set (a rebuild of the field for moved obstacles), and
+    /// returns this set's system for the next rebuild. The result is bit-identical to
+    /// solving from scratch:
+    ///
+    /// * the matrix entry `A_ik = n_i . grad Phi_k(m_i)` depends only on the end points of
+    ///   panels `i` and `k`, so for two panels found with bit-identical end points in
+    ///   `previous` it is copied from there instead of evaluated (one `atan2` and two `ln`);
+    /// * when the panels and the right-hand side are bit-identical to `previous`'s, the
+    ///   densities and the report are `previous`'s (no factorisation);
+    /// * otherwise the matrix is factored by [`crate::control::harmonic::lu`], which gives
+    ///   nalgebra's LU bit for bit, faster.
+    pub fn solve_kim_khosla_reusing(
+        &mut self,
+        external_gradient: impl Fn(Vec2) -> Vec2,
+        previous: Option<&KimKhoslaSystem>,
+    ) -> Result<(SolveReport, KimKhoslaSystem), ArmError> {
         let n = self.panels.len();
+        let keys: Vec<PanelKey> = self.panels.iter().map(panel_key).collect();
+        let mut rhs = DVector::<f64>::zeros(n);
+        for (i, pi) in self.panels.iter().enumerate() {
+            rhs[i] = -pi.normal().dot(&external_gradient(pi.midpoint()));
+        }
         if n == 0 {
-            return Ok(SolveReport {
+            let report = SolveReport {
                 panels: 0,
                 max_normal_flow: 0.0,
                 max_external_normal_flow: 0.0,
                 used_least_squares: false,
-            });
+            };
+            return Ok((
+                report,
+                KimKhoslaSystem::new(keys, DMatrix::zeros(0, 0), rhs, DVector::zeros(0), report),
+            ));
         }
+        if let Some(prev) = previous.filter(|p| p.keys == keys && bits_equal(&p.rhs, &rhs)) {
+            for (p, &l) in self.panels.iter_mut().zip(prev.solution.iter()) {
+                p.density = l;
+            }
+            return Ok((prev.report, prev.clone()));
+        }
+        let cached: Vec<Option<usize>> = match previous {
+            Some(prev) => keys.iter().map(|k| prev.index.get(k).copied()).collect(),
+            None => vec![None; n],
+        };
         let mut a = DMatrix::<f64>::zeros(n, n);
-        let mut rhs = DVector::<f64>::zeros(n);
+        let mut logs = vec![0.0; n];
+        let next = self.next_vertex();
+        let any_uncached = cached.iter().any(Option::is_none);
         for i in 0..n {
             let pi = &self.panels[i];
             let (m, nrm) = (pi.midpoint(), pi.normal());
-            rhs[i] = -nrm.dot(&external_gradient(m));
-            for (k, p) in self.panels.iter().enumerate() {
+            let row_cached = previous.zip(cached[i]);
+            // Rows whose every entry is cached need no logarithm at all.
+            if row_cached.is_none() || any_uncached {
+                self.vertex_logs(m, &mut logs);
+            }
+            for k in 0..n {
                 a[(i, k)] = if k == i {
                     core::f64::consts::PI
                 } else {
-                    nrm.dot(&p.unit_potential_gradient(m).1)
+                    match (row_cached, cached[k]) {
+                        (Some((prev, oi)), Some(ok)) if oi != ok => prev.matrix[(oi, ok)],
+                        _ => nrm.dot(&self.unit_gradient_with_logs(k, next[k], m, &logs)),
+                    }
                 };
             }
         }
         let max_external_normal_flow = rhs.amax();
         let mut used_least_squares = false;
-        let lu_solution = a.clone().lu().solve(&rhs).filter(|x| {
+        let lu_solution = lu::solve(&a, &rhs).filter(|x| {
             let r = &a * x - &rhs;
             x.iter().all(|v| v.is_finite()) && r.amax() <= 1e-9 * (1.0 + max_external_normal_flow)
         });
@@ -333,12 +383,117 @@ impl PanelSet {
             p.density = l;
         }
         let max_normal_flow = (&a * &x - &rhs).amax();
-        Ok(SolveReport {
+        let report = SolveReport {
             panels: n,
             max_normal_flow,
             max_external_normal_flow,
             used_least_squares,
-        })
+        };
+        Ok((report, KimKhoslaSystem::new(keys, a, rhs, x, report)))
+    }
+}
+
+impl PanelSet {
+    /// `log|z - a_k|` for every panel start `a_k` into `logs` (the end of panel `k` is
+    /// the start of the next one in its loop, so these are all the vertex logarithms),
+    /// computed as [`SourcePanel::unit_potential_gradient`] computes them.
+    fn vertex_logs(&self, z: Vec2, logs: &mut [f64]) {
+        for (l, p) in logs.iter_mut().zip(&self.panels) {
+            *l = 0.5 * (z - p.a).norm_squared().max(R2_FLOOR).ln();
+        }
+    }
+
+    /// `grad Phi_k(z)` from the vertex logarithms of [`PanelSet::vertex_logs`]:
+    /// bit-identical to `panels[k].unit_potential_gradient(z).1` (the same operations on
+    /// the same values; a closed loop's panel ends exactly where the next one starts).
+    fn unit_gradient_with_logs(&self, k: usize, next: usize, z: Vec2, logs: &[f64]) -> Vec2 {
+        let p = &self.panels[k];
+        let geom = &self.geom[k];
+        if geom.len == 0.0 {
+            return p.unit_potential_gradient(z).1;
+        }
+        let log_b = if self.panels[next].a == p.b {
+            logs[next]
+        } else {
+            0.5 * (z - p.b).norm_squared().max(R2_FLOOR).ln()
+        };
+        let za = z - p.a;
+        kernel(geom, za, za.norm_squared(), logs[k], log_b).1
+    }
+
+    /// For every panel, the index of the panel that starts where it ends (the next one in
+    /// its loop, the first after the last).
+    fn next_vertex(&self) -> Vec<usize> {
+        let mut next: Vec<usize> = (1..=self.panels.len()).collect();
+        for &(s, e) in &self.loops {
+            if e > s {
+                next[e - 1] = s;
+            }
+        }
+        next
+    }
+}
+
+/// A panel's end points as bits: two panels with equal keys have equal matrix rows and
+/// columns.
+type PanelKey = [u64; 4];
+
+fn panel_key(p: &SourcePanel) -> PanelKey {
+    [
+        p.a.x.to_bits(),
+        p.a.y.to_bits(),
+        p.b.x.to_bits(),
+        p.b.y.to_bits(),
+    ]
+}
+
+fn bits_equal(a: &DVector<f64>, b: &DVector<f64>) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b.iter())
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+/// A solved Kim-Khosla system (panels by their end points, matrix, right-hand side,
+/// densities, report), kept by a field built for moving obstacles so that the next
+/// rebuild can reuse it ([`PanelSet::solve_kim_khosla_reusing`]). Holds `N^2` floats.
+#[derive(Clone, Debug)]
+pub struct KimKhoslaSystem {
+    keys: Vec<PanelKey>,
+    index: std::collections::HashMap<PanelKey, usize>,
+    matrix: DMatrix<f64>,
+    rhs: DVector<f64>,
+    solution: DVector<f64>,
+    report: SolveReport,
+}
+
+impl KimKhoslaSystem {
+    fn new(
+        keys: Vec<PanelKey>,
+        matrix: DMatrix<f64>,
+        rhs: DVector<f64>,
+        solution: DVector<f64>,
+        report: SolveReport,
+    ) -> Self {
+        let index = keys.iter().enumerate().map(|(i, &k)| (k, i)).collect();
+        Self {
+            keys,
+            index,
+            matrix,
+            rhs,
+            solution,
+            report,
+        }
+    }
+
+    /// Number of panels (unknowns).
+    pub fn len(&self) -> usize {
+        self.keys.len()
+    }
+
+    /// True when the system has no panel.
+    pub fn is_empty(&self) -> bool {
+        self.keys.is_empty()
     }
 }
 
@@ -356,6 +511,59 @@ mod tests {
         assert!((phi_out - phi_in).abs() < 1e-8);
         assert!((n.dot(&g_out) - core::f64::consts::PI).abs() < 1e-6);
         assert!((n.dot(&g_in) + core::f64::consts::PI).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_assembled_matrix_is_the_per_panel_kernel_bit_for_bit() {
+        // Two loops (one with a split edge), assembled with shared vertex logarithms and
+        // then again reusing the first system for a set where one loop moved: every entry
+        // equals n_i . grad Phi_k(m_i) evaluated panel by panel.
+        let square = |c: Vec2, h: f64| {
+            vec![
+                c + Vec2::new(-h, -h),
+                c + Vec2::new(0.0, -h),
+                c + Vec2::new(h, -h),
+                c + Vec2::new(h, h),
+                c + Vec2::new(-h, h),
+            ]
+        };
+        let tri = vec![
+            Vec2::new(2.0, 0.1),
+            Vec2::new(2.7, 0.4),
+            Vec2::new(2.2, 0.9),
+        ];
+        let ext = |z: Vec2| Vec2::new(z.x - 0.3, z.y + 0.2) * 0.7;
+        let mut first = PanelSet::from_loops(&[square(Vec2::new(0.0, 0.0), 0.4), tri.clone()]);
+        let (_, sys1) = first.solve_kim_khosla_reusing(ext, None).unwrap();
+        let mut moved = PanelSet::from_loops(&[square(Vec2::new(0.1, -0.2), 0.4), tri]);
+        let (_, sys2) = moved.solve_kim_khosla_reusing(ext, Some(&sys1)).unwrap();
+        let mut scratch = moved.clone();
+        let r_scratch = scratch.solve_kim_khosla(ext).unwrap();
+        for (set, sys) in [(&first, &sys1), (&moved, &sys2)] {
+            let ps = set.panels();
+            for (i, pi) in ps.iter().enumerate() {
+                for (k, pk) in ps.iter().enumerate() {
+                    let want = if i == k {
+                        core::f64::consts::PI
+                    } else {
+                        pi.normal()
+                            .dot(&pk.unit_potential_gradient(pi.midpoint()).1)
+                    };
+                    assert_eq!(sys.matrix[(i, k)].to_bits(), want.to_bits(), "({i}, {k})");
+                }
+            }
+        }
+        for (a, b) in moved.panels().iter().zip(scratch.panels()) {
+            assert_eq!(a.density.to_bits(), b.density.to_bits());
+        }
+        assert_eq!(sys2.report, r_scratch);
+        // The same panels again: the densities come back without a solve, unchanged.
+        let mut again = moved.clone();
+        let (r3, _) = again.solve_kim_khosla_reusing(ext, Some(&sys2)).unwrap();
+        assert_eq!(r3, r_scratch);
+        for (a, b) in again.panels().iter().zip(scratch.panels()) {
+            assert_eq!(a.density.to_bits(), b.density.to_bits());
+        }
     }
 
     #[test]

@@ -4,3 +4,4 @@ mod alloc;
 mod bounds;
 mod closed_loop;
 mod field;
+mod rebuild;
