@@ -87,6 +87,7 @@ from .scenario import (
     with_changes,
 )
 from .study import Study, StudyResults, plot_metric, to_dataframe
+from . import suite  # the benchmark suite: pf.suite(...) runs it, pf.suite.families etc.
 
 __version__ = "0.1.0"
 
@@ -158,4 +159,6 @@ __all__ = [
     "StudyResults",
     "to_dataframe",
     "plot_metric",
+    # pyfuzzy.suite (a callable subpackage)
+    "suite",
 ]

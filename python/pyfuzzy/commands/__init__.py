@@ -9,9 +9,10 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from . import reproduce, run, surface, sweep
+from . import reproduce, run, suite, surface, sweep
 
-#: The subcommands, in the order ``pyfuzzy --help`` lists them.
-COMMANDS: list[ModuleType] = [reproduce, run, surface, sweep]
+#: The subcommands, in the order ``pyfuzzy --help`` lists them (``suite`` is implemented in
+#: its subpackage, :mod:`pyfuzzy.suite.cli`).
+COMMANDS: list[ModuleType] = [reproduce, run, surface, sweep, suite]
 
 __all__ = ["COMMANDS"]

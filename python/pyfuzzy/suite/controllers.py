@@ -1,0 +1,103 @@
+"""The controllers the suite compares, by name.
+
+Each entry is the ``[controller]`` table a scene gets (plus, where the controller needs it,
+``[sim]`` keys for scenes with moving obstacles and a ``[safety]`` table), so every
+controller runs on exactly the same scene tables. Defaults are the library's:
+
+``fuzzy``       the paper's controller (``kind = "fuzzy"``, paper preset and gains)
+``pd_gravity``  PD plus gravity, eq. (14)
+``khatib``      Khatib's FIRAS potential
+``harmonic``    the harmonic potential, eq. (16); on scenes with movers the field is
+                rebuilt every ``HARMONIC_REPLAN_PERIOD`` s (``sim.replan_period``) for
+                the obstacles' current poses
+``robust``      the robust fuzzy preset (``preset = "robust"``), when the installed
+                wheel has it (:func:`available`)
+
+The controllers that need a newer wheel than the one installed are reported by
+:func:`available` and left out of the default set, never silently replaced.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .. import _native
+from .._errors import input_error
+
+__all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
+           "available", "resolve"]
+
+#: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
+#: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
+HARMONIC_REPLAN_PERIOD = 0.25
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """A named controller of the suite: its ``[controller]`` table, ``[sim]`` keys for
+    scenes with movers, and extra top-level tables (``safety``)."""
+
+    name: str
+    controller: dict[str, Any]
+    description: str
+    moving_sim: dict[str, Any] = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+CONTROLLERS: dict[str, ControllerSpec] = {
+    s.name: s
+    for s in [
+        ControllerSpec("fuzzy", {"kind": "fuzzy"}, "the paper's fuzzy controller (eq. 17, paper gains)"),
+        ControllerSpec("pd_gravity", {"kind": "pd_gravity"}, "PD plus gravity (eq. 14)"),
+        ControllerSpec("khatib", {"kind": "khatib"}, "Khatib's FIRAS potential"),
+        ControllerSpec(
+            "harmonic",
+            {"kind": "harmonic"},
+            f"harmonic potential (eq. 16), field rebuilt every {HARMONIC_REPLAN_PERIOD} s among movers",
+            moving_sim={"replan_period": HARMONIC_REPLAN_PERIOD},
+        ),
+        ControllerSpec("robust", {"kind": "fuzzy", "preset": "robust"}, "the robust fuzzy preset"),
+    ]
+}
+
+#: The suite's default comparison (those of them the installed wheel has).
+DEFAULT_CONTROLLERS = ("fuzzy", "pd_gravity", "khatib", "harmonic", "robust")
+
+_PROBE = {
+    "name": "probe",
+    "start": {"q": [1.0, 0.3]},
+    "goal": {"q": [-1.0, 0.3]},
+    "sim": {"duration": 0.01, "record": False},
+}
+
+
+def available(spec: ControllerSpec) -> str | None:
+    """None when the installed wheel accepts ``spec``'s tables, else the reason (the
+    scenario error)."""
+    try:
+        _native.Scenario.from_dict({**_PROBE, "controller": spec.controller, **spec.extra}).controller()
+    except _native.PyfuzzyError as e:
+        return str(e)
+    return None
+
+
+def resolve(names: list[str] | tuple[str, ...] | None) -> list[ControllerSpec]:
+    """The specs for ``names`` (``None``: :data:`DEFAULT_CONTROLLERS` that are available).
+    An unknown name or one the wheel cannot build raises ``InputError`` (``param =
+    "controllers"``) naming it."""
+    if names is None:
+        return [CONTROLLERS[n] for n in DEFAULT_CONTROLLERS if available(CONTROLLERS[n]) is None]
+    out = []
+    for n in names:
+        spec = CONTROLLERS.get(n)
+        why = f"unknown controller {n!r}; one of {', '.join(CONTROLLERS)}" if spec is None else None
+        if spec is not None:
+            reason = available(spec)
+            if reason is not None:
+                why = f"controller {n!r} is not available in this build: {reason}"
+        if why is not None:
+            raise input_error("controllers", None, why)
+        assert spec is not None
+        out.append(spec)
+    return out
