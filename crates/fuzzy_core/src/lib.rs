@@ -82,7 +82,7 @@ pub use error::FuzzyError;
 pub use evaluation::{Evaluation, GridEvaluation, RuleEvaluation};
 pub use grid::SugenoGrid;
 pub use membership::Membership;
-pub use paper::{paper_rule_base, PaperFis, D_LABELS, E_LABELS};
+pub use paper::{paper_rule_base, paper_rule_base_with_table, PaperFis, D_LABELS, E_LABELS};
 pub use partition::{Location, Partition};
 pub use rule::{Consequent, Rule};
 pub use rule_list::RuleList;

@@ -21,6 +21,9 @@
 //! The torque command in units of consequent (multiply by the joint's gain K,
 //! N m per unit); positive moves the link to the left (counter-clockwise).
 //!
+//! [`paper_rule_base_with_table`] keeps these inputs and sets and takes another
+//! consequent table (a fitted one, say).
+//!
 //! # Erratum: feed `e_f = q - q_d`
 //!
 //! With the paper's error `e = q_d - q` (eq. 12) the table as printed drives every
@@ -112,6 +115,22 @@ pub fn paper_rule_base<T: Float>(e_max: T, d_m: T, d_f: T) -> Result<PaperFis<T>
     PaperFis::new(e_max, d_m, d_f)
 }
 
+/// The paper's partitions (as [`paper_rule_base`]) with another consequent table:
+/// `table[i][j]` is the output of rule (row `i` of `e`: BN SN Z SP BP, column `j` of `d`:
+/// FL L CL CR R FR), dimensionless like Table 2 (a controller scales it by its gain K).
+/// `paper_rule_base_with_table(E, Dm, Df, TABLE_2)` is [`paper_rule_base`] bit for bit.
+///
+/// # Errors
+/// Those of [`paper_rule_base`]; `NonFinite { param: "table" }` for a NaN or infinite entry.
+pub fn paper_rule_base_with_table<T: Float>(
+    e_max: T,
+    d_m: T,
+    d_f: T,
+    table: [[T; 6]; 5],
+) -> Result<PaperFis<T>, FuzzyError> {
+    PaperFis::with_table(e_max, d_m, d_f, table)
+}
+
 /// Row of Table 2 for the `k`-th peak of `|e|` on the side `negative`.
 fn row(negative: bool, k: usize) -> usize {
     if negative {
@@ -186,6 +205,14 @@ impl<T: Float> PaperFis<T> {
     /// # Errors
     /// See [`paper_rule_base`].
     pub fn new(e_max: T, d_m: T, d_f: T) -> Result<Self, FuzzyError> {
+        Self::with_table(e_max, d_m, d_f, TABLE_2.map(|r| r.map(cast::<T>)))
+    }
+
+    /// Same as [`paper_rule_base_with_table`].
+    ///
+    /// # Errors
+    /// See [`paper_rule_base_with_table`].
+    pub fn with_table(e_max: T, d_m: T, d_f: T, table: [[T; 6]; 5]) -> Result<Self, FuzzyError> {
         positive("E", e_max)?;
         positive("Dm", d_m)?;
         check_finite("Df", d_f)?;
@@ -218,7 +245,6 @@ impl<T: Float> PaperFis<T> {
             Membership::triangle(zero, d_m, d_f)?,
             Membership::right_shoulder(d_m, d_f)?,
         ];
-        let table = TABLE_2.map(|r| r.map(cast::<T>));
         let grid = SugenoGrid::new(e_sets, d_sets, table)?;
         let mut folded = [[[zero; 3]; 3]; 4];
         for (q, quadrant) in folded.iter_mut().enumerate() {
@@ -265,6 +291,12 @@ impl<T: Float> PaperFis<T> {
     /// The underlying 5 x 6 grid (rows [`E_LABELS`], columns [`D_LABELS`]).
     pub fn grid(&self) -> &SugenoGrid<T, 5, 6> {
         &self.grid
+    }
+
+    /// The consequent table (rows [`E_LABELS`], columns [`D_LABELS`]): [`TABLE_2`] unless
+    /// built with [`paper_rule_base_with_table`].
+    pub fn table(&self) -> &[[T; 6]; 5] {
+        self.grid.table()
     }
 
     /// `E` (rad).

@@ -225,6 +225,8 @@ impl PyController {
 /// d_a (m, minimum approach distance), kd (N m s, damping), kp (N m/rad, optional
 /// attractive P term, default 0). Defaults: E = (1.5, 3.0), K = (15, 70),
 /// Dm = (0.05, 0.20), Df = (0.15, 0.35), d_a = 0.15, kd = (8, 15), kp = 0.
+/// table: consequent tables replacing Table 2 (dimensionless; shape (5, 6) for both
+/// joints or (2, 5, 6) per joint; rows BN..BP of e_f, columns FL..FR of d); None = Table 2.
 #[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "FuzzyController")]
 pub struct PyFuzzyController;
 
@@ -232,7 +234,7 @@ pub struct PyFuzzyController;
 #[pymethods]
 impl PyFuzzyController {
     #[new]
-    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None))]
+    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None, table = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -243,6 +245,7 @@ impl PyFuzzyController {
         d_a: Option<&Bound<'_, PyAny>>,
         kd: Option<&Bound<'_, PyAny>>,
         kp: Option<&Bound<'_, PyAny>>,
+        table: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let g: FuzzyGains = from_kwargs(
             py,
@@ -254,6 +257,7 @@ impl PyFuzzyController {
                 ("d_a", d_a),
                 ("kd", kd),
                 ("kp", kp),
+                ("table", table),
             ],
             true,
         )?;

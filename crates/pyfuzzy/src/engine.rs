@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use fuzzy_core::codegen::{to_c, to_rust, FloatType};
-use fuzzy_core::engine::{paper_engine, Engine, Scratch};
+use fuzzy_core::engine::{paper_engine_with_table, Engine, Scratch};
 use fuzzy_core::format::{from_fis, from_fll, to_fis, to_fll};
 use numpy::ndarray::{ArrayD, IxDyn};
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
@@ -73,16 +73,23 @@ impl PyEngine {
         })
     }
 
-    /// Engine.paper(E, Dm, Df): the paper's rule base (paper_fis) as a general engine.
+    /// Engine.paper(E, Dm, Df, table=None): the paper's rule base (paper_fis) as a general
+    /// engine; `table` (shape (5, 6)) replaces Table 2's consequents (a fitted table, say).
     #[staticmethod]
     #[allow(non_snake_case)]
+    #[pyo3(signature = (E, Dm, Df, table = None))]
     fn paper(
         #[pyo3(from_py_with = crate::convert::real::E)] E: f64,
         #[pyo3(from_py_with = crate::convert::real::Dm)] Dm: f64,
         #[pyo3(from_py_with = crate::convert::real::Df)] Df: f64,
+        table: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
+        let t = match table.filter(|t| !t.is_none()) {
+            None => fuzzy_core::paper::TABLE_2,
+            Some(t) => crate::fis::paper::table_5x6(t)?,
+        };
         Ok(PyEngine {
-            inner: paper_engine(E, Dm, Df).map_err(|e| engine_err(e, None))?,
+            inner: paper_engine_with_table(E, Dm, Df, &t).map_err(|e| engine_err(e, None))?,
         })
     }
 

@@ -7,7 +7,8 @@
 //! pub struct FuzzyGains { pub e_range: [f64; 2], pub torque_gain: [f64; 2],  // E rad, K N m
 //!                         pub d_mid: [f64; 2], pub d_far: [f64; 2],          // Dm, Df m
 //!                         pub approach: [f64; 2],                            // d_a m
-//!                         pub kd: [f64; 2], pub kp_attract: [f64; 2] }       // N m s, N m/rad
+//!                         pub kd: [f64; 2], pub kp_attract: [f64; 2],        // N m s, N m/rad
+//!                         pub table: Option<[ConsequentTable; 2]> }          // None: Table 2
 //! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub fn validate(&self) -> Result<(), ArmError> }
 //! impl Default for FuzzyGains                                     // = paper_defaults()
 //! pub struct FuzzyReactive                                        // Copy, 4.8 kB (two rule bases)
@@ -38,6 +39,8 @@
 //!   `-/+Dm`, FL/FR from `-/+Df` outwards; product t-norm, weighted average (20). The sign
 //!   bit of `d` picks the side, also at zero (`-0.0` = left = CL column, `+0.0` = right = CR).
 //!   Output: a dimensionless consequent in `[-0.5, 0.5]`, scaled by `K_i` (N m per unit).
+//!   The optional `table` gains replace Table 2 per joint (e.g. a fitted rule base,
+//!   [`crate::control::rule_table`]); the sets stay the paper's.
 //! * Joint 1 sees the nearer of the two links' nearest obstacles, joint 2 link 2's, the
 //!   side judged from the joint's axis ([`crate::geometry::proximity::joint_distances`]); the clipped
 //!   signed distance is [`crate::geometry::proximity::signed_clipped_distance`] with `d_a,i`.
@@ -72,8 +75,9 @@
 //! propagates through `G` and the damping and P products; `fuzzy_core` itself returns
 //! its finite fallback 0 for a NaN input), which the simulator reports as divergence.
 
-use fuzzy_core::{paper_rule_base, FuzzyError, PaperFis};
+use fuzzy_core::{paper_rule_base, paper_rule_base_with_table, FuzzyError, PaperFis};
 
+use crate::control::rule_table::{check_tables, joint_tables, ConsequentTable};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
 use crate::geometry::proximity::{joint_distances, signed_clipped_distance, Proximity};
@@ -124,6 +128,11 @@ pub struct FuzzyGains {
     /// 0 (the paper's law) by default.
     #[serde(rename = "kp", deserialize_with = "per_joint")]
     pub kp_attract: [f64; 2],
+    /// `table`: per-joint consequent tables replacing Table 2 (dimensionless, rows BN..BP
+    /// of `e_f`, columns FL..FR of `d`; [`crate::control::rule_table`]). `None` (the
+    /// default): Table 2. Finite entries.
+    #[serde(deserialize_with = "joint_tables")]
+    pub table: Option<[ConsequentTable; 2]>,
 }
 
 impl FuzzyGains {
@@ -151,6 +160,7 @@ impl FuzzyGains {
             approach: [0.15, 0.15],
             kd: PAPER_KD,
             kp_attract: [0.0, 0.0],
+            table: None,
         }
     }
 
@@ -172,6 +182,9 @@ impl FuzzyGains {
             }
             non_negative(KD[i], self.kd[i])?;
             non_negative(KP[i], self.kp_attract[i])?;
+        }
+        if let Some(t) = &self.table {
+            check_tables(t)?;
         }
         Ok(())
     }
@@ -233,8 +246,12 @@ impl FuzzyReactive {
     pub fn new(arm: TwoLinkArm, gains: FuzzyGains) -> Result<Self, ArmError> {
         gains.validate()?;
         let build = |i: usize| {
-            paper_rule_base::<f64>(gains.e_range[i], gains.d_mid[i], gains.d_far[i])
-                .map_err(|err| rule_base_error(&gains, i, err))
+            let (e, dm, df) = (gains.e_range[i], gains.d_mid[i], gains.d_far[i]);
+            match &gains.table {
+                None => paper_rule_base::<f64>(e, dm, df),
+                Some(t) => paper_rule_base_with_table::<f64>(e, dm, df, t[i]),
+            }
+            .map_err(|err| rule_base_error(&gains, i, err))
         };
         let fis = [build(0)?, build(1)?];
         Ok(Self { arm, gains, fis })

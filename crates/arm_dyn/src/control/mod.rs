@@ -9,6 +9,7 @@
 pub mod fuzzy_reactive;
 pub mod khatib;
 pub mod pd_gravity;
+pub mod rule_table;
 
 // The harmonic field solves a dense panel system at construction (heap); the enums over
 // every controller include it. Without `std` the other laws are used directly.

@@ -10,3 +10,4 @@ mod layout;
 mod paper_cases;
 mod parsing;
 mod random;
+mod rule_table;

@@ -69,7 +69,7 @@ pub use hedge::Hedge;
 #[cfg(feature = "alloc")]
 pub use norm::{SNormKind, TNormKind};
 #[cfg(feature = "alloc")]
-pub use paper::paper_engine;
+pub use paper::{paper_engine, paper_engine_with_table};
 #[cfg(feature = "alloc")]
 pub use rule::{Antecedent, Conclusion, Proposition, Rule, RuleBlock};
 #[cfg(feature = "alloc")]

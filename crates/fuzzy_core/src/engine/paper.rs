@@ -42,8 +42,22 @@ fn term(kind: TermKind, p: &[f64]) -> Result<InputTerm, EngineError> {
 
 /// The paper's rule base for `E`, `Dm`, `Df` as a general engine (see the module docs).
 pub fn paper_engine(e_max: f64, d_m: f64, d_f: f64) -> Result<Engine, EngineError> {
+    paper_engine_with_table(e_max, d_m, d_f, &TABLE_2)
+}
+
+/// [`crate::paper_rule_base_with_table`] as a general engine: the paper's inputs and sets,
+/// rule `(i, j)` concluding `table[i][j]`. An entry equal to one of the paper's nine
+/// singletons uses that term (so [`TABLE_2`] gives [`paper_engine`]'s engine); any other
+/// value gets its own Constant term `c<row><col>`. The output range spans the entries and
+/// 0 (`[-0.5, 0.5]` for Table 2; `[-1, 1]` if every entry is 0).
+pub fn paper_engine_with_table(
+    e_max: f64,
+    d_m: f64,
+    d_f: f64,
+    table: &[[f64; 6]; 5],
+) -> Result<Engine, EngineError> {
     // The checks of the paper preset, with its error messages.
-    crate::paper_rule_base(e_max, d_m, d_f).map_err(EngineError::invalid)?;
+    crate::paper_rule_base_with_table(e_max, d_m, d_f, *table).map_err(EngineError::invalid)?;
     let (inf, h) = (f64::INFINITY, 0.5 * e_max);
     use TermKind::{Trapezoid as Tp, Triangle as Tr};
     let e_sets = [
@@ -69,10 +83,28 @@ pub fn paper_engine(e_max: f64, d_m: f64, d_f: f64) -> Result<Engine, EngineErro
     for (n, t) in D_LABELS.iter().zip(d_sets) {
         d = d.with_term(*n, t);
     }
-    let mut u = OutputVariable::new("u", RVB, LVB);
+    let (mut lo, mut hi) = table
+        .iter()
+        .flatten()
+        .fold((0.0_f64, 0.0_f64), |(l, h), &v| (l.min(v), h.max(v)));
+    if lo == hi {
+        (lo, hi) = (-1.0, 1.0);
+    }
+    let mut u = OutputVariable::new("u", lo, hi);
     u.default = 0.0;
+    let mut names: Vec<(alloc::string::String, f64)> = Vec::new();
     for (n, v) in OUT {
-        u = u.with_term(n, OutputTerm::Constant(v));
+        names.push((n.into(), v));
+    }
+    for (i, row) in table.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            if !names.iter().any(|(_, c)| c.to_bits() == v.to_bits()) {
+                names.push((alloc::format!("c{i}{j}"), v));
+            }
+        }
+    }
+    for (n, v) in &names {
+        u = u.with_term(n, OutputTerm::Constant(*v));
     }
     let mut block = RuleBlock::new(Some(TNormKind::AlgebraicProduct), None);
     block.name = "table2".into();
@@ -83,12 +115,12 @@ pub fn paper_engine(e_max: f64, d_m: f64, d_f: f64) -> Result<Engine, EngineErro
             term: Some(t),
         }))
     };
-    for (i, row) in TABLE_2.iter().enumerate() {
+    for (i, row) in table.iter().enumerate() {
         for (j, &v) in row.iter().enumerate() {
-            let o = OUT
+            let o = names
                 .iter()
-                .position(|(_, c)| *c == v)
-                .ok_or_else(|| EngineError::invalid("Table 2 entry without a singleton"))?;
+                .position(|(_, c)| c.to_bits() == v.to_bits())
+                .ok_or_else(|| EngineError::invalid("table entry without a term"))?;
             block.rules.push(Rule {
                 antecedent: Antecedent::And(is(0, i), is(1, j)),
                 conclusions: vec![Conclusion {

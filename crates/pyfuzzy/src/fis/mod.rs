@@ -16,7 +16,7 @@
 mod evaluation;
 mod grid;
 mod membership;
-mod paper;
+pub mod paper;
 mod rules;
 
 use pyo3::prelude::*;

@@ -1,6 +1,6 @@
 //! `PaperFis` and `paper_fis`: the paper's rule base (fuzzy_core `PaperFis<f64>`).
 
-use fuzzy_core::{paper_rule_base, DynEvaluation, DynSugenoGrid, PaperFis, D_LABELS, E_LABELS};
+use fuzzy_core::{paper_rule_base_with_table, DynEvaluation, DynSugenoGrid, PaperFis, D_LABELS, E_LABELS};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyList};
@@ -30,16 +30,22 @@ pub struct PyPaperFis {
 #[allow(non_snake_case)]
 #[pymethods]
 impl PyPaperFis {
-    /// PaperFis(E, Dm, Df, fallback=0.0): E (rad) > 0, Dm (m) > 0, Df (m) > Dm.
+    /// PaperFis(E, Dm, Df, fallback=0.0, table=None): E (rad) > 0, Dm (m) > 0, Df (m) > Dm;
+    /// `table` (shape (5, 6), dimensionless, finite) replaces Table 2 (None).
     #[new]
-    #[pyo3(signature = (E, Dm, Df, fallback = 0.0))]
+    #[pyo3(signature = (E, Dm, Df, fallback = 0.0, table = None))]
     fn new(
         #[pyo3(from_py_with = crate::convert::real::E)] E: f64,
         #[pyo3(from_py_with = crate::convert::real::Dm)] Dm: f64,
         #[pyo3(from_py_with = crate::convert::real::Df)] Df: f64,
         #[pyo3(from_py_with = crate::convert::real::fallback)] fallback: f64,
+        table: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let mut f = paper_rule_base(E, Dm, Df).map_err(fuzzy_err)?;
+        let t = match table.filter(|t| !t.is_none()) {
+            None => fuzzy_core::paper::TABLE_2,
+            Some(t) => table_5x6(t)?,
+        };
+        let mut f = paper_rule_base_with_table(E, Dm, Df, t).map_err(fuzzy_err)?;
         if fallback != 0.0 {
             f = f.with_fallback(fallback).map_err(fuzzy_err)?;
         }
@@ -158,7 +164,8 @@ impl PyPaperFis {
         D_LABELS.to_vec()
     }
 
-    /// Table 2, shape (5, 6): rows BN..BP, columns FL..FR.
+    /// The consequent table, shape (5, 6): rows BN..BP, columns FL..FR (Table 2 unless
+    /// built with `table=`).
     #[getter]
     fn table<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let t = self.inner.grid().table();
@@ -215,13 +222,29 @@ impl PyPaperFis {
                 self.inner.d_m(),
                 self.inner.d_f(),
                 self.inner.fallback(),
+                self.inner.table().map(|r| r.to_vec()).to_vec(),
             ),
         ))
     }
 }
 
 /// What `PaperFis.__reduce__` returns: the class and its constructor arguments.
-type Reduced<'py> = (Bound<'py, PyAny>, (f64, f64, f64, f64));
+type Reduced<'py> = (Bound<'py, PyAny>, (f64, f64, f64, f64, Vec<Vec<f64>>));
+
+/// A (5, 6) consequent table from an array-like (`table` in errors).
+pub fn table_5x6(obj: &Bound<'_, PyAny>) -> PyResult<[[f64; 6]; 5]> {
+    let (t, rows, cols) = crate::convert::table("table", obj)?;
+    if (rows, cols) != (5, 6) {
+        return Err(crate::errors::input_err(format!(
+            "`table` must have shape (5, 6) (rows BN..BP of e, columns FL..FR of d), got ({rows}, {cols})"
+        )));
+    }
+    let mut out = [[0.0; 6]; 5];
+    for (k, v) in t.into_iter().enumerate() {
+        out[k / 6][k % 6] = v;
+    }
+    Ok(out)
+}
 
 /// paper_fis(E, Dm, Df): the paper's rule base (Table 2) with error range E (rad),
 /// near distance Dm (m) and far distance Df (m). See `PaperFis`.
@@ -232,5 +255,5 @@ pub fn paper_fis(
     #[pyo3(from_py_with = crate::convert::real::Dm)] Dm: f64,
     #[pyo3(from_py_with = crate::convert::real::Df)] Df: f64,
 ) -> PyResult<PyPaperFis> {
-    PyPaperFis::new(E, Dm, Df, 0.0)
+    PyPaperFis::new(E, Dm, Df, 0.0, None)
 }
