@@ -88,6 +88,7 @@ from .scenario import (
 )
 from .study import Study, StudyResults, plot_metric, to_dataframe
 from . import suite  # the benchmark suite: pf.suite(...) runs it, pf.suite.families etc.
+from .fit import FitResult, fit_rule_base
 
 __version__ = "0.1.0"
 
@@ -161,4 +162,7 @@ __all__ = [
     "plot_metric",
     # pyfuzzy.suite (a callable subpackage)
     "suite",
+    # pyfuzzy.fit
+    "FitResult",
+    "fit_rule_base",
 ]

@@ -1,0 +1,129 @@
+"""``pyfuzzy fit``: fit the rule base to a teacher on scenes (registered by pyfuzzy.cli).
+
+    pyfuzzy fit [--teacher harmonic] [--scenario FILE ...] [--count 8] [--seed 1]
+                [--moving] [--duration 20] [--antisymmetric] [--bounds LO HI] [--ridge R]
+                [--dagger N] [--dt 0.01] [--png PNG] [--json JSON] [--controller-toml TOML]
+
+Scenes: the given scenario files, else ``--count`` seeded random scenes (static unless
+``--moving``). Prints per joint the fitted consequents, the cells no sample reached, the
+RMS residual and the comparison with Table 2; writes the side-by-side figure, a JSON
+summary and the fitted ``[controller]`` table when asked.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+import numpy as np
+
+from .. import _native
+from ..scenario import load_scenario, with_changes
+
+__all__ = ["register", "cmd_fit"]
+
+
+def _scenes(args: argparse.Namespace) -> list[_native.Scenario]:
+    if args.scenario:
+        scenes = [load_scenario(p) for p in args.scenario]
+    else:
+        mp = 0.5 if args.moving else 0.0
+        scenes = [_native.random_scene(args.seed + i, moving_probability=mp) for i in range(args.count)]
+    if args.duration is not None:
+        scenes = [with_changes(s, sim={"duration": args.duration}) for s in scenes]
+    return scenes
+
+
+def _table_text(t: np.ndarray, visited: np.ndarray) -> str:
+    from .result import D_LABELS, E_LABELS
+
+    lines = ["      " + "".join(f"{c:>8s}" for c in D_LABELS)]
+    for i, r in enumerate(E_LABELS):
+        cells = "".join(
+            f"{t[i, j]:8.3f}" if visited[i, j] else f"{'(' + format(t[i, j], '.2f') + ')':>8s}"
+            for j in range(6)
+        )
+        lines.append(f"  {r:3s} {cells}")
+    return "\n".join(lines)
+
+
+def cmd_fit(args: argparse.Namespace) -> int:
+    from ..cli import check_output
+    from .rule_base import fit_rule_base
+
+    for path, what in ((args.png, "--png"), (args.json, "--json"), (args.controller_toml, "--controller-toml")):
+        if path:
+            check_output(path, what)
+    bounds = None if args.bounds is None else (args.bounds[0], args.bounds[1])
+    fit = fit_rule_base(
+        args.teacher,
+        _scenes(args),
+        antisymmetric=args.antisymmetric,
+        bounds=bounds,
+        ridge=args.ridge,
+        dagger=args.dagger,
+        dt=args.dt,
+        threads=args.threads,
+    )
+    cmp = fit.compare()
+    for j in range(2):
+        print(f"joint {j + 1}: fitted consequents (unvisited cells in parentheses: the prior)")
+        print(_table_text(fit.consequents[j], fit.visited[j]))
+        c = cmp[j]
+        print(
+            f"  visited {int(fit.visited[j].sum())}/30 cells, RMS residual {fit.rms[j]:.3f} N m, "
+            f"vs Table 2: sign agreement {c['sign_agreement']:.2f}, correlation {c['correlation']:.2f}"
+        )
+    if args.png:
+        fit.plot(args.png)
+        print(f"wrote {args.png}")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(fit.summary(), f, indent=1, default=_json_default)
+        print(f"wrote {args.json}")
+    if args.controller_toml:
+        _write_controller(args.controller_toml, fit.config)
+        print(f"wrote {args.controller_toml}")
+    return 0
+
+
+def _json_default(v: Any) -> Any:
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    raise TypeError(type(v).__name__)
+
+
+def _write_controller(path: str, cfg: dict[str, Any]) -> None:
+    # The scenario writer formats it: a throwaway scenario around the table.
+    s = _native.Scenario.from_dict(
+        {"controller": cfg, "start": {"q": [0.0, 0.0]}, "goal": {"q": [0.0, 0.0]}}
+    )
+    text = s.to_toml()
+    start = text.index("[controller]")
+    end = text.find("\n[", start + 1)
+    with open(path, "w") as f:
+        f.write(text[start:] if end < 0 else text[start : end + 1])
+
+
+def register(sub: Any) -> None:
+    """Adds the ``fit`` subcommand to the CLI's subparsers."""
+    r = sub.add_parser("fit", help="fit the fuzzy rule base to a teacher controller on scenes")
+    r.add_argument("--teacher", default="harmonic", help="teacher controller kind (default harmonic)")
+    r.add_argument("--scenario", action="append", help="scenario file (repeatable); else random scenes")
+    r.add_argument("--count", type=int, default=8, help="random scenes (default 8)")
+    r.add_argument("--seed", type=int, default=1, help="first random scene seed (default 1)")
+    r.add_argument("--moving", action="store_true", help="random scenes with moving obstacles")
+    r.add_argument("--duration", type=float, default=None, help="simulated seconds per scene")
+    r.add_argument("--antisymmetric", action="store_true", help="tie T(-e,-d) = -T(e,d)")
+    r.add_argument("--bounds", type=float, nargs=2, metavar=("LO", "HI"), help="consequent bounds (N m)")
+    r.add_argument("--ridge", type=float, default=0.0, help="ridge toward K x Table 2 (default 0)")
+    r.add_argument("--dagger", type=int, default=0, help="DAgger rounds (default 0)")
+    r.add_argument("--dt", type=float, default=0.01, help="sampling interval (s, default 0.01)")
+    r.add_argument("--threads", type=int, default=None, help="worker threads (default: CPUs)")
+    r.add_argument("--png", help="write the fitted-vs-Table-2 figure to this PNG")
+    r.add_argument("--json", help="write a JSON summary")
+    r.add_argument("--controller-toml", help="write the fitted [controller] table (TOML)")
+    r.set_defaults(func=cmd_fit)
