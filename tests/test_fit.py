@@ -254,10 +254,14 @@ def test_a_python_callable_teacher_and_dagger_rounds() -> None:
 
 
 def test_the_fitted_controller_runs_in_a_scenario_and_exports() -> None:
-    fit = fit_rule_base("harmonic", short_scenes()[:1], antisymmetric=True, bounds=(-40.0, 40.0), dt=0.02)
+    scenes = short_scenes()
+    fit = fit_rule_base("harmonic", scenes, antisymmetric=True, bounds=(-40.0, 40.0), dt=0.02)
+    # random_scene(3)'s goal is too near an obstacle for the harmonic field: left out, named.
+    assert [name for name, _ in fit.skipped] == [scenes[0].name]
+    assert "eps" in fit.skipped[0][1]
     assert np.array_equal(fit.consequents, -fit.consequents[:, ::-1, ::-1])
     assert np.abs(fit.tables).max() <= 40.0
-    s = pf.with_changes(short_scenes()[0], replace=True, controller=fit.config)
+    s = pf.with_changes(scenes[2], replace=True, controller=fit.config)
     r = pf.simulate(s)
     assert r.controller == "fuzzy" and len(r.t) > 0
     assert s.to_toml().count("table") == 1

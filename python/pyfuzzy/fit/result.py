@@ -62,6 +62,7 @@ class FitResult:
     * ``controller``: a FuzzyController running the fitted tables (the scene arm is not
       known here: the paper's; use ``config`` in scenarios); ``config``: that controller as
       a ``[controller]`` dict; ``gains``: the student's gains.
+    * ``skipped``: (scene name, error) of the runs the teacher could not make.
     * ``rounds``: per fitting round (0 = the teacher's runs, then DAgger) the sample counts,
       RMS residuals and how many runs reached their goal.
     """
@@ -74,6 +75,7 @@ class FitResult:
     config: dict[str, Any]
     rounds: list[dict[str, Any]] = field(default_factory=list)
     antisymmetric: bool = False
+    skipped: list[tuple[str, str]] = field(default_factory=list)
 
     @property
     def consequents(self) -> FloatArray:
@@ -173,6 +175,7 @@ class FitResult:
             "rms_Nm": self.rms.tolist(),
             "rounds": self.rounds,
             "antisymmetric": self.antisymmetric,
+            "skipped": self.skipped,
             "vs_table2": [
                 {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in c.items()}
                 for c in self.compare()

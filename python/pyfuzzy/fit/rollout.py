@@ -162,23 +162,47 @@ def _python_rollout(
     )
 
 
+def _batch(
+    runs: list[Scenario], threads: int | None, skipped: list[tuple[str, str]]
+) -> list[Any]:
+    """``simulate_batch`` of ``runs``; if one cannot run (a harmonic field that cannot be
+    built for a scene, say), the runs one by one, the failures as None with their message
+    in ``skipped``."""
+    try:
+        return list(_native.simulate_batch(runs, threads=threads))
+    except _native.PyfuzzyError:
+        out: list[Any] = []
+        for s in runs:
+            try:
+                out.append(_native.simulate(s))
+            except _native.PyfuzzyError as e:
+                skipped.append((s.name, str(e)))
+                out.append(None)
+        return out
+
+
 def roll_teacher(
     teacher: Any,
     scenes: Sequence[Scenario],
     gains: Mapping[str, Any],
     dt: float | None,
     threads: int | None = None,
+    skipped: list[tuple[str, str]] | None = None,
 ) -> tuple[Samples, list[dict[str, Any]]]:
     """The teacher's own runs on ``scenes``, sampled every ``dt`` s (None: every tick), as
-    student samples; also the teacher runs' metrics."""
+    student samples; also the teacher runs' metrics. Scenes the teacher cannot run on are
+    left out and named in ``skipped`` (scene name, error)."""
     cfg = teacher_config(teacher)
     out = Samples()
     metrics: list[dict[str, Any]] = []
+    skipped = [] if skipped is None else skipped
     if cfg is not None:
         runs = [with_changes(s, replace=True, controller=cfg) for s in scenes]
         runs = [with_changes(s, sim={"record": True}) for s in runs]
-        results = _native.simulate_batch(runs, threads=threads)
+        results = _batch(runs, threads, skipped)
         for s, r in zip(scenes, results):
+            if r is None:
+                continue
             k = _stride(s, dt)
             sl = slice(None, None, k)
             t = np.asarray(r.t)[sl]
@@ -204,6 +228,7 @@ def relabel(
     gains: Mapping[str, Any],
     dt: float | None,
     threads: int | None = None,
+    skipped: list[tuple[str, str]] | None = None,
 ) -> tuple[Samples, list[dict[str, Any]]]:
     """DAgger: run the student (``student_config``, a fuzzy ``[controller]`` dict with its
     table) on ``scenes`` and label the states it visits with the teacher's torque there."""
@@ -213,10 +238,13 @@ def relabel(
                      sim={"record": True})
         for s in scenes
     ]
-    results = _native.simulate_batch(runs, threads=threads)
+    skipped = [] if skipped is None else skipped
+    results = _batch(runs, threads, skipped)
     out = Samples()
     metrics: list[dict[str, Any]] = []
     for s, r in zip(scenes, results):
+        if r is None:
+            continue
         k = _stride(s, dt)
         sl = slice(None, None, k)
         t = np.asarray(r.t)[sl]
@@ -227,7 +255,11 @@ def relabel(
         rng = float(s.sim["sensing_range"])
         tau = np.empty_like(q)
         if cfg is not None:
-            tc = with_changes(s, replace=True, controller=cfg).controller()
+            try:
+                tc = with_changes(s, replace=True, controller=cfg).controller()
+            except _native.PyfuzzyError as e:
+                skipped.append((s.name, str(e)))
+                continue
             for i in range(t.size):
                 tau[i] = tc.torque(q[i], qdot[i], goal, float(t[i]), obstacles, rng)
         else:

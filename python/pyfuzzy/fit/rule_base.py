@@ -16,7 +16,7 @@ import numpy.typing as npt
 from .._native import FuzzyController, InputError, InputTypeError, PaperFis, Scenario
 from .memberships import Factors, Partition, factors
 from .result import FitResult
-from .rollout import Samples, relabel, roll_teacher
+from .rollout import Samples, relabel, roll_teacher, teacher_config
 from .solve import NormalEquations, solve
 
 FloatArray = npt.NDArray[np.float64]
@@ -143,6 +143,9 @@ def fit_rule_base(
     * ``dagger``: rounds of DAgger (roll the fitted controller, label the states it visits
       with the teacher, refit on everything so far).
     * ``dt``: sampling interval of the runs (s; None = every control tick).
+
+    Scenes the teacher cannot run on (a harmonic field that cannot be built there) are left
+    out and listed in ``FitResult.skipped``.
     """
     if isinstance(scenes, Scenario):
         scenes = [scenes]
@@ -175,7 +178,12 @@ def fit_rule_base(
         hi_t = _per_joint_table("bounds[1]", bounds[1], allow_inf=True)
     parts = [Partition(*(_pair(k, g[k])[j] for k in _MEMBERSHIP_KEYS)) for j in range(2)]
 
-    samples, teacher_metrics = roll_teacher(teacher, scenes, g, dt, threads)
+    skipped: list[tuple[str, str]] = []
+    samples, teacher_metrics = roll_teacher(teacher, scenes, g, dt, threads, skipped)
+    if not teacher_metrics and teacher_config(teacher) is not None:
+        raise InputError(
+            f"the teacher could not run on any scene (first: {skipped[0][0]}: {skipped[0][1]})"
+        )
     rounds: list[dict[str, Any]] = []
 
     def fit(s: Samples) -> tuple[FloatArray, npt.NDArray[np.bool_], FloatArray, list[FloatArray]]:
@@ -196,7 +204,7 @@ def fit_rule_base(
     rounds.append(_round_info(0, samples, residuals, teacher_metrics))
     for r in range(1, dagger + 1):
         cfg = _config(g, tables, K)
-        extra, student_metrics = relabel(teacher, scenes, cfg, g, dt, threads)
+        extra, student_metrics = relabel(teacher, scenes, cfg, g, dt, threads, skipped)
         for j in range(2):
             samples.e[j] += extra.e[j]
             samples.d[j] += extra.d[j]
@@ -212,6 +220,7 @@ def fit_rule_base(
         config=_config(g, tables, K),
         rounds=rounds,
         antisymmetric=antisymmetric,
+        skipped=skipped,
     )
 
 

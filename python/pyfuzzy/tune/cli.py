@@ -1,0 +1,127 @@
+"""``pyfuzzy tune``: tune controller gains on scenes (registered by pyfuzzy.cli).
+
+    pyfuzzy tune --space controller.K=5:30,30:100 [--space controller.kd=2:20 ...]
+                 [--scenario FILE ...] [--count 8] [--scene-seed 1000] [--moving]
+                 [--duration S] [--controller KIND] [--budget 60] [--seed 0] [--popsize N]
+                 [--study FILE] [--threads T] [--convergence PNG] [--pareto PNG]
+                 [--pareto-csv CSV] [--json JSON] [--controller-toml TOML] [--no-progress]
+
+``--space KEY=LO:HI[,LO:HI]``: one range, or one per joint (``:log`` after a range makes
+it logarithmic). Scenes: the given files, else ``--count`` seeded random scenes (moving
+obstacles with ``--moving``). Prints the start and the best candidate (score, collision
+and success rates, mean time) and the best ``[controller]`` table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+from typing import Any
+
+from .. import _native
+from ..scenario import load_scenario, with_changes
+
+__all__ = ["register", "cmd_tune", "parse_space"]
+
+
+def parse_space(items: list[str]) -> dict[str, Any]:
+    """``["controller.K=5:30,30:100", "controller.kd=2:20:log"]`` -> a tune space."""
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, ranges = item.partition("=")
+        if not sep or not key or not ranges:
+            raise _native.InputError(f"--space {item!r}: expected KEY=LO:HI[,LO:HI]")
+        bounds: list[tuple[Any, ...]] = []
+        for r in ranges.split(","):
+            parts = r.split(":")
+            if len(parts) not in (2, 3) or (len(parts) == 3 and parts[2] != "log"):
+                raise _native.InputError(f"--space {item!r}: a range is LO:HI or LO:HI:log, got {r!r}")
+            try:
+                b: tuple[Any, ...] = (float(parts[0]), float(parts[1]))
+            except ValueError:
+                raise _native.InputError(f"--space {item!r}: {r!r} is not two numbers") from None
+            bounds.append(b + ("log",) if len(parts) == 3 else b)
+        out[key] = bounds[0] if len(bounds) == 1 else bounds
+    return out
+
+
+def _scenes(args: argparse.Namespace) -> list[_native.Scenario]:
+    if args.scenario:
+        scenes = [load_scenario(p) for p in args.scenario]
+    else:
+        mp = 1.0 if args.moving else 0.0
+        scenes = [_native.random_scene(args.scene_seed + i, moving_probability=mp) for i in range(args.count)]
+    if args.duration is not None:
+        scenes = [with_changes(s, sim={"duration": args.duration}) for s in scenes]
+    return scenes
+
+
+def cmd_tune(args: argparse.Namespace) -> int:
+    from ..cli import check_output
+    from ..fit.cli import _write_controller
+    from .tuner import tune
+
+    outs = (
+        (args.convergence, "--convergence"), (args.pareto, "--pareto"), (args.pareto_csv, "--pareto-csv"),
+        (args.json, "--json"), (args.controller_toml, "--controller-toml"),
+    )
+    for path, what in outs:
+        if path:
+            check_output(path, what)
+    base = {"kind": args.controller} if args.controller else None
+    r = tune(
+        parse_space(args.space), _scenes(args), budget=args.budget, seed=args.seed, base=base,
+        popsize=args.popsize, study=args.study, threads=args.threads, progress=not args.no_progress,
+    )
+    for name, row in (("start", r.start), ("best", r.best_row)):
+        print(
+            f"{name:5s}: score {row['score']:.4g}, collision rate {row['collision_rate']:.2f}, "
+            f"success rate {row['success_rate']:.2f}, mean time {row['mean_time']:.2f} s, params {row['params']}"
+        )
+    print("best [controller]:", json.dumps(r.best))
+    if args.convergence:
+        r.plot_convergence(args.convergence)
+        print(f"wrote {args.convergence}")
+    if args.pareto:
+        r.plot_pareto(args.pareto)
+        print(f"wrote {args.pareto}")
+    if args.pareto_csv:
+        rows = r.pareto_rows
+        with open(args.pareto_csv, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+        print(f"wrote {args.pareto_csv}")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(r.summary(), f, indent=1, default=str)
+        print(f"wrote {args.json}")
+    if args.controller_toml:
+        _write_controller(args.controller_toml, r.best)
+        print(f"wrote {args.controller_toml}")
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Adds the ``tune`` subcommand to the CLI's subparsers."""
+    r = sub.add_parser("tune", help="tune controller gains on scenes (CMA-ES)")
+    r.add_argument("--space", action="append", required=True, help="KEY=LO:HI[,LO:HI] (repeatable)")
+    r.add_argument("--scenario", action="append", help="scenario file (repeatable); else random scenes")
+    r.add_argument("--count", type=int, default=8, help="random scenes (default 8)")
+    r.add_argument("--scene-seed", type=int, default=1000, help="first random scene seed (default 1000)")
+    r.add_argument("--moving", action="store_true", help="random scenes with moving obstacles")
+    r.add_argument("--duration", type=float, default=None, help="simulated seconds per scene")
+    r.add_argument("--controller", default=None, help="controller kind to tune (default: the scenes')")
+    r.add_argument("--budget", type=int, default=60, help="candidates to evaluate (default 60)")
+    r.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
+    r.add_argument("--popsize", type=int, default=None, help="CMA-ES population (default 4 + 3 ln n)")
+    r.add_argument("--study", help="JSON-lines study file to record to and resume from")
+    r.add_argument("--threads", type=int, default=None, help="worker threads (default: CPUs)")
+    r.add_argument("--convergence", help="write the convergence plot to this PNG")
+    r.add_argument("--pareto", help="write the Pareto front (collision rate vs time) to this PNG")
+    r.add_argument("--pareto-csv", help="write the Pareto front as CSV")
+    r.add_argument("--json", help="write a JSON summary (before/after, best, front)")
+    r.add_argument("--controller-toml", help="write the best [controller] table (TOML)")
+    r.add_argument("--no-progress", action="store_true", help="no per-generation progress lines")
+    r.set_defaults(func=cmd_tune)
