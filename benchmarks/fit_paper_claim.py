@@ -25,7 +25,8 @@ from typing import Any
 import numpy as np
 
 import pyfuzzy as pf
-from pyfuzzy.fit import TABLE_2, fit_rule_base
+from pyfuzzy.fit import fit_rule_base
+from pyfuzzy.fit.rollout import _batch
 from pyfuzzy.tune import summarize
 
 
@@ -33,11 +34,16 @@ def evaluate(controller: dict[str, Any] | None, scenes: list[pf.Scenario]) -> di
     runs = scenes if controller is None else [pf.with_changes(s, replace=True, controller=controller) for s in scenes]
     runs = [pf.with_changes(s, sim={"record": False}) for s in runs]
     ms = []
-    for s, r in zip(runs, pf.simulate_batch(runs)):
+    skipped: list[tuple[str, str]] = []
+    for s, r in zip(runs, _batch(runs, None, skipped)):
+        if r is None:  # a harmonic field that cannot be built for this scene
+            continue
         m = dict(r.metrics)
         m["duration"] = float(s.sim["duration"])
         ms.append(m)
-    return summarize(ms)
+    out = summarize(ms)
+    out["skipped"] = len(skipped)
+    return out
 
 
 def main() -> None:
@@ -94,7 +100,7 @@ def main() -> None:
     for label, r in rows.items():
         for ctrl, s in r.items():
             print(f"  {label:6s} {ctrl:18s} {s['success_rate']:.2f} / {s['collision_rate']:.2f} / "
-                  f"{s['mean_time']:.1f} / {s['median_time_to_goal']}")
+                  f"{s['mean_time']:.1f} / {s['median_time_to_goal']}  ({s['runs']} runs, {s['skipped']} not buildable)")
     (out / "fit_claim.json").write_text(json.dumps(report, indent=1, default=str))
     print(f"wrote {out / 'fit_vs_table2.png'} and {out / 'fit_claim.json'}")
 

@@ -8,6 +8,10 @@ Commands::
                           [--gif GIF] [--frames N] [--json] [--check]
     pyfuzzy surface [--E 1.5] [--Dm 0.05] [--Df 0.15] [--png PNG] [--rows 9] [--cols 9]
     pyfuzzy sweep [--count N] [--seed S] [--threads T] [--csv CSV] [--controller KIND]
+    pyfuzzy fit [--teacher harmonic] [--scenario FILE ...] [--antisymmetric] [--dagger N]
+                [--png PNG] [--json JSON] [--controller-toml TOML]     (docs/fitting.md)
+    pyfuzzy tune --space controller.K=5:30,30:100 [--budget N] [--seed S] [--study FILE]
+                 [--convergence PNG] [--pareto PNG] [--controller-toml TOML]
     pyfuzzy --version
 
 Exit status: 0 on success, 1 when a run did not reach its goal where that is the point

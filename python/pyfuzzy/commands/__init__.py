@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from . import reproduce, run, suite, surface, sweep
+from . import fit, reproduce, run, suite, surface, sweep, tune
 
-#: The subcommands, in the order ``pyfuzzy --help`` lists them (``suite`` is implemented in
-#: its subpackage, :mod:`pyfuzzy.suite.cli`).
-COMMANDS: list[ModuleType] = [reproduce, run, surface, sweep, suite]
+#: The subcommands, in the order ``pyfuzzy --help`` lists them (``suite``, ``fit`` and
+#: ``tune`` are implemented in their subpackages: :mod:`pyfuzzy.suite.cli`,
+#: :mod:`pyfuzzy.fit.cli`, :mod:`pyfuzzy.tune.cli`).
+COMMANDS: list[ModuleType] = [reproduce, run, surface, sweep, suite, fit, tune]
 
 __all__ = ["COMMANDS"]

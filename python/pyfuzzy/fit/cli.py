@@ -49,7 +49,7 @@ def _table_text(t: np.ndarray, visited: np.ndarray) -> str:
 
 
 def cmd_fit(args: argparse.Namespace) -> int:
-    from ..cli import check_output
+    from ..commands.common import check_output
     from .rule_base import fit_rule_base
 
     for path, what in ((args.png, "--png"), (args.json, "--json"), (args.controller_toml, "--controller-toml")):
@@ -96,21 +96,43 @@ def _json_default(v: Any) -> Any:
     raise TypeError(type(v).__name__)
 
 
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return json.dumps(v)
+    if isinstance(v, (int, float, np.integer, np.floating)):
+        return repr(float(v)) if isinstance(v, (float, np.floating)) else str(int(v))
+    if isinstance(v, dict):
+        return "{ " + ", ".join(f"{k} = {_toml_value(x)}" for k, x in v.items()) + " }"
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {type(v).__name__} as TOML")
+
+
 def _write_controller(path: str, cfg: dict[str, Any]) -> None:
-    # The scenario writer formats it: a throwaway scenario around the table.
-    s = _native.Scenario.from_dict(
-        {"controller": cfg, "start": {"q": [0.0, 0.0]}, "goal": {"q": [0.0, 0.0]}}
-    )
-    text = s.to_toml()
-    start = text.index("[controller]")
-    end = text.find("\n[", start + 1)
+    """``cfg`` as a ``[controller]`` table, every key written (checked: it reads back)."""
+    lines = ["[controller]"] + [f"{k} = {_toml_value(v)}" for k, v in cfg.items() if v is not None]
+    text = "\n".join(lines) + "\n"
+    _native.Scenario.from_toml(text + "[start]\nq = [0.0, 0.0]\n[goal]\nq = [0.0, 0.0]\n")
     with open(path, "w") as f:
-        f.write(text[start:] if end < 0 else text[start : end + 1])
+        f.write(text)
+
+
+WRITES = """\
+  stdout  per joint the fitted consequents (unvisited cells in parentheses), the RMS
+          residual, sign agreement and correlation with Table 2
+  PNG     the fitted tables beside Table 2 (--png)
+  JSON    a summary: consequents, tables in N m, visited cells, rounds (--json)
+  TOML    the fitted [controller] table, to paste into a scenario (--controller-toml)
+"""
 
 
 def register(sub: Any) -> None:
     """Adds the ``fit`` subcommand to the CLI's subparsers."""
-    r = sub.add_parser("fit", help="fit the fuzzy rule base to a teacher controller on scenes")
+    from ..commands.common import add_parser
+
+    r = add_parser(sub, "fit", "fit the fuzzy rule base to a teacher controller on scenes", WRITES)
     r.add_argument("--teacher", default="harmonic", help="teacher controller kind (default harmonic)")
     r.add_argument("--scenario", action="append", help="scenario file (repeatable); else random scenes")
     r.add_argument("--count", type=int, default=8, help="random scenes (default 8)")

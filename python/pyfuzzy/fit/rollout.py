@@ -54,7 +54,9 @@ class Samples:
             self.y[j].append(y[:, j].copy())
 
     def joint(self, j: int) -> tuple[FloatArray, FloatArray, FloatArray]:
-        cat = lambda xs: np.concatenate(xs) if xs else np.zeros(0)  # noqa: E731
+        def cat(xs: list[FloatArray]) -> FloatArray:
+            return np.concatenate(xs) if xs else np.zeros(0)
+
         return cat(self.e[j]), cat(self.d[j]), cat(self.y[j])
 
 
@@ -257,8 +259,8 @@ def relabel(
         if cfg is not None:
             try:
                 tc = with_changes(s, replace=True, controller=cfg).controller()
-            except _native.PyfuzzyError as e:
-                skipped.append((s.name, str(e)))
+            except _native.PyfuzzyError as err:
+                skipped.append((s.name, str(err)))
                 continue
             for i in range(t.size):
                 tau[i] = tc.torque(q[i], qdot[i], goal, float(t[i]), obstacles, rng)

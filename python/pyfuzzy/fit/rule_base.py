@@ -59,7 +59,8 @@ def _residuals(f: Factors, table: FloatArray, y: Any) -> FloatArray:
     pred = f.mu0 * (f.nu0 * t[a + f.c0] + f.nu1 * t[a + f.c1]) + f.mu1 * (
         f.nu0 * t[b + f.c0] + f.nu1 * t[b + f.c1]
     )
-    return np.asarray(y, dtype=np.float64).ravel() - pred
+    out: FloatArray = np.asarray(y, dtype=np.float64).ravel() - pred
+    return out
 
 
 def _pair(name: str, v: Any) -> tuple[float, float]:
@@ -108,12 +109,13 @@ def _per_joint_table(name: str, v: Any, allow_inf: bool = False) -> FloatArray:
         raise InputError(f"`{name}` must be a number, shape (5, 6) or (2, 5, 6), got {a.shape}")
     if np.isnan(a).any() or (not allow_inf and not np.isfinite(a).all()):
         raise InputError(f"`{name}` must have {'no NaN' if allow_inf else 'finite'} entries")
-    return np.array(a)
+    out: FloatArray = np.array(a, dtype=np.float64)
+    return out
 
 
 def fit_rule_base(
     teacher: Any,
-    scenes: Sequence[Scenario],
+    scenes: Sequence[Scenario] | Scenario,
     memberships: Any = None,
     *,
     gains: Mapping[str, Any] | None = None,

@@ -87,9 +87,10 @@ class NormalEquations:
         yv = _targets(y, cells.shape[0])
         pair_idx = (cells[:, :, None] * 30 + cells[:, None, :]).ravel()
         pair_w = (weights[:, :, None] * weights[:, None, :]).ravel()
-        H = np.bincount(pair_idx, weights=pair_w, minlength=900).reshape(30, 30)
-        g = np.bincount(cells.ravel(), weights=(weights * yv[:, None]).ravel(), minlength=30)
-        mass = np.bincount(cells.ravel(), weights=weights.ravel(), minlength=30)
+        f64 = np.float64
+        H = np.bincount(pair_idx, weights=pair_w, minlength=900).astype(f64).reshape(30, 30)
+        g = np.bincount(cells.ravel(), weights=(weights * yv[:, None]).ravel(), minlength=30).astype(f64)
+        mass = np.bincount(cells.ravel(), weights=weights.ravel(), minlength=30).astype(f64)
         return NormalEquations(H, g, float(yv @ yv), int(yv.size), mass)
 
     def __add__(self, other: "NormalEquations") -> "NormalEquations":
@@ -159,7 +160,8 @@ def box_qp(
         # The longest feasible fraction of the step.
         alpha = 1.0
         blocking = -1
-        for k in np.flatnonzero(free & (step != 0)):
+        for kk in np.flatnonzero(free & (step != 0)):
+            k = int(kk)
             bound = hi[k] if step[k] > 0 else lo[k]
             a = (bound - x[k]) / step[k]
             if a < alpha:

@@ -58,7 +58,7 @@ def _scenes(args: argparse.Namespace) -> list[_native.Scenario]:
 
 
 def cmd_tune(args: argparse.Namespace) -> int:
-    from ..cli import check_output
+    from ..commands.common import check_output
     from ..fit.cli import _write_controller
     from .tuner import tune
 
@@ -103,9 +103,22 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return 0
 
 
+WRITES = """\
+  stdout  the start and the best candidate (score, collision and success rates, mean
+          time to goal) and the best [controller] table as JSON
+  stderr  the best so far after each generation (--no-progress: none)
+  PNG     the convergence plot (--convergence), the Pareto front (--pareto)
+  CSV     the Pareto front (--pareto-csv); JSON a before/after summary (--json)
+  TOML    the best [controller] table (--controller-toml)
+  study   every finished generation appended to --study; rerun to resume
+"""
+
+
 def register(sub: Any) -> None:
     """Adds the ``tune`` subcommand to the CLI's subparsers."""
-    r = sub.add_parser("tune", help="tune controller gains on scenes (CMA-ES)")
+    from ..commands.common import add_parser
+
+    r = add_parser(sub, "tune", "tune controller gains on scenes (CMA-ES)", WRITES)
     r.add_argument("--space", action="append", required=True, help="KEY=LO:HI[,LO:HI] (repeatable)")
     r.add_argument("--scenario", action="append", help="scenario file (repeatable); else random scenes")
     r.add_argument("--count", type=int, default=8, help="random scenes (default 8)")

@@ -46,4 +46,4 @@ def summarize(metrics: Sequence[dict[str, Any]]) -> dict[str, Any]:
 def default_objective(metrics: Sequence[dict[str, Any]], params: Any = None) -> float:
     """Collisions, then success, then time to goal (module docs); ``params`` unused."""
     s = summarize(metrics)
-    return 1e4 * s["collision_rate"] + 1e2 * (1.0 - s["success_rate"]) + s["mean_time"] / s["max_time"]
+    return float(1e4 * s["collision_rate"] + 1e2 * (1.0 - s["success_rate"]) + s["mean_time"] / s["max_time"])

@@ -59,6 +59,11 @@ class TuneResult:
         bi = min(range(len(rows)), key=lambda i: (rows[i]["score"], i))
         s = candidate_scenes(scenes[:1], rows[bi]["params"], base)[0]
         best = dict(s.to_dict()["controller"])
+        # The tuned gains always shown, even where they equal the defaults.
+        for key, v in rows[bi]["params"].items():
+            section, _, name = key.partition(".")
+            if section == "controller" and "." not in name:
+                best[name] = v
         return TuneResult(rows=rows, space=space, best_index=bi, best=best, stopped=stopped)
 
     @property

@@ -44,7 +44,7 @@ STUDY_VERSION = 1
 
 def _need_cma() -> Any:
     try:
-        import cma
+        import cma  # type: ignore[import-untyped]
     except ImportError as e:  # pragma: no cover - depends on the environment
         raise ImportError(f"pyfuzzy.tune needs the cma package ({e}); install pyfuzzy[tune]") from None
     return cma
@@ -153,7 +153,7 @@ def _progress_print(info: dict[str, Any]) -> None:
 
 def tune(
     space: Mapping[str, Any],
-    scenes: Sequence[Scenario],
+    scenes: Sequence[Scenario] | Scenario,
     objective: Objective | None = None,
     budget: int = 60,
     seed: int = 0,
@@ -217,7 +217,7 @@ def tune(
         start_values.update(dict(start))
     x0 = sp.unit(start_values)
     # Validate the start (and the space's keys) on every scene once, with clear errors.
-    candidate_scenes(scenes, sp.values(x0), base)
+    candidate_scenes(scenes, sp.values(x0.tolist()), base)
 
     header = {
         "pyfuzzy_tune_study": STUDY_VERSION,
@@ -230,16 +230,17 @@ def tune(
         "objective": getattr(obj, "__qualname__", repr(obj)),
     }
     stored: list[dict[str, Any]] = []
+    study_name = "" if study is None else os.fspath(study)
     if study is not None and os.path.exists(study) and os.path.getsize(study) > 0:
         with open(study) as f:
             lines = [json.loads(line) for line in f if line.strip()]
         if not lines or lines[0].get("pyfuzzy_tune_study") != STUDY_VERSION:
-            raise InputError(f"study {os.fspath(study)!r} is not a pyfuzzy tune study file")
+            raise InputError(f"study {study_name!r} is not a pyfuzzy tune study file")
         old = lines[0]
         for k in header:
             if old.get(k) != header[k]:
                 raise InputError(
-                    f"study {os.fspath(study)!r} was made with another {k!r} "
+                    f"study {study_name!r} was made with another {k!r} "
                     f"({old.get(k)!r}, now {header[k]!r}); use a new study file"
                 )
         stored = lines[1:]
@@ -293,7 +294,7 @@ def tune(
         record(0, g0["x"], g0["metrics"], g0["scores"])
     else:
         if stored:
-            raise InputError(f"study {os.fspath(study)!r} is damaged (no generation 0)")
+            raise InputError(f"study {study_name!r} is damaged (no generation 0)")
         x_start = [x0.tolist()]
         m0, f0 = run(x_start)
         record(0, x_start, m0, f0)
@@ -308,7 +309,7 @@ def tune(
             line = stored.pop(0)
             if line.get("generation") != gen or not np.array_equal(np.asarray(line["x"]), np.asarray(X)):
                 raise InputError(
-                    f"study {os.fspath(study)!r}: generation {gen} does not replay (another cma "
+                    f"study {study_name!r}: generation {gen} does not replay (another cma "
                     "version, or a damaged file); use a new study file"
                 )
             metrics, scores = line["metrics"], line["scores"]

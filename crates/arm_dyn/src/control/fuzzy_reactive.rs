@@ -130,8 +130,11 @@ pub struct FuzzyGains {
     pub kp_attract: [f64; 2],
     /// `table`: per-joint consequent tables replacing Table 2 (dimensionless, rows BN..BP
     /// of `e_f`, columns FL..FR of `d`; [`crate::control::rule_table`]). `None` (the
-    /// default): Table 2. Finite entries.
-    #[serde(deserialize_with = "joint_tables")]
+    /// default): Table 2, and the key is not written (a gains dict without it). Finite entries.
+    #[serde(
+        deserialize_with = "joint_tables",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub table: Option<[ConsequentTable; 2]>,
 }
 

@@ -94,7 +94,9 @@ impl<'de> Visitor<'de> for ElementVisitor {
             (6, 0) => Ok(Element::Row([
                 nums[0], nums[1], nums[2], nums[3], nums[4], nums[5],
             ])),
-            (0, 5) => Ok(Element::Table([rows[0], rows[1], rows[2], rows[3], rows[4]])),
+            (0, 5) => Ok(Element::Table([
+                rows[0], rows[1], rows[2], rows[3], rows[4],
+            ])),
             _ => Err(de::Error::invalid_value(de::Unexpected::Seq, &self)),
         }
     }
@@ -108,7 +110,8 @@ impl<'de> Deserialize<'de> for Element {
 
 struct Tables;
 
-const EXPECTED: &str = "a 5 x 6 array of numbers (rows BN SN Z SP BP of e_f, columns FL L CL CR R FR of d) \
+const EXPECTED: &str =
+    "a 5 x 6 array of numbers (rows BN SN Z SP BP of e_f, columns FL L CL CR R FR of d) \
      for both joints, or [joint 1, joint 2] of them";
 
 impl<'de> Visitor<'de> for Tables {

@@ -305,6 +305,7 @@ fn gains_variant() -> impl Strategy<Value = FuzzyGains> {
             approach: [0.05, 0.2],
             kd: [5.0, 10.0],
             kp_attract: [1.0, 10.0],
+            table: None,
         }),
     ]
 }

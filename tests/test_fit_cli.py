@@ -1,0 +1,52 @@
+"""``pyfuzzy fit`` and ``pyfuzzy tune``: they run from the command line, write what they
+say, the written [controller] tables load in a scenario, and bad input exits 2."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+import pyfuzzy as pf
+from pyfuzzy.cli import main
+
+
+def test_pyfuzzy_fit_writes_the_figure_summary_and_a_loadable_controller(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = str(pf.paper_scenario_path("1a"))
+    png, js, toml = tmp_path / "fit.png", tmp_path / "fit.json", tmp_path / "ctrl.toml"
+    rc = main(["fit", "--scenario", path, "--duration", "3", "--antisymmetric", "--dt", "0.02",
+               "--png", str(png), "--json", str(js), "--controller-toml", str(toml)])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "joint 1: fitted consequents" in out and "sign agreement" in out
+    assert png.stat().st_size > 0
+    summary = json.loads(js.read_text())
+    assert len(summary["consequents"]) == 2 and len(summary["vs_table2"]) == 2
+    text = toml.read_text()
+    assert text.startswith("[controller]") and "table" in text
+    s = pf.Scenario.from_toml(text + '[start]\nq = [1.0, 0.3]\n[goal]\nq = [-1.0, 0.3]\n[sim]\nduration = 0.5\n')
+    assert pf.simulate(s).controller == "fuzzy"
+
+
+def test_pyfuzzy_tune_runs_and_writes_its_tables(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("cma")
+    path = str(pf.paper_scenario_path("1b"))
+    csv, toml, study = tmp_path / "p.csv", tmp_path / "best.toml", tmp_path / "s.jsonl"
+    argv = ["tune", "--space", "controller.K=5:30,30:100", "--scenario", path, "--duration", "0.2",
+            "--budget", "6", "--seed", "2", "--pareto-csv", str(csv), "--controller-toml", str(toml),
+            "--study", str(study), "--no-progress"]
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert "best [controller]" in out
+    assert csv.read_text().startswith("candidate,")
+    assert "K = [" in toml.read_text()
+    n = len(study.read_text().splitlines())
+    assert main(argv) == 0  # resumes: nothing new to run
+    assert len(study.read_text().splitlines()) == n
+
+
+def test_bad_cli_input_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["tune", "--space", "controller.K=5", "--count", "1"]) == 2
+    assert "controller.K" in capsys.readouterr().err
+    assert main(["fit", "--scenario", "/nonexistent.toml"]) == 2
