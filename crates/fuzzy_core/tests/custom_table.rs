@@ -58,7 +58,10 @@ fn a_non_finite_entry_is_rejected_naming_the_table() {
     let mut t = TABLE_2;
     t[3][4] = f64::NAN;
     let err = paper_rule_base_with_table(1.5, 0.05, 0.15, t).unwrap_err();
-    assert!(matches!(err, FuzzyError::NonFinite { param: "table", .. }), "{err:?}");
+    assert!(
+        matches!(err, FuzzyError::NonFinite { param: "table", .. }),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -68,15 +71,25 @@ fn the_exported_engine_runs_the_custom_table() {
     let (e, m, f) = (1.5, 0.05, 0.15);
     let paper = paper_engine(e, m, f).unwrap();
     let same = paper_engine_with_table(e, m, f, &TABLE_2).unwrap();
-    assert_eq!(fuzzy_core::format::to_fll(&paper), fuzzy_core::format::to_fll(&same));
+    assert_eq!(
+        fuzzy_core::format::to_fll(&paper),
+        fuzzy_core::format::to_fll(&same)
+    );
     let t = odd_table();
     let engine = paper_engine_with_table(e, m, f, &t).unwrap();
     let fis = paper_rule_base_with_table(e, m, f, t).unwrap();
     for (x, y) in inputs() {
         let out = engine.evaluate(&[x, y]).unwrap()[0];
-        assert!((out - fis.eval(x, y)).abs() < 1e-12, "({x}, {y}): {out} vs {}", fis.eval(x, y));
+        assert!(
+            (out - fis.eval(x, y)).abs() < 1e-12,
+            "({x}, {y}): {out} vs {}",
+            fis.eval(x, y)
+        );
     }
     // And it survives FLL.
     let back = fuzzy_core::format::from_fll(&fuzzy_core::format::to_fll(&engine)).unwrap();
-    assert_eq!(back.evaluate(&[0.3, 0.07]).unwrap(), engine.evaluate(&[0.3, 0.07]).unwrap());
+    assert_eq!(
+        back.evaluate(&[0.3, 0.07]).unwrap(),
+        engine.evaluate(&[0.3, 0.07]).unwrap()
+    );
 }

@@ -66,7 +66,12 @@ fn the_paper_preset_has_no_table_and_table_2_given_explicitly_runs_bit_identical
 fn one_table_for_both_joints_or_one_per_joint_is_read_and_written_back_equal() {
     let both = scenario(&rows(&scaled(0.5))).unwrap();
     assert_eq!(gains(&both).table, Some([scaled(0.5), scaled(0.5)]));
-    let per = scenario(&format!("[{}, {}]", rows(&scaled(0.5)), rows(&scaled(-2.0)))).unwrap();
+    let per = scenario(&format!(
+        "[{}, {}]",
+        rows(&scaled(0.5)),
+        rows(&scaled(-2.0))
+    ))
+    .unwrap();
     assert_eq!(gains(&per).table, Some([scaled(0.5), scaled(-2.0)]));
     for s in [both, per] {
         let text = s.to_toml_string().unwrap();
@@ -111,9 +116,18 @@ fn rejected(table: &str, key: &str, needle: &str) {
 fn wrong_shapes_and_non_finite_entries_are_rejected_naming_the_key() {
     rejected("[[1, 2, 3, 4, 5, 6]]", "controller.table", "5 x 6");
     rejected("1.0", "controller.table", "5 x 6");
-    rejected(&format!("[{}]", ["[1, 2, 3, 4, 5]"; 5].join(", ")), "controller.table[0]", "5 x 6");
     rejected(
-        &format!("[{}, {}, {}]", rows(&TABLE_2), rows(&TABLE_2), rows(&TABLE_2)),
+        &format!("[{}]", ["[1, 2, 3, 4, 5]"; 5].join(", ")),
+        "controller.table[0]",
+        "5 x 6",
+    );
+    rejected(
+        &format!(
+            "[{}, {}, {}]",
+            rows(&TABLE_2),
+            rows(&TABLE_2),
+            rows(&TABLE_2)
+        ),
         "controller.table",
         "5 x 6",
     );

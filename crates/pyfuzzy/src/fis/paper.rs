@@ -1,6 +1,8 @@
 //! `PaperFis` and `paper_fis`: the paper's rule base (fuzzy_core `PaperFis<f64>`).
 
-use fuzzy_core::{paper_rule_base_with_table, DynEvaluation, DynSugenoGrid, PaperFis, D_LABELS, E_LABELS};
+use fuzzy_core::{
+    paper_rule_base_with_table, DynEvaluation, DynSugenoGrid, PaperFis, D_LABELS, E_LABELS,
+};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyList};
