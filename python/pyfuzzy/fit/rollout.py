@@ -109,8 +109,10 @@ def student_samples(
     d = np.empty((n, 2))
     for k in range(n):
         out = ctrl.control(q[k], qdot[k], goal, float(t[k]), obstacles, rng)
-        e[k] = out.e
         d[k] = out.d
+    # The rule base's error input e_f = q - q_d (docs/design.md section 1), not the
+    # observation's e (q_d - q for every controller).
+    e[:] = q - np.asarray(goal, dtype=np.float64)
     g = ctrl.gains
     kd = np.broadcast_to(np.asarray(g["kd"], dtype=np.float64), (2,))
     kp = np.broadcast_to(np.asarray(g["kp"], dtype=np.float64), (2,))
