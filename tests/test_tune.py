@@ -114,3 +114,14 @@ def test_bad_spaces_and_arguments_are_rejected_by_name() -> None:
         tune({"controller.K": (5.0, 30.0)}, tiny_scenes(), budget=0)
     with pytest.raises(pf.ScenarioError, match="nonsense"):
         tune({"controller.nonsense": (5.0, 30.0)}, tiny_scenes(), budget=2)
+
+
+def test_a_dask_client_gives_the_same_result_as_local_threads() -> None:
+    distributed = pytest.importorskip("distributed")
+    space = {"controller.K": [(5.0, 30.0), (30.0, 100.0)]}
+    scenes = [pf.with_changes(pf.paper_scenario("2"), sim={"duration": 0.3})]
+    local = tune(space, scenes, bowl_k, budget=12, seed=4)
+    with distributed.Client(processes=False, n_workers=1, threads_per_worker=2, dashboard_address=None) as client:
+        remote = tune(space, scenes, bowl_k, budget=12, seed=4, client=client)
+    assert [r["unit"] for r in remote.rows] == [r["unit"] for r in local.rows]
+    assert [r["metrics"] for r in remote.rows] == [r["metrics"] for r in local.rows]
