@@ -36,6 +36,7 @@ pub const GAINS: FuzzyGains = FuzzyGains {
     approach: [0.15, 0.15],
     kd: [8.0, 15.0],
     kp_attract: [0.0, 0.0],
+    table: None,
 };
 
 /// Start state (rad, rad/s).

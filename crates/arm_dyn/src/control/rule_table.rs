@@ -31,10 +31,11 @@ enum Element {
     Table(ConsequentTable),
 }
 
-/// An entry of an element: a number (of a row) or a row (of a table).
+/// An entry of an element: a number (of a row) or a row of 6 (of a table); `None` for a row
+/// of another length.
 enum Item {
     Num(f64),
-    Row(Vec<f64>),
+    Row(Option<[f64; 6]>),
 }
 
 struct ItemVisitor;
@@ -54,14 +55,16 @@ impl<'de> Visitor<'de> for ItemVisitor {
         Ok(Item::Num(v as f64))
     }
     fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Item, A::Error> {
-        let mut row = Vec::new();
+        let mut row = [0.0; 6];
+        let mut n = 0;
         while let Some(v) = s.next_element::<f64>()? {
-            if row.len() == 6 {
+            if n == 6 {
                 return Err(de::Error::invalid_length(7, &self));
             }
-            row.push(v);
+            row[n] = v;
+            n += 1;
         }
-        Ok(Item::Row(row))
+        Ok(Item::Row((n == 6).then_some(row)))
     }
 }
 
@@ -79,24 +82,25 @@ impl<'de> Visitor<'de> for ElementVisitor {
         f.write_str(EXPECTED)
     }
     fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Element, A::Error> {
-        let mut nums = Vec::new();
-        let mut rows: Vec<[f64; 6]> = Vec::new();
+        let mut nums = [0.0; 6];
+        let mut rows = [[0.0; 6]; 5];
+        let (mut n_nums, mut n_rows) = (0, 0);
         while let Some(item) = s.next_element::<Item>()? {
             match item {
-                Item::Num(v) if rows.is_empty() && nums.len() < 6 => nums.push(v),
-                Item::Row(r) if nums.is_empty() && rows.len() < 5 && r.len() == 6 => {
-                    rows.push([r[0], r[1], r[2], r[3], r[4], r[5]]);
+                Item::Num(v) if n_rows == 0 && n_nums < 6 => {
+                    nums[n_nums] = v;
+                    n_nums += 1;
+                }
+                Item::Row(Some(r)) if n_nums == 0 && n_rows < 5 => {
+                    rows[n_rows] = r;
+                    n_rows += 1;
                 }
                 _ => return Err(de::Error::invalid_value(de::Unexpected::Seq, &self)),
             }
         }
-        match (nums.len(), rows.len()) {
-            (6, 0) => Ok(Element::Row([
-                nums[0], nums[1], nums[2], nums[3], nums[4], nums[5],
-            ])),
-            (0, 5) => Ok(Element::Table([
-                rows[0], rows[1], rows[2], rows[3], rows[4],
-            ])),
+        match (n_nums, n_rows) {
+            (6, 0) => Ok(Element::Row(nums)),
+            (0, 5) => Ok(Element::Table(rows)),
             _ => Err(de::Error::invalid_value(de::Unexpected::Seq, &self)),
         }
     }
@@ -134,23 +138,25 @@ impl<'de> Visitor<'de> for Tables {
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Self::Value, A::Error> {
-        let mut rows: Vec<[f64; 6]> = Vec::new();
-        let mut tables: Vec<ConsequentTable> = Vec::new();
+        let mut rows = [[0.0; 6]; 5];
+        let mut tables = [[[0.0; 6]; 5]; 2];
+        let (mut n_rows, mut n_tables) = (0, 0);
         while let Some(el) = s.next_element::<Element>()? {
             match el {
-                Element::Row(r) => rows.push(r),
-                Element::Table(t) => tables.push(t),
-            }
-            if rows.len() + tables.len() > 5 {
-                return Err(de::Error::invalid_length(6, &self));
+                Element::Row(r) if n_tables == 0 && n_rows < 5 => {
+                    rows[n_rows] = r;
+                    n_rows += 1;
+                }
+                Element::Table(t) if n_rows == 0 && n_tables < 2 => {
+                    tables[n_tables] = t;
+                    n_tables += 1;
+                }
+                _ => return Err(de::Error::invalid_length(n_rows + n_tables + 1, &self)),
             }
         }
-        match (rows.len(), tables.len()) {
-            (5, 0) => {
-                let t = [rows[0], rows[1], rows[2], rows[3], rows[4]];
-                Ok(Some([t, t]))
-            }
-            (0, 2) => Ok(Some([tables[0], tables[1]])),
+        match (n_rows, n_tables) {
+            (5, 0) => Ok(Some([rows, rows])),
+            (0, 2) => Ok(Some(tables)),
             (r, t) => Err(de::Error::invalid_length(r + t, &self)),
         }
     }
