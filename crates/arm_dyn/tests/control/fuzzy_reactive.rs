@@ -18,10 +18,11 @@ use crate::common::paper_obstacles;
 use crate::tick;
 
 /// The fuzzy part of the torque at rest with `K_pa = 0`: recomputed from the controller's
-/// own inputs (its observation) so that no rounding of `T - G` blurs a sign.
+/// own inputs (its observation) so that no rounding of `T - G` blurs a sign. The
+/// observation reports e = q_d - q (the one convention); Table 2's input is e_f = -e.
 fn fuzzy_part(c: &FuzzyReactive, out: &ControlOutput) -> Vec2 {
     let d = out.observation.d.map(|d| (d != f64::INFINITY).then_some(d));
-    c.fuzzy_torque(out.observation.e, d)
+    c.fuzzy_torque(-out.observation.e, d)
 }
 
 const ERRORS: [f64; 11] = [
@@ -99,8 +100,8 @@ fn fuzzy_far_field_pushes_toward_goal() {
             let (out, _) = tick(&c, &arm, ArmState::at_rest(q), goal, &[], 0.0);
             assert_eq!(
                 out.observation.e,
-                q - goal,
-                "observation reports e_f = q - q_d"
+                goal - q,
+                "observation reports e = q_d - q (design.md section 1), not the law's e_f"
             );
             let tf = fuzzy_part(&c, &out);
             assert_eq!(out.tau, arm.gravity(q) + tf);
@@ -335,7 +336,7 @@ proptest! {
             // Bit-exact distance inputs, signed zero included.
             prop_assert_eq!(out.observation.d[i].to_bits(), ds[i].to_bits());
         }
-        prop_assert_eq!(out.observation.e, state.q - goal);
+        prop_assert_eq!(out.observation.e, goal - state.q);
     }
 }
 
