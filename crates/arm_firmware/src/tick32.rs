@@ -7,10 +7,11 @@
 //! 1. `sin`, `cos` of `q1`, `q2` ([`crate::fmath::sin_cos`], f32 in the FPU), the addition formulas for `q1 + q2`,
 //!    the link segments `base -> elbow -> tip` (arm_dyn `model/kinematics.rs`);
 //! 2. each link's nearest obstacle (capsule of the arm's radius; unlimited range): a disk in
-//!    closed form (point-segment distance, arm_dyn `capsule_disk.rs`), a box as the convex
-//!    polygon of its corners through [`segment_polygon`] (arm_dyn
-//!    `capsule_polygon_closed.rs`: separating axes, vertex-edge distances), skipped when its
-//!    bounding circle is already farther than the best so far;
+//!    closed form (point-segment distance, arm_dyn `capsule_disk.rs`), disks first; a box,
+//!    skipped when its bounding circle is farther than the best so far, in closed form when
+//!    separated (arm_dyn `capsule_box.rs`), else as the convex polygon of its corners
+//!    through [`segment_polygon`] (arm_dyn `capsule_polygon_closed.rs`); ties go to the
+//!    lower index, as in arm_dyn's `sense`;
 //! 3. the joint distances and sides (arm_dyn `proximity::joint_distances`, `side`) and eq. (11)
 //!    `d_i = side_i max(d_o,i - d_a,i, +0)`;
 //! 4. eq. (17): `T = G(q) + K .* t(q - q_d, d) - K_D qdot + K_pa (q_d - q)` with
@@ -140,16 +141,66 @@ pub fn segment_polygon(a: V2, b: V2, v: &[V2]) -> (f32, V2, V2) {
     (delta, p, normal)
 }
 
-/// An obstacle in f32: its reference point at `t = 0`, its velocity, its bounding radius and
-/// its shape (a disk's radius, or a box's corners relative to the reference point).
+/// An obstacle in f32: its index in the scene, its reference point at `t = 0`, its
+/// velocity, its bounding radius and its shape (a disk's radius, or a box's half extents,
+/// `cos`, `sin` of its angle and corners relative to the reference point).
 #[derive(Clone, Copy, Debug, Default)]
 struct Obs32 {
+    index: usize,
     center: V2,
     velocity: V2,
     bound: f32,
-    /// 0 for a disk (radius `bound`), 4 for a box (`corners`).
+    /// 0 for a disk (radius `bound`), 4 for a box.
     corners_len: usize,
+    half: V2,
+    cos: f32,
+    sin: f32,
     corners: [V2; 4],
+}
+
+/// Segment `a`-`b` against a box (half extents `h`) in the box's frame, when the two are
+/// separated: arm_dyn's `capsule_box.rs` separated branch in f32 (the closest pair is an
+/// end against its clamp into the box, or the segment against the corner on either side of
+/// it). `None` when they overlap (then [`segment_polygon`] on the corners).
+#[inline(always)]
+fn segment_box_separated(a: V2, b: V2, h: V2) -> Option<(f32, V2, V2)> {
+    let d = b.sub(a);
+    let dd = d.norm2();
+    let (min_x, max_x) = if a.x <= b.x { (a.x, b.x) } else { (b.x, a.x) };
+    let (min_y, max_y) = if a.y <= b.y { (a.y, b.y) } else { (b.y, a.y) };
+    let sep = (h.x - min_x)
+        .min(max_x + h.x)
+        .min((h.y - min_y).min(max_y + h.y));
+    let w = V2::new(-d.y, d.x);
+    let sw = w.dot(a);
+    let ew = h.x * w.x.abs() + h.y * w.y.abs();
+    if !(sep <= 0.0 || (dd > 0.0 && sw.abs() >= ew)) {
+        return None;
+    }
+    let clamp = |p: V2| V2::new(p.x.clamp(-h.x, h.x), p.y.clamp(-h.y, h.y));
+    let (qa, qb) = (clamp(a), clamp(b));
+    let (mut best, mut p, mut o) = (a.sub(qa).norm2(), a, qa);
+    let db = b.sub(qb).norm2();
+    if db < best {
+        (best, p, o) = (db, b, qb);
+    }
+    let k = V2::new(
+        if w.x >= 0.0 { h.x } else { -h.x },
+        if w.y >= 0.0 { h.y } else { -h.y },
+    );
+    for k in [k, k.scale(-1.0)] {
+        let pk = closest_on_segment(a, b, k);
+        let dk = k.sub(pk).norm2();
+        if dk < best {
+            (best, p, o) = (dk, pk, k);
+        }
+    }
+    let delta = sqrt(best);
+    if delta > 0.0 {
+        Some((delta, p, o.sub(p).scale(1.0 / delta)))
+    } else {
+        None
+    }
 }
 
 /// The nearest obstacle of one link: signed distance of the capsule, point on the axis,
@@ -214,7 +265,7 @@ impl Tick32 {
             });
         }
         let mut list = [Obs32::default(); MAX_OBSTACLES];
-        for (slot, o) in list.iter_mut().zip(obstacles) {
+        for (slot_index, (slot, o)) in list.iter_mut().zip(obstacles).enumerate() {
             let velocity = match o.motion() {
                 Motion::Static => V2::default(),
                 Motion::ConstantVelocity { velocity } => {
@@ -230,6 +281,7 @@ impl Tick32 {
             };
             let c = o.center();
             *slot = Obs32 {
+                index: slot_index,
                 center: V2::new(c.x as f32, c.y as f32),
                 velocity,
                 bound: o.bounding_radius() as f32,
@@ -252,6 +304,8 @@ impl Tick32 {
                         corner(-hx, -hy),
                     ];
                     slot.corners_len = 4;
+                    slot.half = V2::new(hx as f32, hy as f32);
+                    (slot.cos, slot.sin) = (co as f32, s as f32);
                 }
                 Shape::Polygon { .. } => {
                     return Err(ArmError::OutOfRange {
@@ -262,6 +316,9 @@ impl Tick32 {
                 }
             }
         }
+        // Disks first (then by index): their exact distances, one point-segment distance
+        // each, then cull the boxes by their bounding circles. Ties keep the lower index.
+        list[..obstacles.len()].sort_unstable_by_key(|o| (o.corners_len, o.index));
         let c = arm.coefficients();
         let g = arm.gravity_acceleration();
         Ok(Self {
@@ -284,7 +341,7 @@ impl Tick32 {
     #[inline(always)]
     fn nearest(&self, a: V2, b: V2, t: f32) -> Option<Near> {
         let r = self.radius;
-        let mut best: Option<Near> = None;
+        let mut best: Option<(Near, usize)> = None;
         for o in &self.obstacles[..self.count] {
             let c = o.center.add(o.velocity.scale(t));
             let p = closest_on_segment(a, b, c);
@@ -292,7 +349,7 @@ impl Tick32 {
             let len = sqrt(v.norm2());
             // A lower bound for a box, exact for a disk.
             let lower = len - o.bound - r;
-            if best.is_some_and(|n| lower >= n.signed) {
+            if best.is_some_and(|(n, _)| lower > n.signed) {
                 continue;
             }
             let near = if o.corners_len == 0 {
@@ -313,22 +370,34 @@ impl Tick32 {
                     normal,
                 }
             } else {
-                let mut corners = o.corners;
-                for k in corners.iter_mut() {
-                    *k = k.add(c);
-                }
-                let (delta, point, normal) = segment_polygon(a, b, &corners);
+                let (co, si) = (o.cos, o.sin);
+                let local = |v: V2| V2::new(co * v.x + si * v.y, co * v.y - si * v.x);
+                let world = |v: V2| V2::new(co * v.x - si * v.y, si * v.x + co * v.y);
+                let (delta, point, normal) =
+                    match segment_box_separated(local(a.sub(c)), local(b.sub(c)), o.half) {
+                        Some((delta, p, n)) => (delta, c.add(world(p)), world(n)),
+                        None => {
+                            let mut corners = o.corners;
+                            for k in corners.iter_mut() {
+                                *k = k.add(c);
+                            }
+                            segment_polygon(a, b, &corners)
+                        }
+                    };
                 Near {
                     signed: delta - r,
                     point,
                     normal,
                 }
             };
-            if best.is_none_or(|n| near.signed < n.signed) {
-                best = Some(near);
+            let nearer = best.is_none_or(|(n, i)| {
+                near.signed < n.signed || (near.signed == n.signed && o.index < i)
+            });
+            if nearer {
+                best = Some((near, o.index));
             }
         }
-        best
+        best.map(|(n, _)| n)
     }
 
     /// eq. (11) for the joint at `joint` on `link` from its nearest obstacle.
