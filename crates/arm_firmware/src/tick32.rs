@@ -74,6 +74,17 @@ impl V2 {
     }
 }
 
+/// The smaller of `a` and `b` by one comparison (`f32::min` is a call to `fminf` on an
+/// FPv4 FPU, which has no min instruction); `b` when either is NaN.
+#[inline(always)]
+fn fmin(a: f32, b: f32) -> f32 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
 /// The point of the segment `a`-`b` closest to `q` (`a` for a point).
 #[inline(always)]
 fn closest_on_segment(a: V2, b: V2, q: V2) -> V2 {
@@ -96,7 +107,7 @@ pub fn segment_polygon(a: V2, b: V2, v: &[V2]) -> (f32, V2, V2) {
         let (p0, p1) = (v[i], v[(i + 1) % n]);
         let e = p1.sub(p0);
         let outward = V2::new(e.y, -e.x).scale(1.0 / sqrt(e.norm2()));
-        let depth = p0.dot(outward) - a.dot(outward).min(b.dot(outward));
+        let depth = p0.dot(outward) - fmin(a.dot(outward), b.dot(outward));
         if depth < pen {
             (pen, normal) = (depth, outward.scale(-1.0));
         }
@@ -106,7 +117,7 @@ pub fn segment_polygon(a: V2, b: V2, v: &[V2]) -> (f32, V2, V2) {
     if dl > 0.0 {
         let m = V2::new(-d.y, d.x).scale(1.0 / dl);
         for u in [m, m.scale(-1.0)] {
-            let lowest = v.iter().map(|p| p.dot(u)).fold(f32::INFINITY, f32::min);
+            let lowest = v.iter().map(|p| p.dot(u)).fold(f32::INFINITY, fmin);
             let depth = a.dot(u) - lowest;
             if depth < pen {
                 (pen, normal) = (depth, u);
@@ -168,9 +179,10 @@ fn segment_box_separated(a: V2, b: V2, h: V2) -> Option<(f32, V2, V2)> {
     let dd = d.norm2();
     let (min_x, max_x) = if a.x <= b.x { (a.x, b.x) } else { (b.x, a.x) };
     let (min_y, max_y) = if a.y <= b.y { (a.y, b.y) } else { (b.y, a.y) };
-    let sep = (h.x - min_x)
-        .min(max_x + h.x)
-        .min((h.y - min_y).min(max_y + h.y));
+    let sep = fmin(
+        fmin(h.x - min_x, max_x + h.x),
+        fmin(h.y - min_y, max_y + h.y),
+    );
     let w = V2::new(-d.y, d.x);
     let sw = w.dot(a);
     let ew = h.x * w.x.abs() + h.y * w.y.abs();
@@ -342,9 +354,13 @@ impl Tick32 {
     fn nearest(&self, a: V2, b: V2, t: f32) -> Option<Near> {
         let r = self.radius;
         let mut best: Option<(Near, usize)> = None;
+        // Per link, as arm_dyn's `Prepared`: `d = b - a`, `1 / |d|^2` (0 for a point).
+        let d = b.sub(a);
+        let dd = d.norm2();
+        let inv_dd = if dd > 0.0 { 1.0 / dd } else { 0.0 };
         for o in &self.obstacles[..self.count] {
             let c = o.center.add(o.velocity.scale(t));
-            let p = closest_on_segment(a, b, c);
+            let p = a.add(d.scale((c.sub(a).dot(d) * inv_dd).clamp(0.0, 1.0)));
             let v = c.sub(p);
             let len = sqrt(v.norm2());
             // A lower bound for a box, exact for a disk.
