@@ -246,7 +246,7 @@ impl Tick32 {
     /// `obstacles` (static or constant-velocity disks and boxes, at most [`MAX_OBSTACLES`]),
     /// toward `goal`; `plant` gives the torque limits. Errors: `TooFew` naming
     /// `"obstacles"` when there are too many (`min` is then the capacity), `OutOfRange`
-    /// naming `"motion"` or `"shape"` for a kind the f32 tick does not sense, or the rule
+    /// naming `"table"` for a custom consequent table, `"motion"` or `"shape"` for a kind the f32 tick does not sense, or the rule
     /// base's error (`OutOfRange` naming `"gains"`).
     pub fn new(
         arm: &TwoLinkArm,
@@ -256,6 +256,15 @@ impl Tick32 {
         plant: TwoLinkArm,
     ) -> Result<Self, ArmError> {
         gains.validate()?;
+        if gains.table.is_some() {
+            // The f32 rule bases are Table 2's (`paper_rule_base`); a custom consequent
+            // table is not ported.
+            return Err(ArmError::OutOfRange {
+                name: "table",
+                value: f64::NAN,
+                expected: "none (Table 2) for the f32 tick",
+            });
+        }
         let f = |x: [f64; 2]| [x[0] as f32, x[1] as f32];
         let fis = |i: usize| {
             paper_rule_base::<f32>(
