@@ -46,6 +46,7 @@ fn scene() -> Vec<Obstacle> {
 /// `(t, state)` every 20 ms of a 1 kHz closed-loop run of the fuzzy controller.
 fn states(arm: &TwoLinkArm, obstacles: &[Obstacle]) -> Vec<(f64, ArmState)> {
     let c = FuzzyReactive::paper();
+    let mut memory = Default::default();
     let mut state = ArmState::at_rest(Vec2::new(1.0, 0.3));
     let mut out = Vec::with_capacity(STATES);
     for k in 0..STATES * 20 {
@@ -57,14 +58,17 @@ fn states(arm: &TwoLinkArm, obstacles: &[Obstacle]) -> Vec<(f64, ArmState)> {
         let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
         let tau = c
-            .torque(&ControlInput {
-                t,
-                state,
-                goal: GOAL,
-                trig,
-                segments,
-                proximity: &proximity,
-            })
+            .torque(
+                &mut memory,
+                &ControlInput {
+                    t,
+                    state,
+                    goal: GOAL,
+                    trig,
+                    segments,
+                    proximity: &proximity,
+                },
+            )
             .tau;
         state = arm.step(&Rk4, &state, tau, 1e-3);
     }
@@ -75,6 +79,7 @@ fn states(arm: &TwoLinkArm, obstacles: &[Obstacle]) -> Vec<(f64, ArmState)> {
 #[inline(always)]
 fn tick<C: Controller>(
     c: &C,
+    memory: &mut C::State,
     arm: &TwoLinkArm,
     obstacles: &[Obstacle],
     t: f64,
@@ -83,14 +88,17 @@ fn tick<C: Controller>(
     let trig = Trig::new(state.q);
     let segments = arm.link_segments_at(&trig);
     let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
-    c.torque(&ControlInput {
-        t,
-        state,
-        goal: GOAL,
-        trig,
-        segments,
-        proximity: &proximity,
-    })
+    c.torque(
+        memory,
+        &ControlInput {
+            t,
+            state,
+            goal: GOAL,
+            trig,
+            segments,
+            proximity: &proximity,
+        },
+    )
     .tau
 }
 
@@ -102,11 +110,19 @@ fn bench_tick<C: Controller>(
     cycle: &[(f64, ArmState)],
 ) {
     let mut i = 0;
+    let mut memory = C::State::default();
     cr.bench_function(&format!("control_tick/{}", c.name()), |b| {
         b.iter(|| {
             i = common::next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
-            tick(black_box(c), arm, black_box(obstacles), t, state)
+            tick(
+                black_box(c),
+                &mut memory,
+                arm,
+                black_box(obstacles),
+                t,
+                state,
+            )
         })
     });
 }
@@ -149,6 +165,7 @@ fn control(cr: &mut Criterion) {
         })
         .collect();
     let fuzzy = FuzzyReactive::paper();
+    let mut memory = Default::default();
     let mut i = 0;
     cr.bench_function("control_parts/fuzzy_torque", |b| {
         b.iter(|| {
@@ -156,14 +173,17 @@ fn control(cr: &mut Criterion) {
             let (t, state) = black_box(cycle[i]);
             let (trig, segments, proximity) = black_box(&sensed[i]);
             black_box(&fuzzy)
-                .torque(&ControlInput {
-                    t,
-                    state,
-                    goal: GOAL,
-                    trig: *trig,
-                    segments: *segments,
-                    proximity,
-                })
+                .torque(
+                    &mut memory,
+                    &ControlInput {
+                        t,
+                        state,
+                        goal: GOAL,
+                        trig: *trig,
+                        segments: *segments,
+                        proximity,
+                    },
+                )
                 .tau
         })
     });

@@ -49,7 +49,7 @@ fn bench_harmonic(c: &mut Criterion) {
         let panels = ctrl.source_panels().len();
         c.bench_function(
             &format!("harmonic_torque_case_{name}_{panels}_panels"),
-            |b| b.iter(|| black_box(&ctrl).torque(black_box(&input))),
+            |b| b.iter(|| black_box(&ctrl).torque(&mut (), black_box(&input))),
         );
         c.bench_function(&format!("harmonic_build_case_{name}"), |b| {
             b.iter(|| {

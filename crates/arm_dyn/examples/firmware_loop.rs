@@ -132,6 +132,8 @@ fn main() -> ExitCode {
     let mut diverged = false;
 
     // ---- the fixed-rate loop ----
+    // The controller's per-run memory (its own sensing history), fresh for this run.
+    let mut memory = Default::default();
     for (k, cost) in cost_ns.iter_mut().enumerate() {
         let before = ALLOCATIONS.load(Ordering::Relaxed);
         let t = k as f64 * DT;
@@ -140,14 +142,17 @@ fn main() -> ExitCode {
         let trig = Trig::new(state.q);
         let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), &obstacles, t, SENSING_RANGE);
-        let out = controller.torque(&ControlInput {
-            t,
-            state,
-            goal,
-            trig,
-            segments,
-            proximity: &proximity,
-        });
+        let out = controller.torque(
+            &mut memory,
+            &ControlInput {
+                t,
+                state,
+                goal,
+                trig,
+                segments,
+                proximity: &proximity,
+            },
+        );
         plant.write(out.tau);
         *cost = start.elapsed().as_nanos() as u64;
         // Bookkeeping of the demo, outside the timed part but inside the counted one.

@@ -3,7 +3,7 @@
 //! torque limits; no filter or rate limit in Case 2), exactly the simulator's per-tick work.
 
 use arm_dyn::control::control_tick;
-use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::fuzzy_reactive::{FuzzyReactive, FuzzyState};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::sim::torque_shaping::{TorqueShaper, TorqueShaping};
@@ -23,6 +23,8 @@ pub struct Tick64<'a> {
     /// `q_d` (rad).
     pub goal: Vec2,
     shaper: TorqueShaper,
+    /// The controller's per-run memory (fresh at `new`).
+    memory: FuzzyState,
 }
 
 impl<'a> Tick64<'a> {
@@ -39,6 +41,7 @@ impl<'a> Tick64<'a> {
             obstacles,
             goal,
             shaper: TorqueShaper::new(&TorqueShaping::default(), DT),
+            memory: FuzzyState::default(),
         }
     }
 }
@@ -48,6 +51,7 @@ impl Tick for Tick64<'_> {
     fn tick(&mut self, t: f64, state: &ArmState) -> Vec2 {
         let out = control_tick(
             &self.controller,
+            &mut self.memory,
             &self.arm,
             *state,
             self.goal,

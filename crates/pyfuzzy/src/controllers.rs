@@ -6,9 +6,13 @@
 //! `control(...)` -> `ControlOutput` (one tick: torque plus what the controller observed).
 //! Each tick the obstacles are posed at `t`, each link's nearest obstacle is sensed with
 //! the controller's arm model, and arm_dyn's `Controller::torque` is called, exactly as
-//! the simulator does.
+//! the simulator does. Each object keeps one run's memory (arm_dyn's `Controller::State`,
+//! e.g. the sensed history the robust fuzzy preset differentiates): every `torque` /
+//! `control` call is the next tick of that run, and `reset()` starts a new run.
 
-use arm_dyn::control::any_controller::AnyController;
+use std::sync::Mutex;
+
+use arm_dyn::control::any_controller::{AnyController, AnyState};
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::khatib::{Khatib, KhatibGains};
@@ -74,6 +78,8 @@ impl PyControlOutput {
 #[pyclass(subclass, frozen, module = "pyfuzzy", name = "Controller")]
 pub struct PyController {
     pub inner: AnyController,
+    /// The memory of the run that `torque` / `control` calls advance (module docs).
+    memory: Mutex<AnyState>,
 }
 
 /// The scene arguments of a tick: `t` (s, finite), `sensing_range` (m, >= 0, inf =
@@ -91,6 +97,19 @@ fn scene_args(
 }
 
 impl PyController {
+    /// `inner` with a fresh memory.
+    pub fn new(inner: AnyController) -> Self {
+        Self {
+            inner,
+            memory: Mutex::new(AnyState::default()),
+        }
+    }
+
+    /// The run's memory (a poisoned lock still holds a valid `Copy` state).
+    fn memory(&self) -> std::sync::MutexGuard<'_, AnyState> {
+        self.memory.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
     fn tick(
         &self,
         q: &Bound<'_, PyAny>,
@@ -105,6 +124,7 @@ impl PyController {
         let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
         let out = control_tick(
             &self.inner,
+            &mut self.memory(),
             self.inner.arm(),
             state,
             goal,
@@ -129,8 +149,10 @@ impl PyController {
     /// t (s) among `obstacles` (posed at t; only those within `sensing_range` m of a link
     /// are sensed): numpy (2,) for one state, or (..., 2) for batches of shape (..., 2)
     /// whose leading dimensions broadcast as in the `TwoLinkArm` methods. Each element is
-    /// an independent tick of the controller (the same obstacles and t for all). Drives an
-    /// external plant: apply it with a zero-order hold over your control period.
+    /// an independent tick of the controller (the same obstacles and t for all) from this
+    /// object's memory. Drives an external plant: apply it with a zero-order hold over
+    /// your control period. A single state is the next tick of this object's run and
+    /// advances its memory (`reset()` starts a new run); a batch of several leaves it as is.
     #[pyo3(signature = (q, qdot, q_goal, t = 0.0, obstacles = None, sensing_range = f64::INFINITY))]
     fn torque<'py>(
         &self,
@@ -144,17 +166,27 @@ impl PyController {
     ) -> PyResult<Bound<'py, PyAny>> {
         let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
         let c = &self.inner;
-        map_vec2(
+        let memory = *self.memory();
+        // `map_vec2` takes an `Fn`: the count and the last memory live in cells.
+        let (calls, last) = (std::cell::Cell::new(0usize), std::cell::Cell::new(memory));
+        let out = map_vec2(
             py,
             ["q", "qdot", "q_goal"],
             [q, qdot, q_goal],
             &[2],
             |[q, qdot, goal]| {
                 let s = ArmState::new(q, qdot);
-                let out = control_tick(c, c.arm(), s, goal, &obs, t, sensing_range);
+                let mut m = memory;
+                let out = control_tick(c, &mut m, c.arm(), s, goal, &obs, t, sensing_range);
+                calls.set(calls.get() + 1);
+                last.set(m);
                 [out.tau.x, out.tau.y]
             },
-        )
+        );
+        if calls.get() == 1 {
+            *self.memory() = last.get();
+        }
+        out
     }
 
     /// Like `torque`, returning a `ControlOutput` with what the controller observed.
@@ -177,6 +209,13 @@ impl PyController {
             d: PyArray1::from_slice(py, &o.d).unbind(),
             potential: o.potential,
         })
+    }
+
+    /// Forgets what the controller remembers of earlier `torque` / `control` calls (its
+    /// sensed history), so the next call is the first tick of a new run. Call it before
+    /// each run of your own loop; a new controller starts fresh.
+    fn reset(&self) {
+        *self.memory() = AnyState::default();
     }
 
     /// 'fuzzy', 'pd_gravity', 'khatib' or 'harmonic'.
@@ -262,7 +301,7 @@ impl PyFuzzyController {
             true,
         )?;
         let c = FuzzyReactive::new(arm_arg(arm)?, g).map_err(arm_err)?;
-        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+        Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
     }
 
     /// The two joints' rule bases [PaperFis, PaperFis].
@@ -335,7 +374,7 @@ impl PyPdGravity {
     ) -> PyResult<PyClassInitializer<Self>> {
         let g: PdGains = from_kwargs(py, &[("kp", kp), ("kd", kd)], true)?;
         let c = PdGravity::new(arm_arg(arm)?, g).map_err(arm_err)?;
-        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+        Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
     }
 
     /// The goal well 1/2 e^T Kp e (J) at q for goal q_goal.
@@ -387,7 +426,7 @@ impl PyKhatib {
             true,
         )?;
         let c = Khatib::new(arm_arg(arm)?, g).map_err(arm_err)?;
-        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+        Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
     }
 
     /// |F| (N) at signed clearance rho (m).
@@ -495,7 +534,7 @@ impl PyHarmonic {
         let c = py
             .detach(|| HarmonicController::with_obstacles_at(arm, &obs, t, goal, p))
             .map_err(arm_err)?;
-        Ok(PyClassInitializer::from(PyController { inner: c.into() }).add_subclass(Self))
+        Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
     }
 
     /// The goal q_d (rad) the field was built for.
@@ -550,7 +589,7 @@ fn harmonic(c: &AnyController) -> PyResult<&HarmonicController> {
 
 /// A Python object of the right subclass for `c`.
 pub fn controller_object(py: Python<'_>, c: AnyController) -> PyResult<Py<PyAny>> {
-    let base = |c| PyClassInitializer::from(PyController { inner: c });
+    let base = |c| PyClassInitializer::from(PyController::new(c));
     Ok(match c {
         c @ AnyController::Fuzzy(_) => {
             Py::new(py, base(c).add_subclass(PyFuzzyController))?.into_any()

@@ -3,7 +3,7 @@
 //! [`Controller`] by a `match` (no trait object, no heap access per tick beyond what the
 //! controller itself reads).
 
-use crate::control::fuzzy_reactive::FuzzyReactive;
+use crate::control::fuzzy_reactive::{FuzzyReactive, FuzzyState};
 use crate::control::harmonic::HarmonicController;
 use crate::control::khatib::Khatib;
 use crate::control::pd_gravity::PdGravity;
@@ -39,14 +39,51 @@ impl AnyController {
     }
 }
 
+/// The memory of one run of an [`AnyController`]: the state of the variant that runs.
+///
+/// `Default` is [`AnyState::Fresh`] (nothing remembered yet); the first tick replaces it
+/// by the running variant's fresh state. A state of another variant (a controller swapped
+/// mid-run for one of another kind) is likewise replaced by a fresh one, never misread;
+/// a swap within a kind (a replanned harmonic field) keeps it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum AnyState {
+    /// No tick yet.
+    #[default]
+    Fresh,
+    /// [`FuzzyReactive`]'s memory.
+    Fuzzy(FuzzyState),
+    /// The baselines are memoryless.
+    Memoryless,
+}
+
 impl Controller for AnyController {
+    type State = AnyState;
+
     #[inline]
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+    fn torque(&self, state: &mut AnyState, input: &ControlInput<'_>) -> ControlOutput {
         match self {
-            AnyController::Fuzzy(c) => c.torque(input),
-            AnyController::PdGravity(c) => c.torque(input),
-            AnyController::Khatib(c) => c.torque(input),
-            AnyController::Harmonic(c) => c.torque(input),
+            AnyController::Fuzzy(c) => {
+                if !matches!(state, AnyState::Fuzzy(_)) {
+                    *state = AnyState::Fuzzy(FuzzyState::default());
+                }
+                match state {
+                    AnyState::Fuzzy(s) => c.torque(s, input),
+                    // Unreachable (set just above); a fresh memory keeps it panic-free.
+                    _ => c.torque(&mut FuzzyState::default(), input),
+                }
+            }
+            AnyController::PdGravity(c) => {
+                *state = AnyState::Memoryless;
+                c.torque(&mut (), input)
+            }
+            AnyController::Khatib(c) => {
+                *state = AnyState::Memoryless;
+                c.torque(&mut (), input)
+            }
+            AnyController::Harmonic(c) => {
+                *state = AnyState::Memoryless;
+                c.torque(&mut (), input)
+            }
         }
     }
 

@@ -22,7 +22,8 @@
 //!                            proximity: &Proximity) -> [Option<f64>; 2];  // eq. (11), m
 //!     pub fn fuzzy_torque(&self, e_f: Vec2, d: [Option<f64>; 2]) -> Vec2; // K .* t, N m
 //! }
-//! impl Controller for FuzzyReactive                               // name() = "fuzzy"
+//! pub struct FuzzyState { pub rates: ClearanceRates }              // per-run memory
+//! impl Controller for FuzzyReactive                               // State = FuzzyState, name() = "fuzzy"
 //! ```
 //!
 //! # Law
@@ -77,6 +78,7 @@
 
 use fuzzy_core::{paper_rule_base, paper_rule_base_with_table, FuzzyError, PaperFis};
 
+use crate::control::clearance_rate::ClearanceRates;
 use crate::control::rule_table::{check_tables, joint_tables, ConsequentTable};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
@@ -230,6 +232,14 @@ fn rule_base_error(gains: &FuzzyGains, i: usize, err: FuzzyError) -> ArmError {
     }
 }
 
+/// The memory of one run of [`FuzzyReactive`] ([`Controller::State`]): what it sensed at
+/// its own previous ticks. The paper preset never reads it (eq. 17 is memoryless).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FuzzyState {
+    /// Closing speed of each link's clearance, from the sensed history.
+    pub rates: ClearanceRates,
+}
+
 /// The fuzzy reactive controller, eq. (17) (module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FuzzyReactive {
@@ -320,11 +330,13 @@ impl FuzzyReactive {
 }
 
 impl Controller for FuzzyReactive {
+    type State = FuzzyState;
+
     /// Eq. (17): `T = G(q) + K .* t(q - q_d, d) - K_D qdot + K_pa (q_d - q)` (N m).
     /// Always inlined: in a tick the compiler then keeps the `ControlInput` in registers
     /// instead of spilling it for a call (measured 12 ns of a 176 ns tick).
     #[inline(always)]
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+    fn torque(&self, _memory: &mut FuzzyState, input: &ControlInput<'_>) -> ControlOutput {
         let ArmState { q, qdot } = input.state;
         // ERRATUM (docs/design.md section 1): Table 2 is fed e_f = q - q_d, not eq. (12)'s
         // e = q_d - q; with the paper's sign its far-field columns push away from the goal.

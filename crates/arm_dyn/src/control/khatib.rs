@@ -302,9 +302,12 @@ impl Khatib {
 }
 
 impl Controller for Khatib {
+    /// Memoryless: the law is a function of this tick's input only.
+    type State = ();
+
     /// `T = G(q) - K_p (q - q_d) + sum_k J_pk^T F_k - K_D qdot` (N m), module docs.
     #[inline]
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+    fn torque(&self, _memory: &mut (), input: &ControlInput<'_>) -> ControlOutput {
         let ArmState { q, qdot } = input.state;
         let e = input.goal - q;
         let [kp1, kp2] = self.gains.kp;

@@ -1,11 +1,22 @@
 //! The controller interface shared by the fuzzy reactive controller and the baselines.
 //!
-//! A controller is fixed configuration (`&self`): every tick it is handed the joint
-//! state, the goal and what the sensors saw *at this instant* (the nearest obstacle to
-//! each link with closest points, see [`crate::geometry::proximity`]), and returns joint torques.
-//! It never sees obstacle motion. `torque` must not allocate (checked by a counting
-//! allocator in the firmware-loop example and tests).
+//! A controller is fixed configuration (`&self`) plus a small per-run memory
+//! ([`Controller::State`], passed explicitly as `&mut`): every tick it is handed that
+//! memory, the joint state, the goal and what the sensors saw *at this instant* (the
+//! nearest obstacle to each link with closest points, see [`crate::geometry::proximity`]),
+//! and returns joint torques. It never sees obstacle motion; what it remembers of earlier
+//! ticks is what it sensed itself (e.g. the previous clearances, for their rate of change).
+//! `torque` must not allocate (checked by a counting allocator in the firmware-loop example
+//! and tests).
+//!
+//! # State
+//!
+//! A run starts from `State::default()` (the simulator makes one per run, so
+//! [`crate::sim::simulator::Simulator::run`] stays `&self` and repeatable). The state is
+//! `Copy` and small (tens of bytes), so a caller can snapshot it, and a tick evaluated only
+//! for logging works on a copy. Stateless controllers use `()`.
 
+pub mod clearance_rate;
 pub mod fuzzy_reactive;
 pub mod khatib;
 pub mod pd_gravity;
@@ -82,10 +93,17 @@ pub struct ControlOutput {
     pub observation: Observation,
 }
 
-/// A reactive joint-torque controller: `T = f(state, goal, sensing)`.
+/// A reactive joint-torque controller: `T = f(memory, state, goal, sensing)`.
 pub trait Controller {
-    /// Joint torques for this tick. Must not allocate and must not panic on finite input.
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput;
+    /// The per-run memory (module docs): `Default` is the state of a fresh run; `()` for a
+    /// memoryless law.
+    type State: Copy + Default + core::fmt::Debug;
+
+    /// Joint torques for this tick, updating `state` (the controller's memory of its own
+    /// earlier ticks; start a run from `Self::State::default()` and pass the same value
+    /// to every tick of that run, in time order). Must not allocate and must not panic
+    /// on finite input.
+    fn torque(&self, state: &mut Self::State, input: &ControlInput<'_>) -> ControlOutput;
 
     /// A short name for logs and tables, e.g. `"fuzzy"`.
     fn name(&self) -> &'static str;
@@ -94,13 +112,16 @@ pub trait Controller {
 /// One control tick outside the simulator, for a user's own loop (an external plant, a
 /// real robot): poses the link segments of `arm` at `state.q`, senses each link's nearest
 /// obstacle among `obstacles` at time `t` within `sensing_range` m (`f64::INFINITY` =
-/// unlimited; overlapping obstacles always count), and asks `controller` for torques.
+/// unlimited; overlapping obstacles always count), and asks `controller` for torques,
+/// updating the run's `memory` (start from `C::State::default()`, one per run).
 ///
 /// This is exactly what [`crate::sim::simulator::Simulator`] does each tick before torque
 /// shaping. Cost: one [`Trig::new`] (shared by the segments and the controller's `G`), one [`crate::geometry::proximity::sense`] (linear in the
 /// number of obstacles), one `torque`; no allocation.
+#[allow(clippy::too_many_arguments)]
 pub fn control_tick<C: Controller + ?Sized>(
     controller: &C,
+    memory: &mut C::State,
     arm: &crate::model::arm::TwoLinkArm,
     state: ArmState,
     goal: Vec2,
@@ -112,12 +133,15 @@ pub fn control_tick<C: Controller + ?Sized>(
     let segments = arm.link_segments_at(&trig);
     let sensed =
         crate::geometry::proximity::sense(&segments, arm.radius(), obstacles, t, sensing_range);
-    controller.torque(&ControlInput {
-        t,
-        state,
-        goal,
-        trig,
-        segments,
-        proximity: &sensed,
-    })
+    controller.torque(
+        memory,
+        &ControlInput {
+            t,
+            state,
+            goal,
+            trig,
+            segments,
+            proximity: &sensed,
+        },
+    )
 }

@@ -137,9 +137,12 @@ impl PdGravity {
 }
 
 impl Controller for PdGravity {
+    /// Memoryless: the law is a function of this tick's input only.
+    type State = ();
+
     /// Eq. (14): `T = G(q) + K_p (q_d - q) - K_D qdot` (N m).
     #[inline]
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+    fn torque(&self, _memory: &mut (), input: &ControlInput<'_>) -> ControlOutput {
         let ArmState { q, qdot } = input.state;
         let e = input.goal - q;
         let [kp1, kp2] = self.gains.kp;

@@ -288,14 +288,14 @@ impl<C: Controller> Simulator<C> {
     #[inline(always)]
     fn contact_stop(
         &self,
-        controller: &C,
+        (controller, mut memory): (&C, C::State),
         pose: &Pose,
         held: Option<Vec2>,
         contacts: &mut ContactTracker,
         rec: &mut Recorder,
     ) -> Option<StopReason> {
         let reason = contacts.record(pose.t, &pose.segments, &pose.truth, &mut rec.acc)?;
-        let out = self.control(controller, pose);
+        let out = self.control(controller, &mut memory, pose);
         let tau = held.unwrap_or(out.tau);
         rec.row(&self.sample(pose, &out.observation, (tau, tau)));
         Some(reason)
@@ -368,16 +368,17 @@ impl<C: Controller> Simulator<C> {
         best
     }
 
-    fn control(&self, controller: &C, pose: &Pose) -> ControlOutput {
+    fn control(&self, controller: &C, memory: &mut C::State, pose: &Pose) -> ControlOutput {
         let sensed = self.sensed(&pose.truth);
-        controller.torque(&ControlInput {
+        let input = ControlInput {
             t: pose.t,
             state: pose.state,
             goal: self.goal,
             trig: pose.trig,
             segments: pose.segments,
             proximity: &sensed,
-        })
+        };
+        controller.torque(memory, &input)
     }
 
     /// Runs the simulation (module docs). Deterministic: the same setup gives
@@ -452,6 +453,7 @@ impl<C: Controller> Simulator<C> {
         let mut shaper = TorqueShaper::new(&self.limits.torque, dt);
 
         let mut state = self.start;
+        let mut memory = C::State::default();
         let mut cur = self.pose_at(0.0, state);
         let mut settle_start: Option<usize> = None;
         let mut stall_start: Option<usize> = None;
@@ -459,7 +461,8 @@ impl<C: Controller> Simulator<C> {
 
         let ending = 'run: {
             // A start inside an obstacle (or folded) is reported at t = 0.
-            let start = self.contact_stop(&self.controller, &cur, None, &mut contacts, &mut rec);
+            let first = (&self.controller, memory);
+            let start = self.contact_stop(first, &cur, None, &mut contacts, &mut rec);
             if let Some(reason) = start {
                 break 'run Ending::at(reason);
             }
@@ -474,7 +477,8 @@ impl<C: Controller> Simulator<C> {
                     }
                 }
                 let ctl = replanned.as_ref().unwrap_or(&self.controller);
-                let out = self.control(ctl, &cur);
+                let out = self.control(ctl, &mut memory, &cur);
+                let now = (ctl, memory); // a contact row's observation uses a copy
                 let tau = shaper.apply(out.tau, &self.arm);
                 if !(tau.x.is_finite() && tau.y.is_finite()) {
                     // Not recorded: every returned row and the final state stay finite.
@@ -551,14 +555,14 @@ impl<C: Controller> Simulator<C> {
                             prev.qdot + (state.qdot - prev.qdot) * f,
                         );
                         let pose = self.pose_at(t0 + f * (t1 - t0), si);
-                        let hit = self.contact_stop(ctl, &pose, Some(tau), &mut contacts, &mut rec);
+                        let hit = self.contact_stop(now, &pose, Some(tau), &mut contacts, &mut rec);
                         if let Some(reason) = hit {
                             state = si;
                             break 'run Ending::at(reason);
                         }
                     }
                     self.move_to(&mut cur, t1, state);
-                    let hit = self.contact_stop(ctl, &cur, Some(tau), &mut contacts, &mut rec);
+                    let hit = self.contact_stop(now, &cur, Some(tau), &mut contacts, &mut rec);
                     if let Some(reason) = hit {
                         break 'run Ending::at(reason);
                     }

@@ -16,8 +16,11 @@ fn control_tick_reproduces_the_simulators_commanded_torque() {
         let mut compared = 0;
         for k in (0..tr.t.len()).step_by(97) {
             let state = ArmState::new(Vec2::from(tr.q[k]), Vec2::from(tr.qdot[k]));
+            // These scenes run memoryless laws (the paper preset never reads its
+            // memory), so a fresh memory at every sampled tick commands the same torque.
             let out = control_tick(
                 sim.controller(),
+                &mut Default::default(),
                 sim.arm(),
                 state,
                 sim.goal(),

@@ -76,14 +76,17 @@ fn fuzzy_torque_equals_gravity_at_goal_at_rest_without_obstacles() {
     let segments = arm.link_segments(q);
     let proximity = sense(&segments, arm.radius(), &far, 0.0, 0.5);
     assert_eq!(proximity, Proximity::default());
-    let out = c.torque(&ControlInput {
-        t: 0.0,
-        state: ArmState::at_rest(q),
-        goal: q,
-        trig: Trig::new(q),
-        segments,
-        proximity: &proximity,
-    });
+    let out = c.torque(
+        &mut Default::default(),
+        &ControlInput {
+            t: 0.0,
+            state: ArmState::at_rest(q),
+            goal: q,
+            trig: Trig::new(q),
+            segments,
+            proximity: &proximity,
+        },
+    );
     assert_eq!(out.tau, arm.gravity(q));
 }
 
@@ -519,14 +522,17 @@ fn fuzzy_non_finite_state_gives_non_finite_torque_without_panic() {
                 fine
             });
             let proximity = sense(&segments, arm.radius(), &obstacles, 0.0, f64::INFINITY);
-            let out = c.torque(&ControlInput {
-                t: 0.0,
-                state: ArmState::new(q, qdot),
-                goal,
-                trig: Trig::new(q),
-                segments,
-                proximity: &proximity,
-            });
+            let out = c.torque(
+                &mut Default::default(),
+                &ControlInput {
+                    t: 0.0,
+                    state: ArmState::new(q, qdot),
+                    goal,
+                    trig: Trig::new(q),
+                    segments,
+                    proximity: &proximity,
+                },
+            );
             assert!(
                 out.tau.iter().any(|v| !v.is_finite()),
                 "{q:?} {qdot:?} {goal:?}: {:?}",

@@ -296,13 +296,16 @@ fn khatib_defaults_validation_and_observation() {
     assert!((out.observation.potential.unwrap() - j).abs() < 1e-12);
     // Non-finite state: non-finite torque, no panic.
     let segments = arm.link_segments(q);
-    let out = c.torque(&ControlInput {
-        t: 0.0,
-        state: ArmState::new(Vec2::new(f64::NAN, 0.3), Vec2::zeros()),
-        goal,
-        trig: Trig::new(Vec2::new(f64::NAN, 0.3)),
-        segments,
-        proximity: &prox,
-    });
+    let out = c.torque(
+        &mut (),
+        &ControlInput {
+            t: 0.0,
+            state: ArmState::new(Vec2::new(f64::NAN, 0.3), Vec2::zeros()),
+            goal,
+            trig: Trig::new(Vec2::new(f64::NAN, 0.3)),
+            segments,
+            proximity: &prox,
+        },
+    );
     assert!(out.tau.iter().any(|v| !v.is_finite()));
 }

@@ -32,13 +32,16 @@ fn tick<C: Controller>(
 ) -> (ControlOutput, Proximity) {
     let segments = arm.link_segments(state.q);
     let proximity = sense(&segments, arm.radius(), obstacles, t, f64::INFINITY);
-    let out = c.torque(&ControlInput {
-        t,
-        state,
-        goal,
-        trig: Trig::new(state.q),
-        segments,
-        proximity: &proximity,
-    });
+    let out = c.torque(
+        &mut C::State::default(),
+        &ControlInput {
+            t,
+            state,
+            goal,
+            trig: Trig::new(state.q),
+            segments,
+            proximity: &proximity,
+        },
+    );
     (out, proximity)
 }

@@ -46,6 +46,7 @@ fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
     let mut state = ArmState::at_rest(PAPER_START);
     let mut tau = Vec2::zeros();
     let (mut total, mut ticks_allocating) = (0, 0);
+    let mut memory = C::State::default();
     for k in 0..TICKS {
         let before = allocations();
         let t = k as f64 * DT;
@@ -53,14 +54,17 @@ fn run<C: Controller>(controller: &C, obstacles: &[Obstacle]) -> Run {
         let trig = Trig::new(read.q);
         let segments = arm.link_segments_at(&trig);
         let proximity = sense(&segments, arm.radius(), obstacles, t, SENSING_RANGE);
-        let out = controller.torque(&ControlInput {
-            t,
-            state: read,
-            goal: PAPER_GOAL,
-            trig,
-            segments,
-            proximity: &proximity,
-        });
+        let out = controller.torque(
+            &mut memory,
+            &ControlInput {
+                t,
+                state: read,
+                goal: PAPER_GOAL,
+                trig,
+                segments,
+                proximity: &proximity,
+            },
+        );
         tau = if out.tau.iter().all(|v| v.is_finite()) {
             out.tau
         } else {

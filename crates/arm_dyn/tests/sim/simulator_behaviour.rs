@@ -30,7 +30,8 @@ struct Fixed {
 }
 
 impl Controller for Fixed {
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+    type State = ();
+    fn torque(&self, _: &mut (), input: &ControlInput<'_>) -> ControlOutput {
         let s = input.state;
         let tau = self
             .tau

@@ -562,9 +562,12 @@ impl HarmonicController {
 }
 
 impl Controller for HarmonicController {
+    /// Memoryless: the law is a function of this tick's input only.
+    type State = ();
+
     /// `T = G(q) - grad_q j_art(q) - K_D qdot` (N m). Uses its own goal, not
     /// `input.goal` (see the type docs). No allocation.
-    fn torque(&self, input: &ControlInput<'_>) -> ControlOutput {
+    fn torque(&self, _memory: &mut (), input: &ControlInput<'_>) -> ControlOutput {
         let q = input.state.q;
         let (j, grad) = self.field.potential_gradient(q);
         let tau = self.arm.gravity_at(&input.trig)

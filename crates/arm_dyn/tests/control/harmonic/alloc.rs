@@ -40,7 +40,7 @@ fn torque_does_not_allocate() {
             segments: *segments,
             proximity,
         };
-        let out = ctrl.torque(&input);
+        let out = ctrl.torque(&mut (), &input);
         sum += out.tau.x + out.observation.potential.unwrap_or(0.0);
     }
     let after = allocations();

@@ -92,7 +92,7 @@ fn simulate(ctrl: &HarmonicController, obstacles: &[Obstacle], t_end: f64, h: f6
             segments,
             proximity: &proximity,
         };
-        let tau = ctrl.torque(&input).tau;
+        let tau = ctrl.torque(&mut (), &input).tau;
         let a_k = arm.forward_dynamics(state.q, state.qdot, tau).norm();
         let next = arm.step(&Rk4, &state, tau, h);
         let a_k1 = arm.forward_dynamics(next.q, next.qdot, tau).norm();
@@ -246,7 +246,7 @@ fn torque_is_eq_16_for_its_own_goal() {
         segments,
         proximity: &proximity,
     };
-    let out = ctrl.torque(&mk(PAPER_GOAL));
+    let out = ctrl.torque(&mut (), &mk(PAPER_GOAL));
     let expected = arm.gravity(state.q)
         - ctrl.gradient(state.q)
         - Vec2::new(8.0 * state.qdot.x, 15.0 * state.qdot.y);
@@ -254,11 +254,11 @@ fn torque_is_eq_16_for_its_own_goal() {
     assert_eq!(out.observation.e, PAPER_GOAL - state.q);
     assert_eq!(out.observation.d, [f64::INFINITY; 2]);
     assert_eq!(out.observation.potential, Some(ctrl.potential(state.q)));
-    let other = ctrl.torque(&mk(Vec2::new(0.5, -0.5)));
+    let other = ctrl.torque(&mut (), &mk(Vec2::new(0.5, -0.5)));
     assert_eq!(other, out);
     assert_eq!(ctrl.goal(), PAPER_GOAL);
     assert_eq!(ctrl.name(), "harmonic");
     // A rebuilt controller for the same static scene is the same field.
     let again = ctrl.rebuilt_at(&obstacles, 3.0).unwrap();
-    assert_eq!(again.torque(&mk(PAPER_GOAL)), out);
+    assert_eq!(again.torque(&mut (), &mk(PAPER_GOAL)), out);
 }
