@@ -23,6 +23,9 @@ use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
 
 /// The `[controller]` table (module docs). Tag key `kind`, required.
+// The fuzzy variant carries its optional consequent tables (480 bytes): plain Copy data read
+// once per scenario, so it stays inline rather than boxed.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ControllerConfig {
