@@ -9,6 +9,8 @@
 //! the simulator does. Each object keeps one run's memory (arm_dyn's `Controller::State`,
 //! e.g. the sensed history the robust fuzzy preset differentiates): every `torque` /
 //! `control` call is the next tick of that run, and `reset()` starts a new run.
+//! Length: the four controller classes share the base class's tick, state and pickling;
+//! splitting the harmonic class out first needs the base in a file of its own (no cycle).
 
 use std::sync::Mutex;
 
