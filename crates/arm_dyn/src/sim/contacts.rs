@@ -10,7 +10,6 @@
 //! radius apart. At the default 1 ms step this only triggers above about 28 rad/s or
 //! 50 m/s.
 
-use crate::geometry::motion::Motion;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::Proximity;
 use crate::geometry::self_collision::{self_separation, DEFAULT_EXCLUSION_RADII};
@@ -157,31 +156,12 @@ impl ContactTracker {
     }
 }
 
-/// The largest speed (m/s) any of `obstacles` ever has ([`max_speed`]), 0 without any.
+/// The largest speed (m/s) any of `obstacles` ever has ([`crate::geometry::motion::Motion::max_speed`]), 0 without any.
 pub(crate) fn max_obstacle_speed(obstacles: &[Obstacle]) -> f64 {
     obstacles
         .iter()
-        .map(|o| max_speed(o.motion()))
+        .map(|o| o.motion().max_speed())
         .fold(0.0, f64::max)
-}
-
-/// The largest speed (m/s) an obstacle ever has under `motion`: 0, `|v|`, `radius |w|`,
-/// or the fastest waypoint segment.
-fn max_speed(motion: &Motion) -> f64 {
-    match motion {
-        Motion::Static => 0.0,
-        Motion::ConstantVelocity { velocity } => velocity.norm(),
-        Motion::Circular {
-            radius,
-            angular_velocity,
-            ..
-        } => radius * angular_velocity.abs(),
-        Motion::Waypoints { times, points } => times
-            .windows(2)
-            .zip(points.windows(2))
-            .map(|(t, p)| (p[1] - p[0]).norm() / (t[1] - t[0]))
-            .fold(0.0, f64::max),
-    }
 }
 
 /// The smaller of the two links' gaps (m), `INFINITY` without obstacles.
