@@ -37,3 +37,17 @@ pub(crate) fn fmax(a: f64, b: f64) -> f64 {
 pub(crate) fn fclamp(x: f64, lo: f64, hi: f64) -> f64 {
     fmin(fmax(x, lo), hi)
 }
+
+/// `f64::clamp(x, lo, hi)` for `lo <= hi`, the same value for every `x` (NaN stays NaN),
+/// without its `lo <= hi` assertion: that assertion's panic message formats floats, and in
+/// a firmware (crates/arm_firmware) it links `core`'s float printing, 25 KiB of flash.
+/// Callers pass validated bounds (torque limits, rate limits > 0).
+#[inline(always)]
+pub(crate) fn clamp_checked_bounds(x: f64, lo: f64, hi: f64) -> f64 {
+    let y = if x < lo { lo } else { x };
+    if y > hi {
+        hi
+    } else {
+        y
+    }
+}

@@ -29,6 +29,7 @@
 //! `sin_cos(q2)`, with `sin(q1 + q2)`, `cos(q1 + q2)` by the addition formulas.
 
 use crate::elementary::{cos, sin};
+use crate::geometry::math::clamp_checked_bounds;
 use crate::model::arm::{Coefficients, TwoLinkArm};
 use crate::model::state::{Mat2, Vec2};
 use crate::model::trig::Trig;
@@ -189,7 +190,10 @@ impl TwoLinkArm {
     pub fn saturate(&self, tau: Vec2) -> Vec2 {
         match self.torque_limits {
             None => tau,
-            Some([l1, l2]) => Vec2::new(tau.x.clamp(-l1, l1), tau.y.clamp(-l2, l2)),
+            Some([l1, l2]) => Vec2::new(
+                clamp_checked_bounds(tau.x, -l1, l1),
+                clamp_checked_bounds(tau.y, -l2, l2),
+            ),
         }
     }
 

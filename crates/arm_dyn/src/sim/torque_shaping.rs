@@ -21,6 +21,7 @@
 
 use crate::elementary::exp_m1;
 use crate::error::{positive, ArmError};
+use crate::geometry::math::clamp_checked_bounds;
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
 
@@ -100,7 +101,10 @@ impl TorqueShaper {
         let z = match (self.max_step, self.output) {
             (Some(m), Some(prev)) => {
                 let d = y - prev;
-                prev + Vec2::new(d.x.clamp(-m.x, m.x), d.y.clamp(-m.y, m.y))
+                prev + Vec2::new(
+                    clamp_checked_bounds(d.x, -m.x, m.x),
+                    clamp_checked_bounds(d.y, -m.y, m.y),
+                )
             }
             _ => y,
         };
