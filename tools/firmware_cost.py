@@ -5,7 +5,9 @@ The firmware prints ``calibration insns=N counts=C`` (SysTick counts over a loop
 N instructions) and, per run, ``cost <tick> obstacles=<n> ticks=<k> counts=<c>`` (SysTick
 counts summed over the k ticks). Under ``-icount shift=0`` QEMU advances its virtual clock by
 1 ns per guest instruction, so counts are proportional to instructions; the calibration gives
-the ratio (40 on mps2-an386, SysTick at 25 MHz). One count is 40 instructions, so a single
+the ratio (40 on mps2-an386, SysTick at 25 MHz). Each firmware also prints ``stack bytes=<n>``
+after its header ``<name> case2 maths=...``: the stack's high-water mark from the top of RAM
+(the firmware paints the stack at start), printed here per firmware. One count is 40 instructions, so a single
 tick is resolved to +-40, the mean over thousands of ticks to well under 1. Instructions are
 a proxy for cycles: QEMU models no pipeline, no flash wait states, no FPU or multi-cycle
 latencies.
@@ -39,6 +41,14 @@ def main() -> int:
     if not runs:
         print(f"{a.output}: no cost lines", file=sys.stderr)
         return 1
+    firmware = None
+    for line in text.splitlines():
+        head = re.match(r"^(\S+) case2 maths=", line)
+        if head:
+            firmware = head.group(1)
+        stack = re.match(r"^stack bytes=(\d+)$", line)
+        if stack:
+            print(f"stack {firmware}: {int(stack.group(1))} bytes at most (high-water mark)")
     for tick, n, ticks, counts in runs:
         mean = int(counts) * per_count / int(ticks)
         print(f"cost {tick} tick, {n} obstacles: {mean:.0f} instructions per tick (mean of {ticks} ticks)")

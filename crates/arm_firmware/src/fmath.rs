@@ -6,16 +6,20 @@
 //!   (Cody-Waite; `k pi/2_1` is exact for `|k| < 2^12`), then Cephes' `sinf`/`cosf`
 //!   polynomials on `[-pi/4, pi/4]` (max error about 1 ulp there) and the quadrant of `k`.
 //!   Measured against f64 `sin`/`cos` over `|x| <= 8` rad in steps of 1e-5: largest
-//!   error 9.2e-8 absolute (f32's ulp at 1 is 1.2e-7). Beyond `|x| > 4096` rad (never a joint angle) it falls back to
-//!   `libm::sincosf`.
-//! * [`sqrt`]: the FPU's `vsqrt.f32` (correctly rounded, as IEEE 754 requires) on ARM,
-//!   `libm::sqrtf` elsewhere (the same value).
+//!   error 9.2e-8 absolute (f32's ulp at 1 is 1.2e-7). Beyond `|x| > 4096` rad (never a
+//!   joint angle) it falls back to the f64 `libm::sincos` rounded to f32, which the
+//!   firmware's f64 plant links anyway (`libm::sincosf` would add 3.2 KiB of flash).
+//! * [`sqrt`]: the FPU's `vsqrt.f32` (correctly rounded, as IEEE 754 requires) on a
+//!   hard-float ARM target (`target_abi = "eabihf"`: `cfg(target_feature = "vfp2")` is
+//!   never set on stable Rust, whose ARM target features are unstable), `libm::sqrtf`
+//!   elsewhere (the same value, computed in integer arithmetic).
 
 /// `(sin x, cos x)` in f32 (module docs).
 #[inline]
 pub fn sin_cos(x: f32) -> (f32, f32) {
     if x.is_nan() || x.abs() > 4096.0 {
-        return libm::sincosf(x);
+        let (s, c) = libm::sincos(f64::from(x));
+        return (s as f32, c as f32);
     }
     const TWO_OVER_PI: f32 = core::f32::consts::FRAC_2_PI;
     const PIO2_1: f32 = 1.570_312_5;
@@ -48,18 +52,31 @@ fn round(x: f32) -> f32 {
 /// Square root (module docs).
 #[inline(always)]
 pub fn sqrt(x: f32) -> f32 {
-    #[cfg(all(target_arch = "arm", target_feature = "vfp2"))]
+    #[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
     {
-        let r: f32;
-        // SAFETY: one FPU instruction on registers; the target has a single-precision FPU
-        // (thumbv7em-none-eabihf, checked by the cfg).
+        // Stable Rust gates the FPU register classes (`sreg`) behind the unstable `vfp2`
+        // target feature, so the operand travels in a core register and through `s0`,
+        // which is restored: five instructions instead of libm's integer `sqrtf`.
+        let mut bits = x.to_bits();
+        // SAFETY: register moves and one FPU instruction; `s0` is saved in `{t}` and
+        // restored; no memory, no stack, no flags. The eabihf targets have an FPU with
+        // `vsqrt.f32` (thumbv7em-none-eabihf: FPv4-SP), checked by the cfg.
         #[allow(unsafe_code)]
         unsafe {
-            core::arch::asm!("vsqrt.f32 {r}, {x}", r = lateout(sreg) r, x = in(sreg) x, options(pure, nomem, nostack));
+            core::arch::asm!(
+                "vmov {t}, s0",
+                "vmov s0, {x}",
+                "vsqrt.f32 s0, s0",
+                "vmov {x}, s0",
+                "vmov s0, {t}",
+                x = inout(reg) bits,
+                t = out(reg) _,
+                options(pure, nomem, nostack, preserves_flags),
+            );
         }
-        r
+        f32::from_bits(bits)
     }
-    #[cfg(not(all(target_arch = "arm", target_feature = "vfp2")))]
+    #[cfg(not(all(target_arch = "arm", target_abi = "eabihf")))]
     {
         libm::sqrtf(x)
     }

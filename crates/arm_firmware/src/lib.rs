@@ -15,6 +15,7 @@
 //! * [`tick32`]: the single-precision tick (the M4F's FPU is single precision), with
 //!   [`fmath`]'s `sin_cos` and `sqrt` that stay in the FPU.
 //! * [`report`]: the result as one line of text, every float as its IEEE bits in hex.
+//! * [`text`]: that line's writer, without `core::fmt` (flash).
 //! * `runtime` (target only): SysTick as an instruction counter, semihosting, panics.
 //!
 //! Binaries: `case2_f64` and `case2_f32` (`src/bin/`), one per tick, so that each one's
@@ -29,5 +30,6 @@ pub mod fmath;
 pub mod report;
 #[cfg(target_os = "none")]
 pub mod runtime;
+pub mod text;
 pub mod tick32;
 pub mod tick64;

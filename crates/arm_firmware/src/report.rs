@@ -1,10 +1,10 @@
 //! A run's result and its one-line text form. Every float is written as its IEEE 754 bits
 //! in hex (`0x...`), so that the host can compare bit for bit and the firmware links no
-//! float formatting.
-
-use core::fmt;
+//! float formatting (nor `core::fmt`: [`crate::text::Line`]).
 
 use arm_dyn::ArmState;
+
+use crate::text::Line;
 
 /// How a run ended (the simulator's `StopReason`, without its depths).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,52 +60,38 @@ pub struct Report {
     pub min_clearance: f64,
 }
 
-/// `0x` and the 16 hex digits of `x`'s bits.
-struct Bits(f64);
-
-impl fmt::Display for Bits {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "0x{:016x}", self.0.to_bits())
-    }
-}
-
-impl fmt::Display for Report {
-    /// `outcome=<name> time=<bits> [time_to_goal=<bits>] [link=<n> obstacle=<i>]
-    /// ticks=<n> q=<bits>,<bits> qdot=<bits>,<bits> min_clearance=<bits>`.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.outcome {
-            Outcome::GoalReached { time, time_to_goal } => write!(
-                f,
-                "outcome=goal_reached time={} time_to_goal={}",
-                Bits(time),
-                Bits(time_to_goal)
-            )?,
+impl Report {
+    /// Appends `outcome=<name> time=<bits> [time_to_goal=<bits>] [link=<n> obstacle=<i>]
+    /// ticks=<n> q=<bits>,<bits> qdot=<bits>,<bits> min_clearance=<bits>` to `out`.
+    pub fn write(&self, out: &mut Line) {
+        let time = match self.outcome {
+            Outcome::GoalReached { time, time_to_goal } => {
+                out.str("outcome=goal_reached time=").bits(time);
+                out.str(" time_to_goal=").bits(time_to_goal);
+                None
+            }
             Outcome::Collision {
                 time,
                 link,
                 obstacle,
-            } => write!(
-                f,
-                "outcome=collision time={} link={link} obstacle={obstacle}",
-                Bits(time)
-            )?,
-            Outcome::SelfCollision { time } => {
-                write!(f, "outcome=self_collision time={}", Bits(time))?
+            } => {
+                out.str("outcome=collision time=").bits(time);
+                out.str(" link=").dec(u64::from(link));
+                out.str(" obstacle=").dec(obstacle as u64);
+                None
             }
-            Outcome::Diverged { time } => write!(f, "outcome=diverged time={}", Bits(time))?,
-            Outcome::Stalled { time } => write!(f, "outcome=stalled time={}", Bits(time))?,
-            Outcome::TimeLimit { time } => write!(f, "outcome=time_limit time={}", Bits(time))?,
+            Outcome::SelfCollision { time } => Some(("self_collision", time)),
+            Outcome::Diverged { time } => Some(("diverged", time)),
+            Outcome::Stalled { time } => Some(("stalled", time)),
+            Outcome::TimeLimit { time } => Some(("time_limit", time)),
+        };
+        if let Some((name, time)) = time {
+            out.str("outcome=").str(name).str(" time=").bits(time);
         }
         let s = &self.state;
-        write!(
-            f,
-            " ticks={} q={},{} qdot={},{} min_clearance={}",
-            self.ticks,
-            Bits(s.q.x),
-            Bits(s.q.y),
-            Bits(s.qdot.x),
-            Bits(s.qdot.y),
-            Bits(self.min_clearance)
-        )
+        out.str(" ticks=").dec(self.ticks as u64);
+        out.str(" q=").bits(s.q.x).str(",").bits(s.q.y);
+        out.str(" qdot=").bits(s.qdot.x).str(",").bits(s.qdot.y);
+        out.str(" min_clearance=").bits(self.min_clearance);
     }
 }

@@ -7,8 +7,6 @@
 //! cycles: QEMU models no pipeline, no wait states, no FPU or soft-float latencies.
 #![allow(unsafe_code)]
 
-use core::fmt::Write;
-
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::{ArmState, Vec2};
@@ -18,6 +16,54 @@ use cortex_m_semihosting::{debug, hio};
 
 use crate::case2;
 use crate::closed_loop::{run, Tick};
+use crate::text::Line;
+
+/// Writes `line` and a newline to `out` (semihosting errors ignored: nowhere to report).
+#[inline(never)]
+fn emit(out: &mut hio::HostStream, line: &mut Line) {
+    line.str("\n");
+    let _ = out.write_all(line.as_bytes());
+}
+
+/// Bytes of stack below `main`'s frame painted with [`MARK`] at start, to find the stack's
+/// high-water mark at the end ([`stack_peak`]); far more than the firmware uses.
+const PAINT: usize = 64 * 1024;
+/// The paint.
+const MARK: u32 = 0x5AA5_C33C;
+
+extern "C" {
+    /// The initial stack pointer (top of RAM), from cortex-m-rt's link.x.
+    static _stack_start: u32;
+}
+
+/// Paints [`PAINT`] bytes below the current stack pointer (less a margin for this
+/// function's own frame) with [`MARK`]; returns the lowest painted address.
+#[inline(never)]
+fn paint_stack() -> usize {
+    let sp = cortex_m::register::msp::read() as usize;
+    let lo = sp - PAINT;
+    let mut a = lo;
+    while a < sp - 64 {
+        // SAFETY: unused stack below the stack pointer (no interrupt handler is enabled,
+        // so nothing else runs there), word aligned, inside the board's RAM.
+        unsafe { core::ptr::write_volatile(a as *mut u32, MARK) };
+        a += 4;
+    }
+    lo
+}
+
+/// Bytes of stack used so far at most: from the top of RAM down to the lowest word that
+/// no longer holds [`MARK`] (`lo` from [`paint_stack`]).
+fn stack_peak(lo: usize) -> usize {
+    // Only the address of the linker symbol is taken (no read).
+    let top = core::ptr::addr_of!(_stack_start) as usize;
+    let mut a = lo;
+    // SAFETY: reads of the painted region, word aligned, inside the board's RAM.
+    while a < top && unsafe { core::ptr::read_volatile(a as *const u32) } == MARK {
+        a += 4;
+    }
+    top - a
+}
 
 /// SysTick's counter is 24 bits, counting down from the reload value.
 const RELOAD: u32 = 0x00FF_FFFF;
@@ -67,8 +113,9 @@ pub fn calibrate(iterations: u32) -> (u64, u64) {
 }
 
 /// Runs Case 2's loop with `tick` among `obstacles`, printing its `result` and `cost`
-/// lines tagged `name`.
-pub fn case<W: Write, T: Tick>(out: &mut W, name: &str, obstacles: &[Obstacle], tick: T) {
+/// lines tagged `name`. Not inlined: one copy of the loop for both scenes (flash).
+#[inline(never)]
+pub fn case<T: Tick>(out: &mut hio::HostStream, name: &str, obstacles: &[Obstacle], tick: T) {
     let arm: TwoLinkArm = case2::arm();
     let mut timed = Timed {
         inner: tick,
@@ -76,39 +123,74 @@ pub fn case<W: Write, T: Tick>(out: &mut W, name: &str, obstacles: &[Obstacle], 
         calls: 0,
     };
     let report = run(&arm, obstacles, case2::start(), case2::goal(), &mut timed);
-    let n = obstacles.len();
-    let _ = writeln!(out, "result {name} obstacles={n} {report}");
-    let _ = writeln!(
-        out,
-        "cost {name} obstacles={n} ticks={} counts={}",
-        timed.calls, timed.counts
-    );
+    let n = obstacles.len() as u64;
+    let mut line = Line::new();
+    line.str("result ")
+        .str(name)
+        .str(" obstacles=")
+        .dec(n)
+        .str(" ");
+    report.write(&mut line);
+    emit(out, &mut line);
+    let mut line = Line::new();
+    line.str("cost ").str(name).str(" obstacles=").dec(n);
+    line.str(" ticks=")
+        .dec(timed.calls)
+        .str(" counts=")
+        .dec(timed.counts);
+    emit(out, &mut line);
 }
 
-/// Starts SysTick (free running from the core clock), opens semihosting stdout, prints the
-/// header and the calibration line, runs `body` and exits QEMU with 0, or 1 when `body`
-/// returned an error (printed).
+/// Paints the stack, starts SysTick (free running from the core clock), opens semihosting
+/// stdout, prints the header and the calibration line, runs `body`, prints the stack's
+/// high-water mark (`stack bytes=<n>`, from the top of RAM) and exits QEMU with 0, or 1
+/// when `body` returned an error (printed).
 pub fn main(
     name: &str,
     body: impl FnOnce(&mut hio::HostStream) -> Result<(), arm_dyn::ArmError>,
 ) -> ! {
-    let mut cp = cortex_m::Peripherals::take().expect("peripherals");
+    let painted = paint_stack();
+    // No `expect`: its message would link core::fmt; without these there is no output.
+    let Some(mut cp) = cortex_m::Peripherals::take() else {
+        halt(debug::EXIT_FAILURE)
+    };
     cp.SYST.set_clock_source(SystClkSource::Core);
     cp.SYST.set_reload(RELOAD);
     cp.SYST.clear_current();
     cp.SYST.enable_counter();
-    let mut out = hio::hstdout().expect("semihosting stdout");
-    let _ = writeln!(out, "{name} case2 maths={}", arm_dyn::elementary::MATHS);
+    let Ok(mut out) = hio::hstdout() else {
+        halt(debug::EXIT_FAILURE)
+    };
+    let mut line = Line::new();
+    line.str(name)
+        .str(" case2 maths=")
+        .str(arm_dyn::elementary::MATHS);
+    emit(&mut out, &mut line);
     let (insns, counts) = calibrate(10_000);
-    let _ = writeln!(out, "calibration insns={insns} counts={counts}");
+    let mut line = Line::new();
+    line.str("calibration insns=")
+        .dec(insns)
+        .str(" counts=")
+        .dec(counts);
+    emit(&mut out, &mut line);
     let status = match body(&mut out) {
         Ok(()) => debug::EXIT_SUCCESS,
         Err(e) => {
             // The variant only: formatting its value would link float printing (25 KiB).
-            let _ = writeln!(out, "error {}", error_name(&e));
+            let mut line = Line::new();
+            line.str("error ").str(error_name(&e));
+            emit(&mut out, &mut line);
             debug::EXIT_FAILURE
         }
     };
+    let mut line = Line::new();
+    line.str("stack bytes=").dec(stack_peak(painted) as u64);
+    emit(&mut out, &mut line);
+    halt(status)
+}
+
+/// Exits QEMU with `status` (semihosting), or waits forever on a target without a host.
+fn halt(status: debug::ExitStatus) -> ! {
     debug::exit(status);
     loop {
         cortex_m::asm::wfi();
@@ -132,19 +214,18 @@ fn error_name(e: &arm_dyn::ArmError) -> &'static str {
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
-    // Where, not the message: formatting it could link float printing.
+    // Where, not the message: formatting it would link core::fmt and could link float
+    // printing.
     if let Ok(mut out) = hio::hstdout() {
-        match info.location() {
-            Some(l) => {
-                let _ = writeln!(out, "panic at {}:{}", l.file(), l.line());
-            }
-            None => {
-                let _ = writeln!(out, "panic");
-            }
+        let mut line = Line::new();
+        line.str("panic");
+        if let Some(l) = info.location() {
+            line.str(" at ")
+                .str(l.file())
+                .str(":")
+                .dec(u64::from(l.line()));
         }
+        emit(&mut out, &mut line);
     }
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        cortex_m::asm::wfi();
-    }
+    halt(debug::EXIT_FAILURE)
 }

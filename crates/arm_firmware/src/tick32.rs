@@ -85,6 +85,19 @@ fn fmin(a: f32, b: f32) -> f32 {
     }
 }
 
+/// `x` limited to `[lo, hi]` (`lo <= hi`): `f32::clamp`'s value (NaN stays NaN) without its
+/// `lo <= hi` assertion, whose panic message would link float formatting (about 25 KiB of
+/// flash) whenever the bounds are not constants.
+#[inline(always)]
+fn clamp(x: f32, lo: f32, hi: f32) -> f32 {
+    let y = if x < lo { lo } else { x };
+    if y > hi {
+        hi
+    } else {
+        y
+    }
+}
+
 /// The point of the segment `a`-`b` closest to `q` (`a` for a point).
 #[inline(always)]
 fn closest_on_segment(a: V2, b: V2, q: V2) -> V2 {
@@ -189,8 +202,8 @@ fn segment_box_separated(a: V2, b: V2, h: V2) -> Option<(f32, V2, V2)> {
     if !(sep <= 0.0 || (dd > 0.0 && sw.abs() >= ew)) {
         return None;
     }
-    let clamp = |p: V2| V2::new(p.x.clamp(-h.x, h.x), p.y.clamp(-h.y, h.y));
-    let (qa, qb) = (clamp(a), clamp(b));
+    let into = |p: V2| V2::new(clamp(p.x, -h.x, h.x), clamp(p.y, -h.y, h.y));
+    let (qa, qb) = (into(a), into(b));
     let (mut best, mut p, mut o) = (a.sub(qa).norm2(), a, qa);
     let db = b.sub(qb).norm2();
     if db < best {
@@ -339,7 +352,18 @@ impl Tick32 {
         }
         // Disks first (then by index): their exact distances, one point-segment distance
         // each, then cull the boxes by their bounding circles. Ties keep the lower index.
-        list[..obstacles.len()].sort_unstable_by_key(|o| (o.corners_len, o.index));
+        // Two stable passes (a slice sort would link 850 bytes of sorting code).
+        let mut sorted = [Obs32::default(); MAX_OBSTACLES];
+        let mut n = 0;
+        for boxes in [false, true] {
+            for o in list[..obstacles.len()]
+                .iter()
+                .filter(|o| (o.corners_len > 0) == boxes)
+            {
+                sorted[n] = *o;
+                n += 1;
+            }
+        }
         let c = arm.coefficients();
         let g = arm.gravity_acceleration();
         Ok(Self {
@@ -351,7 +375,7 @@ impl Tick32 {
             kd: f(gains.kd),
             kp: f(gains.kp_attract),
             fis: [fis(0)?, fis(1)?],
-            obstacles: list,
+            obstacles: sorted,
             count: obstacles.len(),
             goal: [goal.x as f32, goal.y as f32],
             plant,
