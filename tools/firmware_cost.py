@@ -7,7 +7,9 @@ counts summed over the k ticks). Under ``-icount shift=0`` QEMU advances its vir
 1 ns per guest instruction, so counts are proportional to instructions; the calibration gives
 the ratio (40 on mps2-an386, SysTick at 25 MHz). Each firmware also prints ``stack bytes=<n>``
 after its header ``<name> case2 maths=...``: the stack's high-water mark from the top of RAM
-(the firmware paints the stack at start), printed here per firmware. One count is 40 instructions, so a single
+(the firmware paints the stack at start), and per run ``tick_stack <tick> obstacles=<n>
+bytes=<b> state=<s>``: the most stack one call of the tick took (painted before each call) and
+the size of the tick's value (its configuration and memory); all printed. One count is 40 instructions, so a single
 tick is resolved to +-40, the mean over thousands of ticks to well under 1. Instructions are
 a proxy for cycles: QEMU models no pipeline, no flash wait states, no FPU or multi-cycle
 latencies.
@@ -46,6 +48,13 @@ def main() -> int:
         head = re.match(r"^(\S+) case2 maths=", line)
         if head:
             firmware = head.group(1)
+        tick_stack = re.match(r"^tick_stack (\S+) obstacles=(\d+) bytes=(\d+) state=(\d+)$", line)
+        if tick_stack:
+            tick, n, used, state = tick_stack.groups()
+            print(
+                f"stack {firmware}: one {tick} tick with {n} obstacles uses {used} bytes of stack at most;"
+                f" the tick itself (configuration and memory) is {state} bytes"
+            )
         stack = re.match(r"^stack bytes=(\d+)$", line)
         if stack:
             print(f"stack {firmware}: {int(stack.group(1))} bytes at most (high-water mark)")

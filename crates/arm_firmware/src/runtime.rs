@@ -28,6 +28,8 @@ fn emit(out: &mut hio::HostStream, line: &mut Line) {
 /// Bytes of stack below `main`'s frame painted with [`MARK`] at start, to find the stack's
 /// high-water mark at the end ([`stack_peak`]); far more than the firmware uses.
 const PAINT: usize = 64 * 1024;
+/// Bytes painted below the caller of each tick, to find the tick's own stack use.
+const TICK_PAINT: usize = 4 * 1024;
 /// The paint.
 const MARK: u32 = 0x5AA5_C33C;
 
@@ -36,12 +38,12 @@ extern "C" {
     static _stack_start: u32;
 }
 
-/// Paints [`PAINT`] bytes below the current stack pointer (less a margin for this
-/// function's own frame) with [`MARK`]; returns the lowest painted address.
+/// Paints `bytes` below the current stack pointer (less a margin for this function's own
+/// frame) with [`MARK`]; returns the lowest painted address.
 #[inline(never)]
-fn paint_stack() -> usize {
+fn paint_stack(bytes: usize) -> usize {
     let sp = cortex_m::register::msp::read() as usize;
-    let lo = sp - PAINT;
+    let lo = sp - bytes;
     let mut a = lo;
     while a < sp - 64 {
         // SAFETY: unused stack below the stack pointer (no interrupt handler is enabled,
@@ -52,34 +54,44 @@ fn paint_stack() -> usize {
     lo
 }
 
-/// Bytes of stack used so far at most: from the top of RAM down to the lowest word that
-/// no longer holds [`MARK`] (`lo` from [`paint_stack`]).
-fn stack_peak(lo: usize) -> usize {
-    // Only the address of the linker symbol is taken (no read).
-    let top = core::ptr::addr_of!(_stack_start) as usize;
+/// The lowest address from `lo` (painted by [`paint_stack`]) up to `top` that no longer
+/// holds [`MARK`]: how deep the stack went since.
+fn lowest_touched(lo: usize, top: usize) -> usize {
     let mut a = lo;
     // SAFETY: reads of the painted region, word aligned, inside the board's RAM.
     while a < top && unsafe { core::ptr::read_volatile(a as *const u32) } == MARK {
         a += 4;
     }
-    top - a
+    a
+}
+
+/// Bytes of stack used so far at most, from the top of RAM (`lo` from [`paint_stack`]).
+fn stack_peak(lo: usize) -> usize {
+    // Only the address of the linker symbol is taken (no read).
+    let top = core::ptr::addr_of!(_stack_start) as usize;
+    top - lowest_touched(lo, top)
 }
 
 /// SysTick's counter is 24 bits, counting down from the reload value.
 const RELOAD: u32 = 0x00FF_FFFF;
 
-/// A tick timed with SysTick: counts summed over every call.
+/// A tick timed with SysTick: counts summed over every call; and the most stack any call
+/// took below its caller (painted before each call, outside the timed span).
 pub struct Timed<T> {
     inner: T,
     counts: u64,
     calls: u64,
+    stack: usize,
 }
 
 impl<T: Tick> Tick for Timed<T> {
     fn tick(&mut self, t: f64, state: &ArmState) -> Vec2 {
+        let sp = cortex_m::register::msp::read() as usize;
+        let lo = paint_stack(TICK_PAINT);
         let before = SYST::get_current();
         let tau = self.inner.tick(t, state);
         let after = SYST::get_current();
+        self.stack = self.stack.max(sp - lowest_touched(lo, sp));
         self.counts += u64::from(before.wrapping_sub(after) & RELOAD);
         self.calls += 1;
         tau
@@ -112,8 +124,9 @@ pub fn calibrate(iterations: u32) -> (u64, u64) {
     )
 }
 
-/// Runs Case 2's loop with `tick` among `obstacles`, printing its `result` and `cost`
-/// lines tagged `name`. Not inlined: one copy of the loop for both scenes (flash).
+/// Runs Case 2's loop with `tick` among `obstacles`, printing its `result`, `cost` and
+/// `tick_stack` (the most stack one tick used, and the tick's own size: its configuration
+/// and memory) lines tagged `name`. Not inlined: one copy of the loop for both scenes.
 #[inline(never)]
 pub fn case<T: Tick>(out: &mut hio::HostStream, name: &str, obstacles: &[Obstacle], tick: T) {
     let arm: TwoLinkArm = case2::arm();
@@ -121,6 +134,7 @@ pub fn case<T: Tick>(out: &mut hio::HostStream, name: &str, obstacles: &[Obstacl
         inner: tick,
         counts: 0,
         calls: 0,
+        stack: 0,
     };
     let report = run(&arm, obstacles, case2::start(), case2::goal(), &mut timed);
     let n = obstacles.len() as u64;
@@ -139,6 +153,11 @@ pub fn case<T: Tick>(out: &mut hio::HostStream, name: &str, obstacles: &[Obstacl
         .str(" counts=")
         .dec(timed.counts);
     emit(out, &mut line);
+    let mut line = Line::new();
+    line.str("tick_stack ").str(name).str(" obstacles=").dec(n);
+    line.str(" bytes=").dec(timed.stack as u64);
+    line.str(" state=").dec(core::mem::size_of::<T>() as u64);
+    emit(out, &mut line);
 }
 
 /// Paints the stack, starts SysTick (free running from the core clock), opens semihosting
@@ -149,7 +168,7 @@ pub fn main(
     name: &str,
     body: impl FnOnce(&mut hio::HostStream) -> Result<(), arm_dyn::ArmError>,
 ) -> ! {
-    let painted = paint_stack();
+    let painted = paint_stack(PAINT);
     // No `expect`: its message would link core::fmt; without these there is no output.
     let Some(mut cp) = cortex_m::Peripherals::take() else {
         halt(debug::EXIT_FAILURE)
