@@ -165,6 +165,18 @@ impl ControllerConfig {
             }
         })
     }
+
+    /// The configuration a built controller was made from (its gains; the arm and, for
+    /// the harmonic field, the scene and the goal are not part of it):
+    /// `ControllerConfig::of(&c).build(c.arm(), ..)` makes the same law.
+    pub fn of(controller: &AnyController) -> Self {
+        match controller {
+            AnyController::Fuzzy(c) => ControllerConfig::Fuzzy(*c.gains()),
+            AnyController::PdGravity(c) => ControllerConfig::PdGravity(*c.gains()),
+            AnyController::Khatib(c) => ControllerConfig::Khatib(*c.gains()),
+            AnyController::Harmonic(c) => ControllerConfig::Harmonic(*c.params()),
+        }
+    }
 }
 
 #[cfg(test)]

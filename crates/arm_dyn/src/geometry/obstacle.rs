@@ -157,8 +157,12 @@ fn is_static(m: &Motion) -> bool {
 /// `center` is the reference point at `t = 0` (m): required for a disk and a box (checked
 /// by the scenario, which names the key), `[0, 0]` for a polygon when absent. `name` is a
 /// label for plots and tables.
+///
+/// Two configs are equal when they describe the same obstacle: the same reference point
+/// ([`ObstacleConfig::reference_point`]: a polygon without `center` equals one at the
+/// origin), shape, motion and name.
 #[cfg(feature = "std")]
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleConfig {
     /// Reference point at `t = 0` (m).
@@ -187,7 +191,28 @@ pub enum ObstacleConfigError {
 }
 
 #[cfg(feature = "std")]
+impl PartialEq for ObstacleConfig {
+    fn eq(&self, other: &Self) -> bool {
+        self.reference_point() == other.reference_point()
+            && self.shape == other.shape
+            && self.motion == other.motion
+            && self.name == other.name
+    }
+}
+
+#[cfg(feature = "std")]
 impl ObstacleConfig {
+    /// The description of a built obstacle (with an optional label) that builds it back
+    /// exactly: `ObstacleConfig::of(&o, None).build() == Ok(o)`.
+    pub fn of(obstacle: &Obstacle, name: Option<String>) -> Self {
+        Self {
+            center: Some(obstacle.center()),
+            shape: obstacle.shape().clone(),
+            motion: obstacle.motion().clone(),
+            name,
+        }
+    }
+
     /// The reference point at `t = 0`: `center`, or the origin for a polygon without one;
     /// `None` for a disk or a box without a center.
     pub fn reference_point(&self) -> Option<Point> {

@@ -35,7 +35,7 @@ use crate::geometry::separation::Separation;
 use crate::model::state::{Point, Vec2};
 
 /// The nearest obstacle to one link.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LinkProximity {
     /// Index of the obstacle in the slice given to [`sense`].
     pub obstacle: usize,
@@ -294,7 +294,7 @@ pub fn link_clearances(
 }
 
 /// The distance one joint controller sees (docs/design.md section 3).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct JointDistance {
     /// `d_o` (m): gap between the link capsule and the obstacle, >= 0 (0 when touching or
     /// overlapping).

@@ -29,7 +29,7 @@ use crate::model::state::{Point, Vec2};
 ///   point nearest the centre, and when the centre is on the axis the normal is the
 ///   axis' left normal), and
 ///   `(point_on_link + radius normal - point_on_obstacle) . normal = penetration`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Separation {
     /// Gap (m) between the capsule's surface and the obstacle, >= 0; 0 when touching or
     /// overlapping.

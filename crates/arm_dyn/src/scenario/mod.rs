@@ -25,11 +25,13 @@
 //! description = "what it shows"        # ("")
 //!
 //! [arm]                                # (the paper's arm)
-//! preset = "paper"                     # "paper" | "physical" ("paper")
+//! preset = "paper"                     # "paper" | "physical" | "coefficients" ("paper")
 //! # paper: lengths ([0.894, 0.9]: geometry only), radius (0.05), friction ([0, 0]),
 //! #        gravity (9.81), torque_limits (none)
 //! # physical: masses, lengths, com, inertias (required), rotor_inertias ([0, 0]),
 //! #           friction ([0, 0]), gravity (9.81), radius (0.05), torque_limits (none)
+//! # coefficients: a1, a2, a3, a4, b1, b2, lengths (required), radius (0.05),
+//! #           friction ([0, 0]), gravity (9.81), torque_limits (none)
 //!
 //! [controller]                         # required
 //! kind = "fuzzy"                       # "fuzzy" | "pd_gravity" | "khatib" | "harmonic"
@@ -87,6 +89,7 @@
 //! falls back to a default.
 
 pub mod error;
+pub mod overrides;
 pub mod paper;
 pub mod scene_gen;
 pub mod value_de;
@@ -126,6 +129,7 @@ pub static LAYOUT: Layout = Layout {
     flatten: &[
         ("ObstacleConfig", "shape"),
         ("PhysicalArm", "params"),
+        ("CoefficientsArm", "coefficients"),
         ("JointLimit", "model"),
         ("Limits", "torque"),
     ],

@@ -5,6 +5,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod descriptions;
 mod fuzz_scenario;
 mod layout;
 mod paper_cases;
