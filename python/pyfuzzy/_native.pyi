@@ -7,11 +7,15 @@ float64); bool, complex, object, string, datetime and float128 arrays (and bool 
 raise InputTypeError, NaN/inf raise InputError, and so does a result that overflows for
 finite inputs (e.g. qdot = 1e200). Bad random_scene settings raise ArmError
 naming the setting.
+
+Every class pickles and deep-copies (``__reduce__``: its description in the scenario
+schema, or for the fuzzy classes its constructor arguments) and compares with ``==`` by
+value; those are unhashable (``__hash__ = None``) except the memberships.
 """
 
 import os
 import pathlib
-from typing import Any, Callable, Iterable, Sequence, final, overload
+from typing import Any, Callable, ClassVar, Iterable, Mapping, Sequence, final, overload
 
 from typing_extensions import Self, disjoint_base
 
@@ -164,6 +168,7 @@ class Gaussian(Membership):
 
 @final
 class Evaluation:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     output: float
     weights: FloatArray
     weight_sum: float
@@ -172,6 +177,8 @@ class Evaluation:
 @final
 class SugenoGrid:
     """Complete two-input zero-order Takagi-Sugeno grid, up to 9 x 9 sets."""
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
 
     def __new__(
         cls,
@@ -213,6 +220,8 @@ class SugenoGrid:
 class RuleList:
     """General rule base: up to 4 inputs, 16 sets per input, 256 rules."""
 
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
+
     def __new__(
         cls,
         sets: Sequence[Sequence[Membership]],
@@ -241,6 +250,8 @@ class RuleList:
 @final
 class PaperFis:
     """The paper's 5 x 6 rule base (Table 2). e = q - q_d (rad), d signed (m, < 0 left)."""
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
 
     def __new__(
         cls, E: float, Dm: float, Df: float, fallback: float = 0.0, table: npt.ArrayLike | None = None
@@ -291,6 +302,7 @@ def paper_fis(E: float, Dm: float, Df: float) -> PaperFis: ...
 
 @final
 class Separation:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def distance(self) -> float: ...
     @property
@@ -308,6 +320,7 @@ class Separation:
 
 @final
 class LinkProximity:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def obstacle(self) -> int: ...
     @property
@@ -315,6 +328,7 @@ class LinkProximity:
 
 @final
 class JointDistance:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def clearance(self) -> float: ...
     @property
@@ -331,6 +345,7 @@ class JointDistance:
 
 @final
 class LinkDistances:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def joints(self) -> list[JointDistance | None]: ...
     @property
@@ -348,6 +363,8 @@ class TwoLinkArm:
 
     Array methods take one joint vector (2,) or a batch (..., 2); the energies are a
     float for one joint vector (a tuple, list or (2,) array) and an array for a batch."""
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
 
     @staticmethod
     def paper() -> TwoLinkArm: ...
@@ -440,6 +457,7 @@ class TwoLinkArm:
 
 @final
 class Motion:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @staticmethod
     def static() -> Motion: ...
     @staticmethod
@@ -457,6 +475,7 @@ class Motion:
 
 @disjoint_base
 class Obstacle:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def kind(self) -> str: ...
     @property
@@ -473,6 +492,8 @@ class Obstacle:
     def bounding_radius(self) -> float: ...
     @property
     def motion(self) -> Motion: ...
+    @property
+    def name(self) -> str | None: ...
     def with_motion(self, motion: Motion) -> Obstacle: ...
     def position_at(self, t: float | FloatArray) -> FloatArray: ...
     def velocity_at(self, t: float | FloatArray) -> FloatArray: ...
@@ -481,24 +502,34 @@ class Obstacle:
 
 @final
 class Disk(Obstacle):
-    def __new__(cls, center: Vec2Like, radius: float, motion: Motion | None = None) -> Self: ...
+    def __new__(cls, center: Vec2Like, radius: float, motion: Motion | None = None, name: str | None = None) -> Self: ...
 
 @final
 class Box(Obstacle):
     def __new__(
-        cls, center: Vec2Like, half_extents: Vec2Like, angle: float = 0.0, motion: Motion | None = None
+        cls,
+        center: Vec2Like,
+        half_extents: Vec2Like,
+        angle: float = 0.0,
+        motion: Motion | None = None,
+        name: str | None = None,
     ) -> Self: ...
 
 @final
 class Polygon(Obstacle):
     def __new__(
-        cls, vertices: Sequence[Vec2Like] | RealArray, center: Vec2Like | None = None, motion: Motion | None = None
+        cls,
+        vertices: Sequence[Vec2Like] | RealArray,
+        center: Vec2Like | None = None,
+        motion: Motion | None = None,
+        name: str | None = None,
     ) -> Self: ...
 
 # --------------------------------------------------------------------------- controllers
 
 @final
 class ControlOutput:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def tau(self) -> FloatArray: ...
     @property
@@ -510,6 +541,7 @@ class ControlOutput:
 
 @disjoint_base
 class Controller:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     # (2,) for one state, (..., 2) for broadcast batches; each element an independent tick.
     def torque(
         self,
@@ -611,6 +643,21 @@ class Harmonic(Controller):
 
 @final
 class Scenario:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
+    def __new__(
+        cls,
+        *,
+        arm: TwoLinkArm | dict[str, Any] | None = None,
+        controller: Controller | dict[str, Any] | str | None = None,
+        start: Vec2Like | dict[str, Any] | None = None,
+        goal: Vec2Like | dict[str, Any] | None = None,
+        obstacles: Sequence[Obstacle | dict[str, Any]] | None = None,
+        sim: dict[str, Any] | None = None,
+        limits: dict[str, Any] | None = None,
+        name: str | None = None,
+        description: str | None = None,
+    ) -> Self: ...
+    def replace(self, overrides: Mapping[str, Any]) -> Scenario: ...
     @staticmethod
     def from_dict(data: dict[str, Any], source: str | None = None) -> Scenario: ...
     @staticmethod
@@ -648,6 +695,7 @@ class Scenario:
 
 @final
 class SimResult:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
     @property
     def t(self) -> FloatArray: ...
     @property
@@ -688,9 +736,9 @@ class SimResult:
     def scenario(self) -> Scenario | None: ...
     def __len__(self) -> int: ...
 
-def simulate(scenario: Scenario) -> SimResult: ...
+def simulate(scenario: Scenario | dict[str, Any]) -> SimResult: ...
 def simulate_batch(
-    scenarios: Iterable[Scenario],
+    scenarios: Iterable[Scenario | dict[str, Any]],
     threads: int | None = None,
     progress: bool | Callable[[int, int], Any] | None = None,
 ) -> list[SimResult]: ...
@@ -727,6 +775,8 @@ class Engine:
     ``evaluate`` maps (..., n_inputs) to (..., n_outputs); an output is NaN when no rule
     fired and it has no default. Errors are FuzzyError with ``kind`` 'Syntax',
     'Unsupported', 'Duplicate', 'Unknown', 'Invalid' or 'Capacity' and ``value`` the line."""
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
 
     @staticmethod
     def from_fll(text: str) -> Engine: ...

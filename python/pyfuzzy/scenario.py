@@ -9,7 +9,6 @@ by serde; unknown keys are errors. Errors are
 
 from __future__ import annotations
 
-import copy
 import os
 from importlib import resources
 from pathlib import Path
@@ -103,15 +102,16 @@ def paper_scenario(case: str) -> Scenario:
     return load_scenario(paper_scenario_path(case))
 
 
-def _merge(base: dict[str, Any], changes: Mapping[str, Any]) -> dict[str, Any]:
-    out = copy.deepcopy(base)
+def _overrides(prefix: str, changes: Mapping[str, Any], whole: bool) -> dict[str, Any]:
+    """Sections of ``with_changes`` as dotted overrides: tables merged key by key (each
+    leaf one override), other values (and with ``whole`` every section) replaced."""
+    out: dict[str, Any] = {}
     for k, v in changes.items():
-        if v is None:
-            out.pop(k, None)
-        elif isinstance(v, Mapping) and isinstance(out.get(k), dict):
-            out[k] = _merge(out[k], v)
+        key = f"{prefix}.{k}" if prefix else str(k)
+        if isinstance(v, Mapping) and not whole:
+            out.update(_overrides(key, v, False))
         else:
-            out[k] = copy.deepcopy(v)
+            out[key] = v
     return out
 
 
@@ -124,17 +124,12 @@ def with_changes(scenario: Scenario, replace: bool = False, **sections: Any) -> 
 
         pd = with_changes(case2, replace=True, controller={"kind": "pd_gravity"})
         quick = with_changes(case2, sim={"duration": 5.0})
+
+    The same road as :meth:`Scenario.replace` (``with_changes(s, sim={"duration": 5})``
+    is ``s.replace({"sim.duration": 5})``): errors name the changed key and its value,
+    not the file the scenario came from.
     """
-    data = scenario.to_dict()
-    if replace:
-        for k, v in sections.items():
-            if v is None:
-                data.pop(k, None)
-            else:
-                data[k] = copy.deepcopy(v)
-    else:
-        data = _merge(data, sections)
-    return _native.Scenario.from_dict(data, source=scenario.source)
+    return scenario.replace(_overrides("", sections, replace))
 
 
 def save_scenario(scenario: Scenario, path: str | os.PathLike[str]) -> Path:

@@ -25,13 +25,16 @@ use arm_dyn::model::arm::TwoLinkArm;
 use arm_dyn::{ArmState, Vec2};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyType};
 
 use crate::arm::PyArm;
+use crate::control_output::{OutputRecord, PyControlOutput};
+use crate::controller_state::{ControllerState, FieldScene};
 use crate::convert::{count_arg, finite, map_vec2, vec2, vec2_out};
 use crate::errors::{arm_err, input_err, type_err};
 use crate::fis::PyPaperFis;
 use crate::geometry::{obstacle_list, sensing_range_arg};
+use crate::travel::{from_state, reduce, state, Reduced};
 use crate::value::{from_kwargs, to_py};
 
 /// The arm of a controller constructor (`None` = the paper's arm).
@@ -44,35 +47,6 @@ fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
             .map_err(|_| type_err("`arm` must be a TwoLinkArm"))?
             .get()
             .inner),
-    }
-}
-
-/// What a controller computed in one tick: `tau` (N m, before any limit or filter),
-/// `e` the joint error it acted on (rad, e = q_d - q for every controller: the fuzzy law's
-/// own input e_f = q - q_d is -e), `d` its distance input per joint (m; signed clipped for the
-/// fuzzy controller, inf where nothing is sensed), `potential` j_art(q) (J) or None.
-#[pyclass(frozen, module = "pyfuzzy", name = "ControlOutput")]
-pub struct PyControlOutput {
-    #[pyo3(get)]
-    tau: Py<PyArray1<f64>>,
-    #[pyo3(get)]
-    e: Py<PyArray1<f64>>,
-    #[pyo3(get)]
-    d: Py<PyArray1<f64>>,
-    #[pyo3(get)]
-    potential: Option<f64>,
-}
-
-#[pymethods]
-impl PyControlOutput {
-    fn __repr__(&self, py: Python<'_>) -> String {
-        format!(
-            "ControlOutput(tau={}, e={}, d={}, potential={:?})",
-            self.tau.bind(py),
-            self.e.bind(py),
-            self.d.bind(py),
-            self.potential
-        )
     }
 }
 
@@ -203,13 +177,10 @@ impl PyController {
         obstacles: Option<&Bound<'_, PyAny>>,
         #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
     ) -> PyResult<PyControlOutput> {
+        let _ = py;
         let out = self.tick(q, qdot, q_goal, t, obstacles, sensing_range)?;
-        let o = out.observation;
         Ok(PyControlOutput {
-            tau: vec2_out(py, out.tau).unbind(),
-            e: vec2_out(py, o.e).unbind(),
-            d: PyArray1::from_slice(py, &o.d).unbind(),
-            potential: o.potential,
+            rec: OutputRecord::from(&out),
         })
     }
 
@@ -255,6 +226,37 @@ impl PyController {
         };
         Ok(format!("{cls}({})", self.gains(py)?.str()?))
     }
+
+    /// Equal law, gains, arm model (and, for the harmonic field, scene).
+    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyController>()
+            .map(|o| description(slf) == description(o))
+            .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: `{arm, controller[, field]}` (controller_state.rs), built back exactly.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &description(slf))?)
+    }
+
+    /// A controller (of the right subclass) from its description.
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let py = cls.py();
+        let s: ControllerState = from_state(py, state, "Controller")?;
+        let c = py.detach(|| s.build())?;
+        controller_object(py, c, s.field)
+    }
+}
+
+/// The description of a controller object (its harmonic scene from the subclass).
+pub fn description(c: &Bound<'_, PyController>) -> ControllerState {
+    let field = c.cast::<PyHarmonic>().ok().map(|h| h.get().field.clone());
+    ControllerState::of(&c.get().inner, field.as_ref())
 }
 
 /// The paper's fuzzy reactive controller, eq. (17) with Table 2 (docs/design.md sections 1, 3):
@@ -477,7 +479,9 @@ fn khatib(c: &AnyController) -> PyResult<&Khatib> {
 /// 0.01), max_panel_len (rad, 0.1), domain ((lo, hi) joint box, rad, [-pi, pi]^2).
 /// Construction costs a clearance grid and a dense solve (tens of ms).
 #[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "Harmonic")]
-pub struct PyHarmonic;
+pub struct PyHarmonic {
+    field: FieldScene,
+}
 
 #[allow(clippy::too_many_arguments)]
 #[pymethods]
@@ -536,7 +540,8 @@ impl PyHarmonic {
         let c = py
             .detach(|| HarmonicController::with_obstacles_at(arm, &obs, t, goal, p))
             .map_err(arm_err)?;
-        Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
+        let field = FieldScene::new(goal, t, &obs);
+        Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self { field }))
     }
 
     /// The goal q_d (rad) the field was built for.
@@ -589,8 +594,13 @@ fn harmonic(c: &AnyController) -> PyResult<&HarmonicController> {
     }
 }
 
-/// A Python object of the right subclass for `c`.
-pub fn controller_object(py: Python<'_>, c: AnyController) -> PyResult<Py<PyAny>> {
+/// A Python object of the right subclass for `c` (`field`: the scene a harmonic field was
+/// built for).
+pub fn controller_object(
+    py: Python<'_>,
+    c: AnyController,
+    field: Option<FieldScene>,
+) -> PyResult<Py<PyAny>> {
     let base = |c| PyClassInitializer::from(PyController::new(c));
     Ok(match c {
         c @ AnyController::Fuzzy(_) => {
@@ -600,7 +610,11 @@ pub fn controller_object(py: Python<'_>, c: AnyController) -> PyResult<Py<PyAny>
             Py::new(py, base(c).add_subclass(PyPdGravity))?.into_any()
         }
         c @ AnyController::Khatib(_) => Py::new(py, base(c).add_subclass(PyKhatib))?.into_any(),
-        c @ AnyController::Harmonic(_) => Py::new(py, base(c).add_subclass(PyHarmonic))?.into_any(),
+        c @ AnyController::Harmonic(_) => {
+            let field =
+                field.ok_or_else(|| input_err("internal: a harmonic field without scene"))?;
+            Py::new(py, base(c).add_subclass(PyHarmonic { field }))?.into_any()
+        }
     })
 }
 

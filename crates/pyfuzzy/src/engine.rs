@@ -10,9 +10,10 @@ use fuzzy_core::format::{from_fis, from_fll, to_fis, to_fll};
 use numpy::ndarray::{ArrayD, IxDyn};
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyString, PyType};
 
 use crate::errors::{engine_err, input_err, type_err};
+use crate::travel::{reduce, Reduced};
 
 /// A Takagi-Sugeno engine with fuzzylite 8's semantics: up to 8 inputs with any of
 /// fuzzylite's 17 input terms, several outputs with Constant and Linear terms, rules with
@@ -96,6 +97,28 @@ impl PyEngine {
     /// The engine as FLL text (reads back to the same engine, bit for bit).
     fn to_fll(&self) -> String {
         to_fll(&self.inner)
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyEngine>()
+            .map(|o| o.get().inner == self.inner)
+            .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: the engine's FLL text (its own exchange format, read back equal).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        let text = to_fll(&slf.get().inner);
+        reduce(slf.as_any(), PyString::new(slf.py(), &text).into_any())
+    }
+
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &str) -> PyResult<Self> {
+        let _ = cls;
+        Self::from_fll(state)
     }
 
     /// The engine as MATLAB .fis text; FuzzyError (kind 'Unsupported') naming the first

@@ -6,6 +6,8 @@
 use pyo3::prelude::*;
 
 mod arm;
+mod control_output;
+mod controller_state;
 mod controllers;
 mod convert;
 mod engine;
@@ -13,8 +15,10 @@ mod errors;
 mod fis;
 mod geometry;
 mod scenario;
+mod scene_objects;
 mod scenes;
 mod sim;
+mod travel;
 mod value;
 
 #[pymodule]

@@ -4,13 +4,16 @@
 use arm_dyn::scenario::{Scenario, ScenarioError};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyDict, PyList, PyType};
 
 use crate::arm::PyArm;
+use crate::controller_state::FieldScene;
 use crate::controllers::controller_object;
 use crate::convert::type_name;
 use crate::errors::{raise, Class};
 use crate::geometry::obstacle_object;
+use crate::scene_objects::{scenario_tables, tables};
+use crate::travel::{item, reduce, state, Reduced};
 use crate::value::{to_py, to_toml, toml_to_py};
 
 /// `arm_dyn::scenario::ScenarioError` -> `pyfuzzy.ScenarioError`, the message prefixed
@@ -43,10 +46,16 @@ pub fn scenario_err(py: Python<'_>, e: &ScenarioError, source: Option<&str>) -> 
 /// A validated scenario: the arm, the controller and its gains, start, goal, obstacles,
 /// simulation settings and limits (see scenarios/*.toml for the schema; SI units).
 ///
-/// Build it with `pyfuzzy.load_scenario(path)`, `Scenario.from_file(path)`,
-/// `Scenario.from_dict(d)` or `Scenario.from_toml(text)`; errors are `ScenarioError`s
-/// naming the file, the key and what was expected. `to_dict()` (and `data`) give it back
-/// in the layout of a scenario file.
+/// Build it from objects, `Scenario(arm=pf.TwoLinkArm.paper(), controller=pf.FuzzyController(),
+/// obstacles=[pf.Disk(...), ...], start=(1.0, 0.3), goal=(-1.0, 0.3), sim={...},
+/// limits={...}, name=..., description=...)`, or with `pyfuzzy.load_scenario(path)`,
+/// `Scenario.from_file(path)`, `Scenario.from_dict(d)` or `Scenario.from_toml(text)`:
+/// objects and TOML are two spellings of the same scenario (an object stands for its table;
+/// `to_dict`, `to_toml` and the constructor agree). Errors are `ScenarioError`s naming the
+/// file, the key and what was expected. `to_dict()` (and `data`) give it back in the layout
+/// of a scenario file; `replace({"obstacles[2].motion.velocity": (0, 0.5)})` makes a
+/// changed copy. Pickles and compares (`==`) by value (the source is not compared);
+/// unhashable.
 #[pyclass(frozen, module = "pyfuzzy", name = "Scenario")]
 pub struct PyScenario {
     pub inner: Scenario,
@@ -70,9 +79,70 @@ impl PyScenario {
     }
 }
 
+/// The scenario an argument stands for: a `Scenario` as it is, a dict as
+/// `Scenario(**d)` (file layout, objects allowed); `what` names the argument in errors.
+pub fn scenario_arg<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyScenario>> {
+    if let Ok(s) = obj.cast::<PyScenario>() {
+        return Ok(s.clone());
+    }
+    if obj.cast::<PyDict>().is_ok() {
+        let s = PyScenario::from_dict(obj.py(), obj, Some(what.to_owned()))?;
+        return Bound::new(obj.py(), s);
+    }
+    Err(crate::errors::type_err(format!(
+        "`{what}` must be a Scenario or a dict of its keys (arm, controller, obstacles, ...), got {}",
+        type_name(obj)
+    )))
+}
+
 #[pymethods]
 impl PyScenario {
-    /// A scenario from a dict as `tomllib` returns it; `source` (a file name) prefixes
+    /// Scenario(*, arm=None, controller, start, goal, obstacles=(), sim=None, limits=None,
+    /// name="", description=""): a scenario from objects or tables. `arm`: a TwoLinkArm or
+    /// an `[arm]` dict (default: the controller object's arm, else the paper's);
+    /// `controller`: a Controller object (its gains; a Harmonic field is rebuilt for this
+    /// scene), a `[controller]` dict or a kind name; `start`, `goal`: q pairs (rad) or
+    /// `{q, qdot}` dicts; `obstacles`: Disk/Box/Polygon objects or `[[obstacles]]` dicts;
+    /// `sim`, `limits`: dicts of settings. Validated as a file is.
+    #[new]
+    #[pyo3(signature = (*, arm = None, controller = None, start = None, goal = None, obstacles = None, sim = None, limits = None, name = None, description = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        arm: Option<&Bound<'_, PyAny>>,
+        controller: Option<&Bound<'_, PyAny>>,
+        start: Option<&Bound<'_, PyAny>>,
+        goal: Option<&Bound<'_, PyAny>>,
+        obstacles: Option<&Bound<'_, PyAny>>,
+        sim: Option<&Bound<'_, PyAny>>,
+        limits: Option<&Bound<'_, PyAny>>,
+        name: Option<&Bound<'_, PyAny>>,
+        description: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let d = PyDict::new(py);
+        let given = [
+            ("name", name),
+            ("description", description),
+            ("arm", arm),
+            ("controller", controller),
+            ("start", start),
+            ("goal", goal),
+            ("obstacles", obstacles),
+            ("sim", sim),
+            ("limits", limits),
+        ];
+        for (k, v) in given {
+            if let Some(v) = v.filter(|v| !v.is_none()) {
+                d.set_item(k, v)?;
+            }
+        }
+        let mut s = Self::from_dict(py, d.as_any(), Some("Scenario()".to_owned()))?;
+        s.source = None;
+        Ok(s)
+    }
+
+    /// A scenario from a dict in the layout of a scenario file (as `tomllib` returns it;
+    /// objects and the constructor's shorthands allowed); `source` (a file name) prefixes
     /// error messages.
     #[staticmethod]
     #[pyo3(signature = (data, source = None))]
@@ -82,7 +152,7 @@ impl PyScenario {
         source: Option<String>,
     ) -> PyResult<Self> {
         let src = source.clone().unwrap_or_else(|| "<dict>".to_owned());
-        if data.cast::<PyDict>().is_err() {
+        let Ok(d) = data.cast::<PyDict>() else {
             return Err(raise(
                 py,
                 Class::Scenario,
@@ -91,8 +161,9 @@ impl PyScenario {
                 None,
                 None,
             ));
-        }
-        let value = to_toml(py, data, "", &src)?;
+        };
+        let plain = scenario_tables(py, d, &src)?;
+        let value = to_toml(py, plain.as_any(), "", &src)?;
         let inner = Scenario::from_value(&value).map_err(|e| scenario_err(py, &e, Some(&src)))?;
         Ok(Self { inner, source })
     }
@@ -196,8 +267,12 @@ impl PyScenario {
     #[getter]
     fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
         let obs = self.inner.build_obstacles().map_err(|e| self.err(py, &e))?;
-        let objs: PyResult<Vec<Py<PyAny>>> =
-            obs.into_iter().map(|o| obstacle_object(py, o)).collect();
+        let names = self.inner.obstacles.iter().map(|o| o.name.clone());
+        let objs: PyResult<Vec<Py<PyAny>>> = obs
+            .into_iter()
+            .zip(names)
+            .map(|(o, n)| obstacle_object(py, o, n))
+            .collect();
         PyList::new(py, objs?)
     }
 
@@ -220,7 +295,8 @@ impl PyScenario {
             .inner
             .build_controller(&arm, &obs)
             .map_err(|e| self.err(py, &e))?;
-        controller_object(py, c)
+        let field = FieldScene::new(self.inner.goal.q, 0.0, &obs);
+        controller_object(py, c, Some(field))
     }
 
     /// Every simulation setting as a dict, defaults included (arm_dyn's `SimConfig`: s, Hz,
@@ -228,6 +304,75 @@ impl PyScenario {
     #[getter]
     fn sim<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         to_py(py, &self.inner.sim)
+    }
+
+    /// A new scenario with dotted overrides applied (arm_dyn's `Scenario::replace`), e.g.
+    /// `{"obstacles[2].motion.velocity": (0, 0.5), "controller.K": (20, 70),
+    /// "sim.duration": 5}`: keys are paths in the file layout (`[i]` for an array entry,
+    /// 0-based; the length appends), values anything a scenario dict holds (objects
+    /// included); `None` removes the key (its default) or the entry. Validated again;
+    /// errors name the override and its value (never the file this scenario came from).
+    fn replace(&self, py: Python<'_>, overrides: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let items = overrides.call_method0("items").map_err(|_| {
+            crate::errors::type_err(format!(
+                "`overrides` must be a mapping of key paths to values, got {}",
+                type_name(overrides)
+            ))
+        })?;
+        let mut list = Vec::new();
+        for kv in items.try_iter()? {
+            let (k, v): (Bound<'_, PyAny>, Bound<'_, PyAny>) = kv?.extract()?;
+            let key: String = k.extract().map_err(|_| {
+                crate::errors::type_err(format!(
+                    "override keys must be strings, got {}",
+                    type_name(&k)
+                ))
+            })?;
+            let value = if v.is_none() {
+                None
+            } else {
+                let plain = tables(py, &v)?;
+                Some(to_toml(py, &plain, &key, "override")?)
+            };
+            list.push((key, value));
+        }
+        let inner = py
+            .detach(|| self.inner.replace(&list))
+            .map_err(|e| scenario_err(py, &e, None))?;
+        Ok(Self {
+            inner,
+            source: None,
+        })
+    }
+
+    /// Equal when every field is (arm_dyn's `PartialEq` on the plain data); the source
+    /// file is not part of the scenario.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyScenario>()
+            .map(|o| o.get().inner == self.inner)
+            .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: `{"scenario": <the scenario in the file layout>, "source": ...}`; floats
+    /// exact, so the copy is equal bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        let py = slf.py();
+        let d = PyDict::new(py);
+        d.set_item("scenario", state(py, &slf.get().inner)?)?;
+        d.set_item("source", slf.get().source.as_deref())?;
+        reduce(slf.as_any(), d.into_any())
+    }
+
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let py = cls.py();
+        let source: Option<String> = item(state, "source", "Scenario")?.extract()?;
+        let data = item(state, "scenario", "Scenario")?;
+        Self::from_dict(py, &data, source)
     }
 
     fn __repr__(&self) -> String {

@@ -11,69 +11,105 @@ use arm_dyn::sim::batch::{default_threads, progress_bar, run_batch_polling, POLL
 use arm_dyn::sim::simulator::SimResult;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict};
+use pyo3::types::{PyBool, PyDict, PyType};
 
 use crate::convert::{array_out, count_arg, type_name};
-use crate::errors::input_err;
-use crate::scenario::{scenario_err, PyScenario};
+use crate::errors::{input_err, type_err};
+use crate::scenario::{scenario_arg, scenario_err, PyScenario};
+use crate::travel::{item, reduce, Reduced};
 use crate::value::to_py;
 
-/// The outcome of `simulate`: the recorded trajectory as numpy arrays (one row per
-/// control tick plus the final instant), the metrics dict and the final state.
-///
-/// Arrays: t (n,) s; q, qdot (n, 2) rad, rad/s; tau (n, 2) applied torque, tau_command
-/// (n, 2) commanded torque (N m); e (n, 2) = q_d - q (rad, eq. 12); observed_e (n, 2)
-/// the error the controller acted on, also q_d - q (the fuzzy law's own input e_f = q - q_d
-/// is -observed_e); d (n, 2) the distance
-/// input per joint (m, signed clipped for the fuzzy law; inf = nothing sensed); tip
-/// (n, 2) m; tip_speed (n,) m/s; tip_clearance (n,) m (end effector to the nearest
-/// obstacle, figures 11-14); clearances (n, 2) each link's clearance (m); potential
-/// (n,) j_art (J, NaN without a potential); V (n,) the Lyapunov function (J, NaN without).
-#[pyclass(frozen, module = "pyfuzzy", name = "SimResult")]
-pub struct PySimResult {
-    #[pyo3(get)]
-    t: Py<PyAny>,
-    #[pyo3(get)]
-    q: Py<PyAny>,
-    #[pyo3(get)]
-    qdot: Py<PyAny>,
-    #[pyo3(get)]
-    tau: Py<PyAny>,
-    #[pyo3(get)]
-    tau_command: Py<PyAny>,
-    #[pyo3(get)]
-    e: Py<PyAny>,
-    #[pyo3(get)]
-    observed_e: Py<PyAny>,
-    #[pyo3(get)]
-    d: Py<PyAny>,
-    #[pyo3(get)]
-    tip: Py<PyAny>,
-    #[pyo3(get)]
-    tip_speed: Py<PyAny>,
-    #[pyo3(get)]
-    tip_clearance: Py<PyAny>,
-    #[pyo3(get)]
-    clearances: Py<PyAny>,
-    #[pyo3(get)]
-    potential: Py<PyAny>,
-    #[pyo3(get, name = "V")]
-    lyapunov: Py<PyAny>,
-    /// The metrics (see `simulate`).
-    #[pyo3(get)]
-    metrics: Py<PyDict>,
-    /// The controller's name.
-    #[pyo3(get)]
-    controller: &'static str,
-    /// Final joint angles (rad).
-    #[pyo3(get)]
-    final_q: Py<PyAny>,
-    /// Final joint velocities (rad/s).
-    #[pyo3(get)]
-    final_qdot: Py<PyAny>,
-    /// The scenario that was run (None when unknown).
-    #[pyo3(get)]
-    scenario: Option<Py<PyScenario>>,
+/// Declares `PySimResult` with one numpy column per name, listed once: the getters,
+/// the pickled state and `==` all follow this list.
+macro_rules! sim_result {
+    ($($col:ident),* $(,)?) => {
+        /// The outcome of `simulate`: the recorded trajectory as numpy arrays (one row per
+        /// control tick plus the final instant), the metrics dict and the final state.
+        ///
+        /// Arrays: t (n,) s; q, qdot (n, 2) rad, rad/s; tau (n, 2) applied torque, tau_command
+        /// (n, 2) commanded torque (N m); e (n, 2) = q_d - q (rad, eq. 12); observed_e (n, 2)
+        /// the error the controller acted on, also q_d - q (the fuzzy law's own input e_f =
+        /// q - q_d is -observed_e); d (n, 2) the distance
+        /// input per joint (m, signed clipped for the fuzzy law; inf = nothing sensed); tip
+        /// (n, 2) m; tip_speed (n,) m/s; tip_clearance (n,) m (end effector to the nearest
+        /// obstacle, figures 11-14); clearances (n, 2) each link's clearance (m); potential
+        /// (n,) j_art (J, NaN without a potential); V (n,) the Lyapunov function (J, NaN without).
+        ///
+        /// Pickles, deep-copies and compares (`==`) by value; unhashable.
+        #[pyclass(frozen, module = "pyfuzzy", name = "SimResult")]
+        #[allow(non_snake_case)]
+        pub struct PySimResult {
+            $(
+                #[pyo3(get)]
+                $col: Py<PyAny>,
+            )*
+            /// The metrics (see `simulate`).
+            #[pyo3(get)]
+            metrics: Py<PyDict>,
+            /// The controller's name.
+            #[pyo3(get)]
+            controller: String,
+            /// The scenario that was run (None when unknown).
+            #[pyo3(get)]
+            scenario: Option<Py<PyScenario>>,
+        }
+
+        impl PySimResult {
+            /// The columns by name, in declaration order.
+            fn columns(&self) -> Vec<(&'static str, &Py<PyAny>)> {
+                vec![$((stringify!($col), &self.$col)),*]
+            }
+
+            /// A result from its columns (a dict by name) and the rest.
+            fn from_columns(
+                cols: &Bound<'_, PyDict>,
+                metrics: Py<PyDict>,
+                controller: String,
+                scenario: Option<Py<PyScenario>>,
+            ) -> PyResult<Self> {
+                Ok(Self {
+                    $($col: column(cols, stringify!($col))?,)*
+                    metrics,
+                    controller,
+                    scenario,
+                })
+            }
+        }
+    };
+}
+
+sim_result!(
+    t,
+    q,
+    qdot,
+    tau,
+    tau_command,
+    e,
+    observed_e,
+    d,
+    tip,
+    tip_speed,
+    tip_clearance,
+    clearances,
+    potential,
+    V,
+    final_q,
+    final_qdot,
+);
+
+/// Column `name` of a pickled state: a float64 numpy array (copied only when it is not
+/// one already).
+fn column(cols: &Bound<'_, PyDict>, name: &str) -> PyResult<Py<PyAny>> {
+    let py = cols.py();
+    let c = cols
+        .get_item(name)?
+        .ok_or_else(|| type_err(format!("SimResult: the state has no column `{name}`")))?;
+    let np = py.import("numpy")?;
+    let kw = PyDict::new(py);
+    kw.set_item("dtype", np.getattr("float64")?)?;
+    Ok(np
+        .call_method("ascontiguousarray", (c,), Some(&kw))?
+        .unbind())
 }
 
 #[pymethods]
@@ -81,6 +117,80 @@ impl PySimResult {
     /// Number of recorded rows.
     fn __len__(&self, py: Python<'_>) -> PyResult<usize> {
         self.t.bind(py).len()
+    }
+
+    /// Equal columns (bit for bit, NaN equal to NaN), metrics, controller and scenario.
+    fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        let Ok(o) = other.cast::<PySimResult>() else {
+            return Ok(false);
+        };
+        let o = o.get();
+        if self.controller != o.controller || !self.metrics.bind(py).eq(o.metrics.bind(py))? {
+            return Ok(false);
+        }
+        let same_scenario = match (&self.scenario, &o.scenario) {
+            (None, None) => true,
+            (Some(a), Some(b)) => a.get().inner == b.get().inner,
+            _ => false,
+        };
+        if !same_scenario {
+            return Ok(false);
+        }
+        let np = py.import("numpy")?;
+        let kw = PyDict::new(py);
+        kw.set_item("equal_nan", true)?;
+        for ((_, a), (_, b)) in self.columns().into_iter().zip(o.columns()) {
+            let eq = np.call_method("array_equal", (a, b), Some(&kw))?;
+            if !eq.is_truthy()? {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: `{"columns": {name: array}, "metrics", "controller", "scenario"}`; the
+    /// arrays travel as numpy arrays (bit for bit, NaN and inf kept).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        let py = slf.py();
+        let r = slf.get();
+        let cols = PyDict::new(py);
+        for (k, v) in r.columns() {
+            cols.set_item(k, v)?;
+        }
+        let d = PyDict::new(py);
+        d.set_item("columns", cols)?;
+        d.set_item("metrics", &r.metrics)?;
+        d.set_item("controller", &r.controller)?;
+        d.set_item("scenario", &r.scenario)?;
+        reduce(slf.as_any(), d.into_any())
+    }
+
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let cols = item(state, "columns", "SimResult")?;
+        let cols = cols
+            .cast::<PyDict>()
+            .map_err(|_| type_err("SimResult: `columns` must be a dict"))?;
+        let metrics = item(state, "metrics", "SimResult")?
+            .cast_into::<PyDict>()
+            .map_err(|_| type_err("SimResult: `metrics` must be a dict"))?;
+        let controller: String = item(state, "controller", "SimResult")?.extract()?;
+        let scenario = item(state, "scenario", "SimResult")?;
+        let scenario = if scenario.is_none() {
+            None
+        } else {
+            Some(
+                scenario
+                    .cast_into::<PyScenario>()
+                    .map_err(|_| type_err("SimResult: `scenario` must be a Scenario or None"))?
+                    .unbind(),
+            )
+        };
+        let _ = cls;
+        Self::from_columns(cols, metrics.unbind(), controller, scenario)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
@@ -130,9 +240,9 @@ fn result_object(
         tip_clearance: col1(py, tr.tip_clearance),
         clearances: col2(py, tr.link_clearance)?,
         potential: col1(py, tr.potential),
-        lyapunov: col1(py, tr.lyapunov),
+        V: col1(py, tr.lyapunov),
         metrics,
-        controller: r.controller,
+        controller: r.controller.to_owned(),
         final_q: col1(py, vec![fs.q.x, fs.q.y]),
         final_qdot: col1(py, vec![fs.qdot.x, fs.qdot.y]),
         scenario,
@@ -140,6 +250,7 @@ fn result_object(
 }
 
 /// simulate(scenario) -> SimResult: runs the scenario in Rust with the GIL released.
+/// `scenario`: a Scenario, or a dict of what `Scenario(...)` takes (objects allowed).
 ///
 /// `result.metrics` keys: success, collided, self_collided (bool); stop_reason (str:
 /// goal_reached, collision, self_collision, diverged, too_fast, stalled, time_limit) and stop (a
@@ -155,12 +266,7 @@ fn result_object(
 /// are None where the run never was near (far).
 #[pyfunction]
 pub fn simulate(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<PySimResult> {
-    let s = scenario.cast::<PyScenario>().map_err(|_| {
-        crate::errors::type_err(format!(
-            "`scenario` must be a Scenario, got {}",
-            type_name(scenario)
-        ))
-    })?;
+    let s = scenario_arg(scenario, "scenario")?;
     let sc = s.get();
     let r = run_interruptible(py, &sc.inner)?;
     let r = r.map_err(|e| scenario_err(py, &e, sc.source.as_deref()))?;
@@ -249,13 +355,8 @@ pub fn simulate_batch(
         .enumerate()
     {
         let item = item?;
-        let s = item.cast::<PyScenario>().map_err(|_| {
-            crate::errors::type_err(format!(
-                "`scenarios[{i}]` must be a Scenario, got {}",
-                type_name(&item)
-            ))
-        })?;
-        objs.push(s.clone().unbind());
+        let s = scenario_arg(&item, &format!("scenarios[{i}]"))?;
+        objs.push(s.unbind());
     }
     let inners: Vec<Scenario> = objs.iter().map(|s| s.get().inner.clone()).collect();
     let n = inners.len();

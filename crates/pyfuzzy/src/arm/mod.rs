@@ -14,12 +14,14 @@ mod outputs;
 use arm_dyn::model::arm::{Coefficients, TwoLinkArm};
 use arm_dyn::{ArmState, Vec2};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyType};
 
 use crate::convert::{finite, float, map_vec2, pair, vec2, vec2_out};
 use crate::errors::{arm_err, input_err};
 use crate::geometry;
+use crate::travel::{from_state, reduce, state, Reduced};
 use args::{check_step, integrator_arg, link_arg, physical_params};
+use arm_dyn::model::arm_config::ArmConfig;
 use outputs::{coefficients_dict, mat, ArrayPair};
 
 /// A planar two-link arm in a vertical plane (docs/design.md sections 1-2).
@@ -570,20 +572,27 @@ impl PyArm {
             .unwrap_or(false)
     }
 
-    fn __repr__(&self) -> String {
-        let c = self.inner.coefficients();
-        let [l1, l2] = self.inner.lengths();
-        format!(
-            "TwoLinkArm(a1={:?}, a2={:?}, a3={:?}, a4={:?}, b1={:?}, b2={:?}, g={:?}, lengths=({l1:?}, {l2:?}), radius={:?})",
-            c.a1,
-            c.a2,
-            c.a3,
-            c.a4,
-            c.b1,
-            c.b2,
-            self.inner.gravity_acceleration(),
-            self.inner.radius()
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: the arm's `[arm]` table (`ArmConfig::of`), built back exactly.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(
+            slf.as_any(),
+            state(slf.py(), &ArmConfig::of(&slf.get().inner))?,
         )
+    }
+
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let c: ArmConfig = from_state(cls.py(), state, "TwoLinkArm")?;
+        Ok(Self {
+            inner: c.build().map_err(arm_err)?,
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        outputs::repr(&self.inner)
     }
 }
 

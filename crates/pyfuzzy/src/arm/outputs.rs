@@ -1,7 +1,7 @@
 //! The layouts of `TwoLinkArm` results: 2x2 matrices row-major, the coefficients
 //! dict, the (q, qdot) pair of `step`.
 
-use arm_dyn::model::arm::Coefficients;
+use arm_dyn::model::arm::{Coefficients, TwoLinkArm};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -28,4 +28,21 @@ pub fn coefficients_dict<'py>(py: Python<'py>, c: &Coefficients) -> PyResult<Bou
         d.set_item(k, v)?;
     }
     Ok(d)
+}
+
+/// `repr(TwoLinkArm)`.
+pub fn repr(arm: &TwoLinkArm) -> String {
+    let c = arm.coefficients();
+    let [l1, l2] = arm.lengths();
+    format!(
+        "TwoLinkArm(a1={:?}, a2={:?}, a3={:?}, a4={:?}, b1={:?}, b2={:?}, g={:?}, lengths=({l1:?}, {l2:?}), radius={:?})",
+        c.a1,
+        c.a2,
+        c.a3,
+        c.a4,
+        c.b1,
+        c.b2,
+        arm.gravity_acceleration(),
+        arm.radius()
+    )
 }

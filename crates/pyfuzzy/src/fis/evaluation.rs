@@ -2,8 +2,28 @@
 
 use fuzzy_core::DynEvaluation;
 use pyo3::prelude::*;
+use pyo3::types::PyType;
+use serde::{Deserialize, Serialize};
 
 use crate::convert::array_out;
+use crate::errors::type_err;
+use crate::travel::{from_state, reduce, state, Reduced};
+
+/// What an `Evaluation` holds, as a serde record (its pickled state and its `==`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvaluationRecord {
+    /// The output.
+    pub output: f64,
+    /// The firing strengths, row-major.
+    pub weights: Vec<f64>,
+    /// Their shape.
+    pub shape: Vec<usize>,
+    /// Their sum.
+    pub weight_sum: f64,
+    /// Whether any rule fired.
+    pub fired: bool,
+}
 
 /// One introspected evaluation: the output, every rule's firing strength, their sum
 /// (the denominator of eq. 20) and whether any rule fired. When `fired` is False the
@@ -22,6 +42,7 @@ pub struct PyEvaluation {
     /// True when some rule fired.
     #[pyo3(get)]
     fired: bool,
+    rec: EvaluationRecord,
 }
 
 #[pymethods]
@@ -34,6 +55,39 @@ impl PyEvaluation {
             if self.fired { "True" } else { "False" }
         )
     }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyEvaluation>()
+            .map(|o| o.get().rec == self.rec)
+            .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().rec)?)
+    }
+
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let rec: EvaluationRecord = from_state(cls.py(), state, "Evaluation")?;
+        if rec.shape.iter().product::<usize>() != rec.weights.len() {
+            return Err(type_err("Evaluation: `weights` do not fill `shape`"));
+        }
+        record(cls.py(), rec)
+    }
+}
+
+fn record(py: Python<'_>, rec: EvaluationRecord) -> PyResult<PyEvaluation> {
+    Ok(PyEvaluation {
+        output: rec.output,
+        weights: array_out(py, &rec.shape, rec.weights.clone())?.unbind(),
+        weight_sum: rec.weight_sum,
+        fired: rec.fired,
+        rec,
+    })
 }
 
 /// The Python record of `e`, its row-major weights reshaped to `shape`.
@@ -42,10 +96,14 @@ pub fn evaluation(
     e: DynEvaluation<f64>,
     shape: &[usize],
 ) -> PyResult<PyEvaluation> {
-    Ok(PyEvaluation {
-        output: e.output,
-        weights: array_out(py, shape, e.weights)?.unbind(),
-        weight_sum: e.weight_sum,
-        fired: e.fired,
-    })
+    record(
+        py,
+        EvaluationRecord {
+            output: e.output,
+            weights: e.weights.to_vec(),
+            shape: shape.to_vec(),
+            weight_sum: e.weight_sum,
+            fired: e.fired,
+        },
+    )
 }

@@ -9,6 +9,7 @@ use super::evaluation::{evaluation, PyEvaluation};
 use super::membership::{membership_list, membership_pylist};
 use crate::convert::{array_out, float, map_elementwise, table};
 use crate::errors::{fuzzy_err, input_err};
+use crate::travel::{eq_by_reduce, reduce_to_constructor, Reduced};
 
 /// A complete two-input zero-order Takagi-Sugeno rule base: rule (i, j) is "if a is
 /// sets_a[i] and b is sets_b[j] then y = table[i][j]"; product AND, weighted average
@@ -51,6 +52,17 @@ fn grid_from(
 
 #[pymethods]
 impl PySugenoGrid {
+    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        eq_by_reduce(slf.as_any(), other)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: the class and its constructor arguments (fuzzy_core has no serde).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce_to_constructor(slf.as_any(), &["sets_a", "sets_b", "table", "fallback"])
+    }
     /// SugenoGrid(sets_a, sets_b, table, fallback=0.0): `table` has shape
     /// (len(sets_a), len(sets_b)), finite values in the output's unit.
     #[new]

@@ -216,6 +216,20 @@ impl PyPaperFis {
         )
     }
 
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyPaperFis>()
+            .map(|o| {
+                let (a, b) = (&o.get().inner, &self.inner);
+                (a.e_max(), a.d_m(), a.d_f(), a.fallback(), a.table())
+                    == (b.e_max(), b.d_m(), b.d_f(), b.fallback(), b.table())
+            })
+            .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Reduced<'py>> {
         Ok((
             py.get_type::<PyPaperFis>().into_any(),

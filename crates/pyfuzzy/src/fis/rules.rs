@@ -10,6 +10,7 @@ use super::evaluation::{evaluation, PyEvaluation};
 use super::membership::{membership_list, membership_pylist};
 use crate::convert::{array_out, float, map_elementwise, type_name};
 use crate::errors::{fuzzy_err, input_err, type_err};
+use crate::travel::{eq_by_reduce, reduce_to_constructor, Reduced};
 
 /// `rules[i]`, `(antecedent, consequent)`, as a `DynRule` with one antecedent entry (and
 /// coefficient) per input: the arity is checked here so that the error can say which
@@ -98,6 +99,17 @@ pub struct PyRuleList {
 
 #[pymethods]
 impl PyRuleList {
+    fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        eq_by_reduce(slf.as_any(), other)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: the class and its constructor arguments (fuzzy_core has no serde).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce_to_constructor(slf.as_any(), &["sets", "rules", "tnorm", "fallback"])
+    }
     #[new]
     #[pyo3(signature = (sets, rules, tnorm = "product", fallback = 0.0))]
     fn new(

@@ -17,9 +17,9 @@ mod results;
 
 use pyo3::prelude::*;
 
-use motion::PyMotion;
-pub use obstacle::{obstacle_list, obstacle_object};
-use obstacle::{PyBox, PyDisk, PyObstacle, PyPolygon};
+pub use motion::PyMotion;
+pub use obstacle::{obstacle_list, obstacle_object, PyObstacle};
+use obstacle::{PyBox, PyDisk, PyPolygon};
 pub use proximity::{link_clearances, link_distances, sense, sensing_range_arg, tip_clearance};
 pub use results::PyLinkDistances;
 use results::{PyJointDistance, PyLinkProximity, PySeparation};

@@ -3,10 +3,11 @@
 use arm_dyn::geometry::motion::Motion;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyType};
 
 use crate::convert::{array_out, finite, floats, point, point_out, type_name, vec2, vec2_out};
 use crate::errors::{arm_err, type_err};
+use crate::travel::{from_state, reduce, state, Reduced};
 
 /// How an obstacle's reference point moves (translation only; base frame, m, s).
 ///
@@ -133,6 +134,21 @@ impl PyMotion {
             .cast::<PyMotion>()
             .map(|o| o.get().inner == self.inner)
             .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: the motion table of a scenario file (`{kind = ..., ...}`).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().inner)?)
+    }
+
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let m: Motion = from_state(cls.py(), state, "Motion")?;
+        m.validate().map_err(arm_err)?;
+        Ok(Self { inner: m })
     }
 
     fn __repr__(&self) -> String {

@@ -4,10 +4,11 @@
 use arm_dyn::geometry::capsule::LinkCapsule;
 use arm_dyn::geometry::distance::{capsule_obstacle, point_obstacle};
 use arm_dyn::geometry::motion::Motion;
-use arm_dyn::geometry::obstacle::{Obstacle, Shape};
+use arm_dyn::geometry::obstacle::{Obstacle, ObstacleConfig, ObstacleConfigError, Shape};
 use arm_dyn::Point;
 use numpy::PyArray1;
 use pyo3::prelude::*;
+use pyo3::types::PyType;
 
 use super::motion::{motion_arg, motion_kind, PyMotion};
 use super::results::{separation, PySeparation};
@@ -15,24 +16,36 @@ use crate::convert::{
     array_out, finite, map_elementwise, point, point_out, points, type_name, vec2, vec2_out,
 };
 use crate::errors::{arm_err, type_err};
+use crate::travel::{from_state, reduce, state, Reduced};
 
 /// A rigid convex obstacle (`Disk`, `Box` or `Polygon`) whose reference point moves by a
 /// `Motion` (translation only). Base frame, m; angles rad, CCW from +x.
+///
+/// `name` is an optional label (a scenario's `obstacles[i].name`); it takes part in `==`
+/// and in pickling, not in the geometry.
 #[pyclass(subclass, frozen, module = "pyfuzzy", name = "Obstacle")]
 pub struct PyObstacle {
     pub inner: Obstacle,
+    pub name: Option<String>,
 }
 
-/// A disk: `Disk(center, radius, motion=None)` (m).
+impl PyObstacle {
+    /// The obstacle's `[[obstacles]]` table (`ObstacleConfig`).
+    pub fn config(&self) -> ObstacleConfig {
+        ObstacleConfig::of(&self.inner, self.name.clone())
+    }
+}
+
+/// A disk: `Disk(center, radius, motion=None, name=None)` (m).
 #[pyclass(extends = PyObstacle, frozen, module = "pyfuzzy", name = "Disk")]
 pub struct PyDisk;
 
-/// An oriented box: `Box(center, half_extents, angle=0.0, motion=None)`: half side
+/// An oriented box: `Box(center, half_extents, angle=0.0, motion=None, name=None)`: half side
 /// lengths along its own axes (m), rotated by `angle` (rad, CCW; 0 = axis aligned).
 #[pyclass(extends = PyObstacle, frozen, module = "pyfuzzy", name = "Box")]
 pub struct PyBox;
 
-/// A convex polygon: `Polygon(vertices, center=(0, 0), motion=None)`: vertices (n, 2)
+/// A convex polygon: `Polygon(vertices, center=(0, 0), motion=None, name=None)`: vertices (n, 2)
 /// (m) relative to the reference point `center`, counter-clockwise, strictly convex.
 #[pyclass(extends = PyObstacle, frozen, module = "pyfuzzy", name = "Polygon")]
 pub struct PyPolygon;
@@ -40,15 +53,16 @@ pub struct PyPolygon;
 fn obstacle_init(
     o: Result<Obstacle, arm_dyn::ArmError>,
     motion: Motion,
+    name: Option<String>,
 ) -> PyResult<PyClassInitializer<PyObstacle>> {
     let o = o.map_err(arm_err)?.with_motion(motion).map_err(arm_err)?;
-    Ok(PyClassInitializer::from(PyObstacle { inner: o }))
+    Ok(PyClassInitializer::from(PyObstacle { inner: o, name }))
 }
 
-/// A Python object of the right subclass for `o`.
-pub fn obstacle_object(py: Python<'_>, o: Obstacle) -> PyResult<Py<PyAny>> {
+/// A Python object of the right subclass for `o` (labelled `name`).
+pub fn obstacle_object(py: Python<'_>, o: Obstacle, name: Option<String>) -> PyResult<Py<PyAny>> {
     let kind = o.shape().clone();
-    let base = PyClassInitializer::from(PyObstacle { inner: o });
+    let base = PyClassInitializer::from(PyObstacle { inner: o, name });
     Ok(match kind {
         Shape::Disk { .. } => Py::new(py, base.add_subclass(PyDisk))?.into_any(),
         Shape::Box { .. } => Py::new(py, base.add_subclass(PyBox))?.into_any(),
@@ -59,41 +73,46 @@ pub fn obstacle_object(py: Python<'_>, o: Obstacle) -> PyResult<Py<PyAny>> {
 #[pymethods]
 impl PyDisk {
     #[new]
-    #[pyo3(signature = (center, radius, motion = None))]
+    #[pyo3(signature = (center, radius, motion = None, name = None))]
     fn new(
         center: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = crate::convert::real::radius)] radius: f64,
         motion: Option<&Bound<'_, PyAny>>,
+        name: Option<String>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let c = point("center", center)?;
-        Ok(obstacle_init(Obstacle::disk(c, radius), motion_arg(motion)?)?.add_subclass(PyDisk))
+        let o = obstacle_init(Obstacle::disk(c, radius), motion_arg(motion)?, name)?;
+        Ok(o.add_subclass(PyDisk))
     }
 }
 
 #[pymethods]
 impl PyBox {
     #[new]
-    #[pyo3(signature = (center, half_extents, angle = 0.0, motion = None))]
+    #[pyo3(signature = (center, half_extents, angle = 0.0, motion = None, name = None))]
     fn new(
         center: &Bound<'_, PyAny>,
         half_extents: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = crate::convert::real::angle)] angle: f64,
         motion: Option<&Bound<'_, PyAny>>,
+        name: Option<String>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let c = point("center", center)?;
         let h = vec2("half_extents", half_extents)?;
-        Ok(obstacle_init(Obstacle::boxed(c, h, angle), motion_arg(motion)?)?.add_subclass(PyBox))
+        let o = obstacle_init(Obstacle::boxed(c, h, angle), motion_arg(motion)?, name)?;
+        Ok(o.add_subclass(PyBox))
     }
 }
 
 #[pymethods]
 impl PyPolygon {
     #[new]
-    #[pyo3(signature = (vertices, center = None, motion = None))]
+    #[pyo3(signature = (vertices, center = None, motion = None, name = None))]
     fn new(
         vertices: &Bound<'_, PyAny>,
         center: Option<&Bound<'_, PyAny>>,
         motion: Option<&Bound<'_, PyAny>>,
+        name: Option<String>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let c = match center {
             None => Point::origin(),
@@ -101,7 +120,8 @@ impl PyPolygon {
             Some(o) => point("center", o)?,
         };
         let v = points("vertices", vertices)?;
-        Ok(obstacle_init(Obstacle::polygon(c, v), motion_arg(motion)?)?.add_subclass(PyPolygon))
+        let o = obstacle_init(Obstacle::polygon(c, v), motion_arg(motion)?, name)?;
+        Ok(o.add_subclass(PyPolygon))
     }
 }
 
@@ -176,7 +196,8 @@ impl PyObstacle {
     /// The same obstacle with another motion.
     fn with_motion(&self, py: Python<'_>, motion: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         let m = motion_arg(Some(motion))?;
-        obstacle_object(py, self.inner.clone().with_motion(m).map_err(arm_err)?)
+        let o = self.inner.clone().with_motion(m).map_err(arm_err)?;
+        obstacle_object(py, o, self.name.clone())
     }
 
     /// Position (m) of the reference point at time t (s; float or array -> (..., 2)).
@@ -235,11 +256,36 @@ impl PyObstacle {
         )))
     }
 
+    /// The label (None when unnamed).
+    #[getter]
+    fn name(&self) -> Option<&str> {
+        self.name.as_deref()
+    }
+
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other
             .cast::<PyObstacle>()
-            .map(|o| o.get().inner == self.inner)
+            .map(|o| o.get().inner == self.inner && o.get().name == self.name)
             .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: the obstacle's `[[obstacles]]` table, built back exactly.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().config())?)
+    }
+
+    /// An obstacle (of the right subclass) from its `[[obstacles]]` table.
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let c: ObstacleConfig = from_state(cls.py(), state, "Obstacle")?;
+        let o = c.build().map_err(|e| match e {
+            ObstacleConfigError::MissingCenter => type_err("Obstacle: the state has no center"),
+            ObstacleConfigError::Shape(e) | ObstacleConfigError::Motion(e) => arm_err(e),
+        })?;
+        obstacle_object(cls.py(), o, c.name)
     }
 
     fn __repr__(&self) -> String {

@@ -11,7 +11,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyList;
 
 use super::obstacle::obstacle_list;
-use super::results::{joint_distance, link_proximity, PyLinkDistances, PyLinkProximity};
+use super::results::{
+    link_distances_object, link_proximity, DistancesRecord, PyLinkDistances, PyLinkProximity,
+};
 use crate::convert::{finite, float, pair, vec2};
 use crate::errors::arm_input_err;
 
@@ -100,29 +102,18 @@ pub fn link_distances(
     );
     let jd = proximity::joint_distances(&seg, &p);
     let inputs = proximity::distance_inputs(&jd, da);
-    let mut joints: Vec<Py<PyAny>> = Vec::new();
-    for j in &jd {
-        match j {
-            None => joints.push(py.None()),
-            Some(j) => joints.push(Py::new(py, joint_distance(j))?.into_any()),
-        }
-    }
-    let mut links: Vec<Py<PyAny>> = Vec::new();
-    for l in &p.links {
-        match l {
-            None => links.push(py.None()),
-            Some(l) => links.push(Py::new(py, link_proximity(py, l)?)?.into_any()),
-        }
-    }
-    Ok(PyLinkDistances {
-        joints: PyList::new(py, joints)?.unbind(),
-        links: PyList::new(py, links)?.unbind(),
-        d: PyArray1::from_slice(py, &inputs.d).into_any().unbind(),
-        clearance: PyArray1::from_slice(py, &inputs.clearance)
-            .into_any()
-            .unbind(),
-        side: PyArray1::from_slice(py, &inputs.side).into_any().unbind(),
-    })
+    link_distances_object(
+        py,
+        DistancesRecord {
+            joint1: jd[0],
+            joint2: jd[1],
+            link1: p.links[0],
+            link2: p.links[1],
+            d: inputs.d,
+            clearance: inputs.clearance,
+            side: inputs.side,
+        },
+    )
 }
 
 /// Each link's clearance (m) to the nearest obstacle at q, t: (2,), 0 when touching

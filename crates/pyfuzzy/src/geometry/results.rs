@@ -6,10 +6,11 @@ use arm_dyn::geometry::proximity::{self, JointDistance, LinkProximity};
 use arm_dyn::geometry::separation::Separation;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyList;
+use pyo3::types::{PyList, PyType};
 
 use crate::convert::{finite, point_out, vec2_out};
 use crate::errors::input_err;
+use crate::travel::{from_state, reduce, state, Reduced};
 
 /// How far a link capsule (or a point) is from an obstacle, and where (m, base frame).
 #[pyclass(frozen, module = "pyfuzzy", name = "Separation")]
@@ -49,6 +50,23 @@ impl PySeparation {
     fn overlapping(&self) -> bool {
         self.sep.is_overlapping()
     }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PySeparation>()
+            .map(|o| o.get().sep == self.sep)
+            .unwrap_or(false)
+    }
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().sep)?)
+    }
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let v: Separation = from_state(cls.py(), state, "Separation")?;
+        Ok(separation(v))
+    }
     fn __repr__(&self) -> String {
         format!(
             "Separation(distance={:?}, penetration={:?})",
@@ -75,10 +93,27 @@ pub struct PyLinkProximity {
     obstacle: usize,
     #[pyo3(get)]
     separation: Py<PySeparation>,
+    lp: LinkProximity,
 }
 
 #[pymethods]
 impl PyLinkProximity {
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyLinkProximity>()
+            .map(|o| o.get().lp == self.lp)
+            .unwrap_or(false)
+    }
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().lp)?)
+    }
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let v: LinkProximity = from_state(cls.py(), state, "LinkProximity")?;
+        Python::attach(|py| link_proximity(py, &v))
+    }
     fn __repr__(&self, py: Python<'_>) -> String {
         let s = self.separation.get();
         let _ = py;
@@ -94,6 +129,7 @@ pub fn link_proximity(py: Python<'_>, lp: &LinkProximity) -> PyResult<PyLinkProx
     Ok(PyLinkProximity {
         obstacle: lp.obstacle,
         separation: Py::new(py, separation(lp.separation))?,
+        lp: *lp,
     })
 }
 
@@ -138,6 +174,23 @@ impl PyJointDistance {
         }
         Ok(proximity::signed_clipped_distance(&self.jd, a))
     }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyJointDistance>()
+            .map(|o| o.get().jd == self.jd)
+            .unwrap_or(false)
+    }
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().jd)?)
+    }
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let v: JointDistance = from_state(cls.py(), state, "JointDistance")?;
+        Ok(joint_distance(&v))
+    }
     fn __repr__(&self) -> String {
         format!(
             "JointDistance(clearance={:?}, side={:?}, link={}, obstacle={})",
@@ -157,6 +210,30 @@ pub fn joint_distance(j: &JointDistance) -> PyJointDistance {
     }
 }
 
+/// What `LinkDistances` holds, as a serde record (its pickled state and its `==`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DistancesRecord {
+    /// Joint 1's distance (None: nothing sensed).
+    #[serde(default)]
+    pub joint1: Option<JointDistance>,
+    /// Joint 2's distance.
+    #[serde(default)]
+    pub joint2: Option<JointDistance>,
+    /// Link 1's nearest obstacle.
+    #[serde(default)]
+    pub link1: Option<LinkProximity>,
+    /// Link 2's nearest obstacle.
+    #[serde(default)]
+    pub link2: Option<LinkProximity>,
+    /// Signed clipped distances (m; inf where nothing is sensed).
+    pub d: [f64; 2],
+    /// Clearances (m; inf where nothing is sensed).
+    pub clearance: [f64; 2],
+    /// Sides (-1 left, +1 right, 0 where nothing is sensed).
+    pub side: [f64; 2],
+}
+
 /// Per-joint distances of one configuration: `joints` ([JointDistance or None] x 2),
 /// `links` ([LinkProximity or None] x 2, the nearest obstacle per link), and the arrays
 /// `d` (signed clipped distances, m; inf where nothing is sensed), `clearance` (m, inf
@@ -164,19 +241,62 @@ pub fn joint_distance(j: &JointDistance) -> PyJointDistance {
 #[pyclass(frozen, module = "pyfuzzy", name = "LinkDistances")]
 pub struct PyLinkDistances {
     #[pyo3(get)]
-    pub(super) joints: Py<PyList>,
+    joints: Py<PyList>,
     #[pyo3(get)]
-    pub(super) links: Py<PyList>,
+    links: Py<PyList>,
     #[pyo3(get)]
-    pub(super) d: Py<PyAny>,
+    d: Py<PyAny>,
     #[pyo3(get)]
-    pub(super) clearance: Py<PyAny>,
+    clearance: Py<PyAny>,
     #[pyo3(get)]
-    pub(super) side: Py<PyAny>,
+    side: Py<PyAny>,
+    rec: DistancesRecord,
+}
+
+/// The Python record of `rec`.
+pub fn link_distances_object(py: Python<'_>, rec: DistancesRecord) -> PyResult<PyLinkDistances> {
+    let mut joints: Vec<Py<PyAny>> = Vec::new();
+    for j in [rec.joint1, rec.joint2] {
+        match j {
+            None => joints.push(py.None()),
+            Some(j) => joints.push(Py::new(py, joint_distance(&j))?.into_any()),
+        }
+    }
+    let mut links: Vec<Py<PyAny>> = Vec::new();
+    for l in [rec.link1, rec.link2] {
+        match l {
+            None => links.push(py.None()),
+            Some(l) => links.push(Py::new(py, link_proximity(py, &l)?)?.into_any()),
+        }
+    }
+    Ok(PyLinkDistances {
+        joints: PyList::new(py, joints)?.unbind(),
+        links: PyList::new(py, links)?.unbind(),
+        d: PyArray1::from_slice(py, &rec.d).into_any().unbind(),
+        clearance: PyArray1::from_slice(py, &rec.clearance).into_any().unbind(),
+        side: PyArray1::from_slice(py, &rec.side).into_any().unbind(),
+        rec,
+    })
 }
 
 #[pymethods]
 impl PyLinkDistances {
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyLinkDistances>()
+            .map(|o| o.get().rec == self.rec)
+            .unwrap_or(false)
+    }
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf.as_any(), state(slf.py(), &slf.get().rec)?)
+    }
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let rec: DistancesRecord = from_state(cls.py(), state, "LinkDistances")?;
+        link_distances_object(cls.py(), rec)
+    }
     fn __repr__(&self, py: Python<'_>) -> String {
         format!(
             "LinkDistances(d={}, clearance={}, side={})",
