@@ -3,7 +3,7 @@ package's progress rule (:mod:`pyfuzzy.progress`)."""
 
 from __future__ import annotations
 
-from typing import Iterable
+from typing import Any, Iterable
 
 from . import _native
 from ._errors import type_error
@@ -12,20 +12,26 @@ from .progress import Progress, ProgressArg, check_progress
 __all__ = ["simulate_batch"]
 
 
-def _scenes(scenarios: Iterable[_native.Scenario]) -> list[_native.Scenario]:
+def _scenes(
+    scenarios: Iterable[_native.Scenario | dict[str, Any]],
+) -> list[_native.Scenario | dict[str, Any]]:
     try:
         items = list(scenarios)
     except TypeError:
         raise type_error("scenarios", "`scenarios` must be an iterable of Scenario, got "
                          f"{type(scenarios).__name__}") from None
     for i, s in enumerate(items):
-        if not isinstance(s, _native.Scenario):
-            raise type_error(f"scenarios[{i}]", f"`scenarios[{i}]` must be a Scenario, got {type(s).__name__}")
+        # A dict is what Scenario(...) takes (objects allowed): the native batch reads it.
+        if not isinstance(s, (_native.Scenario, dict)):
+            raise type_error(
+                f"scenarios[{i}]",
+                f"`scenarios[{i}]` must be a Scenario or a dict of its keys, got {type(s).__name__}",
+            )
     return items
 
 
 def simulate_batch(
-    scenarios: Iterable[_native.Scenario],
+    scenarios: Iterable[_native.Scenario | dict[str, Any]],
     threads: int | None = None,
     progress: ProgressArg = None,
 ) -> list[_native.SimResult]:

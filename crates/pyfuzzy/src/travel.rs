@@ -104,7 +104,7 @@ pub fn reduce_to_constructor<'py>(
 /// `a == b` by value through their reductions: the same class and equal arguments
 /// ([`same_value`]).
 pub fn eq_by_reduce(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> PyResult<bool> {
-    if !a.get_type().is(&b.get_type()) {
+    if !a.get_type().is(b.get_type()) {
         return Ok(false);
     }
     let ra = a.call_method0("__reduce__")?;
