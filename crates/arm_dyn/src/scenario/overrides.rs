@@ -228,9 +228,14 @@ fn blame(e: ScenarioError, overrides: &[(String, Option<toml::Value>)]) -> Scena
                 .filter(|(k, _)| parent.is_some_and(|p| under(k, p)))
                 .max_by_key(|(k, _)| k.len())
         });
+    let value = e.value();
     let rebuild = |key: String, message: String| match &e {
         ScenarioError::Parse { .. } => ScenarioError::Parse { key, message },
-        _ => ScenarioError::Invalid { key, message },
+        _ => ScenarioError::Invalid {
+            key,
+            message,
+            value,
+        },
     };
     match culprit {
         Some((k, v)) => rebuild(

@@ -574,21 +574,15 @@ impl PyArm {
 
     #[classattr]
     const __hash__: Option<Py<PyAny>> = None;
-
     /// Pickling: the arm's `[arm]` table (`ArmConfig::of`), built back exactly.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
-        reduce(
-            slf.as_any(),
-            state(slf.py(), &ArmConfig::of(&slf.get().inner))?,
-        )
+        let arm = ArmConfig::of(&slf.get().inner);
+        reduce(slf.as_any(), state(slf.py(), &arm)?)
     }
-
     #[classmethod]
     fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let c: ArmConfig = from_state(cls.py(), state, "TwoLinkArm")?;
-        Ok(Self {
-            inner: c.build().map_err(arm_err)?,
-        })
+        let arm = from_state::<ArmConfig>(cls.py(), state, "TwoLinkArm")?.build();
+        arm.map(|inner| Self { inner }).map_err(arm_err)
     }
 
     fn __repr__(&self) -> String {
