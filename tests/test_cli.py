@@ -141,3 +141,29 @@ def test_every_subcommand_help_lists_what_it_writes(capsys):
         block = text.split("writes:", 1)[1]
         assert any(w in block for w in ("PNG", "CSV", "stdout", "GIF")), (name, block)
 
+
+
+def test_run_set_applies_dotted_overrides_after_the_controller(capsys):
+    from pyfuzzy.commands.run import parse_override
+
+    assert parse_override("controller.K=[20, 70]") == ("controller.K", [20, 70])
+    assert parse_override("sim.duration = 1.5") == ("sim.duration", 1.5)
+    assert parse_override("name=trial") == ("name", "trial")  # not TOML: a string
+    assert parse_override('name="a=b"') == ("name", "a=b")
+    scn = str(pf.paper_scenario_path("2"))
+    assert main(["run", scn, "--duration", "1", "--set", "obstacles[2].motion.velocity=[0, 0.8]",
+                 "--set", "controller.K=[20, 70]", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    want = pf.simulate(pf.paper_scenario("2").replace(
+        {"obstacles[2].motion.velocity": [0, 0.8], "controller.K": [20, 70], "sim.duration": 1.0}))
+    assert data["metrics"]["min_clearance"] == want.metrics["min_clearance"]
+    # --controller first, then --set on the new table.
+    assert main(["run", scn, "--duration", "1", "--controller", "pd_gravity",
+                 "--set", "controller.kp=[5, 10]", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["controller"] == "pd_gravity"
+    for bad, words in ((["--set", "controller.Kx=3"], ("controller.Kx", "Kx")),
+                       (["--set", "obstacles[9].radius=0.1"], ("obstacles[9]",)),
+                       (["--set", "nokey"], ("--set", "KEY=VALUE"))):
+        assert main(["run", scn] + bad) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and all(w in err for w in words), err

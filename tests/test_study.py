@@ -35,6 +35,65 @@ def runs():
     return scenes, params, StudyResults(results, params)
 
 
+def test_grid_is_the_product_of_its_axes_each_scene_its_replace(runs):
+    base = _short(pf.paper_scenario("2"), 3.0)
+    axes = {
+        "obstacles[2].motion.velocity": {0.1: (0.0, 0.1), 0.3: (0.0, 0.3), 0.5: (0.0, 0.5)},
+        "controller": [{"kind": "fuzzy"}, {"kind": "pd_gravity"}],
+        "sim.duration": [2.0, 3.0],
+    }
+    study = pf.grid(base, axes)
+    assert len(study) == 3 * 2 * 2 and study.axes == tuple(axes)
+    # First axis slowest; every scene is exactly base.replace of its point.
+    i = 0
+    for speed, vel in axes["obstacles[2].motion.velocity"].items():
+        for ctrl in axes["controller"]:
+            for dur in axes["sim.duration"]:
+                change = {"obstacles[2].motion.velocity": vel, "controller": ctrl, "sim.duration": dur}
+                assert study[i] == base.replace(change)
+                assert study.params[i] == {"obstacles[2].motion.velocity": speed,
+                                           "controller": ctrl["kind"], "sim.duration": dur}
+                assert study.overrides[i] == change
+                i += 1
+    assert study[0].to_dict()["obstacles"][2]["motion"]["velocity"] == [0.0, 0.1]
+    # The runs of the hand-built fixture are the grid's runs (same scenes, same results).
+    scenes, params, results = runs
+    part = pf.grid(base, {"controller": [{"kind": "fuzzy"}, {"kind": "pd_gravity"}],
+                          "obstacles[2].motion.velocity": {v: (0.0, v) for v in (0.1, 0.3, 0.5)}})
+    assert list(part) == scenes
+    df = to_dataframe(pf.simulate_batch(part, progress=False))
+    assert list(df.columns[:2]) == ["controller", "obstacles[2].motion.velocity"]
+    assert list(df["min_clearance"]) == [r.metrics["min_clearance"] for r in results]
+
+
+def test_grid_errors_name_the_override_and_the_axis():
+    base = pf.paper_scenario("2")
+    with pytest.raises(pf.ScenarioError) as info:
+        pf.grid(base, {"obstacles[7].motion.velocity": [(0.0, 0.1)]})
+    assert "obstacles[7]" in str(info.value) and "paper_case2" not in str(info.value)
+    with pytest.raises(pf.ScenarioError, match="Kx"):
+        pf.grid(base, {"controller.Kx": [1.0]})
+    with pytest.raises(pf.InputError) as info:
+        pf.grid(base, {"sim.duration": []})
+    assert info.value.param == "axes['sim.duration']"
+    with pytest.raises(pf.InputTypeError):
+        pf.grid(base, {"sim.duration": 5.0})
+    with pytest.raises(pf.InputTypeError):
+        pf.grid(base.to_dict(), {"sim.duration": [5.0]})
+    assert len(pf.grid(base, {})) == 1  # no axis: the base alone
+
+
+def test_a_study_pickles_with_its_parameters():
+    import pickle
+
+    study = pf.grid(_short(pf.paper_scenario("1b")), {"controller.K": {"soft": (10, 40), "hard": (20, 70)}})
+    back = pickle.loads(pickle.dumps(study))
+    assert list(back) == list(study) and back.params == study.params and back.axes == study.axes
+    res = pf.simulate_batch(back, progress=False)
+    again = pickle.loads(pickle.dumps(res))
+    assert isinstance(again, StudyResults) and again.params == [{"controller.K": "soft"}, {"controller.K": "hard"}]
+
+
 def test_a_study_through_simulate_batch_keeps_its_parameters(runs):
     scenes, params, results = runs
     study = Study(scenes, params)

@@ -63,7 +63,6 @@ from ._native import (
     paper_fis,
     random_scene,
     simulate,
-    simulate_batch,
     Engine,
     load_fll,
     load_fis,
@@ -86,7 +85,7 @@ from .scenario import (
     shipped_scenarios,
     with_changes,
 )
-from .study import Study, StudyResults, plot_metric, to_dataframe
+from .study import Study, StudyResults, grid, plot_metric, to_dataframe
 from . import suite  # the benchmark suite: pf.suite(...) runs it, pf.suite.families etc.
 from .fit import FitResult, fit_rule_base
 
@@ -156,6 +155,7 @@ __all__ = [
     "shipped_scenarios",
     "with_changes",
     # pyfuzzy.study (pandas and matplotlib: the `study` extra, imported when used)
+    "grid",
     "Study",
     "StudyResults",
     "to_dataframe",

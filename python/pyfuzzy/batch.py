@@ -1,12 +1,12 @@
-"""``pyfuzzy.simulate_batch``: many scenarios on this machine's Rust threads, with the
-package's progress rule (:mod:`pyfuzzy.progress`)."""
+"""``pyfuzzy.simulate_batch``: many scenarios, on this machine's Rust threads or on a Dask
+cluster (:mod:`pyfuzzy.dask`), with the package's progress rule (:mod:`pyfuzzy.progress`)."""
 
 from __future__ import annotations
 
 from typing import Any, Iterable
 
 from . import _native
-from ._errors import type_error
+from ._errors import input_error, type_error
 from .progress import Progress, ProgressArg, check_progress
 
 __all__ = ["simulate_batch"]
@@ -34,16 +34,27 @@ def simulate_batch(
     scenarios: Iterable[_native.Scenario | dict[str, Any]],
     threads: int | None = None,
     progress: ProgressArg = None,
+    *,
+    client: Any = None,
+    chunk_size: int | None = None,
 ) -> list[_native.SimResult]:
     """Runs every scenario and returns the results in input order.
 
-    On this machine, ``threads`` Rust worker threads (default: the number of CPUs) with
-    the GIL released, as ``pyfuzzy._native.simulate_batch``.
+    ``client=None`` (the default): on this machine, ``threads`` Rust worker threads
+    (default: the number of CPUs) with the GIL released, as ``pyfuzzy._native.simulate_batch``.
+
+    ``client``: a ``dask.distributed.Client`` or a scheduler address (``"tcp://host:8786"``;
+    a client is then opened and closed for this call). The scenes travel to the workers
+    pickled, in chunks of ``chunk_size`` scenes (default: about four chunks per worker
+    thread, at most 256 scenes each); each chunk runs as one Rust batch on its worker
+    with ``threads`` threads (default: the worker machine's CPUs divided by the worker's
+    Dask threads). The results are the same, bit for bit, as on this machine, in input
+    order. Needs ``pip install pyfuzzy[dask]`` here and pyfuzzy on every worker.
 
     ``progress`` follows :mod:`pyfuzzy.progress`: None draws a bar only when stderr is a
     terminal (tqdm's when installed), True always, False never; a callable is called as
-    ``progress(done, total)`` in this thread.
-    Ctrl-C stops the runs in progress and raises
+    ``progress(done, total)`` in this thread (on a cluster it moves as chunks finish).
+    Ctrl-C stops the runs in progress (on a cluster: cancels the chunks) and raises
     ``KeyboardInterrupt``; the first failing scenario raises its ``ScenarioError``.
 
     A :class:`pyfuzzy.Study` (from :func:`pyfuzzy.grid`) gives a :class:`pyfuzzy.StudyResults`
@@ -52,7 +63,16 @@ def simulate_batch(
     progress = check_progress(progress)
     scenes = _scenes(scenarios)
     with Progress(progress, len(scenes), desc="simulate") as bar:
-        results = _native.simulate_batch(scenes, threads=threads, progress=bar.callback())
+        if client is None:
+            if chunk_size is not None:
+                raise input_error("chunk_size", chunk_size,
+                                  "`chunk_size` applies only with `client=` (a Dask cluster)")
+            results = _native.simulate_batch(scenes, threads=threads, progress=bar.callback())
+        else:
+            from .dask import simulate_on_dask
+
+            results = simulate_on_dask(scenes, client, threads=threads, chunk_size=chunk_size,
+                                       progress=bar)
     from .study.grid import Study, StudyResults
 
     if isinstance(scenarios, Study):

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import tomllib
 from pathlib import Path
+from typing import Any
 
 from .. import _native
 from ..report import metrics_table
@@ -26,6 +28,10 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                    help="replace the file's controller by KIND with its default gains "
                         "(fuzzy, pd_gravity, khatib, harmonic)")
     r.add_argument("--duration", type=float, metavar="S", help="simulated seconds (sim.duration)")
+    r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
+                   help="change one value by its dotted key, after --controller (repeatable): "
+                        "controller.K=[20,70], obstacles[2].motion.velocity=[0,0.5], "
+                        "sim.integrator=euler; VALUE is a TOML value (a bare word is a string)")
     r.add_argument("--plot", help="write the figures 11-14 layout (+ link clearances) to this .png/.pdf/.svg")
     r.add_argument("--workspace", help="write the workspace view to this .png/.pdf/.svg")
     r.add_argument("--gif", help="write an animation to this GIF")
@@ -35,12 +41,28 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     r.set_defaults(func=run)
 
 
+def parse_override(item: str) -> tuple[str, Any]:
+    """``KEY=VALUE`` -> (KEY, the TOML value of VALUE, or VALUE itself as a string when it
+    is not one: ``name=trial`` works unquoted). A missing ``=`` or key is a ValueError."""
+    key, sep, text = item.partition("=")
+    key, text = key.strip(), text.strip()
+    if not sep or not key:
+        raise ValueError(f"--set {item!r}: expected KEY=VALUE, e.g. controller.K=[20,70]")
+    try:
+        return key, tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return key, text
+
+
 def scenario_of(args: argparse.Namespace) -> _native.Scenario:
     """The file's scenario with ``--controller`` (a whole new ``[controller]`` table of
-    that kind) and then ``--duration`` applied."""
+    that kind), then every ``--set`` (``Scenario.replace``: arm_dyn's dotted overrides,
+    whose errors name the override), then ``--duration`` applied."""
     scn = load_scenario(scenario_file(args.file))
     if args.controller is not None:
         scn = with_changes(scn, replace=True, controller={"kind": args.controller})
+    if args.overrides:
+        scn = scn.replace(dict(parse_override(o) for o in args.overrides))
     if args.duration is not None:
         scn = with_changes(scn, sim={"duration": args.duration})
     return scn
