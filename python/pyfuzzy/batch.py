@@ -3,7 +3,7 @@ cluster (:mod:`pyfuzzy.dask`), with the package's progress rule (:mod:`pyfuzzy.p
 
 from __future__ import annotations
 
-from typing import Any, Iterable
+from typing import Any, Iterable, Mapping
 
 from . import _native
 from ._errors import input_error, type_error
@@ -12,33 +12,35 @@ from .progress import Progress, ProgressArg, check_progress
 __all__ = ["simulate_batch"]
 
 
-def _scenes(
-    scenarios: Iterable[_native.Scenario | dict[str, Any]],
-) -> list[_native.Scenario | dict[str, Any]]:
+def _scenes(scenarios: Iterable[_native.Scenario | Mapping[str, Any]]) -> list[_native.Scenario]:
+    """The scenarios as Scenario objects: a dict in the file layout (objects allowed, as
+    ``Scenario.from_dict`` reads it) becomes one, its errors naming ``scenarios[i]``."""
     try:
         items = list(scenarios)
     except TypeError:
         raise type_error("scenarios", "`scenarios` must be an iterable of Scenario, got "
                          f"{type(scenarios).__name__}") from None
+    out = []
     for i, s in enumerate(items):
-        # A dict is what Scenario(...) takes (objects allowed): the native batch reads it.
-        if not isinstance(s, (_native.Scenario, dict)):
-            raise type_error(
-                f"scenarios[{i}]",
-                f"`scenarios[{i}]` must be a Scenario or a dict of its keys, got {type(s).__name__}",
-            )
-    return items
+        if isinstance(s, Mapping):
+            s = _native.Scenario.from_dict(dict(s), source=f"scenarios[{i}]")
+        elif not isinstance(s, _native.Scenario):
+            raise type_error(f"scenarios[{i}]", f"`scenarios[{i}]` must be a Scenario or a dict, "
+                             f"got {type(s).__name__}")
+        out.append(s)
+    return out
 
 
 def simulate_batch(
-    scenarios: Iterable[_native.Scenario | dict[str, Any]],
+    scenarios: Iterable[_native.Scenario | Mapping[str, Any]],
     threads: int | None = None,
     progress: ProgressArg = None,
     *,
     client: Any = None,
     chunk_size: int | None = None,
 ) -> list[_native.SimResult]:
-    """Runs every scenario and returns the results in input order.
+    """Runs every scenario (a Scenario, or a dict that ``Scenario.from_dict`` reads) and
+    returns the results in input order.
 
     ``client=None`` (the default): on this machine, ``threads`` Rust worker threads
     (default: the number of CPUs) with the GIL released, as ``pyfuzzy._native.simulate_batch``.
