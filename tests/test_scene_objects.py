@@ -183,3 +183,36 @@ def test_with_changes_takes_the_same_road() -> None:
     with pytest.raises(pf.ScenarioError) as e:
         pf.with_changes(base, sim={"duration": -1.0})
     assert str(base.source) not in str(e.value) and "sim.duration" in str(e.value)
+
+
+def _self_containing() -> list:
+    x: list = []
+    x.append(x)
+    return x
+
+
+def _deep(n: int) -> list:
+    x: list = [pf.Disk((0.9, -1.2), 0.15)]
+    for _ in range(n):
+        x = [x]
+    return x
+
+
+@pytest.mark.parametrize("make", [_self_containing, lambda: _deep(50_000)], ids=["self", "deep"])
+def test_every_conversion_path_has_the_one_depth_bound(make) -> None:
+    """Scenario(...), Scenario.replace, simulate(dict) and simulate_batch(dicts) read objects
+    through the one bounded walk: a deep or self-containing value is a ScenarioError naming
+    the key, never a stack overflow."""
+    kw = dict(controller="fuzzy", start=(1.0, 0.3), goal=(-1.0, 0.3))
+    calls = {
+        "constructor": lambda: pf.Scenario(obstacles=make(), **kw),
+        "override": lambda: pf.paper_scenario("2").replace({"obstacles": make()}),
+        "dict": lambda: pf.simulate({"obstacles": make(), **kw}),
+        "batch": lambda: pf.simulate_batch([{"obstacles": make(), **kw}], progress=False),
+    }
+    for what, call in calls.items():
+        with pytest.raises(pf.ScenarioError) as info:
+            call()
+        assert info.value.kind == "Parse", what
+        assert info.value.param.startswith("obstacles[0]"), (what, info.value.param)
+        assert "nested deeper than 64" in str(info.value), what

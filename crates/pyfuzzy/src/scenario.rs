@@ -12,9 +12,9 @@ use crate::controllers::controller_object;
 use crate::convert::type_name;
 use crate::errors::{raise, Class};
 use crate::geometry::obstacle_object;
-use crate::scene_objects::{scenario_tables, tables};
+use crate::scene_objects::{scenario_tables, to_toml_objects};
 use crate::travel::{item, reduce, state, Reduced};
-use crate::value::{to_py, to_toml, toml_to_py};
+use crate::value::{to_py, toml_to_py};
 
 /// `arm_dyn::scenario::ScenarioError` -> `pyfuzzy.ScenarioError`, the message prefixed
 /// with the file (or other source) when known. The single mapping of that enum.
@@ -163,7 +163,7 @@ impl PyScenario {
             ));
         };
         let plain = scenario_tables(py, d, &src)?;
-        let value = to_toml(py, plain.as_any(), "", &src)?;
+        let value = to_toml_objects(py, plain.as_any(), "", &src)?;
         let inner = Scenario::from_value(&value).map_err(|e| scenario_err(py, &e, Some(&src)))?;
         Ok(Self { inner, source })
     }
@@ -331,8 +331,7 @@ impl PyScenario {
             let value = if v.is_none() {
                 None
             } else {
-                let plain = tables(py, &v)?;
-                Some(to_toml(py, &plain, &key, "override")?)
+                Some(to_toml_objects(py, &v, &key, "override")?)
             };
             list.push((key, value));
         }

@@ -1,6 +1,6 @@
 //! Scenes from objects: the Python objects a scenario can be spelled with (`TwoLinkArm`,
-//! `Disk`/`Box`/`Polygon`, `Motion`, a `Controller`) replaced, anywhere in a dict or
-//! list, by their tables in the file layout (`[arm]`, `[[obstacles]]`, `motion`,
+//! `Disk`/`Box`/`Polygon`, `Motion`, a `Controller`) read, anywhere in a dict or
+//! list, as their tables in the file layout (`[arm]`, `[[obstacles]]`, `motion`,
 //! `[controller]`: the same descriptions they pickle as), so that objects and TOML are two
 //! spellings read by the one loader. Also the shorthands of the `Scenario(...)`
 //! constructor: `start=`/`goal=` as a bare q pair, `controller=` as a kind name, and the
@@ -9,45 +9,47 @@
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::model::arm_config::ArmConfig;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString, PyTuple};
+use pyo3::types::{PyDict, PyString};
 
 use crate::arm::PyArm;
 use crate::controllers::PyController;
 use crate::errors::{raise, Class};
 use crate::geometry::{PyMotion, PyObstacle};
 use crate::travel::state;
+use crate::value::to_toml_with;
 
-/// `obj` with every scene object in it replaced by its table (other values as they are).
-pub fn tables<'py>(py: Python<'py>, obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    if let Ok(a) = obj.cast::<PyArm>() {
-        return state(py, &ArmConfig::of(&a.get().inner));
-    }
-    if let Ok(o) = obj.cast::<PyObstacle>() {
-        return state(py, &o.get().config());
-    }
-    if let Ok(m) = obj.cast::<PyMotion>() {
-        return state(py, &m.get().inner);
-    }
-    if let Ok(c) = obj.cast::<PyController>() {
-        return state(py, &ControllerConfig::of(&c.get().inner));
-    }
-    if let Ok(d) = obj.cast::<PyDict>() {
-        let out = PyDict::new(py);
-        for (k, v) in d.iter() {
-            out.set_item(k, tables(py, &v)?)?;
-        }
-        return Ok(out.into_any());
-    }
-    if obj.cast::<PyList>().is_ok() || obj.cast::<PyTuple>().is_ok() {
-        let items: PyResult<Vec<Bound<'py, PyAny>>> =
-            obj.try_iter()?.map(|v| tables(py, &v?)).collect();
-        return Ok(PyList::new(py, items?)?.into_any());
-    }
-    Ok(obj.clone())
+/// The table a scene object stands for (its description in the file layout, the same it
+/// pickles as), or `None` for any other value.
+fn table_of<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let py = obj.py();
+    Ok(Some(if let Ok(a) = obj.cast::<PyArm>() {
+        state(py, &ArmConfig::of(&a.get().inner))?
+    } else if let Ok(o) = obj.cast::<PyObstacle>() {
+        state(py, &o.get().config())?
+    } else if let Ok(m) = obj.cast::<PyMotion>() {
+        state(py, &m.get().inner)?
+    } else if let Ok(c) = obj.cast::<PyController>() {
+        state(py, &ControllerConfig::of(&c.get().inner))?
+    } else {
+        return Ok(None);
+    }))
 }
 
-/// A scenario dict (file layout, objects allowed, the constructor's shorthands) as the
-/// plain dict the loader reads; `source` prefixes errors.
+/// A Python value with scene objects anywhere in it (in dicts, lists, tuples) as
+/// `toml::Value`: [`to_toml_with`], so the nesting bound (and its `ScenarioError` naming
+/// the key) is the one of every other conversion.
+pub fn to_toml_objects(
+    py: Python<'_>,
+    obj: &Bound<'_, PyAny>,
+    path: &str,
+    source: &str,
+) -> PyResult<toml::Value> {
+    to_toml_with(py, obj, path, source, table_of)
+}
+
+/// A scenario dict (file layout, objects allowed, the constructor's shorthands) with the
+/// shorthands of its top-level keys spelled out (objects left in place, for
+/// [`to_toml_objects`]); `source` prefixes errors.
 pub fn scenario_tables<'py>(
     py: Python<'py>,
     data: &Bound<'py, PyDict>,
@@ -80,7 +82,7 @@ pub fn scenario_tables<'py>(
             }
             _ => v.clone(),
         };
-        out.set_item(&key, tables(py, &v)?)?;
+        out.set_item(&key, v)?;
     }
     // The arm of a controller object, unless `arm` is given (then they must agree).
     if let Some(c) = data.get_item("controller")? {

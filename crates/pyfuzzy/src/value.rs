@@ -29,6 +29,10 @@ fn parse_err(py: Python<'_>, msg: String, key: &str) -> PyErr {
 /// overflow.
 pub const MAX_DEPTH: usize = 64;
 
+/// The objects hook of [`to_toml_with`]: the table an object stands for (a scene object's
+/// description in the file layout), or `None` for any other value.
+pub type Objects = for<'py> fn(&Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>>;
+
 /// A Python value (as `tomllib` returns it; tuples and numpy arrays and scalars accepted)
 /// -> `toml::Value`; `path` is the key path and `source` the prefix of error messages.
 pub fn to_toml(
@@ -37,7 +41,20 @@ pub fn to_toml(
     path: &str,
     source: &str,
 ) -> PyResult<toml::Value> {
-    to_toml_at(py, obj, path, source, 0)
+    to_toml_at(py, obj, path, source, None, 0)
+}
+
+/// [`to_toml`] where `objects` may stand, anywhere in the value, for a table (the scene
+/// objects of `Scenario(...)`). The one walk over a Python value, so the one
+/// [`MAX_DEPTH`] bound covers every conversion path.
+pub fn to_toml_with(
+    py: Python<'_>,
+    obj: &Bound<'_, PyAny>,
+    path: &str,
+    source: &str,
+    objects: Objects,
+) -> PyResult<toml::Value> {
+    to_toml_at(py, obj, path, source, Some(objects), 0)
 }
 
 fn to_toml_at(
@@ -45,6 +62,7 @@ fn to_toml_at(
     obj: &Bound<'_, PyAny>,
     path: &str,
     source: &str,
+    objects: Option<Objects>,
     depth: usize,
 ) -> PyResult<toml::Value> {
     if depth > MAX_DEPTH {
@@ -55,6 +73,9 @@ fn to_toml_at(
             ),
             path,
         ));
+    }
+    if let Some(table) = objects.map(|f| f(obj)).transpose()?.flatten() {
+        return to_toml_at(py, &table, path, source, objects, depth + 1);
     }
     if let Ok(b) = obj.cast::<PyBool>() {
         return Ok(toml::Value::Boolean(b.is_true()));
@@ -90,7 +111,7 @@ fn to_toml_at(
             } else {
                 format!("{path}.{k}")
             };
-            t.insert(k, to_toml_at(py, &v, &sub, source, depth + 1)?);
+            t.insert(k, to_toml_at(py, &v, &sub, source, objects, depth + 1)?);
         }
         return Ok(toml::Value::Table(t));
     }
@@ -102,6 +123,7 @@ fn to_toml_at(
                 &v?,
                 &format!("{path}[{i}]"),
                 source,
+                objects,
                 depth + 1,
             )?);
         }
@@ -111,7 +133,7 @@ fn to_toml_at(
     if obj.hasattr("tolist")? {
         let l = obj.call_method0("tolist")?;
         if !l.is(obj) {
-            return to_toml_at(py, &l, path, source, depth + 1);
+            return to_toml_at(py, &l, path, source, objects, depth + 1);
         }
     }
     Err(parse_err(
