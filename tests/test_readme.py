@@ -6,7 +6,9 @@ HTML comment; a new example is run by default):
 
 * ```` ```python ```` (or ``py``, ``python3``) blocks run whole, each as a script in a
   subprocess of this interpreter, in a fresh empty temporary folder, without PYTHONPATH.
-  They must exit 0; an ``assert`` in an example makes its claim part of the test.
+  They must exit 0; an ``assert`` in an example makes its claim part of the test. The
+  script is a file in a folder of its own (not on stdin: multiprocessing's ``spawn``,
+  which Dask's worker processes use, imports the main script again by its path).
 * ```` ```sh ```` (or ``bash``, ``shell``, ``console``) blocks: every command (a line,
   ``\\`` continuations joined, ``#`` comments and a leading ``$ `` prompt dropped) must be
   ``pyfuzzy ...`` (the installed console script) or ``python -m pyfuzzy ...``; they run in
@@ -133,8 +135,8 @@ def _console_script() -> str:
     return found
 
 
-def _run(argv: list[str], cwd: Path, what: str, stdin: str | None = None) -> None:
-    r = subprocess.run(argv, cwd=cwd, env=_env(), input=stdin, capture_output=True, text=True, timeout=TIMEOUT)
+def _run(argv: list[str], cwd: Path, what: str) -> None:
+    r = subprocess.run(argv, cwd=cwd, env=_env(), capture_output=True, text=True, timeout=TIMEOUT)
     if r.returncode != 0:
         pytest.fail(
             f"{what} failed with exit status {r.returncode} (run in an empty folder)\n"
@@ -168,8 +170,14 @@ def test_readme_documents_the_marker_convention():
 def test_python_example_runs_in_an_empty_folder(block: Block, tmp_path: Path):
     """Law: every unmarked Python example of README.md runs, as written, from an empty
     folder against the installed package."""
-    # The script comes on stdin, so the folder is empty and is sys.path[0].
-    _run([sys.executable, "-"], tmp_path, f"the Python example at {block.id} (<stdin> line 1 = README line {block.line + 1})", stdin=block.text)
+    # The script lives outside the working folder, which stays empty; its own folder
+    # (sys.path[0]) holds nothing else.
+    work, own = tmp_path / "work", tmp_path / "script"
+    work.mkdir()
+    own.mkdir()
+    script = own / "readme_example.py"
+    script.write_text(block.text, encoding="utf-8")
+    _run([sys.executable, str(script)], work, f"the Python example at {block.id} (script line 1 = README line {block.line + 1})")
 
 
 @pytest.mark.parametrize("block", SHELL_BLOCKS, ids=[b.id for b in SHELL_BLOCKS])
