@@ -191,3 +191,26 @@ def test_plot_metric_names_a_bad_column(runs):
     with pytest.raises(pf.InputTypeError) as info:
         plot_metric(df, x="stop_reason", y="min_clearance")
     assert info.value.param == "x"
+
+
+def test_the_speed_clearance_study_script_runs_on_the_public_api(tmp_path):
+    """benchmarks/study_speed_clearance.py (issue 13's closing note), on a small grid: one
+    row per (controller, speed), three controllers, the PNG and the table written."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parent.parent / "benchmarks" / "study_speed_clearance.py"
+    if not script.is_file():
+        pytest.skip("not run from a source checkout")
+    r = subprocess.run([sys.executable, str(script), "--speeds", "0.0", "0.6", "--duration", "3",
+                        "--out", str(tmp_path)], capture_output=True, text=True, timeout=600,
+                       env={**os.environ, "MPLBACKEND": "Agg"})
+    assert r.returncode == 0, r.stderr
+    df = pd.read_csv(tmp_path / "speed_clearance.csv")
+    assert len(df) == 6 and sorted(set(df["controller"])) == ["Khatib", "PD + gravity", "fuzzy"]
+    assert sorted(set(df["speed"])) == [0.0, 0.6]
+    assert df["min_clearance"].notna().all()
+    assert (tmp_path / "speed_clearance.png").read_bytes().startswith(PNG)
+    assert (tmp_path / "speed_clearance.svg").is_file()
