@@ -85,6 +85,7 @@ from .scenario import (
     shipped_scenarios,
     with_changes,
 )
+from .results import load_result
 from .study import Study, StudyResults, grid, plot_metric, to_dataframe
 from . import suite  # the benchmark suite: pf.suite(...) runs it, pf.suite.families etc.
 from .fit import FitResult, fit_rule_base
@@ -154,6 +155,8 @@ __all__ = [
     "scenario_from_dict",
     "shipped_scenarios",
     "with_changes",
+    # pyfuzzy.results
+    "load_result",
     # pyfuzzy.study (pandas and matplotlib: the `study` extra, imported when used)
     "grid",
     "Study",

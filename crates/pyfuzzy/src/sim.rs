@@ -151,6 +151,27 @@ impl PySimResult {
     #[classattr]
     const __hash__: Option<Py<PyAny>> = None;
 
+    /// to_dict(trajectory=True) -> dict: `{"controller", "scenario" (its file layout, or
+    /// None), "metrics", "columns": {name: nested lists}}`, JSON-safe:
+    /// `json.dumps(r.to_dict(), allow_nan=False)` works, NaN given as None and +-inf as the
+    /// strings "inf" / "-inf" (pyfuzzy.results). `trajectory=False` leaves the recorded
+    /// columns out (only final_q and final_qdot).
+    #[pyo3(signature = (trajectory = true))]
+    fn to_dict<'py>(slf: &Bound<'py, Self>, trajectory: bool) -> PyResult<Bound<'py, PyAny>> {
+        slf.py()
+            .import("pyfuzzy.results")?
+            .call_method1("result_to_dict", (slf, trajectory))
+    }
+
+    /// save(path) -> pathlib.Path: the result as a compressed .npz (every column exact,
+    /// the metrics, the scenario as TOML); `pyfuzzy.load_result(path)` reads it back equal
+    /// (`==`), bit for bit (pyfuzzy.results).
+    fn save<'py>(slf: &Bound<'py, Self>, path: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        slf.py()
+            .import("pyfuzzy.results")?
+            .call_method1("save_result", (slf, path))
+    }
+
     /// Pickling: `{"columns": {name: array}, "metrics", "controller", "scenario"}`; the
     /// arrays travel as numpy arrays (bit for bit, NaN and inf kept).
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
-from typing import Any
+
+from ..results import json_safe  # one rule for JSON output: NaN -> None, inf -> "inf"
 
 __all__ = [
     "OutputError",
@@ -72,17 +72,6 @@ def need_plots() -> None:
         raise SystemExit(
             f"error: plotting needs matplotlib and pillow ({e}); install pyfuzzy[plots]"
         ) from None
-
-
-def json_safe(v: Any) -> Any:
-    """``v`` with NaN as None and infinities as the strings "inf" / "-inf" (valid JSON)."""
-    if isinstance(v, float) and not math.isfinite(v):
-        return None if v != v else ("inf" if v > 0 else "-inf")
-    if isinstance(v, dict):
-        return {k: json_safe(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [json_safe(x) for x in v]
-    return v
 
 
 def add_parser(
