@@ -225,3 +225,32 @@ def test_objects_cross_a_spawn_process_pool() -> None:
         assert type(a) is type(b) and a == b
     for s, r in zip(scenes, runs):
         assert r == pf.simulate(s)
+
+
+COLUMNS = ("t", "q", "qdot", "tau", "tau_command", "e", "observed_e", "d", "tip", "tip_speed",
+           "tip_clearance", "clearances", "potential", "V", "final_q", "final_qdot")
+
+
+def test_scenarios_and_results_cross_a_spawn_pool_bit_for_bit() -> None:
+    """A Scenario and a SimResult sent to a `spawn` child and back, and a result computed
+    in the child, are the local ones bit for bit (every column's bytes, NaN and inf
+    included; the scenario's TOML and its start/goal bytes)."""
+    scenes = [_short("2", 0.4, sensing_range=0.2),
+              pf.Scenario(controller=pf.Khatib(), start=(1.0, 0.3), goal=(-1.0, 0.3),
+                          obstacles=[DISK], sim={"duration": 0.4})]
+    local = [pf.simulate(s) for s in scenes]
+    assert np.isinf(local[0].d).any() and np.isnan(local[0].V).any()
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=2, mp_context=ctx) as pool:
+        scenes_back = list(pool.map(copy.copy, scenes))
+        results_back = list(pool.map(copy.copy, local))
+        results_child = list(pool.map(pf.simulate, scenes))
+    for s, b in zip(scenes, scenes_back):
+        assert b == s and b.to_toml() == s.to_toml() and b.source == s.source
+        assert _bits(b.start) == _bits(s.start) and _bits(b.goal) == _bits(s.goal)
+    for r, b, c in zip(local, results_back, results_child):
+        for other in (b, c):
+            assert other == r and other.metrics == r.metrics and other.controller == r.controller
+            assert other.scenario == r.scenario
+            for name in COLUMNS:
+                assert _bits(getattr(other, name)) == _bits(getattr(r, name)), name
