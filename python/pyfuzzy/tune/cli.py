@@ -20,7 +20,7 @@ import json
 from typing import Any
 
 from .. import _native
-from ..scenario import load_scenario, with_changes
+from ..scenario import load_scenario
 
 __all__ = ["register", "cmd_tune", "parse_space"]
 
@@ -53,7 +53,7 @@ def _scenes(args: argparse.Namespace) -> list[_native.Scenario]:
         mp = 1.0 if args.moving else 0.0
         scenes = [_native.random_scene(args.scene_seed + i, moving_probability=mp) for i in range(args.count)]
     if args.duration is not None:
-        scenes = [with_changes(s, sim={"duration": args.duration}) for s in scenes]
+        scenes = [s.replace({"sim.duration": args.duration}) for s in scenes]
     return scenes
 
 

@@ -30,7 +30,6 @@ import numpy as np
 
 from .. import _native
 from .._native import InputError, InputTypeError, Scenario
-from ..scenario import with_changes
 from .objective import default_objective, summarize
 from .result import TuneResult
 from .space import Space, nested
@@ -53,20 +52,19 @@ def _need_cma() -> Any:
 def candidate_scenes(scenes: Sequence[Scenario], values: Mapping[str, Any], base: Mapping[str, Any] | None = None) -> list[Scenario]:
     """``scenes`` with ``base`` (a ``[controller]`` dict replacing theirs, if given) and the
     dotted overrides ``values`` applied (``{"controller.K": [20, 60]}``), recording off."""
+    nested(values)  # the keys' shape checked once (a key inside a non-table value is an error)
+    changes = {**values, "sim.record": False}
     out = []
     for s in scenes:
         if base is not None:
-            s = with_changes(s, replace=True, controller=dict(base))
-        changes = nested(values)
-        changes.setdefault("sim", {})["record"] = False
-        out.append(with_changes(s, **changes))
+            s = s.replace({"controller": dict(base)})
+        out.append(s.replace(changes))
     return out
 
 
-def _run_dicts(dicts: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Dask task: scenarios as dicts -> their metrics (imported by workers by name)."""
-    scenes = [Scenario.from_dict(d) for d in dicts]
-    return [dict(r.metrics) for r in _native.simulate_batch(scenes, threads=1)]
+def _run_scenes(scenes: list[Scenario]) -> list[dict[str, Any]]:
+    """Dask task: scenarios (pickled by value) -> their metrics (imported by workers by name)."""
+    return [dict(r.metrics) for r in _native.simulate_batch(scenes, threads=1, progress=False)]
 
 
 def _evaluate(
@@ -76,7 +74,7 @@ def _evaluate(
     if client is None:
         metrics = [dict(r.metrics) for r in _native.simulate_batch(flat, threads=threads)]
     else:
-        futures = [client.submit(_run_dicts, [s.to_dict() for s in rs], pure=False) for rs in runs]
+        futures = [client.submit(_run_scenes, rs, pure=False) for rs in runs]
         per = client.gather(futures)
         metrics = [m for ms in per for m in ms]
     out = []
@@ -209,7 +207,7 @@ def tune(
         raise InputError(f"`sigma0` must be in (0, 1] (a fraction of the box), got {sigma0!r}")
     generations = max(1, int(budget) // lam)
     if base is not None:
-        scenes0 = [with_changes(s, replace=True, controller=dict(base)) for s in scenes[:1]]
+        scenes0 = [s.replace({"controller": dict(base)}) for s in scenes[:1]]
     else:
         scenes0 = scenes[:1]
     start_values = dict(_current(scenes0[0], sp))
