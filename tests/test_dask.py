@@ -49,7 +49,8 @@ def test_a_cluster_run_is_the_local_batch_bit_for_bit_in_input_order(client):
     workers = {t["worker"] for t in tasks.data if str(t["key"]).startswith("pyfuzzy-batch-")}
     assert len(workers) == 2
     assert seen[-1] == (40, 40) and all(x[0] < y[0] for x, y in zip(seen, seen[1:]))
-    assert all(d % 6 == 0 or d == 40 for d, _ in seen)
+    # Each step is a finished chunk: 6 scenes, or the last chunk's 4 (in any order).
+    assert all(d % 6 in (0, 4) for d, _ in seen)
 
 
 def test_a_scheduler_address_and_the_default_chunks(cluster):

@@ -316,13 +316,18 @@ fn run_interruptible(
             })
             .map_err(|e| input_err(format!("cannot start the simulation thread: {e}")))?;
         loop {
-            let got = py.detach(|| {
+            let mut got = py.detach(|| {
                 let guard = slot.lock().unwrap_or_else(PoisonError::into_inner);
                 let (mut guard, _) = ready
                     .wait_timeout_while(guard, POLL, |r| r.is_none())
                     .unwrap_or_else(PoisonError::into_inner);
                 guard.take()
             });
+            if got.is_none() && worker.is_finished() {
+                // The worker may have stored its outcome after the wait timed out and then
+                // ended: its store happened before it finished, so look once more.
+                got = slot.lock().unwrap_or_else(PoisonError::into_inner).take();
+            }
             match got {
                 Some(Ok(Some(r))) => {
                     let _ = worker.join();
