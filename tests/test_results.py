@@ -159,14 +159,27 @@ def test_a_bad_scenario_inside_names_the_file(tmp_path: Path) -> None:
     with np.load(p) as data:
         entries = {k: data[k] for k in data.files}
     entries["scenario"] = np.array(str(entries["scenario"][()]).replace("radius = 0.15", "radius = -0.15"))
-    entries["scenario_source"] = np.array("")
-    with open(tmp_path / "bad.npz", "wb") as f:
-        np.savez(f, **entries)
-    with pytest.raises(pf.ScenarioError, match=r"bad\.npz.*radius"):
-        pf.load_result(tmp_path / "bad.npz")
+    for source in ("", str(entries["scenario_source"][()])):  # unset, and the shipped file's path
+        entries["scenario_source"] = np.array(source)
+        with open(tmp_path / "bad.npz", "wb") as f:
+            np.savez(f, **entries)
+        with pytest.raises(pf.ScenarioError, match=r"bad\.npz.*radius"):
+            pf.load_result(tmp_path / "bad.npz")
 
 
 def test_save_to_an_unwritable_path_is_an_input_error(tmp_path: Path) -> None:
     r = _run(duration=0.05)
     with pytest.raises(pf.InputError, match="missing"):
         r.save(tmp_path / "missing" / "r.npz")
+
+
+def test_a_column_of_the_wrong_shape_is_refused(tmp_path: Path) -> None:
+    r = _run(duration=0.05)
+    p = r.save(tmp_path / "r.npz")
+    with np.load(p) as data:
+        entries = {k: data[k] for k in data.files}
+    entries["q"] = entries["q"][:-1]
+    with open(tmp_path / "short.npz", "wb") as f:
+        np.savez(f, **entries)
+    with pytest.raises(pf.InputError, match=r"short\.npz.*column `q`"):
+        pf.load_result(tmp_path / "short.npz")

@@ -37,6 +37,9 @@ FORMAT = "pyfuzzy.SimResult/1"
 COLUMNS = ("t", "q", "qdot", "tau", "tau_command", "e", "observed_e", "d", "tip", "tip_speed",
            "tip_clearance", "clearances", "potential", "V", "final_q", "final_qdot")
 
+#: The columns with one value per row (the others hold a pair per row, or final_q/_qdot one pair).
+_ROWS = ("t", "tip_speed", "tip_clearance", "potential", "V")
+
 #: The entries of a saved file other than the columns.
 _META = ("format", "controller", "metrics", "scenario", "scenario_source")
 
@@ -115,9 +118,8 @@ def _scenario(toml: str, source: str | None, p: Path) -> _native.Scenario:
     try:
         return _native.Scenario.from_toml(toml, source=source)
     except _native.ScenarioError:
-        if source is not None:
-            raise
-        return _native.Scenario.from_toml(toml, source=f"{p} (its scenario)")  # raises again
+        where = f"{p}: its scenario" + (f" (from {source})" if source else "")
+        return _native.Scenario.from_toml(toml, source=where)  # raises again, naming the file
 
 
 def load_result(path: str | os.PathLike[str]) -> _native.SimResult:
@@ -147,11 +149,15 @@ def load_result(path: str | os.PathLike[str]) -> _native.SimResult:
         toml = _text(data, "scenario", p)
         source = _text(data, "scenario_source", p) or None
         scenario = _scenario(toml, source, p) if toml else None
+        t = _entry(data, "t", p)
+        rows = t.shape[0] if t.ndim == 1 else -1  # -1: t itself is refused below
         columns = {}
         for n in COLUMNS:
             a = _entry(data, n, p)
-            if a.dtype != np.float64:
-                raise input_error("path", None, f"{str(p)!r}: column `{n}` is {a.dtype}, not float64")
+            want = (2,) if n in ("final_q", "final_qdot") else (rows,) if n in _ROWS else (rows, 2)
+            if a.dtype != np.float64 or a.shape != want:
+                raise input_error("path", None, f"{str(p)!r}: column `{n}` is {a.dtype} of shape "
+                                  f"{a.shape}, not float64 of shape {want}")
             columns[n] = a
         state = {"columns": columns, "metrics": metrics,
                  "controller": _text(data, "controller", p), "scenario": scenario}
