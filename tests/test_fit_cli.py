@@ -50,3 +50,36 @@ def test_bad_cli_input_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["tune", "--space", "controller.K=5", "--count", "1"]) == 2
     assert "controller.K" in capsys.readouterr().err
     assert main(["fit", "--scenario", "/nonexistent.toml"]) == 2
+
+
+class _Stop(Exception):
+    pass
+
+
+@pytest.mark.parametrize(
+    ("argv", "module", "first_seed", "moving_probability"),
+    [
+        (["fit", "--count", "3", "--seed", "7", "--moving"], "pyfuzzy.fit.rule_base.fit_rule_base", 7, 0.5),
+        (["fit", "--count", "2"], "pyfuzzy.fit.rule_base.fit_rule_base", 1, 0.0),
+        (["tune", "--space", "controller.K=5:30", "--count", "3", "--scene-seed", "40", "--moving"],
+         "pyfuzzy.tune.tuner.tune", 40, 1.0),
+        (["tune", "--space", "controller.K=5:30", "--count", "2"], "pyfuzzy.tune.tuner.tune", 1000, 0.0),
+    ],
+)
+def test_random_scenes_of_fit_and_tune(argv: list[str], module: str, first_seed: int, moving_probability: float,
+                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """``--count`` seeded scenes from ``--seed`` (fit) / ``--scene-seed`` (tune); ``--moving``
+    gives moving obstacles with probability 0.5 (fit) / 1.0 (tune); ``--duration`` applies."""
+    seen: list[list[pf.Scenario]] = []
+
+    def capture(_first: object, scenes: list[pf.Scenario], *args: object, **kwargs: object) -> None:
+        seen.append(scenes)
+        raise _Stop
+
+    monkeypatch.setattr(module, capture)
+    with pytest.raises(_Stop):
+        main(argv + ["--duration", "1.5"])
+    count = int(argv[argv.index("--count") + 1])
+    want = [pf.with_changes(pf.random_scene(first_seed + i, moving_probability=moving_probability),
+                            sim={"duration": 1.5}) for i in range(count)]
+    assert [s.to_toml() for s in seen[0]] == [s.to_toml() for s in want]

@@ -1,4 +1,5 @@
-"""What the subcommands share: output checks before any work, the plotting extra, JSON."""
+"""What the subcommands share: output checks before any work, the plotting extra, JSON,
+the scenes of ``--scenario`` / ``--count`` / ``--moving`` / ``--duration``."""
 
 from __future__ import annotations
 
@@ -6,6 +7,9 @@ import argparse
 from pathlib import Path
 
 from ..results import json_safe  # one rule for JSON output: NaN -> None, inf -> "inf"
+
+from .. import _native
+from ..scenario import load_scenario
 
 __all__ = [
     "OutputError",
@@ -15,6 +19,7 @@ __all__ = [
     "need_plots",
     "json_safe",
     "add_parser",
+    "cli_scenes",
 ]
 
 
@@ -89,3 +94,20 @@ def add_parser(
         epilog="writes:\n" + writes,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+
+
+def cli_scenes(
+    args: argparse.Namespace, first_seed: int, moving_probability: float
+) -> list[_native.Scenario]:
+    """The scenes of a command with ``--scenario``, ``--count``, ``--moving`` and
+    ``--duration``: the given scenario files, else ``args.count`` random scenes with seeds
+    ``first_seed``, ``first_seed + 1``, ... (obstacles moving with ``moving_probability``
+    when ``--moving``, else static); ``--duration`` sets each scene's simulated seconds."""
+    if args.scenario:
+        scenes = [load_scenario(p) for p in args.scenario]
+    else:
+        mp = moving_probability if args.moving else 0.0
+        scenes = [_native.random_scene(first_seed + i, moving_probability=mp) for i in range(args.count)]
+    if args.duration is not None:
+        scenes = [s.replace({"sim.duration": args.duration}) for s in scenes]
+    return scenes

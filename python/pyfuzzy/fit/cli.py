@@ -19,20 +19,8 @@ from typing import Any
 import numpy as np
 
 from .. import _native
-from ..scenario import load_scenario, with_changes
 
 __all__ = ["register", "cmd_fit"]
-
-
-def _scenes(args: argparse.Namespace) -> list[_native.Scenario]:
-    if args.scenario:
-        scenes = [load_scenario(p) for p in args.scenario]
-    else:
-        mp = 0.5 if args.moving else 0.0
-        scenes = [_native.random_scene(args.seed + i, moving_probability=mp) for i in range(args.count)]
-    if args.duration is not None:
-        scenes = [with_changes(s, sim={"duration": args.duration}) for s in scenes]
-    return scenes
 
 
 def _table_text(t: np.ndarray, visited: np.ndarray) -> str:
@@ -49,7 +37,7 @@ def _table_text(t: np.ndarray, visited: np.ndarray) -> str:
 
 
 def cmd_fit(args: argparse.Namespace) -> int:
-    from ..commands.common import check_output
+    from ..commands.common import check_output, cli_scenes
     from .rule_base import fit_rule_base
 
     for path, what in ((args.png, "--png"), (args.json, "--json"), (args.controller_toml, "--controller-toml")):
@@ -58,7 +46,7 @@ def cmd_fit(args: argparse.Namespace) -> int:
     bounds = None if args.bounds is None else (args.bounds[0], args.bounds[1])
     fit = fit_rule_base(
         args.teacher,
-        _scenes(args),
+        cli_scenes(args, args.seed, moving_probability=0.5),
         antisymmetric=args.antisymmetric,
         bounds=bounds,
         ridge=args.ridge,

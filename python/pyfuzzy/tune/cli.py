@@ -20,7 +20,6 @@ import json
 from typing import Any
 
 from .. import _native
-from ..scenario import load_scenario
 
 __all__ = ["register", "cmd_tune", "parse_space"]
 
@@ -46,19 +45,8 @@ def parse_space(items: list[str]) -> dict[str, Any]:
     return out
 
 
-def _scenes(args: argparse.Namespace) -> list[_native.Scenario]:
-    if args.scenario:
-        scenes = [load_scenario(p) for p in args.scenario]
-    else:
-        mp = 1.0 if args.moving else 0.0
-        scenes = [_native.random_scene(args.scene_seed + i, moving_probability=mp) for i in range(args.count)]
-    if args.duration is not None:
-        scenes = [s.replace({"sim.duration": args.duration}) for s in scenes]
-    return scenes
-
-
 def cmd_tune(args: argparse.Namespace) -> int:
-    from ..commands.common import check_output
+    from ..commands.common import check_output, cli_scenes
     from ..fit.cli import _write_controller
     from .tuner import tune
 
@@ -70,8 +58,10 @@ def cmd_tune(args: argparse.Namespace) -> int:
         if path:
             check_output(path, what)
     base = {"kind": args.controller} if args.controller else None
+    space = parse_space(args.space)  # before the scenes: its errors come first
+    scenes = cli_scenes(args, args.scene_seed, moving_probability=1.0)
     r = tune(
-        parse_space(args.space), _scenes(args), budget=args.budget, seed=args.seed, base=base,
+        space, scenes, budget=args.budget, seed=args.seed, base=base,
         popsize=args.popsize, study=args.study, threads=args.threads, progress=not args.no_progress,
     )
     for name, row in (("start", r.start), ("best", r.best_row)):
