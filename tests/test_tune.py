@@ -116,6 +116,19 @@ def test_bad_spaces_and_arguments_are_rejected_by_name() -> None:
         tune({"controller.nonsense": (5.0, 30.0)}, tiny_scenes(), budget=2)
 
 
+@pytest.mark.parametrize("run", ["fit", "tune"])
+def test_fit_and_tune_reject_bad_scenes_with_the_same_messages(run: str) -> None:
+    def call(scenes: Any) -> Any:
+        if run == "fit":
+            return pf.fit_rule_base("harmonic", scenes)
+        return tune({"controller.K": (5.0, 30.0)}, scenes, budget=2)
+
+    with pytest.raises(pf.InputError, match=r"^`scenes` must hold at least one Scenario$"):
+        call([])
+    with pytest.raises(pf.InputTypeError, match=r"^`scenes\[1\]` must be a Scenario, got str$"):
+        call([pf.paper_scenario("1a"), "1b"])
+
+
 def test_a_dask_client_gives_the_same_result_as_local_threads() -> None:
     distributed = pytest.importorskip("distributed")
     space = {"controller.K": [(5.0, 30.0), (30.0, 100.0)]}

@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Iterable, Mapping
 
 from . import _native
 from ._errors import input_error
@@ -130,6 +130,19 @@ def with_changes(scenario: Scenario, replace: bool = False, **sections: Any) -> 
     not the file the scenario came from.
     """
     return scenario.replace(_overrides("", sections, replace))
+
+
+def scene_list(scenes: Iterable[Scenario] | Scenario) -> list[Scenario]:
+    """The ``scenes`` argument of ``fit_rule_base`` and ``tune`` as a list: one Scenario or
+    any iterable of them, at least one (:class:`pyfuzzy.InputError`), each a Scenario
+    (:class:`pyfuzzy.InputTypeError` naming its index)."""
+    items = [scenes] if isinstance(scenes, Scenario) else list(scenes)
+    if not items:
+        raise _native.InputError("`scenes` must hold at least one Scenario")
+    for i, s in enumerate(items):
+        if not isinstance(s, Scenario):
+            raise _native.InputTypeError(f"`scenes[{i}]` must be a Scenario, got {type(s).__name__}")
+    return items
 
 
 def save_scenario(scenario: Scenario, path: str | os.PathLike[str]) -> Path:

@@ -14,6 +14,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .._native import FuzzyController, InputError, InputTypeError, PaperFis, Scenario
+from ..scenario import scene_list
 from .memberships import Factors, Partition, factors
 from .result import FitResult
 from .rollout import Samples, relabel, roll_teacher, teacher_config
@@ -149,14 +150,7 @@ def fit_rule_base(
     Scenes the teacher cannot run on (a harmonic field that cannot be built there) are left
     out and listed in ``FitResult.skipped``.
     """
-    if isinstance(scenes, Scenario):
-        scenes = [scenes]
-    scenes = list(scenes)
-    if not scenes:
-        raise InputError("`scenes` must hold at least one Scenario")
-    for i, s in enumerate(scenes):
-        if not isinstance(s, Scenario):
-            raise InputTypeError(f"`scenes[{i}]` must be a Scenario, got {type(s).__name__}")
+    scenes = scene_list(scenes)
     if isinstance(dagger, bool) or not isinstance(dagger, int) or dagger < 0:
         raise InputError(f"`dagger` must be an int >= 0, got {dagger!r}")
     if dt is not None and (isinstance(dt, bool) or not np.isfinite(dt) or dt <= 0):

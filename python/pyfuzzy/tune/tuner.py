@@ -30,6 +30,7 @@ import numpy as np
 
 from .. import _native
 from .._native import InputError, InputTypeError, Scenario
+from ..scenario import scene_list
 from .objective import default_objective, summarize
 from .result import TuneResult
 from .space import Space, nested
@@ -185,14 +186,7 @@ def tune(
     """
     cma = _need_cma()
     sp = Space(space)
-    if isinstance(scenes, Scenario):
-        scenes = [scenes]
-    scenes = list(scenes)
-    if not scenes:
-        raise InputError("`scenes` must hold at least one Scenario")
-    for i, s in enumerate(scenes):
-        if not isinstance(s, Scenario):
-            raise InputTypeError(f"`scenes[{i}]` must be a Scenario, got {type(s).__name__}")
+    scenes = scene_list(scenes)
     for name, v, lo in (("budget", budget, 1), ("seed", seed, 0)):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < lo:
             raise InputError(f"`{name}` must be an int >= {lo}, got {v!r}")
