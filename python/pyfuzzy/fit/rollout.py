@@ -21,7 +21,7 @@ the student's fixed terms, eq. (17): ``y_i = tau_i - G_i(q) + kd_i qdot_i + kp_i
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -185,6 +185,28 @@ def _batch(
         return out
 
 
+def _recorded(
+    controller: dict[str, Any],
+    scenes: Sequence[Scenario],
+    dt: float | None,
+    threads: int | None,
+    skipped: list[tuple[str, str]],
+) -> Iterator[tuple[Scenario, Any, slice, FloatArray, FloatArray, FloatArray]]:
+    """``controller`` (a ``[controller]`` dict) run on every scene, recorded: for each
+    scene it ran on, the scene, the result, the slice of its samples every ``dt`` s
+    (:func:`_stride`) and those samples' ``t``, ``q``, ``qdot``. A scene it cannot run
+    on is named in ``skipped`` (:func:`_batch`)."""
+    runs = [
+        with_changes(with_changes(s, replace=True, controller=controller), sim={"record": True})
+        for s in scenes
+    ]
+    for s, r in zip(scenes, _batch(runs, threads, skipped)):
+        if r is None:
+            continue
+        sl = slice(None, None, _stride(s, dt))
+        yield s, r, sl, np.asarray(r.t)[sl], np.asarray(r.q)[sl], np.asarray(r.qdot)[sl]
+
+
 def roll_teacher(
     teacher: Any,
     scenes: Sequence[Scenario],
@@ -201,19 +223,8 @@ def roll_teacher(
     metrics: list[dict[str, Any]] = []
     skipped = [] if skipped is None else skipped
     if cfg is not None:
-        runs = [with_changes(s, replace=True, controller=cfg) for s in scenes]
-        runs = [with_changes(s, sim={"record": True}) for s in runs]
-        results = _batch(runs, threads, skipped)
-        for s, r in zip(scenes, results):
-            if r is None:
-                continue
-            k = _stride(s, dt)
-            sl = slice(None, None, k)
-            t = np.asarray(r.t)[sl]
-            e, d, y = student_samples(
-                s, gains, t, np.asarray(r.q)[sl], np.asarray(r.qdot)[sl],
-                np.asarray(r.tau_command)[sl],
-            )
+        for s, r, sl, t, q, qdot in _recorded(cfg, scenes, dt, threads, skipped):
+            e, d, y = student_samples(s, gains, t, q, qdot, np.asarray(r.tau_command)[sl])
             out.add(e, d, y)
             metrics.append(dict(r.metrics))
         return out, metrics
@@ -237,23 +248,10 @@ def relabel(
     """DAgger: run the student (``student_config``, a fuzzy ``[controller]`` dict with its
     table) on ``scenes`` and label the states it visits with the teacher's torque there."""
     cfg = teacher_config(teacher)
-    runs = [
-        with_changes(with_changes(s, replace=True, controller=dict(student_config)),
-                     sim={"record": True})
-        for s in scenes
-    ]
     skipped = [] if skipped is None else skipped
-    results = _batch(runs, threads, skipped)
     out = Samples()
     metrics: list[dict[str, Any]] = []
-    for s, r in zip(scenes, results):
-        if r is None:
-            continue
-        k = _stride(s, dt)
-        sl = slice(None, None, k)
-        t = np.asarray(r.t)[sl]
-        q = np.asarray(r.q)[sl]
-        qdot = np.asarray(r.qdot)[sl]
+    for s, r, _, t, q, qdot in _recorded(dict(student_config), scenes, dt, threads, skipped):
         obstacles = s.obstacles
         goal = s.goal
         rng = float(s.sim["sensing_range"])
