@@ -19,31 +19,13 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 import pyfuzzy as pf
 from pyfuzzy.fit import fit_rule_base
-from pyfuzzy.fit.rollout import _batch
-from pyfuzzy.tune import summarize
-
-
-def evaluate(controller: dict[str, Any] | None, scenes: list[pf.Scenario]) -> dict[str, Any]:
-    runs = scenes if controller is None else [pf.with_changes(s, replace=True, controller=controller) for s in scenes]
-    runs = [pf.with_changes(s, sim={"record": False}) for s in runs]
-    ms = []
-    skipped: list[tuple[str, str]] = []
-    for s, r in zip(runs, _batch(runs, None, skipped)):
-        if r is None:  # a harmonic field that cannot be built for this scene
-            continue
-        m = dict(r.metrics)
-        m["duration"] = float(s.sim["duration"])
-        ms.append(m)
-    out = summarize(ms)
-    out["skipped"] = len(skipped)
-    return out
+from scene_sets import evaluate, out_dir, random_scenes
 
 
 def main() -> None:
@@ -52,10 +34,8 @@ def main() -> None:
     ap.add_argument("--eval", type=int, default=40)
     ap.add_argument("--out", default="docs/img")
     a = ap.parse_args()
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    train = [pf.paper_scenario("1a"), pf.paper_scenario("1b")]
-    train += [pf.random_scene(seed, moving_probability=0.0) for seed in range(1, a.scenes + 1)]
+    out = out_dir(a.out)
+    train = [pf.paper_scenario("1a"), pf.paper_scenario("1b")] + random_scenes(1, a.scenes, 0.0)
     fits: dict[str, Any] = {}
     timing = {}
     for name, kw in {
@@ -86,15 +66,18 @@ def main() -> None:
         for j in range(2):
             print(f"  joint {j + 1} consequents:\n{np.array2string(f.consequents[j], precision=3, suppress_small=True)}")
     fits["tied_dagger2"].plot(out / "fit_vs_table2.png", title="Rule base fitted to the harmonic controller (tied, 2 DAgger rounds) vs Table 2")
-    static = [pf.random_scene(seed, moving_probability=0.0) for seed in range(5000, 5000 + a.eval)]
-    moving = [pf.random_scene(seed, moving_probability=1.0) for seed in range(5000, 5000 + a.eval)]
+    static = random_scenes(5000, a.eval, 0.0)
+    moving = random_scenes(5000, a.eval, 1.0)
     paper = [pf.paper_scenario(c) for c in ("1a", "1b", "2")]
     table2 = {"kind": "fuzzy"}
     rows = {}
     for label, scenes in (("static", static), ("moving", moving), ("paper", paper)):
-        rows[label] = {"Table 2": evaluate(table2, scenes), "harmonic": evaluate({"kind": "harmonic"}, scenes)}
+        rows[label] = {
+            "Table 2": evaluate(table2, scenes, skip_unbuildable=True),
+            "harmonic": evaluate({"kind": "harmonic"}, scenes, skip_unbuildable=True),
+        }
         for name, f in fits.items():
-            rows[label][f"fit {name}"] = evaluate(f.config, scenes)
+            rows[label][f"fit {name}"] = evaluate(f.config, scenes, skip_unbuildable=True)
     report["evaluation"] = rows
     print("\nevaluation (success rate / collision rate / mean time s / median time to goal s):")
     for label, r in rows.items():

@@ -16,11 +16,10 @@ import argparse
 import csv
 import json
 import time
-from pathlib import Path
-from typing import Any
 
 import pyfuzzy as pf
-from pyfuzzy.tune import summarize, tune
+from pyfuzzy.tune import tune
+from scene_sets import evaluate, out_dir, random_scenes
 
 SPACE = {
     "controller.K": [(5.0, 40.0), (20.0, 140.0)],
@@ -30,16 +29,6 @@ SPACE = {
 }
 
 
-def evaluate(controller: dict[str, Any], scenes: list[pf.Scenario]) -> dict[str, Any]:
-    runs = [pf.with_changes(pf.with_changes(s, replace=True, controller=controller), sim={"record": False}) for s in scenes]
-    ms = []
-    for s, r in zip(runs, pf.simulate_batch(runs)):
-        m = dict(r.metrics)
-        m["duration"] = float(s.sim["duration"])
-        ms.append(m)
-    return summarize(ms)
-
-
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--train", type=int, default=16)
@@ -47,9 +36,8 @@ def main() -> None:
     ap.add_argument("--budget", type=int, default=96)
     ap.add_argument("--out", default="docs/img")
     a = ap.parse_args()
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    train = [pf.random_scene(s, moving_probability=1.0) for s in range(2000, 2000 + a.train)]
+    out = out_dir(a.out)
+    train = random_scenes(2000, a.train, 1.0)
     t0 = time.perf_counter()
     r = tune(SPACE, train, budget=a.budget, seed=0, popsize=8, base={"kind": "fuzzy"}, progress=True)
     wall = time.perf_counter() - t0
@@ -60,7 +48,7 @@ def main() -> None:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    evals = [pf.random_scene(s, moving_probability=1.0) for s in range(5000, 5000 + a.eval)]
+    evals = random_scenes(5000, a.eval, 1.0)
     paper = {"kind": "fuzzy"}
     res = {
         "tune_wall_s": wall,
