@@ -8,8 +8,12 @@
 //!                         pub d_mid: [f64; 2], pub d_far: [f64; 2],          // Dm, Df m
 //!                         pub approach: [f64; 2],                            // d_a m
 //!                         pub kd: [f64; 2], pub kp_attract: [f64; 2],        // N m s, N m/rad
-//!                         pub table: Option<[ConsequentTable; 2]> }          // None: Table 2
-//! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub fn validate(&self) -> Result<(), ArmError> }
+//!                         pub table: Option<[ConsequentTable; 2]>,           // None: Table 2
+//!                         pub preset: FuzzyPreset, pub self_avoidance: Option<bool>,
+//!                         pub anticipation: Option<bool>, pub fold_angle: f64,  // rad
+//!                         pub lookahead: f64, pub rate_smoothing: f64 }        // s
+//! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub const fn robust() -> Self;
+//!                   pub fn validate(&self) -> Result<(), ArmError> }
 //! impl Default for FuzzyGains                                     // = paper_defaults()
 //! pub struct FuzzyReactive                                        // Copy, 4.8 kB (two rule bases)
 //! impl FuzzyReactive {
@@ -42,6 +46,11 @@
 //!   Output: a dimensionless consequent in `[-0.5, 0.5]`, scaled by `K_i` (N m per unit).
 //!   The optional `table` gains replace Table 2 per joint (e.g. a fitted rule base,
 //!   [`crate::control::rule_table`]); the sets stay the paper's.
+//! * The robust preset (`preset = "robust"`, [`crate::control::fuzzy_preset`]) changes only
+//!   the distance inputs `d_i`: anticipated clearances (the sensed closing speed, a history
+//!   of the input as eq. (18) allows) and, for joint 2, the fold onto link 1 as an obstacle.
+//!   Each is switchable (`anticipation`, `self_avoidance`); with both off the law is the
+//!   paper's, bit for bit.
 //! * Joint 1 sees the nearer of the two links' nearest obstacles, joint 2 link 2's, the
 //!   side judged from the joint's axis ([`crate::geometry::proximity::joint_distances`]); the clipped
 //!   signed distance is [`crate::geometry::proximity::signed_clipped_distance`] with `d_a,i`.
@@ -79,6 +88,7 @@
 use fuzzy_core::{paper_rule_base, paper_rule_base_with_table, FuzzyError, PaperFis};
 
 use crate::control::clearance_rate::ClearanceRates;
+use crate::control::fuzzy_preset::{anticipated_clearance, fold_clearance, with_fold, FuzzyPreset};
 use crate::control::rule_table::{check_tables, joint_tables, ConsequentTable};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
@@ -97,6 +107,15 @@ const DF: [&str; 2] = ["Df[0]", "Df[1]"];
 const DA: [&str; 2] = ["d_a[0]", "d_a[1]"];
 const KD: [&str; 2] = ["kd[0]", "kd[1]"];
 const KP: [&str; 2] = ["kp[0]", "kp[1]"];
+
+/// The default fold angle (rad) of self-avoidance: inside the suite's q2 range of +-2.6 rad
+/// and below the self-collision angle of the default capsules (about 2.8 rad), with room to
+/// stop.
+const FOLD_ANGLE: f64 = 2.5;
+/// The default anticipation time `T_a` (s).
+const LOOKAHEAD: f64 = 0.25;
+/// The default closing-speed smoothing `T_r` (s).
+const RATE_SMOOTHING: f64 = 0.02;
 
 /// Configuration of [`FuzzyReactive`], one entry per joint (module docs). This is the
 /// `[controller]` table of `kind = "fuzzy"`: the keys are the paper's names (`E`, `K`,
@@ -138,6 +157,25 @@ pub struct FuzzyGains {
         skip_serializing_if = "Option::is_none"
     )]
     pub table: Option<[ConsequentTable; 2]>,
+    /// `preset`: `"paper"` (default, eq. 17 exactly) or `"robust"` (self-avoidance and
+    /// anticipation on unless switched off below; in a scenario the safety filter too).
+    pub preset: FuzzyPreset,
+    /// `self_avoidance`: joint 2 treats the fold onto link 1 as an obstacle
+    /// ([`crate::control::fuzzy_preset`]); absent = the preset's choice.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub self_avoidance: Option<bool>,
+    /// `anticipation`: the clearances fed to the rule bases are predicted `lookahead`
+    /// seconds ahead from the sensed closing speed; absent = the preset's choice.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub anticipation: Option<bool>,
+    /// `fold_angle` (rad): the `|q2|` at which self-avoidance reads zero clearance.
+    /// Finite, > 0 (2.5).
+    pub fold_angle: f64,
+    /// `lookahead` (s): the anticipation time `T_a`. Finite, >= 0 (0.25).
+    pub lookahead: f64,
+    /// `rate_smoothing` (s): smoothing time `T_r` of the closing-speed estimate
+    /// ([`crate::control::clearance_rate`]). Finite, >= 0 (0.02).
+    pub rate_smoothing: f64,
 }
 
 impl FuzzyGains {
@@ -166,7 +204,32 @@ impl FuzzyGains {
             kd: PAPER_KD,
             kp_attract: [0.0, 0.0],
             table: None,
+            preset: FuzzyPreset::Paper,
+            self_avoidance: None,
+            anticipation: None,
+            fold_angle: FOLD_ANGLE,
+            lookahead: LOOKAHEAD,
+            rate_smoothing: RATE_SMOOTHING,
         }
+    }
+
+    /// The robust preset ([`crate::control::fuzzy_preset`]): the paper's gains with
+    /// self-avoidance and anticipation on (`fold_angle` 2.5 rad, `lookahead` 0.25 s,
+    /// `rate_smoothing` 0.02 s); a scenario with it runs the safety filter too.
+    pub const fn robust() -> Self {
+        let mut g = Self::paper_defaults();
+        g.preset = FuzzyPreset::Robust;
+        g
+    }
+
+    /// Whether self-avoidance is on (`self_avoidance`, else the preset's).
+    pub fn self_avoidance_on(&self) -> bool {
+        self.self_avoidance.unwrap_or(self.preset.is_robust())
+    }
+
+    /// Whether anticipation is on (`anticipation`, else the preset's).
+    pub fn anticipation_on(&self) -> bool {
+        self.anticipation.unwrap_or(self.preset.is_robust())
     }
 
     /// Checks every entry (field docs). Errors name it by its key, e.g. `"E[1]"`,
@@ -191,6 +254,9 @@ impl FuzzyGains {
         if let Some(t) = &self.table {
             check_tables(t)?;
         }
+        positive("fold_angle", self.fold_angle)?;
+        non_negative("lookahead", self.lookahead)?;
+        non_negative("rate_smoothing", self.rate_smoothing)?;
         Ok(())
     }
 }
@@ -246,6 +312,8 @@ pub struct FuzzyReactive {
     arm: TwoLinkArm,
     gains: FuzzyGains,
     fis: [PaperFis<f64>; 2],
+    /// Any mechanism of the robust preset on (else eq. 17's plain inputs).
+    mechanisms: bool,
 }
 
 impl FuzzyReactive {
@@ -267,7 +335,13 @@ impl FuzzyReactive {
             .map_err(|err| rule_base_error(&gains, i, err))
         };
         let fis = [build(0)?, build(1)?];
-        Ok(Self { arm, gains, fis })
+        let mechanisms = gains.self_avoidance_on() || gains.anticipation_on();
+        Ok(Self {
+            arm,
+            gains,
+            fis,
+            mechanisms,
+        })
     }
 
     /// The paper's arm with [`FuzzyGains::paper_defaults`].
@@ -312,6 +386,37 @@ impl FuzzyReactive {
         ]
     }
 
+    /// The distance inputs with the robust mechanisms that are on
+    /// ([`crate::control::fuzzy_preset`]): anticipated clearances (updating the closing
+    /// speeds in `memory`), then joint 2's fold. With both off, [`Self::distance_inputs`].
+    #[inline]
+    pub fn robust_distance_inputs(
+        &self,
+        memory: &mut FuzzyState,
+        input: &ControlInput<'_>,
+    ) -> [Option<f64>; 2] {
+        let g = &self.gains;
+        let mut jd = joint_distances(&input.segments, input.proximity);
+        if g.anticipation_on() {
+            let rates = memory
+                .rates
+                .update(input.t, input.proximity, g.rate_smoothing);
+            for j in jd.iter_mut().flatten() {
+                j.clearance = anticipated_clearance(j.clearance, rates[j.link], g.lookahead);
+            }
+        }
+        let mut d = [0, 1].map(|i| {
+            jd[i]
+                .as_ref()
+                .map(|j| signed_clipped_distance(j, g.approach[i]))
+        });
+        if g.self_avoidance_on() {
+            let fold = fold_clearance(input.state.q.y, self.arm.l2(), g.fold_angle);
+            d[1] = with_fold(d[1], fold, g.d_far[1]);
+        }
+        d
+    }
+
     /// `tau_fuzzy` (N m): `K_i * t_i(e_f_i, d_i)`, or `K_i * t_i,unsensed(e_f_i)` (mean of
     /// the FL and FR columns) for `d_i = None`. `e_f = q - q_d` (rad, the erratum of the
     /// module docs), `d` from [`FuzzyReactive::distance_inputs`] (m).
@@ -336,12 +441,16 @@ impl Controller for FuzzyReactive {
     /// Always inlined: in a tick the compiler then keeps the `ControlInput` in registers
     /// instead of spilling it for a call (measured 12 ns of a 176 ns tick).
     #[inline(always)]
-    fn torque(&self, _memory: &mut FuzzyState, input: &ControlInput<'_>) -> ControlOutput {
+    fn torque(&self, memory: &mut FuzzyState, input: &ControlInput<'_>) -> ControlOutput {
         let ArmState { q, qdot } = input.state;
         // ERRATUM (docs/design.md section 1): Table 2 is fed e_f = q - q_d, not eq. (12)'s
         // e = q_d - q; with the paper's sign its far-field columns push away from the goal.
         let e_f = q - input.goal;
-        let d = self.distance_inputs(&input.segments, input.proximity);
+        let d = if self.mechanisms {
+            self.robust_distance_inputs(memory, input)
+        } else {
+            self.distance_inputs(&input.segments, input.proximity)
+        };
         let tau_fuzzy = self.fuzzy_torque(e_f, d);
         let [kd1, kd2] = self.gains.kd;
         let [kp1, kp2] = self.gains.kp_attract;

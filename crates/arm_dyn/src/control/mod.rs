@@ -17,10 +17,12 @@
 //! for logging works on a copy. Stateless controllers use `()`.
 
 pub mod clearance_rate;
+pub mod fuzzy_preset;
 pub mod fuzzy_reactive;
 pub mod khatib;
 pub mod pd_gravity;
 pub mod rule_table;
+pub mod safety;
 
 // The harmonic field solves a dense panel system at construction (heap); the enums over
 // every controller include it. Without `std` the other laws are used directly.

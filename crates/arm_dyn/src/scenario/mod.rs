@@ -102,6 +102,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::any_controller::AnyController;
 use crate::control::config::ControllerConfig;
+use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
 use crate::error::ArmError;
 use crate::geometry::obstacle::{Obstacle, ObstacleConfig, ObstacleConfigError};
 use crate::geometry::proximity;
@@ -177,6 +178,10 @@ pub struct Scenario {
     /// Limits (all off).
     #[serde(default)]
     pub limits: Limits,
+    /// The safety filter around the controller ([`SafetyConfig`]; none, unless the
+    /// controller is the robust fuzzy preset, which runs it with the defaults).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub safety: Option<SafetyConfig>,
 }
 
 /// 1-based (line, column) of byte `offset` in `text`.
@@ -268,6 +273,7 @@ impl Scenario {
     /// where the arm overlaps an obstacle or itself.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let parts = self.parts()?;
+        self.safety_filter(&parts.arm, &parts.limits)?;
         match &self.controller {
             ControllerConfig::Harmonic(h) => {
                 h.validate().map_err(|e| arm_error("controller", &[], e))
@@ -455,6 +461,33 @@ impl Scenario {
         Ok(self.limits)
     }
 
+    /// The safety settings that apply: the `[safety]` table if it is there (`None` when it
+    /// says `enabled = false`), else the defaults for the robust fuzzy preset, else none.
+    pub fn safety_config(&self) -> Option<SafetyConfig> {
+        let robust = matches!(&self.controller, ControllerConfig::Fuzzy(g) if g.preset.is_robust());
+        match self.safety {
+            Some(c) => c.enabled.then_some(c),
+            None => robust.then(SafetyConfig::default),
+        }
+    }
+
+    /// The safety filter of this scenario ([`Scenario::safety_config`]) for the plant
+    /// `arm`, its joint barrier on `limits.q2` (or [`DEFAULT_Q2_RANGE`] without one);
+    /// errors keyed under `safety`.
+    pub fn safety_filter(
+        &self,
+        arm: &TwoLinkArm,
+        limits: &Limits,
+    ) -> Result<Option<SafetyFilter>, ScenarioError> {
+        let Some(config) = self.safety_config() else {
+            return Ok(None);
+        };
+        let range = limits.q2.map_or(DEFAULT_Q2_RANGE, |l| [l.min, l.max]);
+        SafetyFilter::new(*arm, config, Some(range))
+            .map(Some)
+            .map_err(|e| arm_error("safety", &[], e))
+    }
+
     /// The initial state.
     pub fn start_state(&self) -> ArmState {
         self.start
@@ -475,9 +508,11 @@ impl Scenario {
             limits,
         } = self.parts()?;
         let controller = self.build_controller(&arm, &obstacles)?;
+        let safety = self.safety_filter(&arm, &limits)?;
         Simulator::new(arm, controller, obstacles, self.start, self.goal.q)
             .and_then(|s| s.with_config(config))
             .and_then(|s| s.with_limits(limits))
+            .map(|s| s.with_safety(safety))
             .map_err(|e: ArmError| arm_error("", &[], e))
     }
 

@@ -330,6 +330,7 @@ pub fn random_scene(seed: u64, config: &SceneGenConfig) -> Scenario {
         obstacles,
         sim: config.sim,
         limits: Limits::default(),
+        safety: None,
     }
 }
 

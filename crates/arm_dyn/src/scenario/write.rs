@@ -2,6 +2,7 @@
 //! [`Scenario::to_toml_string`], keys at their defaults left out, required keys always
 //! kept, so that [`Scenario::from_value`] reads the result back equal.
 
+use crate::control::safety::SafetyConfig;
 use crate::model::joint_limit::{JointLimit, StopModel};
 use crate::model::state::Vec2;
 use crate::scenario::{value_ser, Scenario, ScenarioError, LAYOUT};
@@ -41,6 +42,9 @@ impl Scenario {
                 }),
                 torque: TorqueShaping::default(),
             },
+            // A [safety] table is kept (its presence switches the filter on), its keys
+            // at their defaults pruned.
+            safety: self.safety.map(|_| SafetyConfig::default()),
         };
         let d = write(&defaults)?;
         if let (toml::Value::Table(t), toml::Value::Table(dt)) = (&mut v, &d) {
@@ -49,7 +53,7 @@ impl Scenario {
                     t.remove(key);
                 }
             }
-            for key in ["arm", "controller", "sim", "limits"] {
+            for key in ["arm", "controller", "sim", "limits", "safety"] {
                 if let (Some(sub), Some(dsub)) = (t.get_mut(key), dt.get(key)) {
                     prune_defaults(sub, dsub);
                 }

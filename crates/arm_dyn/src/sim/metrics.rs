@@ -20,8 +20,14 @@
 //! * **Lyapunov.** `max_lyapunov_rise = max_k (V_k - min_{j <= k} V_j)` (J): 0 when `V`
 //!   never increases; `None` for controllers without a potential.
 //!
+//! * **Safety filter** ([`crate::control::safety`], only with one): the fraction of control
+//!   ticks on which it changed the torque, the ticks on which its constraints could not all
+//!   hold within the torque limits, and the smallest barrier value `h = clearance - margin`
+//!   (m) it saw. `None` without a filter.
+//!
 //! Options are `None` when a class never occurred (e.g. never near an obstacle).
 
+use crate::control::safety::SafetyReport;
 use crate::sim::outcome::{CollisionEvent, Contact, StopReason};
 use crate::sim::trajectory::Sample;
 
@@ -98,6 +104,16 @@ pub struct Metrics {
     pub max_lyapunov_rise: Option<f64>,
     /// Control ticks executed (torques applied).
     pub ticks: usize,
+    /// Fraction of the control ticks on which the safety filter changed the torque;
+    /// `None` without a filter.
+    pub safety_active_fraction: Option<f64>,
+    /// Control ticks on which the filter's barrier constraints could not all hold within
+    /// the torque limits (it then applied the least-violating torque); `None` without a
+    /// filter.
+    pub safety_infeasible_ticks: Option<usize>,
+    /// Smallest link-obstacle barrier value `h = clearance - margin` (m) the filter saw
+    /// (negative: inside the margin; `INFINITY`: nothing sensed); `None` without a filter.
+    pub min_barrier: Option<f64>,
 }
 
 /// `sqrt(x^2 + y^2)` without `hypot`'s overflow guard (the magnitudes here are far from
@@ -148,6 +164,15 @@ impl ClassStats {
     }
 }
 
+/// What the safety filter did over a run.
+#[derive(Clone, Copy, Debug)]
+struct SafetyCounts {
+    ticks: usize,
+    active: usize,
+    infeasible: usize,
+    min_barrier: f64,
+}
+
 #[derive(Clone, Copy, Debug)]
 struct Previous {
     t: f64,
@@ -177,6 +202,7 @@ pub struct MetricsAccumulator {
     max_step: f64,
     v_min: f64,
     v_rise: Option<f64>,
+    safety: Option<SafetyCounts>,
 }
 
 impl MetricsAccumulator {
@@ -198,6 +224,7 @@ impl MetricsAccumulator {
             max_step: 0.0,
             v_min: f64::INFINITY,
             v_rise: None,
+            safety: None,
         }
     }
 
@@ -252,6 +279,20 @@ impl MetricsAccumulator {
                 .max((tau[0] - p[0]).abs().max((tau[1] - p[1]).abs()));
         }
         self.prev_torque = Some(tau);
+    }
+
+    /// What the safety filter did at one control tick.
+    pub fn observe_safety(&mut self, report: &SafetyReport) {
+        let s = self.safety.get_or_insert(SafetyCounts {
+            ticks: 0,
+            active: 0,
+            infeasible: 0,
+            min_barrier: f64::INFINITY,
+        });
+        s.ticks += 1;
+        s.active += usize::from(report.active);
+        s.infeasible += usize::from(report.infeasible);
+        s.min_barrier = s.min_barrier.min(report.barrier_min);
     }
 
     /// The smaller link clearance (m) at a plant substep.
@@ -317,6 +358,9 @@ impl MetricsAccumulator {
             approach_rate_far: self.far.approach_rate(),
             max_lyapunov_rise: self.v_rise,
             ticks: self.ticks,
+            safety_active_fraction: self.safety.map(|s| s.active as f64 / s.ticks.max(1) as f64),
+            safety_infeasible_ticks: self.safety.map(|s| s.infeasible),
+            min_barrier: self.safety.map(|s| s.min_barrier),
         }
     }
 }

@@ -310,6 +310,7 @@ fn gains_variant() -> impl Strategy<Value = FuzzyGains> {
             kd: [5.0, 10.0],
             kp_attract: [1.0, 10.0],
             table: None,
+            ..FuzzyGains::paper_defaults()
         }),
     ]
 }

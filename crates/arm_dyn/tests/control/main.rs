@@ -13,6 +13,8 @@ mod fuzzy_reactive;
 mod harmonic;
 mod khatib;
 mod pd_gravity;
+mod robust_preset;
+mod safety;
 
 use arm_dyn::control::{ControlInput, ControlOutput, Controller};
 use arm_dyn::geometry::obstacle::Obstacle;

@@ -10,7 +10,11 @@
 //!    The controller gets only the obstacles within `sensing_range` (m, default infinite).
 //! 2. **Control.** [`Controller::torque`] returns the command; [`TorqueShaper`] applies the
 //!    optional low-pass, rate limit and the plant's torque limits
-//!    ([`TwoLinkArm::saturate`]). The result is held over the tick (zero-order hold).
+//!    ([`TwoLinkArm::saturate`]). With a safety filter ([`Simulator::with_safety`],
+//!    [`crate::control::safety`]) the shaped command is then projected onto the barrier
+//!    constraints within the torque limits (it sees the same sensing as the controller);
+//!    the filter comes last so that nothing after it undoes its constraint. The result is
+//!    held over the tick (zero-order hold); `tau_command` records the controller's command.
 //! 3. **Record** the row (state, torques, errors, observation, tip, clearances,
 //!    potential, Lyapunov function) and update the streaming [`Metrics`].
 //! 4. **Stop checks** on the state at `t_k`: settled at the goal, stalled, time limit.
@@ -67,15 +71,17 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::control::{ControlInput, ControlOutput, Controller, Observation};
+use crate::control::safety::{SafetyFilter, SafetyReport, SafetyState};
+use crate::control::{ControlInput, ControlOutput, Controller};
 use crate::error::{finite, ArmError};
-use crate::geometry::distance::point_obstacle;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{self, Proximity};
 use crate::integrate::Integrator;
 use crate::model::arm::TwoLinkArm;
 use crate::model::joint_limit::StopModel;
 use crate::model::state::{ArmState, Point, Vec2};
+
+mod sample;
 use crate::model::trig::Trig;
 use crate::sim::config::cancel_poll_ticks;
 use crate::sim::config::{Limits, SimConfig};
@@ -85,7 +91,7 @@ use crate::sim::outcome::StopReason;
 use crate::sim::result::Recorder;
 pub use crate::sim::result::SimResult;
 use crate::sim::torque_shaping::TorqueShaper;
-use crate::sim::trajectory::{Sample, Trajectory};
+use crate::sim::trajectory::Trajectory;
 
 /// A simulation setup: the plant, a controller, the obstacles, start, goal, settings and
 /// limits. [`Simulator::run`] takes `&self`, so one setup can be run repeatedly; runs are
@@ -99,12 +105,13 @@ pub struct Simulator<C> {
     goal: Vec2,
     config: SimConfig,
     limits: Limits,
+    safety: Option<SafetyFilter>,
 }
 
 /// The arm at time `t`: its state, the sines and cosines, the link segments and each
 /// link's nearest obstacle (unlimited range).
 #[derive(Clone, Copy)]
-struct Pose {
+pub(super) struct Pose {
     t: f64,
     state: ArmState,
     trig: Trig,
@@ -156,6 +163,7 @@ impl<C: Controller> Simulator<C> {
             goal,
             config: SimConfig::default(),
             limits: Limits::default(),
+            safety: None,
         })
     }
 
@@ -171,6 +179,19 @@ impl<C: Controller> Simulator<C> {
         limits.validate()?;
         self.limits = limits;
         Ok(self)
+    }
+
+    /// The same setup with a safety filter ([`crate::control::safety`]) after the torque
+    /// shaping: every tick's torque is the filter's projection of the shaped command (see
+    /// the module docs); `None` removes it.
+    pub fn with_safety(mut self, filter: Option<SafetyFilter>) -> Self {
+        self.safety = filter;
+        self
+    }
+
+    /// The safety filter, if any.
+    pub fn safety(&self) -> Option<&SafetyFilter> {
+        self.safety.as_ref()
     }
 
     /// The plant.
@@ -301,84 +322,39 @@ impl<C: Controller> Simulator<C> {
         Some(reason)
     }
 
-    /// One row from `pose`, the controller's observation and the (commanded, applied)
-    /// torques.
-    fn sample(
-        &self,
-        pose: &Pose,
-        observation: &Observation,
-        (tau_command, tau): (Vec2, Vec2),
-    ) -> Sample {
-        let (t, state, segments, truth) = (pose.t, &pose.state, &pose.segments, &pose.truth);
-        let tip = segments[1].1;
-        let tip_clearance = self.tip_clearance(tip, truth.links[1].map(|l| l.obstacle), t);
-        let link_clearance = truth
-            .links
-            .map(|l| l.map_or(f64::INFINITY, |l| l.separation.distance));
-        let potential = observation.potential.unwrap_or(f64::NAN);
-        let lyapunov = if potential.is_nan() {
-            f64::NAN
-        } else {
-            potential + self.arm.kinetic_energy(state.q, state.qdot)
-        };
-        // Tip velocity J(q) qdot from the link geometry (no trigonometry): column i of J
-        // is rot90(tip - joint_i).
-        let (base, elbow) = segments[0];
-        let (r1, r2) = (tip - base, tip - elbow);
-        let v = Vec2::new(
-            -r1.y * state.qdot.x - r2.y * state.qdot.y,
-            r1.x * state.qdot.x + r2.x * state.qdot.y,
-        );
-        let e = self.goal - state.q;
-        Sample {
-            t,
-            q: state.q.into(),
-            qdot: state.qdot.into(),
-            tau: tau.into(),
-            tau_command: tau_command.into(),
-            e: e.into(),
-            observed_e: observation.e.into(),
-            observed_d: observation.d,
-            tip: [tip.x, tip.y],
-            tip_speed: (v.x * v.x + v.y * v.y).sqrt(),
-            tip_clearance,
-            link_clearance,
-            potential,
-            lyapunov,
-        }
-    }
-
-    /// The end effector's distance (m) to the nearest obstacle at `t`, 0 inside one,
-    /// `INFINITY` without obstacles; the same value as [`proximity::nearest_to_point`].
-    /// The obstacle nearest to link 2 (`hint`) is measured first, and any other obstacle
-    /// whose centre is farther than the best distance plus its bounding radius is skipped
-    /// without an exact query.
-    fn tip_clearance(&self, tip: Point, hint: Option<usize>, t: f64) -> f64 {
-        let exact = |o: &Obstacle| point_obstacle(tip, o, t).distance;
-        let mut best = hint.map_or(f64::INFINITY, |i| exact(&self.obstacles[i]));
-        for (i, o) in self.obstacles.iter().enumerate() {
-            if Some(i) == hint {
-                continue;
-            }
-            let bound = (tip - o.position_at(t)).norm() - o.bounding_radius();
-            if bound < best {
-                best = best.min(exact(o));
-            }
-        }
-        best
-    }
-
-    fn control(&self, controller: &C, memory: &mut C::State, pose: &Pose) -> ControlOutput {
-        let sensed = self.sensed(&pose.truth);
-        let input = ControlInput {
+    /// What the controller (and the safety filter) get at `pose`, sensing `sensed`.
+    #[inline]
+    fn input<'a>(&self, pose: &Pose, sensed: &'a Proximity) -> ControlInput<'a> {
+        ControlInput {
             t: pose.t,
             state: pose.state,
             goal: self.goal,
             trig: pose.trig,
             segments: pose.segments,
-            proximity: &sensed,
+            proximity: sensed,
+        }
+    }
+
+    fn control(&self, controller: &C, memory: &mut C::State, pose: &Pose) -> ControlOutput {
+        let sensed = self.sensed(&pose.truth);
+        controller.torque(memory, &self.input(pose, &sensed))
+    }
+
+    /// The safety filter's torque for the shaped command `tau` at `pose` and its report
+    /// (`tau` unchanged and no report without a filter).
+    #[inline]
+    fn safe(
+        &self,
+        memory: &mut SafetyState,
+        pose: &Pose,
+        tau: Vec2,
+    ) -> (Vec2, Option<SafetyReport>) {
+        let Some(filter) = &self.safety else {
+            return (tau, None);
         };
-        controller.torque(memory, &input)
+        let sensed = self.sensed(&pose.truth);
+        let (tau, report) = filter.filter(memory, &self.input(pose, &sensed), tau);
+        (tau, Some(report))
     }
 
     /// Runs the simulation (module docs). Deterministic: the same setup gives
@@ -454,6 +430,7 @@ impl<C: Controller> Simulator<C> {
 
         let mut state = self.start;
         let mut memory = C::State::default();
+        let mut safety_memory = SafetyState::default();
         let mut cur = self.pose_at(0.0, state);
         let mut settle_start: Option<usize> = None;
         let mut stall_start: Option<usize> = None;
@@ -480,6 +457,7 @@ impl<C: Controller> Simulator<C> {
                 let out = self.control(ctl, &mut memory, &cur);
                 let now = (ctl, memory); // a contact row's observation uses a copy
                 let tau = shaper.apply(out.tau, &self.arm);
+                let (tau, safety) = self.safe(&mut safety_memory, &cur, tau);
                 if !(tau.x.is_finite() && tau.y.is_finite()) {
                     // Not recorded: every returned row and the final state stay finite.
                     break 'run Ending::at(StopReason::Diverged { time: t });
@@ -526,6 +504,9 @@ impl<C: Controller> Simulator<C> {
                     };
                 }
                 rec.acc.observe_torque(tau.into());
+                if let Some(report) = &safety {
+                    rec.acc.observe_safety(report);
+                }
 
                 for j in 0..substeps {
                     let t0 = t + j as f64 * h;

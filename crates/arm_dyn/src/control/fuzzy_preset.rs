@@ -1,0 +1,90 @@
+//! The robust fuzzy preset and its two input mechanisms (docs/design.md section 8): what
+//! [`crate::control::fuzzy_reactive::FuzzyReactive`] feeds Table 2 instead of eq. (11)'s
+//! plain distance when they are on. Both only change the distance input `d_i`; the rule
+//! bases, the error input and the rest of eq. (17) stay the paper's.
+//!
+//! # Self-collision awareness (joint 2)
+//!
+//! Joint 2 treats the fold, link 2 closing onto link 1 (and the joint's range limit, which
+//! lies before it), as an obstacle. Its clearance is the arc the tip still travels before
+//! `|q2|` reaches the fold angle `q_f` (rad):
+//!
+//! ```text
+//! c_fold = l2 * max(q_f - |q2|, 0)                    (m)
+//! side   = -1 for q2 > 0 (folding counter-clockwise: link 1 is on the left), +1 otherwise
+//! d_fold = side * c_fold                              (no approach distance subtracted)
+//! d_2    = d_fold  if c_fold < Df_2 and |d_fold| < |d_2,obstacle| (or nothing is sensed),
+//!          else d_2,obstacle
+//! ```
+//!
+//! The nearer of the two wins, as joint 1 already takes the nearer of the two links'
+//! obstacles. Table 2's CL column then drives joint 2 back (negative torque for `q2 > 0`),
+//! exactly as it drives a link away from an obstacle on its left.
+//!
+//! # Anticipation (both joints)
+//!
+//! The paper's rule premises (eq. 18) may read the input's history `d(k), ..., d(k-m+1)`.
+//! The controller keeps each link's closing speed `r` (m/s, > 0 approaching), estimated
+//! from its own sensed clearances ([`crate::control::clearance_rate`]; never from
+//! obstacle velocities), and feeds the rule base the clearance predicted `T_a` seconds
+//! ahead, a linear extrapolation of `d(k)` and `d(k-1)`:
+//!
+//! ```text
+//! c_ant = max(c - T_a * max(r, 0), 0)                 (m), then eq. (11): d = side * max(c_ant - d_a, 0)
+//! ```
+//!
+//! A receding obstacle (`r < 0`) is not credited; the same geometry approached twice as
+//! fast reaches each distance column `T_a r` metres earlier, so it is answered earlier.
+
+use serde::{Deserialize, Serialize};
+
+/// Which mechanisms a fuzzy controller has by default: the `preset` key of a
+/// `kind = "fuzzy"` `[controller]` table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FuzzyPreset {
+    /// Eq. (17) exactly (bit-identical to the paper reproduction): no mechanism on.
+    #[default]
+    Paper,
+    /// The paper's law with self-collision awareness and anticipation on; a scenario
+    /// with it also runs the safety filter (`[safety]`, on unless `enabled = false`).
+    Robust,
+}
+
+impl FuzzyPreset {
+    /// Whether the preset turns the mechanisms (and the scenario's safety filter) on.
+    pub const fn is_robust(self) -> bool {
+        matches!(self, FuzzyPreset::Robust)
+    }
+}
+
+/// Joint 2's fold input `(c_fold, side)` (module docs): `q2` (rad), `l2` (m), the fold
+/// angle `fold_angle` (rad).
+#[inline]
+pub fn fold_clearance(q2: f64, l2: f64, fold_angle: f64) -> (f64, f64) {
+    let c = l2 * (fold_angle - q2.abs()).max(0.0);
+    let side = if q2 > 0.0 { -1.0 } else { 1.0 };
+    (c, side)
+}
+
+/// The anticipated clearance `c_ant` (m) of the module docs for clearance `c` (m), closing
+/// speed `r` (m/s) and look-ahead `lookahead` (s).
+#[inline]
+pub fn anticipated_clearance(c: f64, r: f64, lookahead: f64) -> f64 {
+    (c - lookahead * r.max(0.0)).max(0.0)
+}
+
+/// Joint 2's distance input with the fold considered: `d_obstacle` (signed clipped, m, or
+/// `None`) against `d_fold = side * c_fold`; the smaller magnitude wins, the obstacle on a
+/// tie. The fold is only sensed within `range` (m; joint 2's `Df`, beyond which Table 2
+/// reads any distance as far): farther, `d_obstacle` is returned unchanged.
+#[inline]
+pub fn with_fold(d_obstacle: Option<f64>, (c_fold, side): (f64, f64), range: f64) -> Option<f64> {
+    if !(c_fold < range) {
+        return d_obstacle;
+    }
+    match d_obstacle {
+        Some(d) if d.abs() <= c_fold => Some(d),
+        _ => Some(side * c_fold),
+    }
+}

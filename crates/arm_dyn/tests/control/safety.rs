@@ -1,0 +1,263 @@
+//! The safety filter (`arm_dyn::control::safety`): the projection is the nearest feasible
+//! torque whenever one exists (checked against a brute-force search), the filtered torque
+//! satisfies every barrier row whenever the filter reports it feasible, and the rows'
+//! model of `h'` and `h''` agrees with finite differences of the sensed clearance.
+
+use arm_dyn::control::safety::{project, HalfPlane, SafetyConfig, SafetyFilter, SafetyState};
+use arm_dyn::control::ControlInput;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::{sense, Proximity};
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::{ArmState, Point, Trig, Vec2};
+use proptest::prelude::*;
+
+fn input<'a>(
+    arm: &TwoLinkArm,
+    state: ArmState,
+    t: f64,
+    proximity: &'a Proximity,
+) -> ControlInput<'a> {
+    let trig = Trig::new(state.q);
+    ControlInput {
+        t,
+        state,
+        goal: Vec2::zeros(),
+        trig,
+        segments: arm.link_segments_at(&trig),
+        proximity,
+    }
+}
+
+fn sensed(arm: &TwoLinkArm, q: Vec2, obstacles: &[Obstacle], t: f64) -> Proximity {
+    sense(
+        &arm.link_segments(q),
+        arm.radius(),
+        obstacles,
+        t,
+        f64::INFINITY,
+    )
+}
+
+fn arm() -> TwoLinkArm {
+    TwoLinkArm::paper()
+        .with_torque_limits([150.0, 40.0])
+        .unwrap()
+}
+
+/// Nearest feasible point of a fine grid over the box (the brute-force reference).
+fn brute_force(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> Option<f64> {
+    let n = 600;
+    let mut best: Option<f64> = None;
+    for i in 0..=n {
+        for j in 0..=n {
+            let x = [
+                lo[0] + (hi[0] - lo[0]) * i as f64 / n as f64,
+                lo[1] + (hi[1] - lo[1]) * j as f64 / n as f64,
+            ];
+            if rows.iter().all(|r| r.a[0] * x[0] + r.a[1] * x[1] >= r.c) {
+                let d = ((x[0] - tau0[0]).powi(2) + (x[1] - tau0[1]).powi(2)).sqrt();
+                best = Some(best.map_or(d, |b: f64| b.min(d)));
+            }
+        }
+    }
+    best
+}
+
+fn row() -> impl Strategy<Value = HalfPlane> {
+    (-1.0..1.0f64, -1.0..1.0f64, -30.0..30.0f64)
+        .prop_map(|(a0, a1, c)| HalfPlane { a: [a0, a1], c })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn projection_is_the_nearest_feasible_torque_and_reports_infeasibility(
+        rows in prop::collection::vec(row(), 0..=3),
+        t0 in -60.0..60.0f64, t1 in -60.0..60.0f64,
+    ) {
+        let (lo, hi) = ([-50.0, -20.0], [50.0, 20.0]);
+        let p = project(&rows, [t0, t1], lo, hi);
+        let grid = brute_force(&rows, [t0, t1], lo, hi);
+        // Grid spacing 1/6 x 1/15 N m: a feasible region thinner than that may be missed.
+        let spacing = 0.2;
+        if p.feasible {
+            for r in &rows {
+                let v = r.a[0] * p.tau[0] + r.a[1] * p.tau[1];
+                prop_assert!(v >= r.c - 1e-9 * (1.0 + r.c.abs()), "row {:?} violated: {}", r, v);
+            }
+            for i in 0..2 {
+                prop_assert!(p.tau[i] >= lo[i] - 1e-9 && p.tau[i] <= hi[i] + 1e-9);
+            }
+            let d = ((p.tau[0] - t0).powi(2) + (p.tau[1] - t1).powi(2)).sqrt();
+            if let Some(g) = grid {
+                prop_assert!(d <= g + 1e-9, "projection {} farther than a grid point {}", d, g);
+                prop_assert!(d >= g - spacing, "projection {} much nearer than the grid {}", d, g);
+            }
+        } else {
+            prop_assert!(grid.is_none(), "reported infeasible, but the grid found {:?}", grid);
+            for i in 0..2 {
+                prop_assert!(p.tau[i] >= lo[i] - 1e-9 && p.tau[i] <= hi[i] + 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn filter_constraint_holds_whenever_it_is_feasible(
+        q1 in -3.0..3.0f64, q2 in -2.4..2.4f64,
+        v1 in -2.0..2.0f64, v2 in -3.0..3.0f64,
+        ox in -1.8..1.8f64, oy in -1.8..1.8f64, r in 0.05..0.3f64,
+        tau0 in -200.0..200.0f64, tau1 in -60.0..60.0f64,
+    ) {
+        let arm = arm();
+        let obstacles = [Obstacle::disk(Point::new(ox, oy), r).unwrap()];
+        let state = ArmState::new(Vec2::new(q1, q2), Vec2::new(v1, v2));
+        let prox = sensed(&arm, state.q, &obstacles, 0.0);
+        let filter = SafetyFilter::new(arm, SafetyConfig::default(), Some([-2.6, 2.6])).unwrap();
+        let inp = input(&arm, state, 0.0, &prox);
+        let (rows, n, _) = filter.barriers(&mut SafetyState::default(), &inp);
+        let (tau, report) = filter.filter(&mut SafetyState::default(), &inp, Vec2::new(tau0, tau1));
+        prop_assert!(tau.x.abs() <= 150.0 + 1e-9 && tau.y.abs() <= 40.0 + 1e-9);
+        if !report.infeasible {
+            for r in &rows[..n] {
+                let v = r.a[0] * tau.x + r.a[1] * tau.y;
+                prop_assert!(v >= r.c - 1e-9 * (1.0 + r.c.abs()), "row {:?}: {} < {}", r, v, r.c);
+            }
+        }
+        let saturated = arm.saturate(Vec2::new(tau0, tau1));
+        let nominal_ok = rows[..n].iter().all(|r| r.a[0] * saturated.x + r.a[1] * saturated.y >= r.c);
+        if nominal_ok {
+            prop_assert!(!report.active);
+            prop_assert_eq!(tau, saturated);
+        }
+    }
+}
+
+/// `h(q)`: the signed clearance of the link nearest the disk, minus the margin.
+fn barrier(arm: &TwoLinkArm, q: Vec2, obstacles: &[Obstacle], link: usize, margin: f64) -> f64 {
+    sensed(arm, q, obstacles, 0.0).links[link]
+        .unwrap()
+        .separation
+        .signed_distance()
+        - margin
+}
+
+#[test]
+fn barrier_rows_match_finite_differences_of_the_clearance() {
+    // At rest (qdot = 0) the row's h'' = -g . qddot is exact; its h' = -g . qdot (obstacle
+    // at rest, first tick) is exact for any qdot. Both against central differences of the
+    // sensed clearance along q(s) = q + qdot s + qddot s^2 / 2.
+    let arm = arm();
+    let cfg = SafetyConfig::default();
+    let filter = SafetyFilter::new(arm, cfg, None).unwrap();
+    let cases = [
+        (Vec2::new(0.4, 0.6), Point::new(1.2, -0.4), 0.15),
+        (Vec2::new(-0.8, -0.9), Point::new(-1.1, -0.2), 0.1),
+        (Vec2::new(1.5, 1.0), Point::new(0.9, -0.2), 0.2),
+        (Vec2::new(0.1, 0.3), Point::new(0.35, -0.6), 0.12),
+    ];
+    for (q, centre, r) in cases {
+        let obstacles = [Obstacle::disk(centre, r).unwrap()];
+        let prox = sensed(&arm, q, &obstacles, 0.0);
+        for link in 0..2 {
+            if prox.links[link].is_none() {
+                continue;
+            }
+            // One link at a time: hide the other so the filter makes that row only.
+            let mut only = prox;
+            only.links[1 - link] = None;
+            let tau = Vec2::new(7.0, -3.0);
+            let at_rest = ArmState::at_rest(q);
+            let (rows, n, _) = filter.barriers(
+                &mut SafetyState::default(),
+                &input(&arm, at_rest, 0.0, &only),
+            );
+            assert!(n >= 1);
+            let row = rows[0];
+            let qddot = arm.forward_dynamics(q, Vec2::zeros(), tau);
+            let hs = |s: f64| {
+                barrier(
+                    &arm,
+                    q + qddot * (0.5 * s * s),
+                    &obstacles,
+                    link,
+                    cfg.margin,
+                )
+            };
+            let e = 1e-4;
+            let h2_fd = (hs(e) - 2.0 * hs(0.0) + hs(-e)) / (e * e);
+            // a . tau - c = h'' + k1 h' + k0 h at rest (h' = 0).
+            let h = hs(0.0);
+            let h2_row = row.a[0] * tau.x + row.a[1] * tau.y - row.c - cfg.k0 * h;
+            assert!(
+                (h2_row - h2_fd).abs() <= 1e-4 * (1.0 + h2_fd.abs()),
+                "q {q:?} link {link}: h'' row {h2_row} vs finite differences {h2_fd}"
+            );
+            // h' = -g . qdot: the row's c holds -k1 h'; compare through two velocities.
+            let qdot = Vec2::new(0.3, -0.7);
+            let moving = ArmState::new(q, qdot);
+            let (rows_v, _, _) = filter.barriers(
+                &mut SafetyState::default(),
+                &input(&arm, moving, 0.0, &only),
+            );
+            let h1_fd = (barrier(&arm, q + qdot * e, &obstacles, link, cfg.margin)
+                - barrier(&arm, q - qdot * e, &obstacles, link, cfg.margin))
+                / (2.0 * e);
+            // a = -M^-1 g, so g = -M a: the row's gradient of h.
+            let g = -(arm.mass_matrix(q) * Vec2::new(rows_v[0].a[0], rows_v[0].a[1]));
+            let h1_row = -g.dot(&qdot);
+            assert!(
+                (h1_row - h1_fd).abs() <= 1e-6 * (1.0 + h1_fd.abs()),
+                "q {q:?} link {link}: h' row {h1_row} vs finite differences {h1_fd}"
+            );
+        }
+    }
+}
+
+#[test]
+fn filter_keeps_a_fast_approaching_disk_from_touching_a_held_arm() {
+    // The arm holds its pose with a stiff PD; a disk comes at link 2 at 0.4 m/s. Without the
+    // filter it hits; with it the arm gives way and the barrier h >= 0 is kept.
+    use arm_dyn::geometry::motion::Motion;
+    let arm = arm();
+    let q_hold = Vec2::new(0.3, 0.4);
+    let tip = arm.link_segments(q_hold)[1].1;
+    let disk = Obstacle::disk(Point::new(tip.x + 0.9, tip.y - 0.1), 0.12)
+        .unwrap()
+        .with_motion(Motion::constant_velocity(Vec2::new(-0.4, 0.0)).unwrap())
+        .unwrap();
+    let obstacles = [disk];
+    let filter = SafetyFilter::new(arm, SafetyConfig::default(), Some([-2.6, 2.6])).unwrap();
+    let run = |filtered: bool| {
+        let mut state = ArmState::at_rest(q_hold);
+        let mut memory = SafetyState::default();
+        let mut min_clearance = f64::INFINITY;
+        for k in 0..4000 {
+            let t = k as f64 * 1e-3;
+            let prox = sensed(&arm, state.q, &obstacles, t);
+            let nominal = arm.gravity(state.q) + (q_hold - state.q) * 200.0 - state.qdot * 30.0;
+            let tau = if filtered {
+                filter
+                    .filter(&mut memory, &input(&arm, state, t, &prox), nominal)
+                    .0
+            } else {
+                arm.saturate(nominal)
+            };
+            state = arm.step(&arm_dyn::integrate::rk4::Rk4, &state, tau, 1e-3);
+            let c = sensed(&arm, state.q, &obstacles, t + 1e-3)
+                .links
+                .iter()
+                .flatten()
+                .map(|l| l.separation.signed_distance())
+                .fold(f64::INFINITY, f64::min);
+            min_clearance = min_clearance.min(c);
+        }
+        min_clearance
+    };
+    assert!(run(false) < 0.0, "the scene must hit an unfiltered arm");
+    let with = run(true);
+    assert!(
+        with > 0.0,
+        "filtered arm touched the disk: min clearance {with}"
+    );
+}
