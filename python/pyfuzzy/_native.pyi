@@ -15,7 +15,7 @@ value; those are unhashable (``__hash__ = None``) except the memberships.
 
 import os
 import pathlib
-from typing import Any, Callable, ClassVar, Iterable, Mapping, Sequence, final, overload
+from typing import Any, Callable, ClassVar, Iterable, Literal, Mapping, Sequence, final, overload
 
 from typing_extensions import Self, disjoint_base
 
@@ -585,6 +585,31 @@ class FuzzyController(Controller):
         kd: PerJoint | None = None,
         kp: PerJoint | None = None,
         table: npt.ArrayLike | None = None,
+        preset: Literal["paper", "robust"] | None = None,
+        self_avoidance: bool | None = None,
+        anticipation: bool | None = None,
+        fold_angle: float | None = None,
+        lookahead: float | None = None,
+        rate_smoothing: float | None = None,
+    ) -> Self: ...
+    @classmethod
+    def robust(
+        cls,
+        arm: TwoLinkArm | None = None,
+        *,
+        E: PerJoint | None = None,
+        K: PerJoint | None = None,
+        Dm: PerJoint | None = None,
+        Df: PerJoint | None = None,
+        d_a: PerJoint | None = None,
+        kd: PerJoint | None = None,
+        kp: PerJoint | None = None,
+        table: npt.ArrayLike | None = None,
+        self_avoidance: bool | None = None,
+        anticipation: bool | None = None,
+        fold_angle: float | None = None,
+        lookahead: float | None = None,
+        rate_smoothing: float | None = None,
     ) -> Self: ...
     @property
     def rule_bases(self) -> list[PaperFis]: ...

@@ -15,9 +15,10 @@
 
 use std::hint::black_box;
 
-use arm_dyn::control::fuzzy_reactive::FuzzyReactive;
+use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
+use arm_dyn::control::safety::{Filtered, SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
 use arm_dyn::control::{ControlInput, Controller};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{sense, Proximity};
@@ -109,9 +110,27 @@ fn bench_tick<C: Controller>(
     obstacles: &[Obstacle],
     cycle: &[(f64, ArmState)],
 ) {
+    bench_named(
+        cr,
+        &format!("control_tick/{}", c.name()),
+        c,
+        arm,
+        obstacles,
+        cycle,
+    );
+}
+
+fn bench_named<C: Controller>(
+    cr: &mut Criterion,
+    name: &str,
+    c: &C,
+    arm: &TwoLinkArm,
+    obstacles: &[Obstacle],
+    cycle: &[(f64, ArmState)],
+) {
     let mut i = 0;
     let mut memory = C::State::default();
-    cr.bench_function(&format!("control_tick/{}", c.name()), |b| {
+    cr.bench_function(name, |b| {
         b.iter(|| {
             i = common::next(i, cycle.len());
             let (t, state) = black_box(cycle[i]);
@@ -134,6 +153,50 @@ fn control(cr: &mut Criterion) {
     bench_tick(cr, &FuzzyReactive::paper(), &arm, &obstacles, &cycle);
     bench_tick(cr, &PdGravity::paper(), &arm, &obstacles, &cycle);
     bench_tick(cr, &Khatib::paper(), &arm, &obstacles, &cycle);
+
+    // The robust preset (anticipation and self-avoidance), alone and behind the safety
+    // filter (the budget: 300 ns median for the filtered tick with 4 obstacles),
+    // and the filter around the paper's law. The suite's arm: torque limits 150 / 40 N m.
+    let limited = arm.with_torque_limits([150.0, 40.0]).unwrap();
+    let robust = FuzzyReactive::new(limited, FuzzyGains::robust()).unwrap();
+    let filter =
+        SafetyFilter::new(limited, SafetyConfig::default(), Some(DEFAULT_Q2_RANGE)).unwrap();
+    bench_named(
+        cr,
+        "control_tick/fuzzy_robust",
+        &robust,
+        &limited,
+        &obstacles,
+        &cycle,
+    );
+    let guarded = Filtered {
+        controller: robust,
+        filter,
+        obstacles: &obstacles,
+        sensing_range: SENSING_RANGE,
+    };
+    bench_named(
+        cr,
+        "control_tick/fuzzy_robust_filtered",
+        &guarded,
+        &limited,
+        &obstacles,
+        &cycle,
+    );
+    let paper_guarded = Filtered {
+        controller: FuzzyReactive::new(limited, FuzzyGains::paper_defaults()).unwrap(),
+        filter,
+        obstacles: &obstacles,
+        sensing_range: SENSING_RANGE,
+    };
+    bench_named(
+        cr,
+        "control_tick/fuzzy_paper_filtered",
+        &paper_guarded,
+        &limited,
+        &obstacles,
+        &cycle,
+    );
 
     // The parts of the fuzzy tick: sensing alone, and the control law on sensed input.
     let mut i = 0;

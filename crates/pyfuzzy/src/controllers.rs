@@ -270,6 +270,10 @@ pub fn description(c: &Bound<'_, PyController>) -> ControllerState {
 /// Dm = (0.05, 0.20), Df = (0.15, 0.35), d_a = 0.15, kd = (8, 15), kp = 0.
 /// table: consequent tables replacing Table 2 (dimensionless; shape (5, 6) for both
 /// joints or (2, 5, 6) per joint; rows BN..BP of e_f, columns FL..FR of d); None = Table 2.
+/// preset: "paper" (default, eq. 17 exactly) or "robust" (FuzzyController.robust);
+/// self_avoidance, anticipation (bool, None = the preset's): the robust mechanisms;
+/// fold_angle (rad, 2.5), lookahead (s, 0.25), rate_smoothing (s, 0.02): their settings
+/// (docs/design.md section 8). The safety filter is the scenario's [safety] table.
 #[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "FuzzyController")]
 pub struct PyFuzzyController;
 
@@ -277,7 +281,7 @@ pub struct PyFuzzyController;
 #[pymethods]
 impl PyFuzzyController {
     #[new]
-    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None, table = None))]
+    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None, table = None, preset = None, self_avoidance = None, anticipation = None, fold_angle = None, lookahead = None, rate_smoothing = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -289,6 +293,12 @@ impl PyFuzzyController {
         kd: Option<&Bound<'_, PyAny>>,
         kp: Option<&Bound<'_, PyAny>>,
         table: Option<&Bound<'_, PyAny>>,
+        preset: Option<&Bound<'_, PyAny>>,
+        self_avoidance: Option<&Bound<'_, PyAny>>,
+        anticipation: Option<&Bound<'_, PyAny>>,
+        fold_angle: Option<&Bound<'_, PyAny>>,
+        lookahead: Option<&Bound<'_, PyAny>>,
+        rate_smoothing: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let g: FuzzyGains = from_kwargs(
             py,
@@ -301,11 +311,41 @@ impl PyFuzzyController {
                 ("kd", kd),
                 ("kp", kp),
                 ("table", table),
+                ("preset", preset),
+                ("self_avoidance", self_avoidance),
+                ("anticipation", anticipation),
+                ("fold_angle", fold_angle),
+                ("lookahead", lookahead),
+                ("rate_smoothing", rate_smoothing),
             ],
             true,
         )?;
         let c = FuzzyReactive::new(arm_arg(arm)?, g).map_err(arm_err)?;
         Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
+    }
+
+    /// The robust preset for `arm` (FuzzyController(arm, preset="robust", **kwargs)): the
+    /// paper's gains with self-avoidance and anticipation on; the other keywords as the
+    /// constructor's. In a scenario (`preset = "robust"`) the safety filter runs too.
+    #[classmethod]
+    #[pyo3(signature = (arm = None, **kwargs))]
+    fn robust<'py>(
+        cls: &Bound<'py, pyo3::types::PyType>,
+        arm: Option<&Bound<'py, PyAny>>,
+        kwargs: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = cls.py();
+        let kw = PyDict::new(py);
+        if let Some(k) = kwargs {
+            if k.contains("preset")? {
+                return Err(type_err(
+                    "FuzzyController.robust() sets preset=\"robust\" itself; pass no preset",
+                ));
+            }
+            kw.update(k.as_mapping())?;
+        }
+        kw.set_item("preset", "robust")?;
+        cls.call((arm,), Some(&kw))
     }
 
     /// The two joints' rule bases [PaperFis, PaperFis].

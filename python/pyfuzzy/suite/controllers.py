@@ -10,8 +10,14 @@ controller runs on exactly the same scene tables. Defaults are the library's:
 ``harmonic``    the harmonic potential, eq. (16); on scenes with movers the field is
                 rebuilt every ``HARMONIC_REPLAN_PERIOD`` s (``sim.replan_period``) for
                 the obstacles' current poses
-``robust``      the robust fuzzy preset (``preset = "robust"``), when the installed
-                wheel has it (:func:`available`)
+``robust``      the robust fuzzy preset (``preset = "robust"``: self-avoidance,
+                anticipation and the safety filter), when the installed wheel has it
+                (:func:`available`)
+
+The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
+preset without each mechanism (``robust_no_safety``, ``robust_no_anticipation``,
+``robust_no_self_avoidance``), and the safety filter alone around the paper's law and the
+baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 
 The controllers that need a newer wheel than the one installed are reported by
 :func:`available` and left out of the default set, never silently replaced.
@@ -58,6 +64,18 @@ CONTROLLERS: dict[str, ControllerSpec] = {
             moving_sim={"replan_period": HARMONIC_REPLAN_PERIOD},
         ),
         ControllerSpec("robust", {"kind": "fuzzy", "preset": "robust"}, "the robust fuzzy preset"),
+        ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset without the safety filter", extra={"safety": {"enabled": False}}),
+        ControllerSpec("robust_no_anticipation", {"kind": "fuzzy", "preset": "robust", "anticipation": False},
+                       "robust preset without anticipation"),
+        ControllerSpec("robust_no_self_avoidance", {"kind": "fuzzy", "preset": "robust", "self_avoidance": False},
+                       "robust preset without self-avoidance"),
+        ControllerSpec("fuzzy_safety", {"kind": "fuzzy"}, "the paper's fuzzy law behind the safety filter",
+                       extra={"safety": {}}),
+        ControllerSpec("pd_gravity_safety", {"kind": "pd_gravity"}, "PD plus gravity behind the safety filter",
+                       extra={"safety": {}}),
+        ControllerSpec("khatib_safety", {"kind": "khatib"}, "Khatib behind the safety filter",
+                       extra={"safety": {}}),
     ]
 }
 

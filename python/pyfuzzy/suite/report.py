@@ -17,6 +17,11 @@ Definitions (per family and controller, over its ``n`` runs):
 * ``compute per tick`` (us): the summed wall time of the runs' calls (building the
   controller, harmonic rebuilds included) over their summed control ticks, with ``jobs``
   runs sharing the machine's cores. Measured outside the results; not deterministic.
+* ``filter active %``, ``infeasible ticks``, ``min barrier`` (m), for controllers run with
+  the safety filter (``-`` otherwise): the share of the runs' control ticks on which the
+  filter changed the torque, the runs' summed ticks on which its constraints could not all
+  hold within the torque limits, and the smallest barrier value ``clearance - margin`` it
+  saw (negative: inside its margin).
 * ``main failure``: the most frequent outcome other than success, with its count, and for
   ``not_built`` the reason of the first such run: how a family is a limit for a controller.
 """
@@ -42,7 +47,8 @@ TABLE_COLUMNS = [
     "family", "controller", "n", *(f"{o}" for o in OUTCOMES), "success_pct", "collision_pct",
     "self_collision_pct", "stall_pct", "time_limit_pct", "diverged_pct", "not_built_pct",
     "median_time_to_goal_s", "median_joint_path_rad", "min_clearance_m", "p99_torque_step_Nm",
-    "compute_per_tick_us", "main_failure",
+    "compute_per_tick_us", "filter_active_pct", "filter_infeasible_ticks", "min_barrier_m",
+    "main_failure",
 ]
 
 #: Width (m/s) of the speed bins of the plot.
@@ -93,6 +99,16 @@ def aggregate(records: Sequence[RunRecord]) -> list[dict[str, Any]]:
         row["min_clearance_m"] = min(clear) if clear else None
         row["p99_torque_step_Nm"] = float(np.percentile(steps, 99)) if steps else None
         row["compute_per_tick_us"] = 1e6 * sum(r.wall for r in ran) / ticks if ticks else None
+        filt = [r for r in ran if r.metrics.get("safety_active_fraction") is not None]
+        if filt:
+            f_ticks = sum(int(r.metrics.get("ticks") or 0) for r in filt)
+            active = sum(float(r.metrics["safety_active_fraction"]) * int(r.metrics.get("ticks") or 0) for r in filt)
+            row["filter_active_pct"] = 100.0 * active / f_ticks if f_ticks else None
+            row["filter_infeasible_ticks"] = sum(int(r.metrics.get("safety_infeasible_ticks") or 0) for r in filt)
+            barriers = _finite(r.metrics.get("min_barrier") for r in filt)
+            row["min_barrier_m"] = min(barriers) if barriers else None
+        else:
+            row["filter_active_pct"] = row["filter_infeasible_ticks"] = row["min_barrier_m"] = None
         row["main_failure"] = _main_failure(runs)
         rows.append(row)
     return rows
@@ -111,7 +127,9 @@ _MD = [("controller", "controller", 0), ("n", "n", 0), ("success_pct", "success 
        ("stall_pct", "stall %", 0), ("time_limit_pct", "time limit %", 0), ("not_built_pct", "not built %", 0),
        ("median_time_to_goal_s", "median t_goal (s)", 1), ("median_joint_path_rad", "median joint path (rad)", 2),
        ("min_clearance_m", "min clearance (m)", 3), ("p99_torque_step_Nm", "p99 torque step (N m)", 1),
-       ("compute_per_tick_us", "compute/tick (us)", 2), ("main_failure", "main failure", 0)]
+       ("compute_per_tick_us", "compute/tick (us)", 2), ("filter_active_pct", "filter active %", 1),
+       ("filter_infeasible_ticks", "infeasible ticks", 0), ("min_barrier_m", "min barrier (m)", 3),
+       ("main_failure", "main failure", 0)]
 
 
 def markdown(rows: Sequence[dict[str, Any]], families: dict[str, str] | None = None) -> str:

@@ -29,7 +29,8 @@ __all__ = ["RunRecord", "run_all", "OUTCOMES", "METRIC_KEYS", "default_jobs"]
 OUTCOMES = ("goal_reached", "collision", "self_collision", "stalled", "time_limit", "diverged", "not_built")
 
 #: The per-run metrics a record keeps.
-METRIC_KEYS = ("time_to_goal", "joint_path_length", "min_clearance", "max_torque_step", "final_error", "ticks")
+METRIC_KEYS = ("time_to_goal", "joint_path_length", "min_clearance", "max_torque_step", "final_error", "ticks",
+               "safety_active_fraction", "safety_infeasible_ticks", "min_barrier")
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,9 @@
 //!
 //! [controller]                         # required
 //! kind = "fuzzy"                       # "fuzzy" | "pd_gravity" | "khatib" | "harmonic"
-//! # fuzzy (FuzzyGains::paper_defaults): E, K, Dm, Df, d_a, kd, kp (attractive P term)
+//! # fuzzy (FuzzyGains::paper_defaults): E, K, Dm, Df, d_a, kd, kp (attractive P term),
+//! #   table, preset ("paper" | "robust"), self_avoidance, anticipation, fold_angle,
+//! #   lookahead, rate_smoothing (docs/design.md section 8)
 //! # pd_gravity (PdGains::paper_defaults): kp, kd
 //! # khatib (KhatibGains::defaults): kp, kd, eta, rho0, rho_min
 //! # harmonic (HarmonicParams::default): kd, sink_strength, eps, grid, contour_level,
@@ -83,6 +85,15 @@
 //! q2 = { min = -2.6, max = 2.6, stop = "spring_damper", stiffness = 1e4, damping = 100 }
 //! torque_rate_limit = [2000.0, 2000.0] # N m/s
 //! torque_filter_time_constant = 0.005  # s
+//!
+//! [safety]                             # (none; the robust preset implies the defaults)
+//! enabled = true                       # false: off, also under the robust preset
+//! k0 = 36.0                            # 1/s^2, h'' + k1 h' + k0 h >= 0
+//! k1 = 12.0                            # 1/s
+//! margin = 0.02                        # m kept from every sensed obstacle
+//! joint_range = true                   # q2's range ([limits.q2], else +-2.6 rad) as a barrier
+//! joint_margin = 0.05                  # rad
+//! rate_smoothing = 0.0                 # s, smoothing of the sensed closing speed
 //! ```
 //!
 //! Unknown keys are errors everywhere (`deny_unknown_fields`), so a typo never silently

@@ -115,8 +115,8 @@ proptest! {
         let prox = sensed(&arm, state.q, &obstacles, 0.0);
         let filter = SafetyFilter::new(arm, SafetyConfig::default(), Some([-2.6, 2.6])).unwrap();
         let inp = input(&arm, state, 0.0, &prox);
-        let (rows, n, _) = filter.barriers(&mut SafetyState::default(), &inp);
-        let (tau, report) = filter.filter(&mut SafetyState::default(), &inp, Vec2::new(tau0, tau1));
+        let (rows, n, _) = filter.barriers(&mut SafetyState::default(), &inp, &obstacles, f64::INFINITY);
+        let (tau, report) = filter.filter(&mut SafetyState::default(), &inp, &obstacles, f64::INFINITY, Vec2::new(tau0, tau1));
         prop_assert!(tau.x.abs() <= 150.0 + 1e-9 && tau.y.abs() <= 40.0 + 1e-9);
         if !report.infeasible {
             for r in &rows[..n] {
@@ -149,7 +149,7 @@ fn barrier_rows_match_finite_differences_of_the_clearance() {
     // sensed clearance along q(s) = q + qdot s + qddot s^2 / 2.
     let arm = arm();
     let cfg = SafetyConfig::default();
-    let filter = SafetyFilter::new(arm, cfg, None).unwrap();
+    let filter = SafetyFilter::new(arm, cfg, None).unwrap(); // no joint row
     let cases = [
         (Vec2::new(0.4, 0.6), Point::new(1.2, -0.4), 0.15),
         (Vec2::new(-0.8, -0.9), Point::new(-1.1, -0.2), 0.1),
@@ -163,17 +163,29 @@ fn barrier_rows_match_finite_differences_of_the_clearance() {
             if prox.links[link].is_none() {
                 continue;
             }
-            // One link at a time: hide the other so the filter makes that row only.
-            let mut only = prox;
-            only.links[1 - link] = None;
+            // The row of this link: rows are sorted by h, one per link for one disk.
+            let only = prox;
+            let row_of = |rows: &[HalfPlane], n: usize| -> HalfPlane {
+                let other = 1 - link;
+                let h_other = prox.links[other].map(|l| l.separation.signed_distance());
+                let h_this = prox.links[link].unwrap().separation.signed_distance();
+                // Two rows (one per link) ordered by h; pick this link's position.
+                if n >= 2 && h_other.is_some_and(|ho| ho < h_this) {
+                    rows[1]
+                } else {
+                    rows[0]
+                }
+            };
             let tau = Vec2::new(7.0, -3.0);
             let at_rest = ArmState::at_rest(q);
             let (rows, n, _) = filter.barriers(
                 &mut SafetyState::default(),
                 &input(&arm, at_rest, 0.0, &only),
+                &obstacles,
+                f64::INFINITY,
             );
             assert!(n >= 1);
-            let row = rows[0];
+            let row = row_of(&rows, n);
             let qddot = arm.forward_dynamics(q, Vec2::zeros(), tau);
             let hs = |s: f64| {
                 barrier(
@@ -196,15 +208,18 @@ fn barrier_rows_match_finite_differences_of_the_clearance() {
             // h' = -g . qdot: the row's c holds -k1 h'; compare through two velocities.
             let qdot = Vec2::new(0.3, -0.7);
             let moving = ArmState::new(q, qdot);
-            let (rows_v, _, _) = filter.barriers(
+            let (rows_v, n_v, _) = filter.barriers(
                 &mut SafetyState::default(),
                 &input(&arm, moving, 0.0, &only),
+                &obstacles,
+                f64::INFINITY,
             );
+            let row_v = row_of(&rows_v, n_v);
             let h1_fd = (barrier(&arm, q + qdot * e, &obstacles, link, cfg.margin)
                 - barrier(&arm, q - qdot * e, &obstacles, link, cfg.margin))
                 / (2.0 * e);
             // a = -M^-1 g, so g = -M a: the row's gradient of h.
-            let g = -(arm.mass_matrix(q) * Vec2::new(rows_v[0].a[0], rows_v[0].a[1]));
+            let g = -(arm.mass_matrix(q) * Vec2::new(row_v.a[0], row_v.a[1]));
             let h1_row = -g.dot(&qdot);
             assert!(
                 (h1_row - h1_fd).abs() <= 1e-6 * (1.0 + h1_fd.abs()),
@@ -238,7 +253,13 @@ fn filter_keeps_a_fast_approaching_disk_from_touching_a_held_arm() {
             let nominal = arm.gravity(state.q) + (q_hold - state.q) * 200.0 - state.qdot * 30.0;
             let tau = if filtered {
                 filter
-                    .filter(&mut memory, &input(&arm, state, t, &prox), nominal)
+                    .filter(
+                        &mut memory,
+                        &input(&arm, state, t, &prox),
+                        &obstacles,
+                        f64::INFINITY,
+                        nominal,
+                    )
                     .0
             } else {
                 arm.saturate(nominal)

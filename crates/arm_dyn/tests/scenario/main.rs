@@ -12,3 +12,4 @@ mod paper_cases;
 mod parsing;
 mod random;
 mod rule_table;
+mod safety_table;

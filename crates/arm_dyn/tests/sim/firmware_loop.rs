@@ -108,6 +108,42 @@ fn fuzzy_tick_allocates_nothing() {
     assert_no_allocation(&FuzzyReactive::paper(), &case2());
 }
 
+/// Case 2 plus a fourth obstacle (the criterion bench's scene), so that the filter sees
+/// rows on both links.
+fn four_obstacles() -> Vec<Obstacle> {
+    let mut o = case2();
+    o.push(Obstacle::boxed(arm_dyn::Point::new(0.6, -1.2), Vec2::new(0.15, 0.1), 0.4).unwrap());
+    o
+}
+
+#[test]
+fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
+    use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+    use arm_dyn::control::safety::{Filtered, SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
+    let arm = TwoLinkArm::paper()
+        .with_torque_limits([150.0, 40.0])
+        .unwrap();
+    let robust = FuzzyReactive::new(arm, FuzzyGains::robust()).unwrap();
+    let obstacles = four_obstacles();
+    assert_no_allocation(&robust, &obstacles);
+    let filter = SafetyFilter::new(arm, SafetyConfig::default(), Some(DEFAULT_Q2_RANGE)).unwrap();
+    let (obstacles, sensing_range) = (&obstacles[..], SENSING_RANGE);
+    let guarded = Filtered {
+        controller: robust,
+        filter,
+        obstacles,
+        sensing_range,
+    };
+    assert_no_allocation(&guarded, obstacles);
+    let pd = Filtered {
+        controller: PdGravity::paper(),
+        filter,
+        obstacles,
+        sensing_range,
+    };
+    assert_no_allocation(&pd, obstacles);
+}
+
 #[test]
 fn pd_gravity_tick_allocates_nothing() {
     assert_no_allocation(&PdGravity::paper(), &case2());

@@ -1,43 +1,51 @@
 //! A safety filter around any controller: an exponential control barrier function (CBF)
-//! per sensed link-obstacle clearance, and optionally on joint 2's range, enforced each
-//! tick as the smallest change of the nominal torque within the torque limits.
+//! per sensed link-obstacle pair, and optionally on joint 2's range, enforced each tick as
+//! the smallest change of the nominal torque within the torque limits.
 //!
 //! # Barriers (per tick, from this tick's sensing and the filter's own history)
 //!
-//! For link `i` with a sensed nearest obstacle: `p` its closest point on the link's axis,
-//! `n` the unit normal from the link toward the obstacle, `s_i` the capsule's signed
-//! clearance (m, [`crate::geometry::separation::Separation::signed_distance`]):
+//! For every link `i` and every obstacle `j` within the sensing range (not only the
+//! nearest: an escape from one obstacle must not run into another): `p` the closest point
+//! on the link's axis, `n` the unit normal from the link toward the obstacle, `s_ij` the
+//! capsule's signed clearance (m, [`crate::geometry::separation::Separation::signed_distance`]):
 //!
 //! ```text
-//! h_i   = s_i - margin                                          barrier (m)
-//! g_i   = J_p(q)^T n,  g_ik = cross(p - joint_k, n)             (m per rad; 0 for k = 2 on link 1)
-//! h_i'  = -r_i       (closing speed r_i of the sensed history, crate::control::clearance_rate;
-//!                     -g_i . qdot, i.e. obstacle at rest, until that history exists)
-//! h_i'' = -g_i . qddot - n . a_drift,   qddot = M^-1 tau + qddot_0,   qddot_0 = M^-1 (-C qdot - G - F qdot)
-//! a_drift = qdot_1 rot90(p') [+ qdot_2 rot90(p' - e')]          centripetal part of p'' (m/s^2)
+//! h_ij   = s_ij - margin                                         barrier (m)
+//! g_ij   = J_p(q)^T n,  g_k = cross(p - joint_k, n)              (m per rad; 0 for k = 2 on link 1)
+//! h_ij'  = -r_ij      (closing speed of the pair's sensed history: backward difference of
+//!                      s_ij, low-pass T_r; -g . qdot, i.e. obstacle at rest, until it exists)
+//! h_ij'' = -g . qddot - n . a_drift,   qddot = M^-1 tau + qddot_0,   qddot_0 = M^-1 (-C qdot - G - F qdot)
+//! a_drift = qdot_1 rot90(p') [+ qdot_2 rot90(p' - e')]           centripetal part of p'' (m/s^2)
 //! ```
 //!
-//! (`p' = J_p qdot`, `e'` the elbow's velocity, `rot90(x, y) = (-y, x)`; the rotation of `n`
-//! and the obstacle's acceleration are neglected, the obstacle's velocity enters only
-//! through the sensed `h'`.) The exponential CBF condition of relative degree two,
+//! (`p' = J_p qdot`, `e'` the elbow's velocity, `rot90(x, y) = (-y, x)`; the rotation of `n`,
+//! the sliding of `p` and the obstacle's acceleration are neglected, the obstacle's velocity
+//! enters only through the sensed `h'`.) The exponential CBF condition of relative degree
+//! two,
 //!
 //! ```text
 //! h'' + k1 h' + k0 h >= 0        (k0 1/s^2, k1 1/s; poles of s^2 + k1 s + k0 in the left half-plane)
 //! ```
 //!
-//! is linear in the torque: `a_i . tau >= c_i` with `a_i = -M^-1 g_i` and
-//! `c_i = g_i . qddot_0 + n . a_drift - k1 h_i' - k0 h_i` (m/s^2). With `joint_range` and a
-//! q2 range `[lo, hi]`, the bound q2 is nearer to adds the exact barrier
-//! `h_q = hi - margin_q - q2` (or `q2 - lo - margin_q`), rad, `h_q' = -/+ qdot_2`,
-//! `h_q'' = -/+ qddot_2`: the arm never drives itself into its stop (nor folds link 2 onto
-//! link 1, which lies beyond it).
+//! is linear in the torque: `a . tau >= c` with `a = -M^-1 g` and
+//! `c = g . qddot_0 + n . a_drift - k1 h' - k0 h` (m/s^2). The [`MAX_OBSTACLE_ROWS`] pairs
+//! with the smallest `h` make rows. With `joint_range` and a q2 range `[lo, hi]`, the bound
+//! q2 is nearer to adds the exact barrier `h_q = hi - margin_q - q2` (or
+//! `q2 - lo - margin_q`), rad, `h_q' = -/+ qdot_2`, `h_q'' = -/+ qddot_2`: the arm never
+//! drives itself into its stop (nor folds link 2 onto link 1, which lies beyond it).
+//!
+//! The history ([`SafetyState`]) is kept for the first [`TRACKED`] obstacles (by index);
+//! beyond them `h'` is the obstacle-at-rest value `-g . qdot`, which misses the obstacle's
+//! own motion: list moving obstacles first.
 //!
 //! # The per-tick problem
 //!
 //! `min |tau - tau_nom|^2` subject to the rows above and the arm's torque limits
-//! ([`projection::project`]: exact, at most 29 candidate points, no heap). When the rows
-//! cannot all hold within the limits the filter returns the torque that minimises the
-//! worst shortfall and reports the tick infeasible.
+//! ([`projection::project`]: exact enumeration of the active sets of size <= 2, no heap).
+//! When the rows cannot all hold within the limits the tick is reported infeasible and the
+//! obstacles come first: the projection onto the obstacle rows alone if they can hold (the
+//! joint has its own stop), else the torque that minimises the worst obstacle-row
+//! shortfall.
 //!
 //! # Settings ([`SafetyConfig`], the `[safety]` table of a scenario)
 //!
@@ -49,9 +57,11 @@
 //! [`DEFAULT_Q2_RANGE`] without one (inside the geometric fold of link 2 onto link 1,
 //! about 2.8 rad for the paper's arm).
 //!
-//! Cost: one `M^-1`, one forward dynamics at zero torque, two rows; when the nominal torque
-//! already satisfies every row (most ticks) the projection ends after one check.
+//! Cost: one `M^-1`, one forward dynamics at zero torque, `2 n` capsule-obstacle
+//! separations for `n` obstacles, the rows; when the nominal torque already satisfies every
+//! row (most ticks) the projection ends after one check. No allocation.
 
+pub mod filtered;
 pub mod projection;
 
 /// The q2 range (rad) of the joint barrier when a scenario has no `[limits.q2]`: the
@@ -61,13 +71,16 @@ pub const DEFAULT_Q2_RANGE: [f64; 2] = [-2.6, 2.6];
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::clearance_rate::ClearanceRates;
 use crate::control::ControlInput;
 use crate::error::{finite, non_negative, ArmError};
+use crate::geometry::capsule::LinkCapsule;
+use crate::geometry::distance::capsule_obstacle;
 use crate::geometry::math::cross;
+use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
-pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS};
+pub use filtered::{Filtered, FilteredState};
+pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
 
 /// The `[safety]` table (module docs). Every key optional.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -115,11 +128,75 @@ impl SafetyConfig {
     }
 }
 
-/// The filter's memory of one run: the sensed clearances of its previous tick.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// Obstacles (the first, by index) whose clearance history the filter keeps (module docs).
+pub const TRACKED: usize = 8;
+
+/// The filter's memory of one run: each tracked link-obstacle pair's last sensed signed
+/// clearance and its filtered closing speed (the `h'` estimate). `Default` = a fresh run.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SafetyState {
-    /// Closing speed per link (the `h'` estimate).
-    pub rates: ClearanceRates,
+    /// Last signed clearance (m) per `[link][obstacle]`; NaN = not sensed at the last tick.
+    last: [[f64; TRACKED]; 2],
+    /// Filtered closing speed (m/s, > 0 approaching) per pair; valid where `valid`.
+    rate: [[f64; TRACKED]; 2],
+    /// Whether `rate` rests on at least one difference.
+    valid: [[bool; TRACKED]; 2],
+    /// Time of the last tick (s); NaN before the first.
+    t_last: f64,
+}
+
+impl Default for SafetyState {
+    fn default() -> Self {
+        Self {
+            last: [[f64::NAN; TRACKED]; 2],
+            rate: [[0.0; TRACKED]; 2],
+            valid: [[false; TRACKED]; 2],
+            t_last: f64::NAN,
+        }
+    }
+}
+
+impl SafetyState {
+    /// Feeds pair `(link, j)`'s clearance `c` (m) at a tick `dt` (s) after the previous
+    /// one (`advanced`: time moved forward) and returns its closing speed if it has a
+    /// history; `None` for an untracked obstacle or a fresh pair.
+    fn update(
+        &mut self,
+        link: usize,
+        j: usize,
+        c: f64,
+        dt: f64,
+        advanced: bool,
+        smoothing: f64,
+    ) -> Option<f64> {
+        if j >= TRACKED {
+            return None;
+        }
+        let last = self.last[link][j];
+        self.last[link][j] = c;
+        if !(advanced && last.is_finite() && c.is_finite()) {
+            self.valid[link][j] = false;
+            return None;
+        }
+        let v = (last - c) / dt;
+        let r = if self.valid[link][j] {
+            let r0 = self.rate[link][j];
+            r0 + dt / (smoothing + dt) * (v - r0)
+        } else {
+            v
+        };
+        self.valid[link][j] = r.is_finite();
+        self.rate[link][j] = if r.is_finite() { r } else { 0.0 };
+        self.valid[link][j].then_some(r)
+    }
+
+    /// Marks pair `(link, j)` as not sensed at this tick.
+    fn lose(&mut self, link: usize, j: usize) {
+        if j < TRACKED {
+            self.last[link][j] = f64::NAN;
+            self.valid[link][j] = false;
+        }
+    }
 }
 
 /// What the filter did in one tick.
@@ -168,64 +245,90 @@ impl SafetyFilter {
         &self.config
     }
 
-    /// The barrier rows `a . tau >= c` of this tick (module docs) and the smallest
-    /// link-obstacle barrier value (m); updates the closing-speed memory.
+    /// Whether the rows end with joint 2's range barrier.
+    #[inline]
+    fn joint_row(&self) -> bool {
+        self.config.joint_range && self.q2_range.is_some()
+    }
+
+    /// The barrier rows `a . tau >= c` of this tick (module docs) over the `obstacles`
+    /// posed at `input.t` whose gap is within `sensing_range` (m), and the smallest
+    /// link-obstacle barrier value (m); updates the clearance history.
     pub fn barriers(
         &self,
         state: &mut SafetyState,
         input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
     ) -> ([HalfPlane; MAX_BARRIERS], usize, f64) {
         let cfg = &self.config;
-        let rates = state
-            .rates
-            .update(input.t, input.proximity, cfg.rate_smoothing);
+        let dt = input.t - state.t_last;
+        let advanced = dt > 0.0 && dt.is_finite();
+        state.t_last = input.t;
         let (q, qdot) = (input.state.q, input.state.qdot);
         let minv = self.arm.inverse_mass_matrix(q);
         let qddot0 = self.arm.forward_dynamics(q, qdot, Vec2::zeros());
         let (base, elbow) = input.segments[0];
-        let elbow_vel = Vec2::new(-(elbow - base).y, (elbow - base).x) * qdot.x;
+        let rot = |v: Vec2| Vec2::new(-v.y, v.x);
+        let elbow_vel = rot(elbow - base) * qdot.x;
         let mut rows = [HalfPlane {
             a: [0.0; 2],
             c: 0.0,
         }; MAX_BARRIERS];
+        // The MAX_OBSTACLE_ROWS smallest barriers, kept sorted by h.
+        let mut hs = [f64::INFINITY; MAX_OBSTACLE_ROWS];
         let mut n_rows = 0;
         let mut barrier_min = f64::INFINITY;
-        for (i, link) in input.proximity.links.iter().enumerate() {
-            let Some(link) = link else { continue };
-            let sep = &link.separation;
-            let (p, n) = (sep.point_on_link, sep.normal);
-            let h = sep.signed_distance() - cfg.margin;
-            barrier_min = barrier_min.min(h);
-            let r1 = p - base;
-            let g = if i == 0 {
-                Vec2::new(cross(r1, n), 0.0)
-            } else {
-                Vec2::new(cross(r1, n), cross(p - elbow, n))
-            };
-            let rot = |v: Vec2| Vec2::new(-v.y, v.x);
-            let p_vel = rot(r1) * qdot.x
-                + if i == 0 {
-                    Vec2::zeros()
+        for (i, segment) in input.segments.iter().enumerate() {
+            let capsule = LinkCapsule::from_segment(segment, self.arm.radius());
+            for (j, obstacle) in obstacles.iter().enumerate() {
+                let sep = capsule_obstacle(&capsule, obstacle, input.t);
+                if !(sep.distance <= sensing_range) {
+                    state.lose(i, j);
+                    continue;
+                }
+                let s = sep.signed_distance();
+                let sensed_rate = state.update(i, j, s, dt, advanced, cfg.rate_smoothing);
+                let h = s - cfg.margin;
+                barrier_min = barrier_min.min(h);
+                if n_rows == MAX_OBSTACLE_ROWS && !(h < hs[n_rows - 1]) {
+                    continue;
+                }
+                let (p, n) = (sep.point_on_link, sep.normal);
+                let r1 = p - base;
+                let (g, p_vel, drift, omega);
+                if i == 0 {
+                    g = Vec2::new(cross(r1, n), 0.0);
+                    p_vel = rot(r1) * qdot.x;
+                    drift = rot(p_vel) * qdot.x;
+                    omega = qdot.x;
                 } else {
-                    rot(p - elbow) * qdot.y
-                };
-            let drift = rot(p_vel) * qdot.x
-                + if i == 0 {
-                    Vec2::zeros()
-                } else {
-                    rot(p_vel - elbow_vel) * qdot.y
-                };
-            let h_dot = if state.rates.is_valid(i) {
-                -rates[i]
-            } else {
-                -g.dot(&qdot)
-            };
-            let a = -(minv * g);
-            let c = g.dot(&qddot0) + n.dot(&drift) - cfg.k1 * h_dot - cfg.k0 * h;
-            rows[n_rows] = HalfPlane { a: [a.x, a.y], c };
-            n_rows += 1;
+                    g = Vec2::new(cross(r1, n), cross(p - elbow, n));
+                    p_vel = rot(r1) * qdot.x + rot(p - elbow) * qdot.y;
+                    drift = rot(p_vel) * qdot.x + rot(p_vel - elbow_vel) * qdot.y;
+                    omega = qdot.x + qdot.y;
+                }
+                // The normal turns with the link (rate omega): n'' . (o - p) = -omega^2 |o - p|
+                // and 2 n' . (o' - p') with the obstacle's o' unknown (taken as 0).
+                let turning = -omega * omega * (sep.point_on_obstacle - p).dot(&n)
+                    - 2.0 * omega * rot(n).dot(&p_vel);
+                let h_dot = sensed_rate.map_or(-g.dot(&qdot), |r| -r);
+                let a = -(minv * g);
+                let c = g.dot(&qddot0) + n.dot(&drift) - turning - cfg.k1 * h_dot - cfg.k0 * h;
+                let row = HalfPlane { a: [a.x, a.y], c };
+                // Insert in order of h, dropping the largest when full.
+                let mut k = n_rows.min(MAX_OBSTACLE_ROWS - 1);
+                while k > 0 && hs[k - 1] > h {
+                    hs[k] = hs[k - 1];
+                    rows[k] = rows[k - 1];
+                    k -= 1;
+                }
+                hs[k] = h;
+                rows[k] = row;
+                n_rows = (n_rows + 1).min(MAX_OBSTACLE_ROWS);
+            }
         }
-        if let (true, Some([lo, hi])) = (cfg.joint_range, self.q2_range) {
+        if let (true, Some([lo, hi])) = (self.joint_row(), self.q2_range) {
             // The bound q2 is nearer to; s = +1 for the upper one (h = hi - m - q2).
             let s = if q.y >= 0.5 * (lo + hi) { 1.0 } else { -1.0 };
             let h = if s > 0.0 { hi - q.y } else { q.y - lo } - cfg.joint_margin;
@@ -239,15 +342,18 @@ impl SafetyFilter {
         (rows, n_rows, barrier_min)
     }
 
-    /// The filtered torque (N m) for the nominal `tau` of this tick, and what the filter
-    /// did. Never allocates; NaN in gives NaN out (reported infeasible).
+    /// The filtered torque (N m) for the nominal `tau` of this tick, sensing `obstacles`
+    /// within `sensing_range` (m) as [`Self::barriers`], and what the filter did. Never allocates; NaN in gives NaN out (reported infeasible).
     pub fn filter(
         &self,
         state: &mut SafetyState,
         input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
-        let (rows, n, barrier_min) = self.barriers(state, input);
+        let (rows, n, barrier_min) = self.barriers(state, input, obstacles, sensing_range);
+        let n_obstacle_rows = n - usize::from(self.joint_row());
         let (lo, hi) = match self.arm.torque_limits() {
             Some([l1, l2]) => ([-l1, -l2], [l1, l2]),
             None => ([f64::NEG_INFINITY; 2], [f64::INFINITY; 2]),
@@ -255,13 +361,20 @@ impl SafetyFilter {
         // Saturation alone is not the filter's doing (the simulator saturates anyway).
         let tau = self.arm.saturate(tau);
         let nominal = [tau.x, tau.y];
-        let out = project(&rows[..n], nominal, lo, hi);
+        let mut out = project(&rows[..n], nominal, lo, hi);
+        let infeasible = !out.feasible;
+        if infeasible && n > n_obstacle_rows {
+            // The obstacles first: without the joint row (the last one; the joint has its
+            // own stop), the nearest torque for the obstacle rows alone, or their least
+            // worst shortfall.
+            out = project(&rows[..n_obstacle_rows], nominal, lo, hi);
+        }
         let filtered = Vec2::new(out.tau[0], out.tau[1]);
         (
             filtered,
             SafetyReport {
                 active: out.tau != nominal,
-                infeasible: !out.feasible,
+                infeasible,
                 barrier_min,
             },
         )

@@ -15,8 +15,10 @@
 //! two constraints" (an active set of size 0, 1 or 2), and every feasible candidate is at
 //! least as far from `tau_0` as the optimum. The solver evaluates `tau_0` itself, then all
 //! `n` single-constraint projections and all `n (n - 1) / 2` pairwise intersections of the
-//! `n <= MAX_BARRIERS + 4` constraints (barrier rows plus finite box sides), and keeps the
-//! nearest feasible one: at most 1 + 7 + 21 = 29 candidates, each a few flops. Feasibility
+//! `n <= MAX_BARRIERS + 4 = 11` constraints (barrier rows plus finite box sides), and keeps
+//! the nearest feasible one: at most 1 + 11 + 55 = 67 candidates, each checked against the
+//! `n` lines (a few hundred flops when the filter is active; one check when the nominal
+//! torque is feasible). Feasibility
 //! is checked with a tolerance of `1e-9 (1 + |c_j|)` in the constraint's own units.
 //!
 //! # Infeasible case
@@ -28,8 +30,14 @@
 //! equal (a piecewise-linear convex function on a polygon has its minimum at such a
 //! vertex). Without torque limits the box of that search is `tau_0 +- 1e4` N m.
 
-/// Most barrier rows per tick: one per link-obstacle clearance, plus joint 2's range.
-pub const MAX_BARRIERS: usize = 3;
+/// Most link-obstacle rows per tick (the pairs with the smallest barrier values).
+pub const MAX_OBSTACLE_ROWS: usize = 6;
+/// Most barrier rows per tick: the link-obstacle rows plus joint 2's range.
+pub const MAX_BARRIERS: usize = MAX_OBSTACLE_ROWS + 1;
+/// Constraint lines: the barrier rows and the four sides of the torque box.
+const MAX_LINES: usize = MAX_BARRIERS + 4;
+/// Lines where two barrier shortfalls are equal (infeasible case).
+const MAX_TIES: usize = MAX_BARRIERS * (MAX_BARRIERS - 1) / 2;
 
 /// Half-width (N m) of the search box of the infeasible case when the arm has no torque
 /// limits.
@@ -68,7 +76,7 @@ pub struct Projection {
 
 /// Fixed-capacity list of constraints (barrier rows, then finite box sides).
 struct Set {
-    rows: [HalfPlane; MAX_BARRIERS + 4],
+    rows: [HalfPlane; MAX_LINES],
     n: usize,
 }
 
@@ -119,7 +127,7 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
         rows: [HalfPlane {
             a: [0.0; 2],
             c: 0.0,
-        }; MAX_BARRIERS + 4],
+        }; MAX_LINES],
         n: 0,
     };
     let barriers = rows.len().min(MAX_BARRIERS);
@@ -223,7 +231,7 @@ fn least_shortfall(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2
     let mut ties = [HalfPlane {
         a: [0.0; 2],
         c: 0.0,
-    }; 3];
+    }; MAX_TIES];
     let mut nt = 0;
     for j in 0..m {
         for k in j + 1..m {

@@ -12,7 +12,8 @@
 //!    optional low-pass, rate limit and the plant's torque limits
 //!    ([`TwoLinkArm::saturate`]). With a safety filter ([`Simulator::with_safety`],
 //!    [`crate::control::safety`]) the shaped command is then projected onto the barrier
-//!    constraints within the torque limits (it sees the same sensing as the controller);
+//!    constraints within the torque limits (it senses every obstacle within
+//!    `sensing_range`, not only each link's nearest);
 //!    the filter comes last so that nothing after it undoes its constraint. The result is
 //!    held over the tick (zero-order hold); `tau_command` records the controller's command.
 //! 3. **Record** the row (state, torques, errors, observation, tip, clearances,
@@ -353,7 +354,9 @@ impl<C: Controller> Simulator<C> {
             return (tau, None);
         };
         let sensed = self.sensed(&pose.truth);
-        let (tau, report) = filter.filter(memory, &self.input(pose, &sensed), tau);
+        let input = self.input(pose, &sensed);
+        let range = self.config.sensing_range;
+        let (tau, report) = filter.filter(memory, &input, &self.obstacles, range, tau);
         (tau, Some(report))
     }
 

@@ -1,0 +1,73 @@
+//! Any controller behind the safety filter, as one [`Controller`] for a user's own loop
+//! ([`crate::control::control_tick`], a firmware loop): [`Filtered`] commands
+//! `filter(controller.torque(..))`, the filter sensing the given obstacles. The simulator
+//! does not need it: it runs the filter itself after its torque shaping
+//! ([`crate::sim::simulator::Simulator::with_safety`]).
+
+use crate::control::safety::{SafetyFilter, SafetyReport, SafetyState};
+use crate::control::{ControlInput, ControlOutput, Controller};
+use crate::geometry::obstacle::Obstacle;
+
+/// `controller` with `filter` applied to its torque (module docs); the filter senses
+/// `obstacles` (posed at each tick's `t`) within `sensing_range` (m). Cost: the
+/// controller's tick plus the filter's; no allocation.
+#[derive(Clone, Copy, Debug)]
+pub struct Filtered<'a, C> {
+    /// The nominal controller.
+    pub controller: C,
+    /// The filter applied to its torque.
+    pub filter: SafetyFilter,
+    /// What the filter senses.
+    pub obstacles: &'a [Obstacle],
+    /// The filter's sensing range (m, `f64::INFINITY` = unlimited).
+    pub sensing_range: f64,
+}
+
+/// The memory of a [`Filtered`] run: the controller's and the filter's.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FilteredState<S> {
+    /// The nominal controller's memory.
+    pub controller: S,
+    /// The filter's memory (its sensed clearance history).
+    pub filter: SafetyState,
+}
+
+impl<C: Controller> Filtered<'_, C> {
+    /// The filtered command and what the filter did; `tau` of the output is the filtered
+    /// torque (N m), the observation the controller's.
+    #[inline]
+    pub fn torque_and_report(
+        &self,
+        state: &mut FilteredState<C::State>,
+        input: &ControlInput<'_>,
+    ) -> (ControlOutput, SafetyReport) {
+        let nominal = self.controller.torque(&mut state.controller, input);
+        let (tau, report) = self.filter.filter(
+            &mut state.filter,
+            input,
+            self.obstacles,
+            self.sensing_range,
+            nominal.tau,
+        );
+        (
+            ControlOutput {
+                tau,
+                observation: nominal.observation,
+            },
+            report,
+        )
+    }
+}
+
+impl<C: Controller> Controller for Filtered<'_, C> {
+    type State = FilteredState<C::State>;
+
+    #[inline]
+    fn torque(&self, state: &mut Self::State, input: &ControlInput<'_>) -> ControlOutput {
+        self.torque_and_report(state, input).0
+    }
+
+    fn name(&self) -> &'static str {
+        self.controller.name()
+    }
+}

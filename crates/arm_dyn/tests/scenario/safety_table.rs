@@ -1,0 +1,113 @@
+//! The `[safety]` table and the robust preset in scenarios: which runs get the filter,
+//! the filter's metrics, its errors by key, the TOML round trip, and what it does to a
+//! controller that collides without it.
+
+use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+use arm_dyn::control::pd_gravity::PdGains;
+use arm_dyn::control::safety::SafetyConfig;
+use arm_dyn::scenario::Scenario;
+
+use crate::common::load;
+
+fn robust(mut s: Scenario) -> Scenario {
+    s.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    s
+}
+
+#[test]
+fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
+    let paper = load("paper_case2.toml");
+    assert_eq!(paper.safety_config(), None);
+    let r = paper.run().unwrap();
+    assert_eq!(r.metrics.safety_active_fraction, None);
+    assert_eq!(r.metrics.safety_infeasible_ticks, None);
+    assert_eq!(r.metrics.min_barrier, None);
+
+    let rob = robust(load("paper_case2.toml"));
+    assert_eq!(rob.safety_config(), Some(SafetyConfig::default()));
+    let mut off = rob.clone();
+    off.safety = Some(SafetyConfig {
+        enabled: false,
+        ..SafetyConfig::default()
+    });
+    assert_eq!(off.safety_config(), None);
+    assert_eq!(off.run().unwrap().metrics.safety_active_fraction, None);
+
+    let mut pd = load("paper_case2.toml");
+    pd.controller = ControllerConfig::PdGravity(PdGains::default());
+    pd.safety = Some(SafetyConfig::default());
+    let m = pd.run().unwrap().metrics;
+    let active = m.safety_active_fraction.expect("a filter ran");
+    assert!(active > 0.0 && active < 1.0, "{active}");
+    assert!(m.min_barrier.is_some());
+}
+
+#[test]
+fn the_filter_keeps_pd_gravity_off_the_obstacles_it_hits_in_case_1a_and_case_2() {
+    for name in ["paper_case1a.toml", "paper_case2.toml"] {
+        let mut pd = load(name);
+        pd.controller = ControllerConfig::PdGravity(PdGains::default());
+        let bare = pd.run().unwrap().metrics;
+        assert!(
+            bare.collided,
+            "{name}: PD plus gravity collides without the filter"
+        );
+        pd.safety = Some(SafetyConfig::default());
+        let m = pd.run().unwrap().metrics;
+        assert!(
+            !m.collided && !m.self_collided,
+            "{name}: {:?}",
+            m.stop_reason
+        );
+        assert_eq!(m.safety_infeasible_ticks, Some(0), "{name}");
+        assert!(
+            m.min_barrier.unwrap() >= -1e-3,
+            "{name}: {:?}",
+            m.min_barrier
+        );
+    }
+}
+
+#[test]
+fn safety_table_round_trips_and_its_errors_name_the_key() {
+    let text = r#"
+        [controller]
+        kind = "fuzzy"
+        preset = "robust"
+        anticipation = false
+        [start]
+        q = [1.0, 0.3]
+        [goal]
+        q = [-1.0, 0.3]
+        [safety]
+        k0 = 25.0
+        margin = 0.03
+    "#;
+    let s = Scenario::from_toml_str(text).unwrap();
+    let c = s.safety.unwrap();
+    assert_eq!((c.k0, c.k1, c.margin), (25.0, 12.0, 0.03));
+    let back = Scenario::from_toml_str(&s.to_toml_string().unwrap()).unwrap();
+    assert_eq!(back, s);
+    // An empty [safety] table stays (it switches the filter on).
+    let empty =
+        Scenario::from_toml_str(&text.replace("k0 = 25.0\n        margin = 0.03", "")).unwrap();
+    assert_eq!(empty.safety, Some(SafetyConfig::default()));
+    let written = empty.to_toml_string().unwrap();
+    assert!(written.contains("[safety]"), "{written}");
+    assert_eq!(Scenario::from_toml_str(&written).unwrap(), empty);
+
+    let e = Scenario::from_toml_str(&text.replace("k0 = 25.0", "k3 = 1.0")).unwrap_err();
+    assert!(e.to_string().contains("safety.k3"), "{e}");
+    let e = Scenario::from_toml_str(&text.replace("k0 = 25.0", "k0 = -1.0")).unwrap_err();
+    assert!(
+        e.to_string().contains("safety") && e.to_string().contains("k0"),
+        "{e}"
+    );
+    let e = Scenario::from_toml_str(&text.replace("preset = \"robust\"", "preset = \"sturdy\""))
+        .unwrap_err();
+    assert!(e.to_string().contains("controller.preset"), "{e}");
+    let e = Scenario::from_toml_str(&text.replace("anticipation = false", "lookahead = -0.1"))
+        .unwrap_err();
+    assert!(e.to_string().contains("lookahead"), "{e}");
+}
