@@ -18,9 +18,13 @@
 //! a_drift = qdot_1 rot90(p') [+ qdot_2 rot90(p' - e')]           centripetal part of p'' (m/s^2)
 //! ```
 //!
-//! (`p' = J_p qdot`, `e'` the elbow's velocity, `rot90(x, y) = (-y, x)`; the rotation of `n`,
-//! the sliding of `p` and the obstacle's acceleration are neglected, the obstacle's velocity
-//! enters only through the sensed `h'`.) The exponential CBF condition of relative degree
+//! (`p' = J_p qdot`, `e'` the elbow's velocity, `rot90(x, y) = (-y, x)`.) Where `p` lies
+//! inside the link's axis, `n` turns with the link at `omega` (`qdot_1`, or `qdot_1 + qdot_2`
+//! for link 2), which adds `-omega^2 (o - p) . n - 2 omega rot90(n) . p'` to `h''` (`o` the
+//! obstacle's closest point; its velocity is unknown and taken as 0 there); at an end of the
+//! axis `n` turns with the relative motion, which only adds a non-negative term, left out.
+//! The sliding of `p` and the obstacle's acceleration are neglected; the obstacle's velocity
+//! enters through the sensed `h'`. The exponential CBF condition of relative degree
 //! two,
 //!
 //! ```text
@@ -308,10 +312,19 @@ impl SafetyFilter {
                     drift = rot(p_vel) * qdot.x + rot(p_vel - elbow_vel) * qdot.y;
                     omega = qdot.x + qdot.y;
                 }
-                // The normal turns with the link (rate omega): n'' . (o - p) = -omega^2 |o - p|
-                // and 2 n' . (o' - p') with the obstacle's o' unknown (taken as 0).
-                let turning = -omega * omega * (sep.point_on_obstacle - p).dot(&n)
-                    - 2.0 * omega * rot(n).dot(&p_vel);
+                // Where p is inside the link's axis the normal turns with the link (rate
+                // omega): n'' . (o - p) = -omega^2 |o - p| and 2 n' . (o' - p') with the
+                // obstacle's o' unknown (taken as 0). At an end of the axis (the elbow, the
+                // tip, the base) n turns with the relative motion instead, which adds
+                // |v_t|^2 / |o - p| >= 0 to h'': left out, the row stays conservative.
+                let inside = (p - segment.0).norm_squared() > 1e-18
+                    && (p - segment.1).norm_squared() > 1e-18;
+                let turning = if inside {
+                    -omega * omega * (sep.point_on_obstacle - p).dot(&n)
+                        - 2.0 * omega * rot(n).dot(&p_vel)
+                } else {
+                    0.0
+                };
                 let h_dot = sensed_rate.map_or(-g.dot(&qdot), |r| -r);
                 let a = -(minv * g);
                 let c = g.dot(&qddot0) + n.dot(&drift) - turning - cfg.k1 * h_dot - cfg.k0 * h;
