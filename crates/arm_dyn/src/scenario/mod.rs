@@ -94,6 +94,7 @@
 //! joint_range = true                   # q2's range ([limits.q2], else +-2.6 rad) as a barrier
 //! joint_margin = 0.05                  # rad
 //! rate_smoothing = 0.0                 # s, smoothing of the sensed closing speed
+//! torque_bound = [500.0, 200.0]        # N m, the box for an arm without torque limits
 //! ```
 //!
 //! Unknown keys are errors everywhere (`deny_unknown_fields`), so a typo never silently

@@ -3,6 +3,8 @@
 //! limits*: each must show the failure it documents, never a success. Run with
 //! `cargo test -p arm_dyn --test sim limits:: -- --nocapture` to read the numbers.
 
+use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
 use arm_dyn::sim::outcome::StopReason;
@@ -103,6 +105,16 @@ fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
         let q2_max = r.trajectory.q.iter().fold(0.0f64, |a, q| a.max(q[1].abs()));
         assert!(q2_max <= 2.6 + 0.02, "{name}: |q2| reached {q2_max}");
     }
+
+    // The robust preset (self-avoidance, the filter's q2 barrier at +-2.6 rad) does not
+    // lift this one: the disk corners link 2, the filter puts the obstacle before the
+    // joint range, and the arm still folds, later (docs/design.md section 8).
+    let mut robust = s.clone();
+    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    let r = run(&robust);
+    report("no q2 limit, robust preset", &r);
+    assert!(r.metrics.self_collided, "{:?}", r.metrics.stop_reason);
+    assert!(r.metrics.stop_reason.time() > m.stop_reason.time());
 }
 
 #[test]
@@ -168,6 +180,18 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
         assert!(!r.metrics.collided, "{v} m/s");
     }
     assert!(margins.windows(2).all(|w| w[1] < w[0]), "{margins:?}");
+
+    // The robust preset (anticipation and the safety filter; never tuned on this scene)
+    // answers the 0.8 m/s disk in time and reaches the goal.
+    let mut robust = s.clone();
+    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    let r = run(&robust);
+    report("fast obstacle 0.8 m/s, robust preset", &r);
+    assert!(
+        !r.metrics.collided && r.metrics.success,
+        "{:?}",
+        r.metrics.stop_reason
+    );
 }
 
 #[test]

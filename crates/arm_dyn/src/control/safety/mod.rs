@@ -57,7 +57,8 @@
 //! `rate_smoothing` (s, `T_r` of the closing-speed estimate). Defaults: `k1 = 12` 1/s,
 //! `k0 = 36` 1/s^2 (a double pole at -6 1/s: an approach at 0.4 m/s is answered from about
 //! 0.13 m on), `margin = 0.02` m, `joint_range = true`, `joint_margin = 0.05` rad,
-//! `rate_smoothing = 0`. The q2 range is the scenario's `[limits.q2]`, or
+//! `rate_smoothing = 0`, `torque_bound = [500, 200]` N m (the projection's box for an arm
+//! without torque limits, widened to hold the nominal torque). The q2 range is the scenario's `[limits.q2]`, or
 //! [`DEFAULT_Q2_RANGE`] without one (inside the geometric fold of link 2 onto link 1,
 //! about 2.8 rad for the paper's arm).
 //!
@@ -76,7 +77,7 @@ pub const DEFAULT_Q2_RANGE: [f64; 2] = [-2.6, 2.6];
 use serde::{Deserialize, Serialize};
 
 use crate::control::ControlInput;
-use crate::error::{finite, non_negative, ArmError};
+use crate::error::{finite, non_negative, positive, ArmError};
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::capsule_obstacle;
 use crate::geometry::math::cross;
@@ -104,6 +105,10 @@ pub struct SafetyConfig {
     pub joint_margin: f64,
     /// `rate_smoothing` (s): the smoothing time `T_r` of the sensed closing speed. Finite, >= 0.
     pub rate_smoothing: f64,
+    /// `torque_bound` (N m per joint): the box of the projection for an arm without torque
+    /// limits (with limits, the limits). A barrier pair nearly parallel in torque space can
+    /// otherwise ask for thousands of N m. Finite, > 0 (`[500, 200]`).
+    pub torque_bound: [f64; 2],
 }
 
 impl Default for SafetyConfig {
@@ -116,6 +121,7 @@ impl Default for SafetyConfig {
             joint_range: true,
             joint_margin: 0.05,
             rate_smoothing: 0.0,
+            torque_bound: [500.0, 200.0],
         }
     }
 }
@@ -128,6 +134,8 @@ impl SafetyConfig {
         non_negative("margin", self.margin)?;
         non_negative("joint_margin", self.joint_margin)?;
         non_negative("rate_smoothing", self.rate_smoothing)?;
+        positive("torque_bound[0]", self.torque_bound[0])?;
+        positive("torque_bound[1]", self.torque_bound[1])?;
         Ok(())
     }
 }
@@ -367,12 +375,14 @@ impl SafetyFilter {
     ) -> (Vec2, SafetyReport) {
         let (rows, n, barrier_min) = self.barriers(state, input, obstacles, sensing_range);
         let n_obstacle_rows = n - usize::from(self.joint_row());
-        let (lo, hi) = match self.arm.torque_limits() {
-            Some([l1, l2]) => ([-l1, -l2], [l1, l2]),
-            None => ([f64::NEG_INFINITY; 2], [f64::INFINITY; 2]),
-        };
         // Saturation alone is not the filter's doing (the simulator saturates anyway).
         let tau = self.arm.saturate(tau);
+        // Without torque limits the box is `torque_bound`, widened to hold the nominal.
+        let [b1, b2] = self.arm.torque_limits().unwrap_or([
+            self.config.torque_bound[0].max(tau.x.abs()),
+            self.config.torque_bound[1].max(tau.y.abs()),
+        ]);
+        let (lo, hi) = ([-b1, -b2], [b1, b2]);
         let nominal = [tau.x, tau.y];
         let mut out = project(&rows[..n], nominal, lo, hi);
         let infeasible = !out.feasible;
