@@ -15,10 +15,11 @@
 
 use std::hint::black_box;
 
+use arm_dyn::control::filtered::Filtered;
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
-use arm_dyn::control::safety::{Filtered, SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
+use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
 use arm_dyn::control::{ControlInput, Controller};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{sense, Proximity};

@@ -80,7 +80,7 @@ pub fn anticipated_clearance(c: f64, r: f64, lookahead: f64) -> f64 {
 /// reads any distance as far): farther, `d_obstacle` is returned unchanged.
 #[inline]
 pub fn with_fold(d_obstacle: Option<f64>, (c_fold, side): (f64, f64), range: f64) -> Option<f64> {
-    if !(c_fold < range) {
+    if c_fold.partial_cmp(&range) != Some(core::cmp::Ordering::Less) {
         return d_obstacle;
     }
     match d_obstacle {

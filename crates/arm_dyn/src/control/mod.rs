@@ -17,6 +17,7 @@
 //! for logging works on a copy. Stateless controllers use `()`.
 
 pub mod clearance_rate;
+pub mod filtered;
 pub mod fuzzy_preset;
 pub mod fuzzy_reactive;
 pub mod khatib;

@@ -118,8 +118,9 @@ fn four_obstacles() -> Vec<Obstacle> {
 
 #[test]
 fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
+    use arm_dyn::control::filtered::Filtered;
     use arm_dyn::control::fuzzy_reactive::FuzzyGains;
-    use arm_dyn::control::safety::{Filtered, SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
+    use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
     let arm = TwoLinkArm::paper()
         .with_torque_limits([150.0, 40.0])
         .unwrap();

@@ -66,7 +66,6 @@
 //! separations for `n` obstacles, the rows; when the nominal torque already satisfies every
 //! row (most ticks) the projection ends after one check. No allocation.
 
-pub mod filtered;
 pub mod projection;
 
 /// The q2 range (rad) of the joint barrier when a scenario has no `[limits.q2]`: the
@@ -84,7 +83,6 @@ use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
-pub use filtered::{Filtered, FilteredState};
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
 
 /// The `[safety]` table (module docs). Every key optional.
@@ -295,7 +293,10 @@ impl SafetyFilter {
             let capsule = LinkCapsule::from_segment(segment, self.arm.radius());
             for (j, obstacle) in obstacles.iter().enumerate() {
                 let sep = capsule_obstacle(&capsule, obstacle, input.t);
-                if !(sep.distance <= sensing_range) {
+                if matches!(
+                    sep.distance.partial_cmp(&sensing_range),
+                    None | Some(core::cmp::Ordering::Greater)
+                ) {
                     state.lose(i, j);
                     continue;
                 }
@@ -303,7 +304,9 @@ impl SafetyFilter {
                 let sensed_rate = state.update(i, j, s, dt, advanced, cfg.rate_smoothing);
                 let h = s - cfg.margin;
                 barrier_min = barrier_min.min(h);
-                if n_rows == MAX_OBSTACLE_ROWS && !(h < hs[n_rows - 1]) {
+                if n_rows == MAX_OBSTACLE_ROWS
+                    && h.partial_cmp(&hs[n_rows - 1]) != Some(core::cmp::Ordering::Less)
+                {
                     continue;
                 }
                 let (p, n) = (sep.point_on_link, sep.normal);

@@ -103,7 +103,7 @@ impl Set {
 fn intersect(p: &HalfPlane, q: &HalfPlane) -> Option<[f64; 2]> {
     let det = p.a[0] * q.a[1] - p.a[1] * q.a[0];
     let scale = (p.a[0].abs() + p.a[1].abs()) * (q.a[0].abs() + q.a[1].abs());
-    if !(det.abs() > 1e-12 * scale) {
+    if det.abs().partial_cmp(&(1e-12 * scale)) != Some(core::cmp::Ordering::Greater) {
         return None;
     }
     Some([
