@@ -37,6 +37,8 @@ pub const GAINS: FuzzyGains = FuzzyGains {
     kd: [8.0, 15.0],
     kp_attract: [0.0, 0.0],
     table: None,
+    // The paper preset: no robust mechanism (and no safety filter in this loop).
+    ..FuzzyGains::paper_defaults()
 };
 
 /// Start state (rad, rad/s).
