@@ -9,7 +9,9 @@ import pyfuzzy as pf
 def test_gains_round_trip():
     c = pf.FuzzyController(E=(1.0, 2.0), K=(10.0, 50.0), Dm=0.1, Df=0.3, d_a=0.1, kd=(5, 9), kp=(1, 2))
     assert c.gains == {"E": [1.0, 2.0], "K": [10.0, 50.0], "Dm": [0.1, 0.1], "Df": [0.3, 0.3],
-                       "d_a": [0.1, 0.1], "kd": [5.0, 9.0], "kp": [1.0, 2.0]}
+                       "d_a": [0.1, 0.1], "kd": [5.0, 9.0], "kp": [1.0, 2.0],
+                       # the robust preset's keys at their defaults (the switches, None, are left out)
+                       "preset": "paper", "fold_angle": 2.5, "lookahead": 0.25, "rate_smoothing": 0.02}
     assert c.name == "fuzzy" and pf.FuzzyReactive is pf.FuzzyController
     assert pf.PdGravity(kp=3.0).gains == {"kp": [3.0, 3.0], "kd": [8.0, 15.0]}
     k = pf.Khatib(eta=0.01, rho0=0.3)
