@@ -20,6 +20,27 @@
 
 use crate::geometry::proximity::Proximity;
 
+/// One step of the estimate of the module docs: the closing speed (m/s) after the clearance
+/// went from `last` to `now` (m) in `dt` (s, > 0), from the previous filtered speed
+/// (`None`: no history, the raw difference) with smoothing time `smoothing` (s). `None`
+/// when the result is not finite. Shared by [`ClearanceRates`] and the safety filter's
+/// per-pair history ([`crate::control::safety`]).
+#[inline]
+pub fn next_rate(
+    previous: Option<f64>,
+    last: f64,
+    now: f64,
+    dt: f64,
+    smoothing: f64,
+) -> Option<f64> {
+    let v = (last - now) / dt;
+    let r = match previous {
+        Some(r0) => r0 + dt / (smoothing + dt) * (v - r0),
+        None => v,
+    };
+    r.is_finite().then_some(r)
+}
+
 /// One link's last sensed clearance and its filtered closing speed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct LinkRate {
@@ -67,21 +88,14 @@ impl ClearanceRates {
     pub fn update(&mut self, t: f64, proximity: &Proximity, smoothing: f64) -> [f64; 2] {
         let dt = t - self.t_last;
         let advanced = dt > 0.0 && dt.is_finite();
-        let a = dt / (smoothing + dt);
         for (slot, now) in self.links.iter_mut().zip(proximity.links.iter()) {
             let now = now.map(|l| (l.obstacle, l.separation.signed_distance()));
             match (slot.last, now) {
                 (Some((o0, c0)), Some((o1, c1))) if o0 == o1 && advanced && c1.is_finite() => {
-                    let v = (c0 - c1) / dt;
-                    slot.rate = if slot.valid {
-                        slot.rate + a * (v - slot.rate)
-                    } else {
-                        v
-                    };
-                    slot.valid = slot.rate.is_finite();
-                    if !slot.valid {
-                        slot.rate = 0.0;
-                    }
+                    let previous = slot.valid.then_some(slot.rate);
+                    let r = next_rate(previous, c0, c1, dt, smoothing);
+                    slot.valid = r.is_some();
+                    slot.rate = r.unwrap_or(0.0);
                 }
                 _ => {
                     slot.rate = 0.0;

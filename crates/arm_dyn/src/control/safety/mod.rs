@@ -75,6 +75,7 @@ pub const DEFAULT_Q2_RANGE: [f64; 2] = [-2.6, 2.6];
 
 use serde::{Deserialize, Serialize};
 
+use crate::control::clearance_rate::next_rate;
 use crate::control::ControlInput;
 use crate::error::{finite, non_negative, positive, ArmError};
 use crate::geometry::capsule::LinkCapsule;
@@ -147,10 +148,9 @@ pub const TRACKED: usize = 8;
 pub struct SafetyState {
     /// Last signed clearance (m) per `[link][obstacle]`; NaN = not sensed at the last tick.
     last: [[f64; TRACKED]; 2],
-    /// Filtered closing speed (m/s, > 0 approaching) per pair; valid where `valid`.
-    rate: [[f64; TRACKED]; 2],
-    /// Whether `rate` rests on at least one difference.
-    valid: [[bool; TRACKED]; 2],
+    /// Filtered closing speed (m/s, > 0 approaching) per pair; `None` until it rests on at
+    /// least one difference.
+    rate: [[Option<f64>; TRACKED]; 2],
     /// Time of the last tick (s); NaN before the first.
     t_last: f64,
 }
@@ -159,8 +159,7 @@ impl Default for SafetyState {
     fn default() -> Self {
         Self {
             last: [[f64::NAN; TRACKED]; 2],
-            rate: [[0.0; TRACKED]; 2],
-            valid: [[false; TRACKED]; 2],
+            rate: [[None; TRACKED]; 2],
             t_last: f64::NAN,
         }
     }
@@ -185,26 +184,19 @@ impl SafetyState {
         let last = self.last[link][j];
         self.last[link][j] = c;
         if !(advanced && last.is_finite() && c.is_finite()) {
-            self.valid[link][j] = false;
+            self.rate[link][j] = None;
             return None;
         }
-        let v = (last - c) / dt;
-        let r = if self.valid[link][j] {
-            let r0 = self.rate[link][j];
-            r0 + dt / (smoothing + dt) * (v - r0)
-        } else {
-            v
-        };
-        self.valid[link][j] = r.is_finite();
-        self.rate[link][j] = if r.is_finite() { r } else { 0.0 };
-        self.valid[link][j].then_some(r)
+        let r = next_rate(self.rate[link][j], last, c, dt, smoothing);
+        self.rate[link][j] = r;
+        r
     }
 
     /// Marks pair `(link, j)` as not sensed at this tick.
     fn lose(&mut self, link: usize, j: usize) {
         if j < TRACKED {
             self.last[link][j] = f64::NAN;
-            self.valid[link][j] = false;
+            self.rate[link][j] = None;
         }
     }
 }
