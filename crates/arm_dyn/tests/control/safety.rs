@@ -63,6 +63,32 @@ fn brute_force(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
     best
 }
 
+/// A feasible point of [`brute_force`]'s grid among the 4 x 4 around `x`, if any.
+fn feasible_grid_point_near(
+    rows: &[HalfPlane],
+    x: [f64; 2],
+    lo: [f64; 2],
+    hi: [f64; 2],
+) -> Option<[f64; 2]> {
+    let n = 600;
+    let cell = |k: usize| (hi[k] - lo[k]) / n as f64;
+    let base = |k: usize| ((x[k] - lo[k]) / cell(k)).floor() as i64;
+    let mut out = None;
+    for di in -1..=2 {
+        for dj in -1..=2 {
+            let (i, j) = (base(0) + di, base(1) + dj);
+            if !(0..=n as i64).contains(&i) || !(0..=n as i64).contains(&j) {
+                continue;
+            }
+            let q = [lo[0] + cell(0) * i as f64, lo[1] + cell(1) * j as f64];
+            if rows.iter().all(|r| r.a[0] * q[0] + r.a[1] * q[1] >= r.c) {
+                out = Some(q);
+            }
+        }
+    }
+    out
+}
+
 fn row() -> impl Strategy<Value = HalfPlane> {
     (-1.0..1.0f64, -1.0..1.0f64, -30.0..30.0f64)
         .prop_map(|(a0, a1, c)| HalfPlane { a: [a0, a1], c })
@@ -79,8 +105,9 @@ proptest! {
         let (lo, hi) = ([-50.0, -20.0], [50.0, 20.0]);
         let p = project(&rows, [t0, t1], lo, hi);
         let grid = brute_force(&rows, [t0, t1], lo, hi);
-        // Grid spacing 1/6 x 1/15 N m: a feasible region thinner than that may be missed.
-        let spacing = 0.2;
+        // Grid spacing 1/6 x 1/15 N m: a feasible region thinner than that may be missed,
+        // so the grid bounds the projection from below only through a feasible grid point
+        // next to it.
         if p.feasible {
             for r in &rows {
                 let v = r.a[0] * p.tau[0] + r.a[1] * p.tau[1];
@@ -92,7 +119,11 @@ proptest! {
             let d = ((p.tau[0] - t0).powi(2) + (p.tau[1] - t1).powi(2)).sqrt();
             if let Some(g) = grid {
                 prop_assert!(d <= g + 1e-9, "projection {} farther than a grid point {}", d, g);
-                prop_assert!(d >= g - spacing, "projection {} much nearer than the grid {}", d, g);
+                if let Some(q) = feasible_grid_point_near(&rows, p.tau, lo, hi) {
+                    // g <= |q - tau0| <= d + |q - tau|.
+                    let near = ((q[0] - p.tau[0]).powi(2) + (q[1] - p.tau[1]).powi(2)).sqrt();
+                    prop_assert!(d >= g - near - 1e-9, "projection {} much nearer than the grid {}", d, g);
+                }
             }
         } else {
             prop_assert!(grid.is_none(), "reported infeasible, but the grid found {:?}", grid);
