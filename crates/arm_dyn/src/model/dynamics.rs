@@ -56,7 +56,19 @@ impl TwoLinkArm {
     /// Cost: one `cos`, one division.
     #[inline]
     pub fn inverse_mass_matrix(&self, q: Vec2) -> Mat2 {
-        let (m11, m12, m22) = self.mass_entries(cos(q.y));
+        self.inverse_mass_matrix_from_cos(cos(q.y))
+    }
+
+    /// [`TwoLinkArm::inverse_mass_matrix`] from precomputed sines and cosines of `q`
+    /// (`trig.c2` for `cos q2`). Cost: one division, no trigonometry.
+    #[inline]
+    pub fn inverse_mass_matrix_at(&self, trig: &Trig) -> Mat2 {
+        self.inverse_mass_matrix_from_cos(trig.c2)
+    }
+
+    #[inline(always)]
+    fn inverse_mass_matrix_from_cos(&self, c2: f64) -> Mat2 {
+        let (m11, m12, m22) = self.mass_entries(c2);
         let inv_det = 1.0 / (m11 * m22 - m12 * m12);
         Mat2::new(m22 * inv_det, -m12 * inv_det, -m12 * inv_det, m11 * inv_det)
     }
@@ -137,7 +149,14 @@ impl TwoLinkArm {
     /// division, ~25 flops, no allocation.
     #[inline]
     pub fn forward_dynamics(&self, q: Vec2, qdot: Vec2, tau: Vec2) -> Vec2 {
-        let t = Trig::new(q);
+        self.forward_dynamics_at(&Trig::new(q), qdot, tau)
+    }
+
+    /// [`TwoLinkArm::forward_dynamics`] from precomputed sines and cosines of `q`
+    /// (bit-identical to `forward_dynamics(q, ..)` for `trig = Trig::new(q)`). Cost: one
+    /// division, ~25 flops, no trigonometry.
+    #[inline]
+    pub fn forward_dynamics_at(&self, t: &Trig, qdot: Vec2, tau: Vec2) -> Vec2 {
         let (m11, m12, m22) = self.mass_entries(t.c2);
         let (w1, w2) = (qdot.x, qdot.y);
         let h = self.c.a2 * t.s2;

@@ -313,3 +313,65 @@ fn filter_keeps_a_fast_approaching_disk_from_touching_a_held_arm() {
         "filtered arm touched the disk: min clearance {with}"
     );
 }
+
+/// The nearest feasible candidate over every active set of size <= 2 (no pruning): each
+/// line's projection and each pair's intersection, the lines being the rows and the box
+/// sides. The reference for the solver's pruned search.
+fn exhaustive(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> Option<[f64; 2]> {
+    let mut lines: Vec<HalfPlane> = rows.to_vec();
+    for i in 0..2 {
+        let mut e = [0.0; 2];
+        e[i] = 1.0;
+        lines.push(HalfPlane { a: e, c: lo[i] });
+        e[i] = -1.0;
+        lines.push(HalfPlane { a: e, c: -hi[i] });
+    }
+    let ok = |x: [f64; 2]| {
+        lines
+            .iter()
+            .all(|h| h.a[0] * x[0] + h.a[1] * x[1] >= h.c - 1e-9 * (1.0 + h.c.abs()))
+    };
+    let mut cands = vec![tau0];
+    for (i, p) in lines.iter().enumerate() {
+        let nn = p.a[0] * p.a[0] + p.a[1] * p.a[1];
+        let s = (p.c - (p.a[0] * tau0[0] + p.a[1] * tau0[1])) / nn;
+        cands.push([tau0[0] + s * p.a[0], tau0[1] + s * p.a[1]]);
+        for q in &lines[i + 1..] {
+            let det = p.a[0] * q.a[1] - p.a[1] * q.a[0];
+            if det.abs() > 1e-9 {
+                cands.push([
+                    (p.c * q.a[1] - q.c * p.a[1]) / det,
+                    (p.a[0] * q.c - q.a[0] * p.c) / det,
+                ]);
+            }
+        }
+    }
+    cands.into_iter().filter(|&x| ok(x)).min_by(|x, y| {
+        let d = |z: &[f64; 2]| (z[0] - tau0[0]).powi(2) + (z[1] - tau0[1]).powi(2);
+        d(x).total_cmp(&d(y))
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// The solver only starts candidates from lines violated at the nominal torque and stops
+    /// at the first feasible single projection; the optimum must be the one of the search
+    /// over every active set of size <= 2, with up to the most barrier rows a tick has.
+    #[test]
+    fn pruned_projection_is_the_optimum_of_the_search_over_every_active_set(
+        rows in prop::collection::vec(row(), 0..=arm_dyn::control::safety::MAX_BARRIERS),
+        t0 in -60.0..60.0f64, t1 in -60.0..60.0f64,
+    ) {
+        let (lo, hi) = ([-50.0, -20.0], [50.0, 20.0]);
+        let p = project(&rows, [t0, t1], lo, hi);
+        match exhaustive(&rows, [t0, t1], lo, hi) {
+            Some(x) => {
+                prop_assert!(p.feasible, "the search over every active set found {:?}", x);
+                let d = ((p.tau[0] - x[0]).powi(2) + (p.tau[1] - x[1]).powi(2)).sqrt();
+                prop_assert!(d <= 1e-6 * (1.0 + x[0].abs() + x[1].abs()), "{:?} vs {:?}", p.tau, x);
+            }
+            None => prop_assert!(!p.feasible, "reported feasible at {:?}", p.tau),
+        }
+    }
+}

@@ -79,7 +79,7 @@ use crate::control::clearance_rate::next_rate;
 use crate::control::ControlInput;
 use crate::error::{finite, non_negative, positive, ArmError};
 use crate::geometry::capsule::LinkCapsule;
-use crate::geometry::distance::capsule_obstacle;
+use crate::geometry::distance::{separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
@@ -268,8 +268,11 @@ impl SafetyFilter {
         let advanced = dt > 0.0 && dt.is_finite();
         state.t_last = input.t;
         let (q, qdot) = (input.state.q, input.state.qdot);
-        let minv = self.arm.inverse_mass_matrix(q);
-        let qddot0 = self.arm.forward_dynamics(q, qdot, Vec2::zeros());
+        // `input.trig` holds q's sines and cosines: no trigonometry here.
+        let minv = self.arm.inverse_mass_matrix_at(&input.trig);
+        let qddot0 = self
+            .arm
+            .forward_dynamics_at(&input.trig, qdot, Vec2::zeros());
         let (base, elbow) = input.segments[0];
         let rot = |v: Vec2| Vec2::new(-v.y, v.x);
         let elbow_vel = rot(elbow - base) * qdot.x;
@@ -281,10 +284,21 @@ impl SafetyFilter {
         let mut hs = [f64::INFINITY; MAX_OBSTACLE_ROWS];
         let mut n_rows = 0;
         let mut barrier_min = f64::INFINITY;
-        for (i, segment) in input.segments.iter().enumerate() {
-            let capsule = LinkCapsule::from_segment(segment, self.arm.radius());
-            for (j, obstacle) in obstacles.iter().enumerate() {
-                let sep = capsule_obstacle(&capsule, obstacle, input.t);
+        // Each capsule's constants once, each obstacle posed once.
+        let preps = [
+            Prepared::new(&LinkCapsule::from_segment(
+                &input.segments[0],
+                self.arm.radius(),
+            )),
+            Prepared::new(&LinkCapsule::from_segment(
+                &input.segments[1],
+                self.arm.radius(),
+            )),
+        ];
+        for (j, obstacle) in obstacles.iter().enumerate() {
+            let position = obstacle.position_at(input.t);
+            for (i, (segment, prep)) in input.segments.iter().zip(&preps).enumerate() {
+                let sep = separation_prepared(prep, obstacle, position);
                 if matches!(
                     sep.distance.partial_cmp(&sensing_range),
                     None | Some(core::cmp::Ordering::Greater)

@@ -13,12 +13,15 @@
 //! of `tau_0` onto a face of the feasible polygon, so it is one of the candidate points
 //! "projection of `tau_0` onto the line of one constraint" or "intersection of the lines of
 //! two constraints" (an active set of size 0, 1 or 2), and every feasible candidate is at
-//! least as far from `tau_0` as the optimum. The solver evaluates `tau_0` itself, then all
-//! `n` single-constraint projections and all `n (n - 1) / 2` pairwise intersections of the
-//! `n <= MAX_BARRIERS + 4 = 11` constraints (barrier rows plus finite box sides), and keeps
-//! the nearest feasible one: at most 1 + 11 + 55 = 67 candidates, each checked against the
-//! `n` lines (a few hundred flops when the filter is active; one check when the nominal
-//! torque is feasible). Feasibility
+//! least as far from `tau_0` as the optimum. Of the `n <= MAX_BARRIERS + 4 = 11`
+//! constraints (barrier rows plus finite box sides), at least one active at the optimum is
+//! violated at `tau_0` (were all of them satisfied there, `tau_0` would be the optimum), so
+//! the solver evaluates `tau_0` itself, then the projections onto the `v` violated lines
+//! (the projection onto one violated line is at most as far as the optimum, so the first
+//! feasible one is the optimum and ends the search; most active ticks end here), then the
+//! intersections of each violated line with every other line, keeping the nearest feasible
+//! one: at most `1 + v + v (n - 1)` candidates (67 if all 11 lines were violated; with one
+//! violated row, 1 + 1 + 10), each checked against the `n` lines. Feasibility
 //! is checked with a tolerance of `1e-9 (1 + |c_j|)` in the constraint's own units.
 //!
 //! # Infeasible case
@@ -151,26 +154,49 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
             feasible: true,
         };
     }
-    let mut best: Option<([f64; 2], f64)> = None;
-    let mut offer = |x: [f64; 2], set: &Set| {
-        if set.feasible(x) {
-            let d = dist2(x, tau0);
-            if best.is_none_or(|(_, bd)| d < bd) {
-                best = Some((x, d));
-            }
-        }
-    };
+    // At the optimum at least one active line is violated at tau0 (were every active line
+    // satisfied there, tau0 itself would solve the problem restricted to them), so only
+    // the lines violated at tau0 start a candidate. The projection onto one violated line
+    // is a lower bound on the distance to the feasible set: when it is feasible it is the
+    // optimum, and the search ends there.
     let n = set.n;
-    for i in 0..n {
+    let mut violated = [0usize; MAX_LINES];
+    let mut nv = 0;
+    for (i, h) in set.all().iter().enumerate() {
+        if !h.holds(tau0) {
+            violated[nv] = i;
+            nv += 1;
+        }
+    }
+    for &i in &violated[..nv] {
         let h = set.rows[i];
         let nn = h.a[0] * h.a[0] + h.a[1] * h.a[1];
         if nn > 0.0 {
             let s = (h.c - h.value(tau0)) / nn;
-            offer([tau0[0] + s * h.a[0], tau0[1] + s * h.a[1]], &set);
+            let x = [tau0[0] + s * h.a[0], tau0[1] + s * h.a[1]];
+            if set.feasible(x) {
+                return Projection {
+                    tau: x,
+                    feasible: true,
+                };
+            }
         }
-        for j in i + 1..n {
+    }
+    let mut best: Option<([f64; 2], f64)> = None;
+    for (k, &i) in violated[..nv].iter().enumerate() {
+        let h = set.rows[i];
+        for j in 0..n {
+            // A pair of two violated lines is met once, from its first one.
+            if j == i || violated[..k].contains(&j) {
+                continue;
+            }
             if let Some(x) = intersect(&h, &set.rows[j]) {
-                offer(x, &set);
+                if set.feasible(x) {
+                    let d = dist2(x, tau0);
+                    if best.is_none_or(|(_, bd)| d < bd) {
+                        best = Some((x, d));
+                    }
+                }
             }
         }
     }
