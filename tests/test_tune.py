@@ -37,6 +37,32 @@ def test_the_tuner_finds_the_optimum_of_a_synthetic_objective() -> None:
     assert r.best_so_far()[-1] == r.best_score <= r.start["score"]
 
 
+def test_rule_consequents_tune_by_their_indexed_keys_from_the_scenes_table() -> None:
+    """One cell of joint 2's table (row SP, column CL) and one of joint 1's: the start is
+    the scene's own table (Table 2's values, not the box centre), the optimum is found,
+    and ``best`` is the whole table with only those cells changed."""
+    from pyfuzzy.fit import TABLE_2
+
+    table = [[list(map(float, r)) for r in TABLE_2] for _ in range(2)]
+    base = {"kind": "fuzzy", "table": table}
+    space = {"controller.table[1][3][2]": (-0.5, 0.5), "controller.table[0][0][5]": (-0.5, 0.5)}
+
+    def objective(metrics: Sequence[dict[str, Any]], params: dict[str, Any]) -> float:
+        return (params["controller.table[1][3][2]"] - 0.17) ** 2 + (params["controller.table[0][0][5]"] + 0.23) ** 2
+
+    r = tune(space, tiny_scenes(), objective=objective, budget=120, seed=1, base=base)
+    assert r.start["params"] == pytest.approx(
+        {"controller.table[1][3][2]": TABLE_2[3][2], "controller.table[0][0][5]": TABLE_2[0][5]}, abs=1e-12)
+    assert abs(r.best_params["controller.table[1][3][2]"] - 0.17) < 0.01
+    assert abs(r.best_params["controller.table[0][0][5]"] + 0.23) < 0.01
+    want = [[row[:] for row in t] for t in table]
+    want[1][3][2] = r.best_params["controller.table[1][3][2]"]
+    want[0][0][5] = r.best_params["controller.table[0][0][5]"]
+    assert r.best["table"] == want
+    # The tuned table runs as a controller.
+    assert pf.simulate(pf.with_changes(tiny_scenes()[0], replace=True, controller=r.best)).metrics["ticks"] > 0
+
+
 def bowl_k(metrics: Sequence[dict[str, Any]], params: dict[str, Any]) -> float:
     k = params["controller.K"]
     return (k[0] - 12.0) ** 2 + (k[1] - 80.0) ** 2

@@ -62,7 +62,7 @@ class TuneResult:
         # The tuned gains always shown, even where they equal the defaults.
         for key, v in rows[bi]["params"].items():
             section, _, name = key.partition(".")
-            if section == "controller" and "." not in name:
+            if section == "controller" and "." not in name and "[" not in name:
                 best[name] = v
         return TuneResult(rows=rows, space=space, best_index=bi, best=best, stopped=stopped)
 

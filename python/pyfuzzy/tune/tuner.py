@@ -21,6 +21,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import sys
 from collections.abc import Callable, Mapping, Sequence
 from contextlib import contextmanager
@@ -110,22 +111,40 @@ def _own_rng(state: list[Any]) -> Iterator[None]:
         np.random.set_state(outer)
 
 
+_STEP = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+
+
+def _lookup(tables: Any, key: str) -> Any:
+    """The value at the dotted, indexed path ``key`` (``controller.K``,
+    ``controller.table[1][2][3]``, ``obstacles[0].radius``) in nested dicts and lists, or
+    None where the path does not lead."""
+    v = tables
+    for name, index in _STEP.findall(key):
+        if name:
+            v = v.get(name) if isinstance(v, dict) else None
+        else:
+            i = int(index)
+            v = v[i] if isinstance(v, (list, tuple, np.ndarray)) and i < len(v) else None
+        if v is None:
+            return None
+    return v
+
+
 def _current(scene: Scenario, space: Space) -> dict[str, Any]:
-    """Values of the space's keys in ``scene`` where known (controller gains, sim settings),
-    the box centre otherwise: the optimiser's start."""
+    """Values of the space's keys in ``scene`` where known (its tables, the controller's
+    gains with their defaults, e.g. one consequent ``controller.table[1][2][3]`` of a
+    controller with a table), the box centre otherwise: the optimiser's start."""
     out: dict[str, Any] = {}
-    gains: dict[str, Any] | None = None
+    tables = scene.to_dict()
+    tables["sim"] = {**tables.get("sim", {}), **dict(scene.sim)}
+    if scene.controller_kind != "harmonic":
+        tables["controller"] = {**tables.get("controller", {}), **dict(scene.controller().gains)}
     for d in space.dims:
         if d.key in out:
             continue
-        section, _, name = d.key.partition(".")
-        v: Any = None
-        if section == "controller" and "." not in name:
-            if gains is None:
-                gains = dict(scene.controller().gains) if scene.controller_kind != "harmonic" else dict(scene.to_dict().get("controller", {}))
-            v = gains.get(name)
-        elif section == "sim" and "." not in name:
-            v = scene.sim.get(name)
+        v: Any = _lookup(tables, d.key)
+        if isinstance(v, np.generic):
+            v = v.item()
         if isinstance(v, (int, float)) and not isinstance(v, bool) and d.key in space.arrays:
             v = [float(v)] * space.arrays[d.key]
         ok = v is not None and all(
