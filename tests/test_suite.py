@@ -251,3 +251,23 @@ def test_pf_suite_is_the_function_and_the_subpackage():
     from pyfuzzy.suite import suite as fn
 
     assert callable(fn) and fn is not pf.suite
+
+
+def test_robust_tuned_is_the_published_tuning_and_runs():
+    """``robust_tuned`` carries the best candidate of ``docs/img/tune_suite.json`` (the
+    output of ``benchmarks/tune_suite.py``) rounded to 4 significant digits, and builds."""
+    import json
+
+    from pyfuzzy.suite.controllers import CONTROLLERS, ROBUST_TUNED, available
+
+    best = json.loads((Path(__file__).parent.parent / "docs" / "img" / "tune_suite.json").read_text())["best"]
+    r4 = lambda v: [float(f"{x:.4g}") for x in v] if isinstance(v, list) else float(f"{v:.4g}")  # noqa: E731
+    for key, v in best.items():
+        section, _, name = key.partition(".")
+        assert ROBUST_TUNED[section][name] == r4(v), key
+    spec = CONTROLLERS["robust_tuned"]
+    assert spec.controller["preset"] == "robust" and spec.extra == {"safety": ROBUST_TUNED["safety"]}
+    assert available(spec) is None
+    scene = fam.generate("rising", 1, seed=5)[0]
+    res = pf.simulate(scene.scenario(spec.controller, {"record": False, "duration": 1.0}, spec.extra))
+    assert res.metrics["safety_active_fraction"] is not None

@@ -14,6 +14,11 @@ controller runs on exactly the same scene tables. Defaults are the library's:
                 anticipation and the safety filter), when the installed wheel has it
                 (:func:`available`)
 
+``robust_tuned`` (not in the default set) is the robust preset with the gains and filter
+settings :data:`ROBUST_TUNED` found by ``benchmarks/tune_suite.py`` (``pf.tune`` on the
+moving families of suite seed 2 at 0.1-0.4 m/s, 40 scenes each): scenes of any other seed
+were never seen by the tuner.
+
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_anticipation``,
 ``robust_no_self_avoidance``), and the safety filter alone around the paper's law and the
@@ -32,11 +37,20 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "available", "resolve"]
+           "ROBUST_TUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
 HARMONIC_REPLAN_PERIOD = 0.25
+
+#: The robust preset's tuned settings (``benchmarks/tune_suite.py``, seed 0, 265 candidates
+#: on 120 scenes of suite seed 2; ``docs/img/tune_suite.json``, rounded to 4 digits): the
+#: ``[controller]`` keys and the ``[safety]`` table.
+ROBUST_TUNED: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [6.748, 98.39], "Df": [0.1131, 0.5628],
+                   "d_a": 0.1964, "kd": [5.19, 16.89], "lookahead": 0.5366},
+    "safety": {"k0": 50.92, "k1": 7.878, "margin": 0.05176},
+}
 
 
 @dataclass(frozen=True)
@@ -64,6 +78,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
             moving_sim={"replan_period": HARMONIC_REPLAN_PERIOD},
         ),
         ControllerSpec("robust", {"kind": "fuzzy", "preset": "robust"}, "the robust fuzzy preset"),
+        ControllerSpec("robust_tuned", ROBUST_TUNED["controller"],
+                       "the robust preset with gains and filter tuned on suite seed 2 (benchmarks/tune_suite.py)",
+                       extra={"safety": ROBUST_TUNED["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter", extra={"safety": {"enabled": False}}),
         ControllerSpec("robust_no_anticipation", {"kind": "fuzzy", "preset": "robust", "anticipation": False},

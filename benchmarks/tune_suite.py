@@ -1,0 +1,124 @@
+"""Tuning the robust preset on the suite's moving-obstacle families, checked on held-out seeds.
+
+    .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 264] [--out docs/img]
+
+Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``) with
+``pf.tune`` (CMA-ES, seed 0, the default objective: collisions, then success, then time)
+on ``--train`` scenes per moving family (``rising``, ``crossing``, ``two_movers``) of suite
+seed 2 at 0.1-0.4 m/s, starting from the preset's defaults. Then runs the default preset
+and the tuned one on scenes the tuner never saw: ``--eval`` scenes per family of suite
+seeds 1 and 3 at 0.1-0.4 m/s (the issue's goal band), the same families at 0.4-0.6 m/s
+(seed 1), the static families (seed 1) and the paper's Case 2. Writes
+``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv`` and
+``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import time
+from typing import Any
+
+import pyfuzzy as pf
+from pyfuzzy.suite.families import generate
+from pyfuzzy.tune import summarize, tune
+
+MOVING = ("rising", "crossing", "two_movers")
+STATIC = ("clutter", "narrow_gap", "goal_near_obstacle")
+#: The preset as the suite runs it, with an explicit [safety] table so that its keys tune.
+BASE = {"kind": "fuzzy", "preset": "robust"}
+SAFETY: dict[str, Any] = {"safety": {}}
+SPACE = {
+    "controller.K": [(5.0, 40.0), (20.0, 140.0)],
+    "controller.Df": [(0.1, 0.6), (0.25, 0.9)],
+    "controller.d_a": (0.02, 0.3),
+    "controller.kd": [(3.0, 20.0), (5.0, 40.0)],
+    "controller.lookahead": (0.0, 1.0),
+    "safety.k0": (4.0, 200.0, "log"),
+    "safety.k1": (2.0, 40.0, "log"),
+    "safety.margin": (0.0, 0.1),
+}
+
+
+def scenes(families: tuple[str, ...], count: int, seed: int, speed: tuple[float, float],
+           controller: dict[str, Any]) -> list[pf.Scenario]:
+    out = []
+    for f in families:
+        for s in generate(f, count, seed=seed, speed=speed):
+            out.append(pf.Scenario.from_dict(s.scenario_dict(controller, {"record": False}, SAFETY), source=s.name))
+    return out
+
+
+def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.Scenario]) -> dict[str, Any]:
+    """The summary of ``controller`` with ``safety`` on ``runs`` (their own scene tables)."""
+    cands = [s.replace({"controller": dict(controller), "safety": dict(safety)}) for s in runs]
+    res = pf.simulate_batch(cands, progress=False)
+    ms = [{**r.metrics, "duration": s.sim["duration"]} for r, s in zip(res, cands)]
+    out = {k: v for k, v in summarize(ms).items() if k != "max_time"}
+    out["collisions"] = sum(1 for m in ms if m.get("collided") or m.get("self_collided"))
+    out["successes"] = sum(1 for m in ms if m.get("success"))
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--train", type=int, default=40)
+    ap.add_argument("--eval", type=int, default=100)
+    ap.add_argument("--budget", type=int, default=264)
+    ap.add_argument("--out", default="docs/img")
+    a = ap.parse_args()
+    from pathlib import Path
+
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    train = scenes(MOVING, a.train, 2, (0.1, 0.4), BASE)
+    t0 = time.perf_counter()
+    # Start from the preset and the filter as they ship (the filter's keys are not in the
+    # scene's controller, so the tuner would start them at the box centre).
+    start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02}
+    r = tune(SPACE, train, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
+    wall = time.perf_counter() - t0
+    r.plot_convergence(out / "tune_suite_convergence.png")
+    r.plot_pareto(out / "tune_suite_pareto.png")
+    rows = r.pareto_rows
+    with open(out / "tune_suite_pareto.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    best = r.best_params
+    tuned_controller = {**BASE, **{k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("controller.")}}
+    tuned_safety = {k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("safety.")}
+    sets: dict[str, list[pf.Scenario]] = {}
+    for seed in (1, 3):
+        for f in MOVING:
+            sets[f"{f}, seed {seed}, 0.1-0.4 m/s"] = scenes((f,), a.eval, seed, (0.1, 0.4), BASE)
+    for f in MOVING:
+        sets[f"{f}, seed 1, 0.4-0.6 m/s"] = scenes((f,), a.eval, 1, (0.4, 0.6), BASE)
+    for f in STATIC:
+        sets[f"{f}, seed 1"] = scenes((f,), a.eval, 1, (0.1, 0.4), BASE)
+    sets["Case 2 (paper arm)"] = [pf.paper_scenario("2").replace({"sim.record": False})]
+    t1 = time.perf_counter()
+    table = {name: {"default": evaluate(BASE, {}, runs), "tuned": evaluate(tuned_controller, tuned_safety, runs)}
+             for name, runs in sets.items()}
+    eval_wall = time.perf_counter() - t1
+    res = {
+        "tune_wall_s": wall, "eval_wall_s": eval_wall, "candidates": len(r.rows), "train_scenes": len(train),
+        "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
+        "train": {"default": {k: r.start[k] for k in ("score", "collision_rate", "success_rate", "mean_time")},
+                  "tuned": {k: r.best_row[k] for k in ("score", "collision_rate", "success_rate", "mean_time")}},
+        "held_out": table,
+    }
+    (out / "tune_suite.json").write_text(json.dumps(res, indent=1, default=float))
+    print(f"tuning: {len(r.rows)} candidates x {len(train)} scenes in {wall:.0f} s; evaluation {eval_wall:.0f} s")
+    print("| scenes | n | default: success / collisions | tuned: success / collisions |")
+    print("|---|---:|---:|---:|")
+    for name, row in table.items():
+        d, t = row["default"], row["tuned"]
+        print(f"| {name} | {d['runs']} | {d['successes']} / {d['collisions']} | {t['successes']} / {t['collisions']} |")
+    print("tuned:", json.dumps(best))
+
+
+if __name__ == "__main__":
+    main()
