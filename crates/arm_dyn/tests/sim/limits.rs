@@ -194,6 +194,42 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
     );
 }
 
+/// docs/design.md section 8: the safety filter keeps the clearance by the smallest change of
+/// torque, which folds the light link 2 first; a slow disk rising under the folded arm then
+/// corners it at the elbow stop, where joint 1 alone cannot open the gap within its limit.
+#[test]
+fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
+    let s = load("limits/filter_fold_corner.toml");
+    assert!(s.safety.is_some(), "the scenario runs the filter");
+    for (label, controller) in [
+        ("PD plus gravity + filter", s.controller),
+        (
+            "robust preset",
+            ControllerConfig::Fuzzy(FuzzyGains::robust()),
+        ),
+    ] {
+        let mut scene = s.clone();
+        scene.controller = controller;
+        let r = run(&scene);
+        report(&format!("fold corner, {label}"), &r);
+        let m = &r.metrics;
+        assert!(
+            matches!(m.stop_reason, StopReason::Collision { obstacle: 2, .. }),
+            "{label}: {:?}",
+            m.stop_reason
+        );
+        // Folded onto the elbow stop (2.6 rad) when the disk arrives, after the filter
+        // could not hold its rows within the torque limits for a long while.
+        assert!(
+            r.final_state.q.y.abs() > 2.55,
+            "{label}: q2 {}",
+            r.final_state.q.y
+        );
+        let infeasible = m.safety_infeasible_ticks.expect("filter metrics");
+        assert!(infeasible > 100, "{label}: {infeasible} infeasible ticks");
+    }
+}
+
 #[test]
 fn the_harmonic_lyapunov_function_rises_with_a_moving_obstacle() {
     let s = load("limits/harmonic_moving_obstacle.toml");
