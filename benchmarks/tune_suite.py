@@ -2,7 +2,8 @@
 
     .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 264] [--out docs/img]
 
-Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``) with
+Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 14
+coordinates, the swept barriers' ``sweep_time`` among them) with
 ``pf.tune`` (CMA-ES, seed 0, the default objective: collisions, then success, then time)
 on ``--train`` scenes per moving family (``rising``, ``crossing``, ``two_movers``) of suite
 seed 2 at 0.1-0.4 m/s, starting from the preset's defaults. Then runs the default preset
@@ -39,6 +40,7 @@ SPACE = {
     "safety.k0": (4.0, 200.0, "log"),
     "safety.k1": (2.0, 40.0, "log"),
     "safety.margin": (0.0, 0.1),
+    "safety.sweep_time": (0.0, 2.0),
 }
 
 
@@ -77,7 +79,7 @@ def main() -> None:
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the
     # scene's controller, so the tuner would start them at the box centre).
-    start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02}
+    start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02, "safety.sweep_time": 1.0}
     r = tune(SPACE, train, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0
     r.plot_convergence(out / "tune_suite_convergence.png")

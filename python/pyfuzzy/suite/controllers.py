@@ -20,8 +20,8 @@ moving families of suite seed 2 at 0.1-0.4 m/s, 40 scenes each): scenes of any o
 were never seen by the tuner.
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
-preset without each mechanism (``robust_no_safety``, ``robust_no_anticipation``,
-``robust_no_self_avoidance``), and the safety filter alone around the paper's law and the
+preset without each mechanism (``robust_no_safety``, ``robust_no_sweep``,
+``robust_no_anticipation``, ``robust_no_self_avoidance``), and the safety filter alone around the paper's law and the
 baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 
 The controllers that need a newer wheel than the one installed are reported by
@@ -45,11 +45,12 @@ HARMONIC_REPLAN_PERIOD = 0.25
 
 #: The robust preset's tuned settings (``benchmarks/tune_suite.py``, seed 0, 265 candidates
 #: on 120 scenes of suite seed 2; ``docs/img/tune_suite.json``, rounded to 4 digits): the
-#: ``[controller]`` keys and the ``[safety]`` table.
+#: ``[controller]`` keys and the ``[safety]`` table (tuned before the swept barriers existed,
+#: so ``sweep_time = 0`` keeps it what was tuned).
 ROBUST_TUNED: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [6.748, 98.39], "Df": [0.1131, 0.5628],
                    "d_a": 0.1964, "kd": [5.19, 16.89], "lookahead": 0.5366},
-    "safety": {"k0": 50.92, "k1": 7.878, "margin": 0.05176},
+    "safety": {"k0": 50.92, "k1": 7.878, "margin": 0.05176, "sweep_time": 0.0},
 }
 
 
@@ -83,6 +84,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
                        extra={"safety": ROBUST_TUNED["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter", extra={"safety": {"enabled": False}}),
+        ControllerSpec("robust_no_sweep", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset without the filter's swept barriers of movers",
+                       extra={"safety": {"sweep_time": 0.0}}),
         ControllerSpec("robust_no_anticipation", {"kind": "fuzzy", "preset": "robust", "anticipation": False},
                        "robust preset without anticipation"),
         ControllerSpec("robust_no_self_avoidance", {"kind": "fuzzy", "preset": "robust", "self_avoidance": False},

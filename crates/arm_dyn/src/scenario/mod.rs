@@ -114,7 +114,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::any_controller::AnyController;
 use crate::control::config::ControllerConfig;
-use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
+use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
 use crate::error::ArmError;
 use crate::geometry::obstacle::{Obstacle, ObstacleConfig, ObstacleConfigError};
 use crate::geometry::proximity;
@@ -475,12 +475,17 @@ impl Scenario {
 
     /// The safety settings that apply: the `[safety]` table if it is there (`None` when it
     /// says `enabled = false`), else the defaults for the robust fuzzy preset, else none.
+    /// Behind the robust preset an absent `sweep_time` is [`ROBUST_SWEEP_TIME`].
     pub fn safety_config(&self) -> Option<SafetyConfig> {
         let robust = matches!(&self.controller, ControllerConfig::Fuzzy(g) if g.preset.is_robust());
-        match self.safety {
+        let mut config = match self.safety {
             Some(c) => c.enabled.then_some(c),
             None => robust.then(SafetyConfig::default),
+        }?;
+        if robust && config.sweep_time.is_none() {
+            config.sweep_time = Some(ROBUST_SWEEP_TIME);
         }
+        Some(config)
     }
 
     /// The safety filter of this scenario ([`Scenario::safety_config`]) for the plant

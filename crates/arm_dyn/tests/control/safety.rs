@@ -375,3 +375,64 @@ proptest! {
         }
     }
 }
+
+/// The smallest barrier value of the second of two ticks 1 ms apart (the first gives the
+/// sensed velocity), the arm held at rest at `q`, with `sweep_time`.
+fn second_tick_barrier(
+    obstacles: &[Obstacle],
+    q: Vec2,
+    sweep_time: Option<f64>,
+) -> (f64, Vec<HalfPlane>) {
+    let arm = arm();
+    let config = SafetyConfig {
+        sweep_time,
+        ..SafetyConfig::default()
+    };
+    let filter = SafetyFilter::new(arm, config, Some([-2.6, 2.6])).unwrap();
+    let mut memory = SafetyState::default();
+    let state = ArmState::at_rest(q);
+    let mut out = (f64::NAN, Vec::new());
+    for t in [0.0, 1e-3] {
+        let prox = sensed(&arm, q, obstacles, t);
+        let (rows, n, h) = filter.barriers(
+            &mut memory,
+            &input(&arm, state, t, &prox),
+            obstacles,
+            f64::INFINITY,
+        );
+        out = (h, rows[..n].to_vec());
+    }
+    out
+}
+
+#[test]
+fn swept_barrier_answers_a_mover_heading_for_the_link_by_its_path_and_leaves_the_rest_alone() {
+    use arm_dyn::geometry::motion::Motion;
+    let q = Vec2::new(0.3, 0.4);
+    let tip = arm().link_segments(q)[1].1;
+    let at = Point::new(tip.x + 0.9, tip.y);
+    let disk = |v: f64| {
+        let d = Obstacle::disk(at, 0.12).unwrap();
+        if v == 0.0 {
+            d
+        } else {
+            d.with_motion(Motion::constant_velocity(Vec2::new(v, 0.0)).unwrap())
+                .unwrap()
+        }
+    };
+    // Heading for the tip at 0.4 m/s: with T_s = 1 s the barrier is the clearance to where
+    // the disk will be within 1 s, about 0.4 m nearer than where it is.
+    let (plain, _) = second_tick_barrier(&[disk(-0.4)], q, None);
+    let (swept, _) = second_tick_barrier(&[disk(-0.4)], q, Some(1.0));
+    assert!(
+        (plain - swept - 0.4).abs() < 0.01,
+        "plain {plain}, swept {swept}: the swept barrier must be 0.4 m smaller"
+    );
+    // Receding, or at rest: the swept region starts where the disk is, nothing changes.
+    for v in [0.4, 0.0] {
+        let (p, rows_p) = second_tick_barrier(&[disk(v)], q, None);
+        let (s, rows_s) = second_tick_barrier(&[disk(v)], q, Some(1.0));
+        assert_eq!(p, s, "v = {v}");
+        assert_eq!(rows_p, rows_s, "v = {v}: the rows must be the same");
+    }
+}

@@ -5,7 +5,7 @@
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::SafetyConfig;
+use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
 use arm_dyn::scenario::Scenario;
 
 use crate::common::load;
@@ -25,7 +25,29 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     assert_eq!(r.metrics.min_barrier, None);
 
     let rob = robust(load("paper_case2.toml"));
-    assert_eq!(rob.safety_config(), Some(SafetyConfig::default()));
+    // The defaults, with the robust preset's swept barriers of movers.
+    let swept = SafetyConfig {
+        sweep_time: Some(ROBUST_SWEEP_TIME),
+        ..SafetyConfig::default()
+    };
+    assert_eq!(rob.safety_config(), Some(swept));
+    // A [safety] table that sets sweep_time keeps it (0 switches the sweep off); one that
+    // does not gets the preset's.
+    let mut no_sweep = rob.clone();
+    no_sweep.safety = Some(SafetyConfig {
+        sweep_time: Some(0.0),
+        ..SafetyConfig::default()
+    });
+    assert_eq!(no_sweep.safety_config().unwrap().sweep_time, Some(0.0));
+    let mut margin = rob.clone();
+    margin.safety = Some(SafetyConfig {
+        margin: 0.03,
+        ..SafetyConfig::default()
+    });
+    assert_eq!(
+        margin.safety_config().unwrap().sweep_time,
+        Some(ROBUST_SWEEP_TIME)
+    );
     let mut off = rob.clone();
     off.safety = Some(SafetyConfig {
         enabled: false,
@@ -37,6 +59,8 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     let mut pd = load("paper_case2.toml");
     pd.controller = ControllerConfig::PdGravity(PdGains::default());
     pd.safety = Some(SafetyConfig::default());
+    // No sweep behind another controller unless asked for.
+    assert_eq!(pd.safety_config().unwrap().sweep_time, None);
     let m = pd.run().unwrap().metrics;
     let active = m.safety_active_fraction.expect("a filter ran");
     assert!(active > 0.0 && active < 1.0, "{active}");

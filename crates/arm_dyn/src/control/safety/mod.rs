@@ -38,6 +38,21 @@
 //! `q2 - lo - margin_q`), rad, `h_q' = -/+ qdot_2`, `h_q'' = -/+ qddot_2`: the arm never
 //! drives itself into its stop (nor folds link 2 onto link 1, which lies beyond it).
 //!
+//! # Swept barriers of moving obstacles (`sweep_time`)
+//!
+//! With `sweep_time = T_s > 0` a tracked obstacle's velocity is sensed as the backward
+//! difference of its sensed position, `v = (x(k) - x(k-1)) / dt` (zero for a static one),
+//! and the pair's `s_ij` becomes the smallest signed clearance of the link to the obstacle
+//! posed along its next `T_s` seconds, at `x + v T_s m / SWEEP_SAMPLES`, `m = 0 ..
+//! SWEEP_SAMPLES` ([`SWEEP_SAMPLES`] = 4), with that pose's closest points and normal in
+//! the row. The barrier is then the clearance to the region the obstacle sweeps: a link
+//! standing in a mover's path is pushed out of the path (the nearest way out of the swept
+//! region is across it), not along it ahead of the mover, which is where a plain distance
+//! barrier slides it and where the mover keeps catching up (the fold corner,
+//! docs/design.md section 8). Everything else (the history of `s`, `h''`) is unchanged.
+//! Cost: `SWEEP_SAMPLES` more separations per pair with a moving obstacle. Behind the
+//! robust preset `T_s` is [`ROBUST_SWEEP_TIME`] unless `[safety]` sets it.
+//!
 //! The history ([`SafetyState`]) is kept for the first [`TRACKED`] obstacles (by index);
 //! beyond them `h'` is the obstacle-at-rest value `-g . qdot`, which misses the obstacle's
 //! own motion: list moving obstacles first.
@@ -57,7 +72,7 @@
 //! `rate_smoothing` (s, `T_r` of the closing-speed estimate). Defaults: `k1 = 12` 1/s,
 //! `k0 = 36` 1/s^2 (a double pole at -6 1/s: an approach at 0.4 m/s is answered from about
 //! 0.13 m on), `margin = 0.02` m, `joint_range = true`, `joint_margin = 0.05` rad,
-//! `rate_smoothing = 0`, `torque_bound = [500, 200]` N m (the projection's box for an arm
+//! `rate_smoothing = 0`, `sweep_time` (s, below; absent = 0, or [`ROBUST_SWEEP_TIME`] behind the robust preset), `torque_bound = [500, 200]` N m (the projection's box for an arm
 //! without torque limits, widened to hold the nominal torque). The q2 range is the scenario's `[limits.q2]`, or
 //! [`DEFAULT_Q2_RANGE`] without one (inside the geometric fold of link 2 onto link 1,
 //! about 2.8 rad for the paper's arm).
@@ -83,7 +98,7 @@ use crate::geometry::distance::{separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
-use crate::model::state::Vec2;
+use crate::model::state::{Point, Vec2};
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
 
 /// The `[safety]` table (module docs). Every key optional.
@@ -108,6 +123,11 @@ pub struct SafetyConfig {
     /// limits (with limits, the limits). A barrier pair nearly parallel in torque space can
     /// otherwise ask for thousands of N m. Finite, > 0 (`[500, 200]`).
     pub torque_bound: [f64; 2],
+    /// `sweep_time` (s): a moving obstacle's barrier is the clearance to the region it
+    /// sweeps in the next `sweep_time` seconds at its sensed velocity (module docs).
+    /// Finite, >= 0; 0 is off. Absent: [`ROBUST_SWEEP_TIME`] behind the robust preset, else 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sweep_time: Option<f64>,
 }
 
 impl Default for SafetyConfig {
@@ -121,6 +141,7 @@ impl Default for SafetyConfig {
             joint_margin: 0.05,
             rate_smoothing: 0.0,
             torque_bound: [500.0, 200.0],
+            sweep_time: None,
         }
     }
 }
@@ -135,12 +156,22 @@ impl SafetyConfig {
         non_negative("rate_smoothing", self.rate_smoothing)?;
         positive("torque_bound[0]", self.torque_bound[0])?;
         positive("torque_bound[1]", self.torque_bound[1])?;
+        if let Some(t) = self.sweep_time {
+            non_negative("sweep_time", t)?;
+        }
         Ok(())
     }
 }
 
 /// Obstacles (the first, by index) whose clearance history the filter keeps (module docs).
 pub const TRACKED: usize = 8;
+
+/// Poses along a swept obstacle's path besides its current one (`sweep_time`).
+pub const SWEEP_SAMPLES: usize = 4;
+
+/// The `sweep_time` (s) of the filter behind the robust preset when `[safety]` does not set
+/// one (chosen on suite seed 2 among 0.5, 1 and 2 s; SUITE.md measures it on other seeds).
+pub const ROBUST_SWEEP_TIME: f64 = 1.0;
 
 /// The filter's memory of one run: each tracked link-obstacle pair's last sensed signed
 /// clearance and its filtered closing speed (the `h'` estimate). `Default` = a fresh run.
@@ -153,6 +184,8 @@ pub struct SafetyState {
     rate: [[Option<f64>; TRACKED]; 2],
     /// Time of the last tick (s); NaN before the first.
     t_last: f64,
+    /// Each tracked obstacle's sensed position at the last tick (m); NaN = none.
+    position: [Point; TRACKED],
 }
 
 impl Default for SafetyState {
@@ -161,6 +194,7 @@ impl Default for SafetyState {
             last: [[f64::NAN; TRACKED]; 2],
             rate: [[None; TRACKED]; 2],
             t_last: f64::NAN,
+            position: [Point::new(f64::NAN, f64::NAN); TRACKED],
         }
     }
 }
@@ -297,8 +331,28 @@ impl SafetyFilter {
         ];
         for (j, obstacle) in obstacles.iter().enumerate() {
             let position = obstacle.position_at(input.t);
+            // The sensed velocity (a backward difference of the sensed position), for the
+            // swept barrier.
+            let mut sweep = Vec2::zeros();
+            if j < TRACKED {
+                let last = state.position[j];
+                state.position[j] = position;
+                let t_s = cfg.sweep_time.unwrap_or(0.0);
+                if advanced && t_s > 0.0 && last.x.is_finite() && last.y.is_finite() {
+                    sweep = (position - last) * (t_s / dt);
+                }
+            }
             for (i, (segment, prep)) in input.segments.iter().zip(&preps).enumerate() {
-                let sep = separation_prepared(prep, obstacle, position);
+                let mut sep = separation_prepared(prep, obstacle, position);
+                if sweep != Vec2::zeros() {
+                    for k in 1..=SWEEP_SAMPLES {
+                        let at = position + sweep * (k as f64 / SWEEP_SAMPLES as f64);
+                        let other = separation_prepared(prep, obstacle, at);
+                        if other.signed_distance() < sep.signed_distance() {
+                            sep = other;
+                        }
+                    }
+                }
                 if matches!(
                     sep.distance.partial_cmp(&sensing_range),
                     None | Some(core::cmp::Ordering::Greater)
