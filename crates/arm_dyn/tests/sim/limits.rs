@@ -197,19 +197,32 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
 /// docs/design.md section 8: the safety filter keeps the clearance by the smallest change of
 /// torque, which folds the light link 2 first; a slow disk rising under the folded arm then
 /// corners it at the elbow stop, where joint 1 alone cannot open the gap within its limit.
+/// PD plus gravity meets it with or without the swept barriers, the robust preset without
+/// them; with them (its default) the robust preset gets out of the disk's path and does not
+/// collide, but is still on its way at the end of the scene (this scene is of suite seed 2,
+/// on which the sweep time was chosen: not a held-out measurement, SUITE.md has those).
 #[test]
 fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     let s = load("limits/filter_fold_corner.toml");
     assert!(s.safety.is_some(), "the scenario runs the filter");
-    for (label, controller) in [
-        ("PD plus gravity + filter", s.controller),
+    let robust = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    let with_sweep = |t: f64| {
+        let mut c = s.safety.unwrap();
+        c.sweep_time = Some(t);
+        Some(c)
+    };
+    for (label, controller, safety) in [
+        ("PD plus gravity + filter", s.controller, s.safety),
         (
-            "robust preset",
-            ControllerConfig::Fuzzy(FuzzyGains::robust()),
+            "PD plus gravity + swept filter",
+            s.controller,
+            with_sweep(1.0),
         ),
+        ("robust preset without sweep", robust, with_sweep(0.0)),
     ] {
         let mut scene = s.clone();
         scene.controller = controller;
+        scene.safety = safety;
         let r = run(&scene);
         report(&format!("fold corner, {label}"), &r);
         let m = &r.metrics;
@@ -228,6 +241,15 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         let infeasible = m.safety_infeasible_ticks.expect("filter metrics");
         assert!(infeasible > 100, "{label}: {infeasible} infeasible ticks");
     }
+    let mut scene = s.clone();
+    scene.controller = robust;
+    let r = run(&scene);
+    report("fold corner, robust preset (swept barriers)", &r);
+    assert!(
+        !r.metrics.collided && !r.metrics.success,
+        "{:?}",
+        r.metrics.stop_reason
+    );
 }
 
 #[test]
