@@ -28,6 +28,10 @@ TIME_LIMIT = 60.0
 
 def _cap_memory() -> None:
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
+    # A shell without job control starts background jobs with SIGINT ignored, and Python
+    # keeps an ignored SIGINT ignored (no KeyboardInterrupt): the Ctrl-C tests must not
+    # depend on how the test run itself was started.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def _env() -> dict[str, str]:

@@ -97,9 +97,12 @@ def test_interrupted_sweep_keeps_its_rows_and_exits_130(tmp_path):
     import time
 
     path = tmp_path / "big.csv"
+    # SIGINT at its default in the child, however this test run was started (a shell
+    # without job control starts background jobs with it ignored).
     p = subprocess.Popen([sys.executable, "-m", "pyfuzzy", "sweep", "--count", "100000",
                           "--duration", "1", "--csv", str(path), "--threads", "2"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
