@@ -45,12 +45,12 @@ HARMONIC_REPLAN_PERIOD = 0.25
 
 #: The robust preset's tuned settings (``benchmarks/tune_suite.py``, seed 0, 265 candidates
 #: on 120 scenes of suite seed 2; ``docs/img/tune_suite.json``, rounded to 4 digits): the
-#: ``[controller]`` keys and the ``[safety]`` table (tuned before the swept barriers existed,
-#: so ``sweep_time = 0`` keeps it what was tuned).
+#: ``[controller]`` keys and the ``[safety]`` table, ``sweep_time`` (the swept barriers) tuned
+#: with the rest.
 ROBUST_TUNED: dict[str, dict[str, Any]] = {
-    "controller": {"kind": "fuzzy", "preset": "robust", "K": [6.748, 98.39], "Df": [0.1131, 0.5628],
-                   "d_a": 0.1964, "kd": [5.19, 16.89], "lookahead": 0.5366},
-    "safety": {"k0": 50.92, "k1": 7.878, "margin": 0.05176, "sweep_time": 0.0},
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [29.33, 53.37], "Df": [0.1947, 0.4985],
+                   "d_a": 0.05125, "kd": [11.43, 9.446], "lookahead": 0.7983},
+    "safety": {"k0": 30.89, "k1": 6.775, "margin": 0.04952, "sweep_time": 0.9713},
 }
 
 
