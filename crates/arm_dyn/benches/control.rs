@@ -19,7 +19,7 @@ use arm_dyn::control::filtered::Filtered;
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
-use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
+use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
 use arm_dyn::control::{ControlInput, Controller};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{sense, Proximity};
@@ -180,6 +180,30 @@ fn control(cr: &mut Criterion) {
         cr,
         "control_tick/fuzzy_robust_filtered",
         &guarded,
+        &limited,
+        &obstacles,
+        &cycle,
+    );
+    // As a scenario runs the robust preset: the filter's swept barriers of movers (1 s).
+    let swept = SafetyFilter::new(
+        limited,
+        SafetyConfig {
+            sweep_time: Some(ROBUST_SWEEP_TIME),
+            ..SafetyConfig::default()
+        },
+        Some(DEFAULT_Q2_RANGE),
+    )
+    .unwrap();
+    let guarded_swept = Filtered {
+        controller: robust,
+        filter: swept,
+        obstacles: &obstacles,
+        sensing_range: SENSING_RANGE,
+    };
+    bench_named(
+        cr,
+        "control_tick/fuzzy_robust_filtered_swept",
+        &guarded_swept,
         &limited,
         &obstacles,
         &cycle,
