@@ -113,6 +113,8 @@ pub struct Metrics {
     pub safety_infeasible_ticks: Option<usize>,
     /// Smallest link-obstacle barrier value `h = clearance - margin` (m) the filter saw
     /// (negative: inside the margin; `INFINITY`: nothing sensed); `None` without a filter.
+    /// With swept barriers (`[safety] sweep_time`) a mover's clearance is to the region it
+    /// sweeps, so `h` may be far below `-margin` without any contact.
     pub min_barrier: Option<f64>,
 }
 
