@@ -5,6 +5,7 @@
 
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+use arm_dyn::control::safety::SafetyConfig;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
 use arm_dyn::sim::outcome::StopReason;
@@ -106,15 +107,35 @@ fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
         assert!(q2_max <= 2.6 + 0.02, "{name}: |q2| reached {q2_max}");
     }
 
-    // The robust preset (self-avoidance, the filter's q2 barrier at +-2.6 rad) does not
-    // lift this one: the disk corners link 2, the filter puts the obstacle before the
-    // joint range, and the arm still folds, later (docs/design.md section 8).
+    // The robust preset without the filter's swept barriers (self-avoidance, the filter's
+    // q2 barrier at +-2.6 rad) does not lift this one: the disk corners link 2, the filter
+    // puts the obstacle before the joint range, and the arm still folds, later.
     let mut robust = s.clone();
     robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    robust.safety = Some(SafetyConfig {
+        sweep_time: Some(0.0),
+        ..SafetyConfig::default()
+    });
     let r = run(&robust);
-    report("no q2 limit, robust preset", &r);
+    report("no q2 limit, robust preset without the sweep", &r);
     assert!(r.metrics.self_collided, "{:?}", r.metrics.stop_reason);
     assert!(r.metrics.stop_reason.time() > m.stop_reason.time());
+    // With them (the preset's default; the sweep time was chosen on suite scenes, never on
+    // this one) link 2 leaves the disk's path instead of folding ahead of it: no contact of
+    // any kind, and the arm ends at its goal (docs/design.md sections 6 and 8).
+    robust.safety = None;
+    let r = run(&robust);
+    report("no q2 limit, robust preset (swept barriers)", &r);
+    assert!(
+        !r.metrics.self_collided && !r.metrics.collided,
+        "{:?}",
+        r.metrics.stop_reason
+    );
+    assert!(
+        r.metrics.final_error < 0.01,
+        "final error {}",
+        r.metrics.final_error
+    );
 }
 
 #[test]
