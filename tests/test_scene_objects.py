@@ -32,6 +32,7 @@ def _objects_of(s: pf.Scenario) -> dict[str, Any]:
         "obstacles": s.obstacles,
         "sim": d.get("sim"),
         "limits": d.get("limits"),
+        "safety": d.get("safety"),
     }
 
 

@@ -679,6 +679,7 @@ class Scenario:
         obstacles: Sequence[Obstacle | dict[str, Any]] | None = None,
         sim: dict[str, Any] | None = None,
         limits: dict[str, Any] | None = None,
+        safety: dict[str, Any] | None = None,
         name: str | None = None,
         description: str | None = None,
     ) -> Self: ...

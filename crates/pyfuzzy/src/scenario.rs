@@ -98,14 +98,15 @@ pub fn scenario_arg<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<
 #[pymethods]
 impl PyScenario {
     /// Scenario(*, arm=None, controller, start, goal, obstacles=(), sim=None, limits=None,
-    /// name="", description=""): a scenario from objects or tables. `arm`: a TwoLinkArm or
+    /// safety=None, name="", description=""): a scenario from objects or tables. `arm`: a TwoLinkArm or
     /// an `[arm]` dict (default: the controller object's arm, else the paper's);
     /// `controller`: a Controller object (its gains; a Harmonic field is rebuilt for this
     /// scene), a `[controller]` dict or a kind name; `start`, `goal`: q pairs (rad) or
     /// `{q, qdot}` dicts; `obstacles`: Disk/Box/Polygon objects or `[[obstacles]]` dicts;
-    /// `sim`, `limits`: dicts of settings. Validated as a file is.
+    /// `sim`, `limits`, `safety` (the safety filter's `[safety]` table): dicts of settings.
+    /// Validated as a file is.
     #[new]
-    #[pyo3(signature = (*, arm = None, controller = None, start = None, goal = None, obstacles = None, sim = None, limits = None, name = None, description = None))]
+    #[pyo3(signature = (*, arm = None, controller = None, start = None, goal = None, obstacles = None, sim = None, limits = None, safety = None, name = None, description = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -116,6 +117,7 @@ impl PyScenario {
         obstacles: Option<&Bound<'_, PyAny>>,
         sim: Option<&Bound<'_, PyAny>>,
         limits: Option<&Bound<'_, PyAny>>,
+        safety: Option<&Bound<'_, PyAny>>,
         name: Option<&Bound<'_, PyAny>>,
         description: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
@@ -130,6 +132,7 @@ impl PyScenario {
             ("obstacles", obstacles),
             ("sim", sim),
             ("limits", limits),
+            ("safety", safety),
         ];
         for (k, v) in given {
             if let Some(v) = v.filter(|v| !v.is_none()) {
