@@ -334,11 +334,12 @@ impl SafetyFilter {
             // The sensed velocity (a backward difference of the sensed position), for the
             // swept barrier.
             let mut sweep = Vec2::zeros();
-            if j < TRACKED {
+            // Positions are kept only when the sweep is on (off, the tick does no extra work).
+            let t_s = cfg.sweep_time.unwrap_or(0.0);
+            if j < TRACKED && t_s > 0.0 {
                 let last = state.position[j];
                 state.position[j] = position;
-                let t_s = cfg.sweep_time.unwrap_or(0.0);
-                if advanced && t_s > 0.0 && last.x.is_finite() && last.y.is_finite() {
+                if advanced && last.x.is_finite() && last.y.is_finite() {
                     sweep = (position - last) * (t_s / dt);
                 }
             }
