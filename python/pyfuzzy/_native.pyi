@@ -591,6 +591,7 @@ class FuzzyController(Controller):
         fold_angle: float | None = None,
         lookahead: float | None = None,
         rate_smoothing: float | None = None,
+        goal_fade: float | None = None,
     ) -> Self: ...
     @classmethod
     def robust(
@@ -610,6 +611,7 @@ class FuzzyController(Controller):
         fold_angle: float | None = None,
         lookahead: float | None = None,
         rate_smoothing: float | None = None,
+        goal_fade: float | None = None,
     ) -> Self: ...
     @property
     def rule_bases(self) -> list[PaperFis]: ...

@@ -272,8 +272,9 @@ pub fn description(c: &Bound<'_, PyController>) -> ControllerState {
 /// joints or (2, 5, 6) per joint; rows BN..BP of e_f, columns FL..FR of d); None = Table 2.
 /// preset: "paper" (default, eq. 17 exactly) or "robust" (FuzzyController.robust);
 /// self_avoidance, anticipation (bool, None = the preset's): the robust mechanisms;
-/// fold_angle (rad, 2.5), lookahead (s, 0.25), rate_smoothing (s, 0.02): their settings
-/// (docs/design.md section 8). The safety filter is the scenario's [safety] table.
+/// fold_angle (rad, 2.5), lookahead (s, 0.25), rate_smoothing (s, 0.02): their settings;
+/// goal_fade (rad, None = the preset's: 0.3 robust, 0 paper): within this joint error of
+/// the goal the distance inputs fade toward far (docs/design.md section 8). The safety filter is the scenario's [safety] table.
 #[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "FuzzyController")]
 pub struct PyFuzzyController;
 
@@ -281,7 +282,7 @@ pub struct PyFuzzyController;
 #[pymethods]
 impl PyFuzzyController {
     #[new]
-    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None, table = None, preset = None, self_avoidance = None, anticipation = None, fold_angle = None, lookahead = None, rate_smoothing = None))]
+    #[pyo3(signature = (arm = None, *, E = None, K = None, Dm = None, Df = None, d_a = None, kd = None, kp = None, table = None, preset = None, self_avoidance = None, anticipation = None, fold_angle = None, lookahead = None, rate_smoothing = None, goal_fade = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -299,6 +300,7 @@ impl PyFuzzyController {
         fold_angle: Option<&Bound<'_, PyAny>>,
         lookahead: Option<&Bound<'_, PyAny>>,
         rate_smoothing: Option<&Bound<'_, PyAny>>,
+        goal_fade: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let g: FuzzyGains = from_kwargs(
             py,
@@ -317,6 +319,7 @@ impl PyFuzzyController {
                 ("fold_angle", fold_angle),
                 ("lookahead", lookahead),
                 ("rate_smoothing", rate_smoothing),
+                ("goal_fade", goal_fade),
             ],
             true,
         )?;

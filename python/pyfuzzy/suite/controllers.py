@@ -11,7 +11,7 @@ controller runs on exactly the same scene tables. Defaults are the library's:
                 rebuilt every ``HARMONIC_REPLAN_PERIOD`` s (``sim.replan_period``) for
                 the obstacles' current poses
 ``robust``      the robust fuzzy preset (``preset = "robust"``: self-avoidance,
-                anticipation and the safety filter), when the installed wheel has it
+                anticipation, the goal fade and the safety filter), when the installed wheel has it
                 (:func:`available`)
 
 ``robust_tuned`` (not in the default set) is the robust preset with the gains and filter
@@ -21,7 +21,7 @@ were never seen by the tuner.
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_sweep``,
-``robust_no_anticipation``, ``robust_no_self_avoidance``), and the safety filter alone around the paper's law and the
+``robust_no_anticipation``, ``robust_no_self_avoidance``, ``robust_no_goal_fade``), and the safety filter alone around the paper's law and the
 baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 
 The controllers that need a newer wheel than the one installed are reported by
@@ -91,6 +91,8 @@ CONTROLLERS: dict[str, ControllerSpec] = {
                        "robust preset without anticipation"),
         ControllerSpec("robust_no_self_avoidance", {"kind": "fuzzy", "preset": "robust", "self_avoidance": False},
                        "robust preset without self-avoidance"),
+        ControllerSpec("robust_no_goal_fade", {"kind": "fuzzy", "preset": "robust", "goal_fade": 0.0},
+                       "robust preset without the goal fade of its distance inputs"),
         ControllerSpec("fuzzy_safety", {"kind": "fuzzy"}, "the paper's fuzzy law behind the safety filter",
                        extra={"safety": {}}),
         ControllerSpec("pd_gravity_safety", {"kind": "pd_gravity"}, "PD plus gravity behind the safety filter",

@@ -1,7 +1,8 @@
-//! The robust fuzzy preset and its two input mechanisms (docs/design.md section 8): what
+//! The robust fuzzy preset and its three input mechanisms (docs/design.md section 8): what
 //! [`crate::control::fuzzy_reactive::FuzzyReactive`] feeds Table 2 instead of eq. (11)'s
-//! plain distance when they are on. Both only change the distance input `d_i`; the rule
-//! bases, the error input and the rest of eq. (17) stay the paper's.
+//! plain distance when they are on. All only change the distance input `d_i`; the rule
+//! bases, the error input and the rest of eq. (17) stay the paper's. In the controller they
+//! apply in this order: anticipation (on the clearance), eq. (11), the goal fade, the fold.
 //!
 //! # Self-collision awareness (joint 2)
 //!
@@ -35,6 +36,21 @@
 //!
 //! A receding obstacle (`r < 0`) is not credited; the same geometry approached twice as
 //! fast reaches each distance column `T_a r` metres earlier, so it is answered earlier.
+//!
+//! # Goal fade (both joints)
+//!
+//! Near its goal the arm trusts the goal (which is clear) and the safety filter, not Table
+//! 2's obstacle columns, which push a joint away even at zero error inside `d_a` and park
+//! the arm short of a goal near an obstacle (docs/design.md section 6). With the largest
+//! joint error `e = max_i |q_i - q_d,i|` (rad) and the fade width `w_g` (rad):
+//!
+//! ```text
+//! w     = min(e / w_g, 1)
+//! |d_i| <- |d_i| + (1 - w) (Df_i - |d_i|)    for a sensed |d_i| < Df_i, its side kept
+//! ```
+//!
+//! `e >= w_g`: the inputs unchanged (bit for bit); at the goal every sensed input reads far,
+//! where Table 2's Z row is zero. The fold input is applied after it and never faded.
 
 use serde::{Deserialize, Serialize};
 
@@ -87,4 +103,32 @@ pub fn with_fold(d_obstacle: Option<f64>, (c_fold, side): (f64, f64), range: f64
         Some(d) if d.abs() <= c_fold => Some(d),
         _ => Some(side * c_fold),
     }
+}
+
+/// The robust preset's `goal_fade` (rad) when the gains do not set one (chosen on suite
+/// seed 2's goal_near_obstacle scenes; SUITE.md measures it on other seeds).
+pub const ROBUST_GOAL_FADE: f64 = 0.3;
+
+/// The distance inputs `d` (signed clipped, m) faded toward far near the goal (module
+/// docs): `e` the largest joint error `max_i |q_i - q_d,i|` (rad), `width` the fade's
+/// (rad, > 0), `d_far` each joint's `Df` (m). With `w = min(e / width, 1)`, a sensed
+/// `|d_i| < Df_i` becomes `|d_i| + (1 - w) (Df_i - |d_i|)`, its side (sign bit) kept;
+/// `e >= width` (or NaN) leaves `d` unchanged.
+#[inline]
+pub fn goal_faded(d: [Option<f64>; 2], e: f64, width: f64, d_far: [f64; 2]) -> [Option<f64>; 2] {
+    // `f64::min` returns 1 for a NaN `e`: the inputs are then left alone.
+    let w = (e / width).min(1.0);
+    if w >= 1.0 {
+        return d;
+    }
+    let mut out = d;
+    for (x, df) in out.iter_mut().zip(d_far) {
+        if let Some(v) = x {
+            let m = v.abs();
+            if m < df {
+                *v = (m + (1.0 - w) * (df - m)).copysign(*v);
+            }
+        }
+    }
+    out
 }

@@ -11,7 +11,8 @@
 //!                         pub table: Option<[ConsequentTable; 2]>,           // None: Table 2
 //!                         pub preset: FuzzyPreset, pub self_avoidance: Option<bool>,
 //!                         pub anticipation: Option<bool>, pub fold_angle: f64,  // rad
-//!                         pub lookahead: f64, pub rate_smoothing: f64 }        // s
+//!                         pub lookahead: f64, pub rate_smoothing: f64,         // s
+//!                         pub goal_fade: Option<f64> }                         // rad
 //! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub const fn robust() -> Self;
 //!                   pub fn validate(&self) -> Result<(), ArmError> }
 //! impl Default for FuzzyGains                                     // = paper_defaults()
@@ -48,8 +49,9 @@
 //!   [`crate::control::rule_table`]); the sets stay the paper's.
 //! * The robust preset (`preset = "robust"`, [`crate::control::fuzzy_preset`]) changes only
 //!   the distance inputs `d_i`: anticipated clearances (the sensed closing speed, a history
-//!   of the input as eq. (18) allows) and, for joint 2, the fold onto link 1 as an obstacle.
-//!   Each is switchable (`anticipation`, `self_avoidance`); with both off the law is the
+//!   of the input as eq. (18) allows), a fade toward far within `goal_fade` rad of the goal,
+//!   and, for joint 2, the fold onto link 1 as an obstacle. Each is switchable
+//!   (`anticipation`, `goal_fade = 0`, `self_avoidance`); with all off the law is the
 //!   paper's, bit for bit.
 //! * Joint 1 sees the nearer of the two links' nearest obstacles, joint 2 link 2's, the
 //!   side judged from the joint's axis ([`crate::geometry::proximity::joint_distances`]); the clipped
@@ -88,7 +90,9 @@
 use fuzzy_core::{paper_rule_base, paper_rule_base_with_table, FuzzyError, PaperFis};
 
 use crate::control::clearance_rate::ClearanceRates;
-use crate::control::fuzzy_preset::{anticipated_clearance, fold_clearance, with_fold, FuzzyPreset};
+use crate::control::fuzzy_preset::{
+    anticipated_clearance, fold_clearance, goal_faded, with_fold, FuzzyPreset, ROBUST_GOAL_FADE,
+};
 use crate::control::rule_table::{check_tables, joint_tables, ConsequentTable};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
 use crate::error::{non_negative, positive, ArmError};
@@ -176,6 +180,12 @@ pub struct FuzzyGains {
     /// `rate_smoothing` (s): smoothing time `T_r` of the closing-speed estimate
     /// ([`crate::control::clearance_rate`]). Finite, >= 0 (0.02).
     pub rate_smoothing: f64,
+    /// `goal_fade` (rad): within this joint error of the goal (largest of the two joints)
+    /// the distance inputs fade toward far, reaching it at the goal
+    /// ([`crate::control::fuzzy_preset`]); 0 is off. Finite, >= 0; absent = the preset's
+    /// choice ([`crate::control::fuzzy_preset::ROBUST_GOAL_FADE`] for the robust one, else 0).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goal_fade: Option<f64>,
 }
 
 impl FuzzyGains {
@@ -210,12 +220,14 @@ impl FuzzyGains {
             fold_angle: FOLD_ANGLE,
             lookahead: LOOKAHEAD,
             rate_smoothing: RATE_SMOOTHING,
+            goal_fade: None,
         }
     }
 
     /// The robust preset ([`crate::control::fuzzy_preset`]): the paper's gains with
-    /// self-avoidance and anticipation on (`fold_angle` 2.5 rad, `lookahead` 0.25 s,
-    /// `rate_smoothing` 0.02 s); a scenario with it runs the safety filter too.
+    /// self-avoidance, anticipation and the goal fade on (`fold_angle` 2.5 rad, `lookahead`
+    /// 0.25 s, `rate_smoothing` 0.02 s, `goal_fade` 0.3 rad); a scenario with it runs the
+    /// safety filter too.
     pub const fn robust() -> Self {
         let mut g = Self::paper_defaults();
         g.preset = FuzzyPreset::Robust;
@@ -230,6 +242,15 @@ impl FuzzyGains {
     /// Whether anticipation is on (`anticipation`, else the preset's).
     pub fn anticipation_on(&self) -> bool {
         self.anticipation.unwrap_or(self.preset.is_robust())
+    }
+
+    /// The goal fade (rad; `goal_fade`, else the preset's; 0 = off).
+    pub fn goal_fade_width(&self) -> f64 {
+        self.goal_fade.unwrap_or(if self.preset.is_robust() {
+            ROBUST_GOAL_FADE
+        } else {
+            0.0
+        })
     }
 
     /// Checks every entry (field docs). Errors name it by its key, e.g. `"E[1]"`,
@@ -257,6 +278,9 @@ impl FuzzyGains {
         positive("fold_angle", self.fold_angle)?;
         non_negative("lookahead", self.lookahead)?;
         non_negative("rate_smoothing", self.rate_smoothing)?;
+        if let Some(w) = self.goal_fade {
+            non_negative("goal_fade", w)?;
+        }
         Ok(())
     }
 }
@@ -335,7 +359,8 @@ impl FuzzyReactive {
             .map_err(|err| rule_base_error(&gains, i, err))
         };
         let fis = [build(0)?, build(1)?];
-        let mechanisms = gains.self_avoidance_on() || gains.anticipation_on();
+        let mechanisms =
+            gains.self_avoidance_on() || gains.anticipation_on() || gains.goal_fade_width() > 0.0;
         Ok(Self {
             arm,
             gains,
@@ -388,7 +413,8 @@ impl FuzzyReactive {
 
     /// The distance inputs with the robust mechanisms that are on
     /// ([`crate::control::fuzzy_preset`]): anticipated clearances (updating the closing
-    /// speeds in `memory`), then joint 2's fold. With both off, [`Self::distance_inputs`].
+    /// speeds in `memory`), the goal fade (the largest joint error against `goal_fade`),
+    /// then joint 2's fold. With all off, [`Self::distance_inputs`].
     #[inline]
     pub fn robust_distance_inputs(
         &self,
@@ -410,6 +436,11 @@ impl FuzzyReactive {
                 .as_ref()
                 .map(|j| signed_clipped_distance(j, g.approach[i]))
         });
+        let fade = g.goal_fade_width();
+        if fade > 0.0 {
+            let e = input.state.q - input.goal;
+            d = goal_faded(d, e.x.abs().max(e.y.abs()), fade, g.d_far);
+        }
         if g.self_avoidance_on() {
             let fold = fold_clearance(input.state.q.y, self.arm.l2(), g.fold_angle);
             d[1] = with_fold(d[1], fold, g.d_far[1]);

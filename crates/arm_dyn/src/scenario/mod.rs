@@ -37,7 +37,7 @@
 //! kind = "fuzzy"                       # "fuzzy" | "pd_gravity" | "khatib" | "harmonic"
 //! # fuzzy (FuzzyGains::paper_defaults): E, K, Dm, Df, d_a, kd, kp (attractive P term),
 //! #   table, preset ("paper" | "robust"), self_avoidance, anticipation, fold_angle,
-//! #   lookahead, rate_smoothing (docs/design.md section 8)
+//! #   lookahead, rate_smoothing, goal_fade (docs/design.md section 8)
 //! # pd_gravity (PdGains::paper_defaults): kp, kd
 //! # khatib (KhatibGains::defaults): kp, kd, eta, rho0, rho_min
 //! # harmonic (HarmonicParams::default): kd, sink_strength, eps, grid, contour_level,

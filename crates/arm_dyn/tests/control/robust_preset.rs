@@ -1,8 +1,11 @@
 //! The robust fuzzy preset's mechanisms (`arm_dyn::control::fuzzy_preset`), each by its
 //! law: with both switched off it is the paper's law bit for bit; self-avoidance keeps
 //! `|q2|` inside the fold angle where the paper's law folds link 2 onto link 1;
-//! anticipation answers a faster approach of the same geometry at a larger clearance.
+//! anticipation answers a faster approach of the same geometry at a larger clearance; the
+//! goal fade reads far at the goal (the arm rests on a goal within `d_a` of an obstacle)
+//! and leaves the inputs alone beyond its width.
 
+use arm_dyn::control::fuzzy_preset::{goal_faded, ROBUST_GOAL_FADE};
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::{control_tick, Controller};
 use arm_dyn::geometry::motion::Motion;
@@ -19,6 +22,7 @@ fn robust(self_avoidance: bool, anticipation: bool) -> FuzzyReactive {
         FuzzyGains {
             self_avoidance: Some(self_avoidance),
             anticipation: Some(anticipation),
+            goal_fade: Some(0.0),
             ..FuzzyGains::robust()
         },
     )
@@ -50,6 +54,100 @@ proptest! {
             prop_assert_eq!([a.tau.x.to_bits(), a.tau.y.to_bits()], [b.tau.x.to_bits(), b.tau.y.to_bits()]);
         }
     }
+
+    #[test]
+    fn goal_fade_moves_a_sensed_input_toward_far_keeping_its_side_and_nothing_beyond_its_width(
+        d1 in -0.5..0.5f64, d2 in -0.5..0.5f64, e in 0.0..1.0f64, width in 0.01..0.6f64,
+        sensed in any::<[bool; 2]>(),
+    ) {
+        let d_far = [0.15, 0.35];
+        let d = [Some(d1).filter(|_| sensed[0]), Some(d2).filter(|_| sensed[1])];
+        let out = goal_faded(d, e, width, d_far);
+        for i in 0..2 {
+            match (d[i], out[i]) {
+                (None, None) => {}
+                (Some(x), Some(y)) => {
+                    prop_assert_eq!(x.is_sign_negative(), y.is_sign_negative());
+                    if e >= width || x.abs() >= d_far[i] {
+                        prop_assert_eq!(x.to_bits(), y.to_bits());
+                    } else {
+                        // Between |d| and Df, and farther the nearer the goal.
+                        prop_assert!(y.abs() >= x.abs() && y.abs() <= d_far[i] + 1e-15);
+                        let nearer = goal_faded(d, 0.5 * e, width, d_far)[i].unwrap();
+                        prop_assert!(nearer.abs() >= y.abs() - 1e-15);
+                    }
+                }
+                other => prop_assert!(false, "{other:?}"),
+            }
+        }
+        // At the goal every sensed input reads far.
+        for (x, df) in goal_faded(d, 0.0, width, d_far).iter().zip(d_far) {
+            if let Some(x) = x {
+                prop_assert!(x.abs() >= df - 1e-15);
+            }
+        }
+    }
+}
+
+#[test]
+fn with_the_goal_fade_the_arm_rests_on_a_goal_within_the_approach_distance_of_an_obstacle() {
+    // At rest on the goal, a disk 0.05 m from link 2 (inside d_a = 0.15 m): Table 2's CL/CR
+    // column pushes the arm off its goal, unless the fade reads the input as far there.
+    let arm = TwoLinkArm::paper();
+    let goal = Vec2::new(-1.0, 0.3);
+    let [_, (elbow, tip)] = arm.link_segments(goal);
+    let along = (tip - elbow).normalize();
+    // Beside link 2's outer half: radius 0.1, 0.05 m off the capsule (radius 0.05).
+    let center = elbow + (tip - elbow) * 0.75 + Vec2::new(-along.y, along.x) * 0.2;
+    let disk = Obstacle::disk(center, 0.1).unwrap();
+    let obstacles = [disk];
+    let state = ArmState::at_rest(goal);
+    let gravity = arm.gravity(goal);
+    let tick = |c: &FuzzyReactive| {
+        let mut m = Default::default();
+        control_tick(c, &mut m, &arm, state, goal, &obstacles, 0.0, f64::INFINITY)
+    };
+    let faded = FuzzyReactive::new(arm, FuzzyGains::robust()).unwrap();
+    assert_eq!(faded.gains().goal_fade_width(), ROBUST_GOAL_FADE);
+    let without = FuzzyReactive::new(
+        arm,
+        FuzzyGains {
+            goal_fade: Some(0.0),
+            ..FuzzyGains::robust()
+        },
+    )
+    .unwrap();
+    let (a, b) = (tick(&faded), tick(&without));
+    assert!(
+        b.observation.d[1].abs() == 0.0,
+        "the disk is within d_a: {:?}",
+        b.observation.d
+    );
+    assert!(
+        (b.tau - gravity).norm() > 1.0,
+        "without the fade: {:?}",
+        b.tau - gravity
+    );
+    assert!(
+        (a.tau - gravity).norm() < 1e-9,
+        "with the fade: {:?}",
+        a.tau - gravity
+    );
+    // 0.25 rad off the goal, beyond a width of 0.2 rad, the inputs (and the torque) are as without it.
+    let off = ArmState::at_rest(goal + Vec2::new(0.25, -0.1));
+    let tick_at = |c: &FuzzyReactive| {
+        let mut m = Default::default();
+        control_tick(c, &mut m, &arm, off, goal, &obstacles, 0.0, f64::INFINITY).tau
+    };
+    let wide = FuzzyReactive::new(
+        arm,
+        FuzzyGains {
+            goal_fade: Some(0.2),
+            ..FuzzyGains::robust()
+        },
+    )
+    .unwrap();
+    assert_eq!(tick_at(&wide), tick_at(&without));
 }
 
 /// Largest |q2| of a free-space run toward a goal `q2_goal` beyond the fold, without any

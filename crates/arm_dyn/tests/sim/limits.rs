@@ -54,6 +54,36 @@ fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
         "final error {}",
         m.final_error
     );
+
+    // The robust preset without its goal fade (self-avoidance, anticipation, the safety
+    // filter) parks short the same way: Table 2's CL/CR column still holds it off.
+    let mut robust = s.clone();
+    robust.controller = ControllerConfig::Fuzzy(FuzzyGains {
+        goal_fade: Some(0.0),
+        ..FuzzyGains::robust()
+    });
+    let r = run(&robust);
+    report(
+        "stall near the goal, robust preset without the goal fade",
+        &r,
+    );
+    assert!(
+        matches!(r.metrics.stop_reason, StopReason::Stalled { .. }),
+        "{:?}",
+        r.metrics.stop_reason
+    );
+    // With it (the preset's default; its width was chosen on suite scenes, never on this
+    // one) the distance inputs read far at the goal, the filter keeps the clearance, and the
+    // arm settles on its goal without contact (docs/design.md sections 6 and 8).
+    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    let r = run(&robust);
+    report("stall near the goal, robust preset (goal fade)", &r);
+    assert!(
+        r.metrics.success && !r.metrics.collided,
+        "{:?}",
+        r.metrics.stop_reason
+    );
+    assert!(r.metrics.min_clearance > 0.0);
 }
 
 #[test]
