@@ -48,9 +48,9 @@ HARMONIC_REPLAN_PERIOD = 0.25
 #: ``[controller]`` keys and the ``[safety]`` table, ``sweep_time`` (the swept barriers) tuned
 #: with the rest.
 ROBUST_TUNED: dict[str, dict[str, Any]] = {
-    "controller": {"kind": "fuzzy", "preset": "robust", "K": [29.33, 53.37], "Df": [0.1947, 0.4985],
-                   "d_a": 0.05125, "kd": [11.43, 9.446], "lookahead": 0.7983},
-    "safety": {"k0": 30.89, "k1": 6.775, "margin": 0.04952, "sweep_time": 0.9713},
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [35.08, 103.7], "Df": [0.2218, 0.3238],
+                   "d_a": 0.03339, "kd": [12.12, 22.57], "lookahead": 0.5173},
+    "safety": {"k0": 51.54, "k1": 5.319, "margin": 0.04899, "sweep_time": 1.58},
 }
 
 
