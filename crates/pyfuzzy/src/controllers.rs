@@ -328,8 +328,8 @@ impl PyFuzzyController {
     }
 
     /// The robust preset for `arm` (FuzzyController(arm, preset="robust", **kwargs)): the
-    /// paper's gains with self-avoidance and anticipation on; the other keywords as the
-    /// constructor's. In a scenario (`preset = "robust"`) the safety filter runs too.
+    /// paper's gains with self-avoidance, anticipation and the goal fade on; the other
+    /// keywords as the constructor's. In a scenario (`preset = "robust"`) the safety filter runs too.
     #[classmethod]
     #[pyo3(signature = (arm = None, **kwargs))]
     fn robust<'py>(
