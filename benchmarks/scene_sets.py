@@ -1,11 +1,13 @@
-"""What fit_paper_claim.py and tune_moving.py share: seeded random scenes, the output
-folder, and the evaluation of a controller on scenes it was not fitted or tuned on.
+"""What the fitting and tuning scripts (fit_paper_claim.py, tune_moving.py, tune_suite.py)
+share: seeded random scenes, the output folder, the evaluation of a controller on scenes it
+was not fitted or tuned on, and a tuning run's figures, Pareto table and training summary.
 
 Imported by those scripts from this folder (``.venv/bin/python benchmarks/<script>.py``).
 """
 
 from __future__ import annotations
 
+import csv
 from pathlib import Path
 from typing import Any
 
@@ -48,3 +50,26 @@ def evaluate(controller: dict[str, Any] | None, scenes: list[pf.Scenario], *,
     if skip_unbuildable:
         out["skipped"] = len(skipped)
     return out
+
+
+#: The columns of a tuning run's training summary (``train_summary``).
+SUMMARY_KEYS = ("score", "collision_rate", "success_rate", "mean_time")
+
+
+def write_tune_outputs(r: Any, out: Path, stem: str) -> None:
+    """A ``TuneResult``'s convergence and Pareto figures and its Pareto front as CSV:
+    ``{stem}_convergence.png``, ``{stem}_pareto.png``, ``{stem}_pareto.csv`` in ``out``."""
+    r.plot_convergence(out / f"{stem}_convergence.png")
+    r.plot_pareto(out / f"{stem}_pareto.png")
+    rows = r.pareto_rows
+    with open(out / f"{stem}_pareto.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def train_summary(r: Any, start_label: str) -> dict[str, dict[str, Any]]:
+    """The training scenes' score, collision and success rates and mean time of the start
+    point (under ``start_label``) and of the best candidate (``"tuned"``)."""
+    return {start_label: {k: r.start[k] for k in SUMMARY_KEYS},
+            "tuned": {k: r.best_row[k] for k in SUMMARY_KEYS}}

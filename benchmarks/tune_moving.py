@@ -13,13 +13,12 @@ and tune_moving.json to ``--out``; prints the before/after table and the wall ti
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import time
 
 import pyfuzzy as pf
 from pyfuzzy.tune import tune
-from scene_sets import evaluate, out_dir, random_scenes
+from scene_sets import evaluate, out_dir, random_scenes, train_summary, write_tune_outputs
 
 SPACE = {
     "controller.K": [(5.0, 40.0), (20.0, 140.0)],
@@ -41,21 +40,14 @@ def main() -> None:
     t0 = time.perf_counter()
     r = tune(SPACE, train, budget=a.budget, seed=0, popsize=8, base={"kind": "fuzzy"}, progress=True)
     wall = time.perf_counter() - t0
-    r.plot_convergence(out / "tune_convergence.png")
-    r.plot_pareto(out / "tune_pareto.png")
-    rows = r.pareto_rows
-    with open(out / "tune_pareto.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    write_tune_outputs(r, out, "tune")
     evals = random_scenes(5000, a.eval, 1.0)
     paper = {"kind": "fuzzy"}
     res = {
         "tune_wall_s": wall,
         "candidates": len(r.rows),
         "best": r.best,
-        "train": {"paper": {k: r.start[k] for k in ("score", "collision_rate", "success_rate", "mean_time")},
-                  "tuned": {k: r.best_row[k] for k in ("score", "collision_rate", "success_rate", "mean_time")}},
+        "train": train_summary(r, "paper"),
         "eval_moving": {"paper": evaluate(paper, evals), "tuned": evaluate(r.best, evals)},
         "case2": {"paper": evaluate(paper, [pf.paper_scenario("2")]), "tuned": evaluate(r.best, [pf.paper_scenario("2")])},
         "stopped": r.stopped,

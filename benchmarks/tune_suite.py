@@ -17,7 +17,6 @@ seeds 1 and 3 at 0.1-0.4 m/s (the issue's goal band), the same families at 0.4-0
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import time
 from typing import Any
@@ -25,6 +24,7 @@ from typing import Any
 import pyfuzzy as pf
 from pyfuzzy.suite.families import generate
 from pyfuzzy.tune import summarize, tune
+from scene_sets import out_dir, train_summary, write_tune_outputs
 
 MOVING = ("rising", "crossing", "two_movers")
 STATIC = ("clutter", "narrow_gap", "goal_near_obstacle")
@@ -71,10 +71,7 @@ def main() -> None:
     ap.add_argument("--budget", type=int, default=264)
     ap.add_argument("--out", default="docs/img")
     a = ap.parse_args()
-    from pathlib import Path
-
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = out_dir(a.out)
     train = scenes(MOVING, a.train, 2, (0.1, 0.4), BASE)
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the
@@ -82,13 +79,7 @@ def main() -> None:
     start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02, "safety.sweep_time": 1.0}
     r = tune(SPACE, train, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0
-    r.plot_convergence(out / "tune_suite_convergence.png")
-    r.plot_pareto(out / "tune_suite_pareto.png")
-    rows = r.pareto_rows
-    with open(out / "tune_suite_pareto.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    write_tune_outputs(r, out, "tune_suite")
     best = r.best_params
     tuned_controller = {**BASE, **{k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("controller.")}}
     tuned_safety = {k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("safety.")}
@@ -108,8 +99,7 @@ def main() -> None:
     res = {
         "tune_wall_s": wall, "eval_wall_s": eval_wall, "candidates": len(r.rows), "train_scenes": len(train),
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
-        "train": {"default": {k: r.start[k] for k in ("score", "collision_rate", "success_rate", "mean_time")},
-                  "tuned": {k: r.best_row[k] for k in ("score", "collision_rate", "success_rate", "mean_time")}},
+        "train": train_summary(r, "default"),
         "held_out": table,
     }
     (out / "tune_suite.json").write_text(json.dumps(res, indent=1, default=float))
