@@ -83,3 +83,73 @@ def test_random_scenes_of_fit_and_tune(argv: list[str], module: str, first_seed:
     want = [pf.with_changes(pf.random_scene(first_seed + i, moving_probability=moving_probability),
                             sim={"duration": 1.5}) for i in range(count)]
     assert [s.to_toml() for s in seen[0]] == [s.to_toml() for s in want]
+
+
+@pytest.mark.parametrize("command", [["fit"], ["tune", "--space", "controller.K=5:30"]])
+def test_family_scenes_of_fit_and_tune_are_the_suites(command: list[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    """``--family`` (repeatable): ``--count`` scenes of each suite family, suite seed
+    ``--family-seed``, movers' speeds ``--speed``; ``--duration`` still applies."""
+    from pyfuzzy.suite.families import generate
+
+    module = "pyfuzzy.fit.rule_base.fit_rule_base" if command[0] == "fit" else "pyfuzzy.tune.tuner.tune"
+    seen: list[list[pf.Scenario]] = []
+
+    def capture(_first: object, scenes: list[pf.Scenario], *args: object, **kwargs: object) -> None:
+        seen.append(scenes)
+        raise _Stop
+
+    monkeypatch.setattr(module, capture)
+    with pytest.raises(_Stop):
+        main(command + ["--family", "rising", "--family", "clutter", "--count", "2", "--family-seed", "5",
+                        "--speed", "0.2:0.3", "--duration", "1.5"])
+    want = [pf.with_changes(s.scenario(), sim={"duration": 1.5})
+            for f in ("rising", "clutter") for s in generate(f, 2, seed=5, speed=(0.2, 0.3))]
+    assert [s.to_toml() for s in seen[0]] == [s.to_toml() for s in want]
+    assert [s.name for s in seen[0]] == ["suite/rising/5/0", "suite/rising/5/1", "suite/clutter/5/0", "suite/clutter/5/1"]
+
+
+def test_tune_with_a_suite_controller_tunes_its_filter_from_the_settings_a_run_uses(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """``--controller robust`` is the suite's robust preset; a ``safety.*`` key starts from
+    the filter's settings behind it (margin 0.02 m, sweep time 1 s), and the best
+    ``[safety]`` table is printed and written beside ``[controller]``, loadable."""
+    pytest.importorskip("cma")
+    toml = tmp_path / "best.toml"
+    argv = ["tune", "--family", "rising", "--count", "1", "--family-seed", "2", "--speed", "0.1:0.4",
+            "--duration", "2", "--controller", "robust", "--space", "safety.margin=0:0.1",
+            "--space", "safety.sweep_time=0:2", "--budget", "4", "--no-progress", "--controller-toml", str(toml)]
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert "'safety.margin': 0.02, 'safety.sweep_time': 1.0}" in out.splitlines()[0]
+    assert "best [safety]:" in out
+    text = toml.read_text()
+    assert '[controller]\nkind = "fuzzy"' in text and 'preset = "robust"' in text and "\n[safety]\n" in text
+    s = pf.Scenario.from_toml(text + '[start]\nq = [1.0, 0.3]\n[goal]\nq = [-1.0, 0.3]\n')
+    best = json.loads(next(line for line in out.splitlines() if line.startswith("best [safety]:")).split(":", 1)[1])
+    assert s.safety is not None and s.safety["margin"] == best["margin"] and s.safety["sweep_time"] == best["sweep_time"]
+
+
+@pytest.mark.parametrize(
+    ("extra", "names"),
+    [
+        (["--family", "rising", "--speed", "0.4"], "--speed"),
+        (["--family", "rising", "--speed", "a:b"], "--speed"),
+        (["--family", "nowhere"], "nowhere"),
+        (["--family", "rising", "--scenario", "x.toml"], "--family"),
+        (["--family", "rising", "--speed", "0.5:0.1"], "speed"),
+    ],
+)
+def test_bad_family_input_exits_2_naming_it(extra: list[str], names: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["tune", "--space", "controller.K=5:30", "--count", "1", *extra]) == 2
+    assert names in capsys.readouterr().err
+
+
+def test_scenario_safety_is_the_filter_a_run_uses() -> None:
+    d = pf.paper_scenario("2").to_dict()
+    assert pf.Scenario.from_dict(d).safety is None
+    robust = {**d, "controller": {"kind": "fuzzy", "preset": "robust"}}
+    s = pf.Scenario.from_dict(robust).safety
+    assert s is not None and s["k0"] == 36.0 and s["margin"] == 0.02 and s["sweep_time"] == 1.0
+    assert pf.Scenario.from_dict({**robust, "safety": {"enabled": False}}).safety is None
+    pd = pf.Scenario.from_dict({**d, "controller": {"kind": "pd_gravity"}, "safety": {"margin": 0.03}}).safety
+    assert pd is not None and pd["margin"] == 0.03 and "sweep_time" not in pd

@@ -309,6 +309,18 @@ impl PyScenario {
         to_py(py, &self.inner.sim)
     }
 
+    /// The safety filter's settings a run of this scenario uses, defaults included
+    /// (arm_dyn's `Scenario::safety_config`: the `[safety]` table, or the robust preset's
+    /// defaults with its `sweep_time`; k0 1/s^2, k1 1/s, margins m and rad, s, N m), or None
+    /// when no filter runs.
+    #[getter]
+    fn safety<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        self.inner
+            .safety_config()
+            .map(|c| to_py(py, &c))
+            .transpose()
+    }
+
     /// A new scenario with dotted overrides applied (arm_dyn's `Scenario::replace`), e.g.
     /// `{"obstacles[2].motion.velocity": (0, 0.5), "controller.K": (20, 70),
     /// "sim.duration": 5}`: keys are paths in the file layout (`[i]` for an array entry,

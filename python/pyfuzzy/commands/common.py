@@ -1,5 +1,5 @@
 """What the subcommands share: output checks before any work, the plotting extra, JSON,
-the scenes of ``--scenario`` / ``--count`` / ``--moving`` / ``--duration``."""
+the scenes of ``--scenario`` / ``--family`` / ``--count`` / ``--moving`` / ``--duration``."""
 
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ __all__ = [
     "need_plots",
     "json_safe",
     "add_parser",
+    "add_family_args",
     "cli_scenes",
 ]
 
@@ -96,15 +97,47 @@ def add_parser(
     )
 
 
+def add_family_args(p: argparse.ArgumentParser) -> None:
+    """``--family NAME`` (repeatable), ``--family-seed`` and ``--speed``: scenes of the
+    suite's families (:mod:`pyfuzzy.suite.families`), ``--count`` of each."""
+    p.add_argument("--family", action="append",
+                   help="suite scene family (repeatable; --count scenes each), instead of random scenes")
+    p.add_argument("--family-seed", type=int, default=1, help="suite seed of --family scenes (default 1)")
+    p.add_argument("--speed", default="0.1:0.6", help="movers' speed range LO:HI of --family scenes (m/s, default 0.1:0.6)")
+
+
+def parse_speed(text: str) -> tuple[float, float]:
+    """``"0.1:0.4"`` -> ``(0.1, 0.4)``; anything else is an ``InputError`` naming ``--speed``."""
+    parts = text.split(":")
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        return float(parts[0]), float(parts[1])
+    except ValueError:
+        raise _native.InputError(f"--speed {text!r}: expected LO:HI in m/s, e.g. 0.1:0.4") from None
+
+
 def cli_scenes(
     args: argparse.Namespace, first_seed: int, moving_probability: float
 ) -> list[_native.Scenario]:
-    """The scenes of a command with ``--scenario``, ``--count``, ``--moving`` and
-    ``--duration``: the given scenario files, else ``args.count`` random scenes with seeds
-    ``first_seed``, ``first_seed + 1``, ... (obstacles moving with ``moving_probability``
-    when ``--moving``, else static); ``--duration`` sets each scene's simulated seconds."""
+    """The scenes of a command with ``--scenario``, ``--family``, ``--count``, ``--moving``
+    and ``--duration``: the given scenario files; else, with ``--family``, ``args.count``
+    scenes of each named suite family (suite seed ``--family-seed``, movers' speeds
+    ``--speed``; the paper's fuzzy controller in their ``[controller]``); else
+    ``args.count`` random scenes with seeds ``first_seed``, ``first_seed + 1``, ...
+    (obstacles moving with ``moving_probability`` when ``--moving``, else static);
+    ``--duration`` sets each scene's simulated seconds."""
+    families = getattr(args, "family", None)
+    if args.scenario and families:
+        raise _native.InputError("--scenario and --family: give scenario files or suite families, not both")
     if args.scenario:
         scenes = [load_scenario(p) for p in args.scenario]
+    elif families:
+        from ..suite.families import generate
+
+        speed = parse_speed(args.speed)
+        scenes = [s.scenario() for f in families
+                  for s in generate(f, args.count, seed=args.family_seed, speed=speed)]
     else:
         mp = moving_probability if args.moving else 0.0
         scenes = [_native.random_scene(first_seed + i, moving_probability=mp) for i in range(args.count)]

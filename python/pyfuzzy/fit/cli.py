@@ -98,9 +98,12 @@ def _toml_value(v: Any) -> str:
     raise TypeError(f"cannot write {type(v).__name__} as TOML")
 
 
-def _write_controller(path: str, cfg: dict[str, Any]) -> None:
-    """``cfg`` as a ``[controller]`` table, every key written (checked: it reads back)."""
+def _write_controller(path: str, cfg: dict[str, Any], others: dict[str, dict[str, Any]] | None = None) -> None:
+    """``cfg`` as a ``[controller]`` table, then each of ``others`` as its own table (e.g.
+    ``[safety]``), every key written (checked: it reads back)."""
     lines = ["[controller]"] + [f"{k} = {_toml_value(v)}" for k, v in cfg.items() if v is not None]
+    for name, table in (others or {}).items():
+        lines += ["", f"[{name}]"] + [f"{k} = {_toml_value(v)}" for k, v in table.items() if v is not None]
     text = "\n".join(lines) + "\n"
     _native.Scenario.from_toml(text + "[start]\nq = [0.0, 0.0]\n[goal]\nq = [0.0, 0.0]\n")
     with open(path, "w") as f:
@@ -118,15 +121,16 @@ WRITES = """\
 
 def register(sub: Any) -> None:
     """Adds the ``fit`` subcommand to the CLI's subparsers."""
-    from ..commands.common import add_parser
+    from ..commands.common import add_family_args, add_parser
 
     r = add_parser(sub, "fit", "fit the fuzzy rule base to a teacher controller on scenes", WRITES)
     r.add_argument("--teacher", default="harmonic", help="teacher controller kind (default harmonic)")
     r.add_argument("--scenario", action="append", help="scenario file (repeatable); else random scenes")
-    r.add_argument("--count", type=int, default=8, help="random scenes (default 8)")
+    r.add_argument("--count", type=int, default=8, help="random scenes, or scenes per --family (default 8)")
     r.add_argument("--seed", type=int, default=1, help="first random scene seed (default 1)")
     r.add_argument("--moving", action="store_true", help="random scenes with moving obstacles")
     r.add_argument("--duration", type=float, default=None, help="simulated seconds per scene")
+    add_family_args(r)
     r.add_argument("--antisymmetric", action="store_true", help="tie T(-e,-d) = -T(e,d)")
     r.add_argument("--bounds", type=float, nargs=2, metavar=("LO", "HI"), help="consequent bounds (N m)")
     r.add_argument("--ridge", type=float, default=0.0, help="ridge toward K x Table 2 (default 0)")

@@ -1,15 +1,22 @@
 """``pyfuzzy tune``: tune controller gains on scenes (registered by pyfuzzy.cli).
 
     pyfuzzy tune --space controller.K=5:30,30:100 [--space controller.kd=2:20 ...]
-                 [--scenario FILE ...] [--count 8] [--scene-seed 1000] [--moving]
-                 [--duration S] [--controller KIND] [--budget 60] [--seed 0] [--popsize N]
+                 [--scenario FILE ... | --family NAME ... [--family-seed 1] [--speed LO:HI]]
+                 [--count 8] [--scene-seed 1000] [--moving]
+                 [--duration S] [--controller NAME] [--budget 60] [--seed 0] [--popsize N]
                  [--study FILE] [--threads T] [--convergence PNG] [--pareto PNG]
                  [--pareto-csv CSV] [--json JSON] [--controller-toml TOML] [--no-progress]
 
 ``--space KEY=LO:HI[,LO:HI]``: one range, or one per joint (``:log`` after a range makes
-it logarithmic). Scenes: the given files, else ``--count`` seeded random scenes (moving
-obstacles with ``--moving``). Prints the start and the best candidate (score, collision
-and success rates, mean time) and the best ``[controller]`` table.
+it logarithmic); a key of another table tunes that table (``safety.k0``: the safety
+filter's, which is then on in every scene). Scenes: the given files, else ``--count`` scenes
+of each suite ``--family`` (suite seed ``--family-seed``, movers at ``--speed`` m/s), else
+``--count`` seeded random scenes (moving obstacles with ``--moving``). ``--controller``: a
+controller kind, or a suite controller by name (``robust``, ``robust_tuned``,
+``pd_gravity_safety``, ...: its ``[controller]`` table, and its other tables such as
+``[safety]`` put in every scene), tuned from there. Prints the start and the best candidate
+(score, collision and success rates, mean time) and the best ``[controller]`` table, and
+every other tuned table.
 """
 
 from __future__ import annotations
@@ -57,9 +64,11 @@ def cmd_tune(args: argparse.Namespace) -> int:
     for path, what in outs:
         if path:
             check_output(path, what)
-    base = {"kind": args.controller} if args.controller else None
     space = parse_space(args.space)  # before the scenes: its errors come first
+    base, extra, moving_sim = _controller_arg(args.controller)
     scenes = cli_scenes(args, args.scene_seed, moving_probability=1.0)
+    if extra or moving_sim:
+        scenes = [_with_tables(s, extra, moving_sim) for s in scenes]
     r = tune(
         space, scenes, budget=args.budget, seed=args.seed, base=base,
         popsize=args.popsize, study=args.study, threads=args.threads, progress=not args.no_progress,
@@ -70,6 +79,9 @@ def cmd_tune(args: argparse.Namespace) -> int:
             f"success rate {row['success_rate']:.2f}, mean time {row['mean_time']:.2f} s, params {row['params']}"
         )
     print("best [controller]:", json.dumps(r.best))
+    for name, table in r.best_tables.items():
+        if name != "controller":
+            print(f"best [{name}]:", json.dumps(table))
     if args.convergence:
         r.plot_convergence(args.convergence)
         print(f"wrote {args.convergence}")
@@ -88,9 +100,33 @@ def cmd_tune(args: argparse.Namespace) -> int:
             json.dump(r.summary(), f, indent=1, default=str)
         print(f"wrote {args.json}")
     if args.controller_toml:
-        _write_controller(args.controller_toml, r.best)
+        _write_controller(args.controller_toml, r.best, {k: v for k, v in r.best_tables.items() if k != "controller"})
         print(f"wrote {args.controller_toml}")
     return 0
+
+
+def _controller_arg(name: str | None) -> tuple[dict[str, Any] | None, dict[str, Any], dict[str, Any]]:
+    """``--controller``: ``(base [controller] table, other tables for every scene, [sim]
+    keys for scenes with movers)``. A suite controller's name gives its tables
+    (:data:`pyfuzzy.suite.controllers.CONTROLLERS`); any other name is a controller kind,
+    checked when the first candidate is built."""
+    if name is None:
+        return None, {}, {}
+    from ..suite.controllers import CONTROLLERS
+
+    spec = CONTROLLERS.get(name)
+    if spec is None:
+        return {"kind": name}, {}, {}
+    return dict(spec.controller), dict(spec.extra), dict(spec.moving_sim)
+
+
+def _with_tables(scene: Any, extra: dict[str, Any], moving_sim: dict[str, Any]) -> Any:
+    """``scene`` with the top-level ``extra`` tables, and ``moving_sim`` merged into
+    ``[sim]`` when an obstacle of it moves."""
+    changes: dict[str, Any] = {k: dict(v) for k, v in extra.items()}
+    if moving_sim and any("motion" in o for o in scene.to_dict().get("obstacles", [])):
+        changes.update({f"sim.{k}": v for k, v in moving_sim.items()})
+    return scene.replace(changes)
 
 
 WRITES = """\
@@ -99,23 +135,25 @@ WRITES = """\
   stderr  the best so far after each generation (--no-progress: none)
   PNG     the convergence plot (--convergence), the Pareto front (--pareto)
   CSV     the Pareto front (--pareto-csv); JSON a before/after summary (--json)
-  TOML    the best [controller] table (--controller-toml)
+  TOML    the best [controller] table and every other tuned table (--controller-toml)
   study   every finished generation appended to --study; rerun to resume
 """
 
 
 def register(sub: Any) -> None:
     """Adds the ``tune`` subcommand to the CLI's subparsers."""
-    from ..commands.common import add_parser
+    from ..commands.common import add_family_args, add_parser
 
     r = add_parser(sub, "tune", "tune controller gains on scenes (CMA-ES)", WRITES)
     r.add_argument("--space", action="append", required=True, help="KEY=LO:HI[,LO:HI] (repeatable)")
     r.add_argument("--scenario", action="append", help="scenario file (repeatable); else random scenes")
-    r.add_argument("--count", type=int, default=8, help="random scenes (default 8)")
+    r.add_argument("--count", type=int, default=8, help="random scenes, or scenes per --family (default 8)")
     r.add_argument("--scene-seed", type=int, default=1000, help="first random scene seed (default 1000)")
     r.add_argument("--moving", action="store_true", help="random scenes with moving obstacles")
     r.add_argument("--duration", type=float, default=None, help="simulated seconds per scene")
-    r.add_argument("--controller", default=None, help="controller kind to tune (default: the scenes')")
+    add_family_args(r)
+    r.add_argument("--controller", default=None,
+                   help="controller kind, or suite controller name (robust, ...), to tune (default: the scenes')")
     r.add_argument("--budget", type=int, default=60, help="candidates to evaluate (default 60)")
     r.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
     r.add_argument("--popsize", type=int, default=None, help="CMA-ES population (default 4 + 3 ln n)")

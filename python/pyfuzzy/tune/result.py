@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from .._native import Scenario
@@ -35,6 +35,8 @@ class TuneResult:
 
     * ``best``: the best candidate's ``[controller]`` table (a dict as in a scenario file);
       ``best_params`` its dotted values, ``best_row`` its history row.
+    * ``best_tables``: the best candidate's tables by name, ``controller`` (= ``best``) and
+      every other table a tuned key lives in (``safety`` for ``safety.k0``), whole.
     * ``start``: the history row of the start point (generation 0: the settings before).
     * ``rows``: every candidate as a dict (scores, summary, params, each run's metrics);
       ``history``: the same as a pandas DataFrame, one column per tuned coordinate.
@@ -48,6 +50,7 @@ class TuneResult:
     best_index: int
     best: dict[str, Any]
     stopped: dict[str, Any] | None = None
+    best_tables: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     @staticmethod
     def from_rows(
@@ -64,7 +67,17 @@ class TuneResult:
             section, _, name = key.partition(".")
             if section == "controller" and "." not in name and "[" not in name:
                 best[name] = v
-        return TuneResult(rows=rows, space=space, best_index=bi, best=best, stopped=stopped)
+        # Every other table a tuned key lives in (e.g. ``safety``), whole, as the best
+        # candidate's scenes have it.
+        d = s.to_dict()
+        tables = {"controller": best}
+        for key, v in rows[bi]["params"].items():
+            section, _, name = key.partition(".")
+            if section != "controller" and isinstance(d.get(section), dict):
+                tables.setdefault(section, dict(d[section]))
+                if "." not in name and "[" not in name:
+                    tables[section][name] = v  # shown even where it equals the default
+        return TuneResult(rows=rows, space=space, best_index=bi, best=best, stopped=stopped, best_tables=tables)
 
     @property
     def best_row(self) -> dict[str, Any]:
@@ -164,6 +177,7 @@ class TuneResult:
         keys = ["score", "collision_rate", "success_rate", "mean_time", "median_time_to_goal"]
         return {
             "best": self.best,
+            "best_tables": self.best_tables,
             "best_params": self.best_params,
             "before": {k: self.start[k] for k in keys} | {"params": self.start["params"]},
             "after": {k: self.best_row[k] for k in keys},

@@ -133,10 +133,15 @@ def _lookup(tables: Any, key: str) -> Any:
 def _current(scene: Scenario, space: Space) -> dict[str, Any]:
     """Values of the space's keys in ``scene`` where known (its tables, the controller's
     gains with their defaults, e.g. one consequent ``controller.table[1][2][3]`` of a
-    controller with a table), the box centre otherwise: the optimiser's start."""
+    controller with a table, the safety filter's settings as a run uses them, or their
+    defaults when the scene has no filter), the box centre otherwise: the optimiser's start."""
     out: dict[str, Any] = {}
     tables = scene.to_dict()
     tables["sim"] = {**tables.get("sim", {}), **dict(scene.sim)}
+    # A safety key tunes a filter that is on (candidate_scenes writes the table): start it
+    # from the settings the run would use.
+    safety = scene.safety if scene.safety is not None else scene.replace({"safety": {}}).safety
+    tables["safety"] = {**(safety or {}), **tables.get("safety", {})}
     if scene.controller_kind != "harmonic":
         tables["controller"] = {**tables.get("controller", {}), **dict(scene.controller().gains)}
     for d in space.dims:
