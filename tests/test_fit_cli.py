@@ -56,6 +56,19 @@ class _Stop(Exception):
     pass
 
 
+def _capture_scenes(monkeypatch: pytest.MonkeyPatch, module: str) -> list[list[pf.Scenario]]:
+    """Replaces ``module`` (fit_rule_base or tune) by a stub that records the scenes it is
+    given and stops the command; returns the record."""
+    seen: list[list[pf.Scenario]] = []
+
+    def capture(_first: object, scenes: list[pf.Scenario], *args: object, **kwargs: object) -> None:
+        seen.append(scenes)
+        raise _Stop
+
+    monkeypatch.setattr(module, capture)
+    return seen
+
+
 @pytest.mark.parametrize(
     ("argv", "module", "first_seed", "moving_probability"),
     [
@@ -70,13 +83,7 @@ def test_random_scenes_of_fit_and_tune(argv: list[str], module: str, first_seed:
                                        monkeypatch: pytest.MonkeyPatch) -> None:
     """``--count`` seeded scenes from ``--seed`` (fit) / ``--scene-seed`` (tune); ``--moving``
     gives moving obstacles with probability 0.5 (fit) / 1.0 (tune); ``--duration`` applies."""
-    seen: list[list[pf.Scenario]] = []
-
-    def capture(_first: object, scenes: list[pf.Scenario], *args: object, **kwargs: object) -> None:
-        seen.append(scenes)
-        raise _Stop
-
-    monkeypatch.setattr(module, capture)
+    seen = _capture_scenes(monkeypatch, module)
     with pytest.raises(_Stop):
         main(argv + ["--duration", "1.5"])
     count = int(argv[argv.index("--count") + 1])
@@ -92,13 +99,7 @@ def test_family_scenes_of_fit_and_tune_are_the_suites(command: list[str], monkey
     from pyfuzzy.suite.families import generate
 
     module = "pyfuzzy.fit.rule_base.fit_rule_base" if command[0] == "fit" else "pyfuzzy.tune.tuner.tune"
-    seen: list[list[pf.Scenario]] = []
-
-    def capture(_first: object, scenes: list[pf.Scenario], *args: object, **kwargs: object) -> None:
-        seen.append(scenes)
-        raise _Stop
-
-    monkeypatch.setattr(module, capture)
+    seen = _capture_scenes(monkeypatch, module)
     with pytest.raises(_Stop):
         main(command + ["--family", "rising", "--family", "clutter", "--count", "2", "--family-seed", "5",
                         "--speed", "0.2:0.3", "--duration", "1.5"])
