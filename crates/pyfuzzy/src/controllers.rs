@@ -274,7 +274,8 @@ pub fn description(c: &Bound<'_, PyController>) -> ControllerState {
 /// self_avoidance, anticipation (bool, None = the preset's): the robust mechanisms;
 /// fold_angle (rad, 2.5), lookahead (s, 0.25), rate_smoothing (s, 0.02): their settings;
 /// goal_fade (rad, None = the preset's: 0.3 robust, 0 paper): within this joint error of
-/// the goal the distance inputs fade toward far (docs/design.md section 8). The safety filter is the scenario's [safety] table.
+/// the goal the distance inputs fade toward far, trusting a safety filter to keep the
+/// clearance there: without one, among moving obstacles, pass 0 (docs/design.md section 8). The safety filter is the scenario's [safety] table.
 #[pyclass(extends = PyController, frozen, module = "pyfuzzy", name = "FuzzyController")]
 pub struct PyFuzzyController;
 
