@@ -183,7 +183,8 @@ pub struct FuzzyGains {
     /// `goal_fade` (rad): within this joint error of the goal (largest of the two joints)
     /// the distance inputs fade toward far, reaching it at the goal
     /// ([`crate::control::fuzzy_preset`]); 0 is off. Finite, >= 0; absent = the preset's
-    /// choice ([`crate::control::fuzzy_preset::ROBUST_GOAL_FADE`] for the robust one, else 0).
+    /// choice ([`crate::control::fuzzy_preset::ROBUST_GOAL_FADE`] for the robust one, else 0;
+    /// in a scenario whose safety filter is off, 0: the fade trusts the filter).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub goal_fade: Option<f64>,
 }

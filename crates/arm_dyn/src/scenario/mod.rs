@@ -448,13 +448,24 @@ impl Scenario {
     }
 
     /// The controller for `arm` (its model of the plant) and, for the harmonic field,
-    /// the `obstacles` posed at `t = 0`; errors keyed under `controller`.
+    /// the `obstacles` posed at `t = 0`; errors keyed under `controller`. Behind the robust
+    /// preset without a safety filter ([`Scenario::safety_config`] `None`) an absent
+    /// `goal_fade` is 0.
     pub fn build_controller(
         &self,
         arm: &TwoLinkArm,
         obstacles: &[Obstacle],
     ) -> Result<AnyController, ScenarioError> {
-        self.controller
+        // The robust preset's goal fade trusts the safety filter to keep the clearance near
+        // the goal: with the filter switched off (`[safety] enabled = false`) an absent
+        // `goal_fade` is 0 (docs/design.md section 8).
+        let mut config = self.controller;
+        if let ControllerConfig::Fuzzy(g) = &mut config {
+            if g.preset.is_robust() && g.goal_fade.is_none() && self.safety_config().is_none() {
+                g.goal_fade = Some(0.0);
+            }
+        }
+        config
             .build(arm, obstacles, self.goal.q)
             .map_err(|e| arm_error("controller", &[], e))
     }

@@ -3,6 +3,7 @@
 //! controller that collides without it.
 
 use arm_dyn::control::config::ControllerConfig;
+use arm_dyn::control::fuzzy_preset::ROBUST_GOAL_FADE;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
 use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
@@ -65,6 +66,37 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     let active = m.safety_active_fraction.expect("a filter ran");
     assert!(active > 0.0 && active < 1.0, "{active}");
     assert!(m.min_barrier.is_some());
+}
+
+/// The goal fade of the built controller (rad).
+fn goal_fade_of(s: &Scenario) -> f64 {
+    let arm = s.build_arm().unwrap();
+    let obstacles = s.build_obstacles().unwrap();
+    match s.build_controller(&arm, &obstacles).unwrap() {
+        arm_dyn::control::any_controller::AnyController::Fuzzy(f) => f.gains().goal_fade_width(),
+        _ => panic!("not fuzzy"),
+    }
+}
+
+#[test]
+fn the_robust_preset_fades_near_the_goal_only_behind_its_filter_unless_told() {
+    let rob = robust(load("paper_case2.toml"));
+    assert_eq!(goal_fade_of(&rob), ROBUST_GOAL_FADE);
+    // Filter switched off: nothing would keep the clearance near the goal, no fade.
+    let mut off = rob.clone();
+    off.safety = Some(SafetyConfig {
+        enabled: false,
+        ..SafetyConfig::default()
+    });
+    assert_eq!(goal_fade_of(&off), 0.0);
+    // An explicit goal_fade is kept either way.
+    off.controller = ControllerConfig::Fuzzy(FuzzyGains {
+        goal_fade: Some(0.2),
+        ..FuzzyGains::robust()
+    });
+    assert_eq!(goal_fade_of(&off), 0.2);
+    // The paper preset never fades.
+    assert_eq!(goal_fade_of(&load("paper_case2.toml")), 0.0);
 }
 
 #[test]
