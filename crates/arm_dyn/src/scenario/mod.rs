@@ -103,6 +103,7 @@
 pub mod error;
 pub mod overrides;
 pub mod paper;
+mod safety;
 pub mod scene_gen;
 pub mod value_de;
 pub mod value_ser;
@@ -114,7 +115,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::any_controller::AnyController;
 use crate::control::config::ControllerConfig;
-use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
+use crate::control::safety::SafetyConfig;
 use crate::error::ArmError;
 use crate::geometry::obstacle::{Obstacle, ObstacleConfig, ObstacleConfigError};
 use crate::geometry::proximity;
@@ -448,24 +449,14 @@ impl Scenario {
     }
 
     /// The controller for `arm` (its model of the plant) and, for the harmonic field,
-    /// the `obstacles` posed at `t = 0`; errors keyed under `controller`. Behind the robust
-    /// preset without a safety filter ([`Scenario::safety_config`] `None`) an absent
-    /// `goal_fade` is 0.
+    /// the `obstacles` posed at `t = 0` ([`Scenario::controller_config`]: the robust
+    /// preset's defaults that depend on the filter resolved); errors keyed under `controller`.
     pub fn build_controller(
         &self,
         arm: &TwoLinkArm,
         obstacles: &[Obstacle],
     ) -> Result<AnyController, ScenarioError> {
-        // The robust preset's goal fade trusts the safety filter to keep the clearance near
-        // the goal: with the filter switched off (`[safety] enabled = false`) an absent
-        // `goal_fade` is 0 (docs/design.md section 8).
-        let mut config = self.controller;
-        if let ControllerConfig::Fuzzy(g) = &mut config {
-            if g.preset.is_robust() && g.goal_fade.is_none() && self.safety_config().is_none() {
-                g.goal_fade = Some(0.0);
-            }
-        }
-        config
+        self.controller_config()
             .build(arm, obstacles, self.goal.q)
             .map_err(|e| arm_error("controller", &[], e))
     }
@@ -482,38 +473,6 @@ impl Scenario {
             .validate()
             .map_err(|e| arm_error("limits", &[], e))?;
         Ok(self.limits)
-    }
-
-    /// The safety settings that apply: the `[safety]` table if it is there (`None` when it
-    /// says `enabled = false`), else the defaults for the robust fuzzy preset, else none.
-    /// Behind the robust preset an absent `sweep_time` is [`ROBUST_SWEEP_TIME`].
-    pub fn safety_config(&self) -> Option<SafetyConfig> {
-        let robust = matches!(&self.controller, ControllerConfig::Fuzzy(g) if g.preset.is_robust());
-        let mut config = match self.safety {
-            Some(c) => c.enabled.then_some(c),
-            None => robust.then(SafetyConfig::default),
-        }?;
-        if robust && config.sweep_time.is_none() {
-            config.sweep_time = Some(ROBUST_SWEEP_TIME);
-        }
-        Some(config)
-    }
-
-    /// The safety filter of this scenario ([`Scenario::safety_config`]) for the plant
-    /// `arm`, its joint barrier on `limits.q2` (or [`DEFAULT_Q2_RANGE`] without one);
-    /// errors keyed under `safety`.
-    pub fn safety_filter(
-        &self,
-        arm: &TwoLinkArm,
-        limits: &Limits,
-    ) -> Result<Option<SafetyFilter>, ScenarioError> {
-        let Some(config) = self.safety_config() else {
-            return Ok(None);
-        };
-        let range = limits.q2.map_or(DEFAULT_Q2_RANGE, |l| [l.min, l.max]);
-        SafetyFilter::new(*arm, config, Some(range))
-            .map(Some)
-            .map_err(|e| arm_error("safety", &[], e))
     }
 
     /// The initial state.
