@@ -7,7 +7,6 @@ Imported by those scripts from this folder (``.venv/bin/python benchmarks/<scrip
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 from typing import Any
 
@@ -61,11 +60,7 @@ def write_tune_outputs(r: Any, out: Path, stem: str) -> None:
     ``{stem}_convergence.png``, ``{stem}_pareto.png``, ``{stem}_pareto.csv`` in ``out``."""
     r.plot_convergence(out / f"{stem}_convergence.png")
     r.plot_pareto(out / f"{stem}_pareto.png")
-    rows = r.pareto_rows
-    with open(out / f"{stem}_pareto.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    r.write_pareto_csv(out / f"{stem}_pareto.csv")
 
 
 def train_summary(r: Any, start_label: str) -> dict[str, dict[str, Any]]:

@@ -65,6 +65,16 @@ class ControllerSpec:
     moving_sim: dict[str, Any] = field(default_factory=dict)
     extra: dict[str, Any] = field(default_factory=dict)
 
+    def on(self, scene: _native.Scenario) -> _native.Scenario:
+        """``scene`` (any scenario, not only a suite scene) run by this controller: its
+        ``[controller]`` table, its extra tables, and its ``[sim]`` keys for movers when an
+        obstacle of the scene moves."""
+        changes: dict[str, Any] = {"controller": dict(self.controller)}
+        changes.update({k: dict(v) for k, v in self.extra.items()})
+        if self.moving_sim and any("motion" in o for o in scene.to_dict().get("obstacles", [])):
+            changes.update({f"sim.{k}": v for k, v in self.moving_sim.items()})
+        return scene.replace(changes)
+
 
 CONTROLLERS: dict[str, ControllerSpec] = {
     s.name: s

@@ -22,7 +22,6 @@ every other tuned table.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 from typing import Any
 
@@ -65,10 +64,15 @@ def cmd_tune(args: argparse.Namespace) -> int:
         if path:
             check_output(path, what)
     space = parse_space(args.space)  # before the scenes: its errors come first
-    base, extra, moving_sim = _controller_arg(args.controller)
+    # A suite controller's name gives its tables (pyfuzzy.suite.controllers.CONTROLLERS);
+    # any other name is a controller kind, checked when the first candidate is built.
+    from ..suite.controllers import CONTROLLERS
+
+    spec = CONTROLLERS.get(args.controller) if args.controller else None
+    base = dict(spec.controller) if spec else ({"kind": args.controller} if args.controller else None)
     scenes = cli_scenes(args, args.scene_seed, moving_probability=1.0)
-    if extra or moving_sim:
-        scenes = [_with_tables(s, extra, moving_sim) for s in scenes]
+    if spec is not None:
+        scenes = [spec.on(s) for s in scenes]
     r = tune(
         space, scenes, budget=args.budget, seed=args.seed, base=base,
         popsize=args.popsize, study=args.study, threads=args.threads, progress=not args.no_progress,
@@ -89,11 +93,7 @@ def cmd_tune(args: argparse.Namespace) -> int:
         r.plot_pareto(args.pareto)
         print(f"wrote {args.pareto}")
     if args.pareto_csv:
-        rows = r.pareto_rows
-        with open(args.pareto_csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
+        r.write_pareto_csv(args.pareto_csv)
         print(f"wrote {args.pareto_csv}")
     if args.json:
         with open(args.json, "w") as f:
@@ -103,30 +103,6 @@ def cmd_tune(args: argparse.Namespace) -> int:
         _write_controller(args.controller_toml, r.best, {k: v for k, v in r.best_tables.items() if k != "controller"})
         print(f"wrote {args.controller_toml}")
     return 0
-
-
-def _controller_arg(name: str | None) -> tuple[dict[str, Any] | None, dict[str, Any], dict[str, Any]]:
-    """``--controller``: ``(base [controller] table, other tables for every scene, [sim]
-    keys for scenes with movers)``. A suite controller's name gives its tables
-    (:data:`pyfuzzy.suite.controllers.CONTROLLERS`); any other name is a controller kind,
-    checked when the first candidate is built."""
-    if name is None:
-        return None, {}, {}
-    from ..suite.controllers import CONTROLLERS
-
-    spec = CONTROLLERS.get(name)
-    if spec is None:
-        return {"kind": name}, {}, {}
-    return dict(spec.controller), dict(spec.extra), dict(spec.moving_sim)
-
-
-def _with_tables(scene: Any, extra: dict[str, Any], moving_sim: dict[str, Any]) -> Any:
-    """``scene`` with the top-level ``extra`` tables, and ``moving_sim`` merged into
-    ``[sim]`` when an obstacle of it moves."""
-    changes: dict[str, Any] = {k: dict(v) for k, v in extra.items()}
-    if moving_sim and any("motion" in o for o in scene.to_dict().get("obstacles", [])):
-        changes.update({f"sim.{k}": v for k, v in moving_sim.items()})
-    return scene.replace(changes)
 
 
 WRITES = """\

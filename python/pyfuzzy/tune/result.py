@@ -41,7 +41,7 @@ class TuneResult:
     * ``rows``: every candidate as a dict (scores, summary, params, each run's metrics);
       ``history``: the same as a pandas DataFrame, one column per tuned coordinate.
     * ``pareto``: the candidates on the front of collision rate vs mean time to goal
-      (a DataFrame); ``pareto_rows`` the same as dicts.
+      (a DataFrame); ``pareto_rows`` the same as dicts, ``write_pareto_csv(path)`` as CSV.
     * ``stopped``: the optimiser's stop condition when it converged before the budget.
     """
 
@@ -61,22 +61,18 @@ class TuneResult:
 
         bi = min(range(len(rows)), key=lambda i: (rows[i]["score"], i))
         s = candidate_scenes(scenes[:1], rows[bi]["params"], base)[0]
-        best = dict(s.to_dict()["controller"])
-        # The tuned gains always shown, even where they equal the defaults.
-        for key, v in rows[bi]["params"].items():
-            section, _, name = key.partition(".")
-            if section == "controller" and "." not in name and "[" not in name:
-                best[name] = v
-        # Every other table a tuned key lives in (e.g. ``safety``), whole, as the best
-        # candidate's scenes have it.
+        # The best candidate's [controller] table and every other table a tuned key lives in
+        # (e.g. ``safety``), whole, as its scenes have them; the tuned keys always shown,
+        # even where they equal the defaults.
         d = s.to_dict()
-        tables = {"controller": best}
+        tables = {"controller": dict(d["controller"])}
         for key, v in rows[bi]["params"].items():
             section, _, name = key.partition(".")
-            if section != "controller" and isinstance(d.get(section), dict):
+            if isinstance(d.get(section), dict):
                 tables.setdefault(section, dict(d[section]))
                 if "." not in name and "[" not in name:
-                    tables[section][name] = v  # shown even where it equals the default
+                    tables[section][name] = v
+        best = tables["controller"]
         return TuneResult(rows=rows, space=space, best_index=bi, best=best, stopped=stopped, best_tables=tables)
 
     @property
@@ -106,6 +102,16 @@ class TuneResult:
     def pareto_rows(self) -> list[dict[str, Any]]:
         pts = [(r["collision_rate"], r["mean_time"]) for r in self.rows]
         return [self._flat(self.rows[i]) for i in pareto_front(pts)]
+
+    def write_pareto_csv(self, path: str | os.PathLike[str]) -> None:
+        """The Pareto front (:attr:`pareto_rows`) as CSV, one row per candidate."""
+        import csv
+
+        rows = self.pareto_rows
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
 
     @property
     def history(self) -> Any:

@@ -138,10 +138,13 @@ def _current(scene: Scenario, space: Space) -> dict[str, Any]:
     out: dict[str, Any] = {}
     tables = scene.to_dict()
     tables["sim"] = {**tables.get("sim", {}), **dict(scene.sim)}
-    # A safety key tunes a filter that is on (candidate_scenes writes the table): start it
-    # from the settings the run would use.
-    safety = scene.safety if scene.safety is not None else scene.replace({"safety": {}}).safety
-    tables["safety"] = {**(safety or {}), **tables.get("safety", {})}
+    if any(d.key.startswith("safety.") for d in space.dims):
+        # A safety key tunes a filter that is on (candidate_scenes writes the table): start
+        # it from the settings the run would use.
+        safety = scene.safety
+        if safety is None:
+            safety = scene.replace({"safety": {}}).safety
+        tables["safety"] = {**(safety or {}), **tables.get("safety", {})}
     if scene.controller_kind != "harmonic":
         tables["controller"] = {**tables.get("controller", {}), **dict(scene.controller().gains)}
     for d in space.dims:

@@ -103,21 +103,24 @@ fn with_the_goal_fade_the_arm_rests_on_a_goal_within_the_approach_distance_of_an
     let obstacles = [disk];
     let state = ArmState::at_rest(goal);
     let gravity = arm.gravity(goal);
-    let tick = |c: &FuzzyReactive| {
+    // One fresh tick of `c` at `state`.
+    let tick = |c: &FuzzyReactive, state: ArmState| {
         let mut m = Default::default();
         control_tick(c, &mut m, &arm, state, goal, &obstacles, 0.0, f64::INFINITY)
     };
-    let faded = FuzzyReactive::new(arm, FuzzyGains::robust()).unwrap();
+    let with_fade = |goal_fade: Option<f64>| {
+        FuzzyReactive::new(
+            arm,
+            FuzzyGains {
+                goal_fade,
+                ..FuzzyGains::robust()
+            },
+        )
+        .unwrap()
+    };
+    let (faded, without) = (with_fade(None), with_fade(Some(0.0)));
     assert_eq!(faded.gains().goal_fade_width(), ROBUST_GOAL_FADE);
-    let without = FuzzyReactive::new(
-        arm,
-        FuzzyGains {
-            goal_fade: Some(0.0),
-            ..FuzzyGains::robust()
-        },
-    )
-    .unwrap();
-    let (a, b) = (tick(&faded), tick(&without));
+    let (a, b) = (tick(&faded, state), tick(&without, state));
     assert!(
         b.observation.d[1].abs() == 0.0,
         "the disk is within d_a: {:?}",
@@ -135,19 +138,10 @@ fn with_the_goal_fade_the_arm_rests_on_a_goal_within_the_approach_distance_of_an
     );
     // 0.25 rad off the goal, beyond a width of 0.2 rad, the inputs (and the torque) are as without it.
     let off = ArmState::at_rest(goal + Vec2::new(0.25, -0.1));
-    let tick_at = |c: &FuzzyReactive| {
-        let mut m = Default::default();
-        control_tick(c, &mut m, &arm, off, goal, &obstacles, 0.0, f64::INFINITY).tau
-    };
-    let wide = FuzzyReactive::new(
-        arm,
-        FuzzyGains {
-            goal_fade: Some(0.2),
-            ..FuzzyGains::robust()
-        },
-    )
-    .unwrap();
-    assert_eq!(tick_at(&wide), tick_at(&without));
+    assert_eq!(
+        tick(&with_fade(Some(0.2)), off).tau,
+        tick(&without, off).tau
+    );
 }
 
 /// Largest |q2| of a free-space run toward a goal `q2_goal` beyond the fold, without any
