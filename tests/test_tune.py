@@ -164,3 +164,17 @@ def test_a_dask_client_gives_the_same_result_as_local_threads() -> None:
         remote = tune(space, scenes, bowl_k, budget=12, seed=4, client=client)
     assert [r["unit"] for r in remote.rows] == [r["unit"] for r in local.rows]
     assert [r["metrics"] for r in remote.rows] == [r["metrics"] for r in local.rows]
+
+
+def test_a_one_coordinate_space_tunes_even_on_a_flat_objective() -> None:
+    """cma cannot run a 1-D problem (its step-size limits raise once sigma outgrows the
+    bounds, which a flat objective provokes): the tuner pads an ignored coordinate."""
+    def objective(metrics: Sequence[dict[str, Any]], params: dict[str, Any]) -> float:
+        return (params["controller.kd"] - 9.0) ** 2
+
+    r = tune({"controller.kd": (2.0, 20.0)}, tiny_scenes(), objective=objective, budget=60, seed=3)
+    assert abs(r.best_params["controller.kd"] - 9.0) < 0.05
+    assert list(r.history.columns).count("controller.kd") == 1
+    flat = tune({"controller.kd": (2.0, 20.0)}, tiny_scenes(), objective=lambda m, p: 1.0, budget=40, seed=0)
+    assert len(flat.history) > 1 and flat.best_score == 1.0
+    assert flat.history["controller.kd"].between(2.0, 20.0).all()

@@ -274,8 +274,12 @@ def tune(
         "verb_disp": 0,
         "maxfevals": float("inf"),
     }
+    # cma does not support one dimension (its step-size limits fail on a 1-D problem,
+    # pycma issues 86 and 302): a one-coordinate space gets a second, ignored coordinate.
+    n = len(x0)
+    pad = [0.5] if n == 1 else []
     with _own_rng(rng_state):
-        es = cma.CMAEvolutionStrategy(x0.tolist(), float(sigma0), opts)
+        es = cma.CMAEvolutionStrategy(x0.tolist() + pad, float(sigma0), opts)
 
     rows: list[dict[str, Any]] = []
 
@@ -323,7 +327,8 @@ def tune(
     stopped = None
     for gen in range(1, generations + 1):
         with _own_rng(rng_state):
-            X = [list(map(float, x)) for x in es.ask()]
+            asked = [list(map(float, x)) for x in es.ask()]
+        X = [x[:n] for x in asked]
         if stored:
             line = stored.pop(0)
             if line.get("generation") != gen or not np.array_equal(np.asarray(line["x"]), np.asarray(X)):
@@ -337,7 +342,7 @@ def tune(
             write({"generation": gen, "x": X, "metrics": metrics, "scores": scores})
         record(gen, X, metrics, scores)
         with _own_rng(rng_state):
-            es.tell(X, scores)
+            es.tell(asked, scores)
         if report is not None:
             best = min(rows, key=lambda r: r["score"])
             report({"generation": gen, "generations": generations, "evaluations": len(rows) - 1, "best": best})
