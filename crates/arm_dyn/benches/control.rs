@@ -147,6 +147,25 @@ fn bench_named<C: Controller>(
     });
 }
 
+/// [`bench_named`] for [`Filtered::tick`], the whole tick sensing once.
+fn bench_one_pass<C: Controller>(
+    cr: &mut Criterion,
+    name: &str,
+    c: &Filtered<'_, C>,
+    arm: &TwoLinkArm,
+    cycle: &[(f64, ArmState)],
+) {
+    let mut i = 0;
+    let mut memory = Default::default();
+    cr.bench_function(name, |b| {
+        b.iter(|| {
+            i = common::next(i, cycle.len());
+            let (t, state) = black_box(cycle[i]);
+            black_box(c).tick(&mut memory, arm, state, GOAL, t).0.tau
+        })
+    });
+}
+
 fn control(cr: &mut Criterion) {
     let arm = TwoLinkArm::paper();
     let obstacles = scene();
@@ -184,6 +203,15 @@ fn control(cr: &mut Criterion) {
         &obstacles,
         &cycle,
     );
+    // The same tick sensing once (`Filtered::tick`: the controller's proximity from the
+    // filter's separations), bit-identical to the two passes above.
+    bench_one_pass(
+        cr,
+        "control_tick/fuzzy_robust_filtered_one_pass",
+        &guarded,
+        &limited,
+        &cycle,
+    );
     // As a scenario runs the robust preset: the filter's swept barriers of movers (1 s).
     let swept = SafetyFilter::new(
         limited,
@@ -206,6 +234,13 @@ fn control(cr: &mut Criterion) {
         &guarded_swept,
         &limited,
         &obstacles,
+        &cycle,
+    );
+    bench_one_pass(
+        cr,
+        "control_tick/fuzzy_robust_filtered_swept_one_pass",
+        &guarded_swept,
+        &limited,
         &cycle,
     );
     let paper_guarded = Filtered {

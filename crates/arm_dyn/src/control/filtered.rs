@@ -7,6 +7,10 @@
 use crate::control::safety::{SafetyFilter, SafetyReport, SafetyState};
 use crate::control::{ControlInput, ControlOutput, Controller};
 use crate::geometry::obstacle::Obstacle;
+use crate::geometry::proximity::Proximity;
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::{ArmState, Vec2};
+use crate::Trig;
 
 /// `controller` with `filter` applied to its torque (module docs); the filter senses
 /// `obstacles` (posed at each tick's `t`) within `sensing_range` (m). Cost: the
@@ -49,6 +53,53 @@ impl<C: Controller> Filtered<'_, C> {
             self.sensing_range,
             nominal.tau,
         );
+        (
+            ControlOutput {
+                tau,
+                observation: nominal.observation,
+            },
+            report,
+        )
+    }
+}
+
+impl<C: Controller> Filtered<'_, C> {
+    /// One whole tick of a user's loop behind the filter, sensing once: bit for bit what
+    /// [`crate::control::control_tick`] followed by the filter gives
+    /// ([`Self::torque_and_report`] on that tick's input), but the controller's sensing
+    /// (each link's nearest obstacle within `sensing_range`) is taken from the filter's
+    /// own link-obstacle separations instead of a second pass over the obstacles. Poses
+    /// `arm` (the plant) at `state.q`; `goal` (rad), `t` (s). Cost: one [`Trig::new`], the
+    /// filter's separations and rows, the controller's `torque`, one projection; no
+    /// allocation.
+    pub fn tick(
+        &self,
+        memory: &mut FilteredState<C::State>,
+        arm: &TwoLinkArm,
+        state: ArmState,
+        goal: Vec2,
+        t: f64,
+    ) -> (ControlOutput, SafetyReport) {
+        let trig = Trig::new(state.q);
+        let segments = arm.link_segments_at(&trig);
+        let unsensed = Proximity::default();
+        let mut input = ControlInput {
+            t,
+            state,
+            goal,
+            trig,
+            segments,
+            proximity: &unsensed,
+        };
+        let (rows, n, barrier_min, sensed) = self.filter.barriers_sensing::<true>(
+            &mut memory.filter,
+            &input,
+            self.obstacles,
+            self.sensing_range,
+        );
+        input.proximity = &sensed;
+        let nominal = self.controller.torque(&mut memory.controller, &input);
+        let (tau, report) = self.filter.apply(&rows[..n], barrier_min, nominal.tau);
         (
             ControlOutput {
                 tau,

@@ -143,6 +143,18 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
         sensing_range,
     };
     assert_no_allocation(&pd, obstacles);
+    // The one-pass tick (`Filtered::tick`: sensing, the rows, the controller, the
+    // projection) too.
+    assert_counting();
+    let mut memory = Default::default();
+    let mut state = ArmState::at_rest(PAPER_START);
+    let before = allocations();
+    for k in 0..TICKS {
+        let (out, _) = guarded.tick(&mut memory, &arm, state, PAPER_GOAL, k as f64 * DT);
+        state = arm.step(&Rk4, &state, out.tau, DT);
+    }
+    assert_eq!(allocations() - before, 0, "Filtered::tick allocated");
+    assert!(state.is_finite(), "{state:?}");
 }
 
 #[test]

@@ -97,6 +97,7 @@ use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::{separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
+use crate::geometry::proximity::{LinkProximity, Proximity};
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::{Point, Vec2};
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
@@ -297,6 +298,27 @@ impl SafetyFilter {
         obstacles: &[Obstacle],
         sensing_range: f64,
     ) -> ([HalfPlane; MAX_BARRIERS], usize, f64) {
+        let (rows, n, barrier_min, _) =
+            self.barriers_sensing::<false>(state, input, obstacles, sensing_range);
+        (rows, n, barrier_min)
+    }
+
+    /// [`Self::barriers`] and, with `SENSE`, what
+    /// [`crate::geometry::proximity::sense`] returns for `input.segments`, `obstacles` at
+    /// `input.t` and `sensing_range`, bit for bit, from the same separations (the
+    /// nearest sensed obstacle of each link by signed distance, the lower index on ties);
+    /// `input.proximity` is not read. Without `SENSE` the proximity is empty.
+    pub(crate) fn barriers_sensing<const SENSE: bool>(
+        &self,
+        state: &mut SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+    ) -> ([HalfPlane; MAX_BARRIERS], usize, f64, Proximity) {
+        let mut sensed = Proximity::default();
+        // The nearest signed distance so far per link (`sense`'s rule; obstacles are
+        // visited in index order, so a tie keeps the earlier one).
+        let mut nearest = [f64::INFINITY; 2];
         let cfg = &self.config;
         let dt = input.t - state.t_last;
         let advanced = dt > 0.0 && dt.is_finite();
@@ -345,6 +367,17 @@ impl SafetyFilter {
             }
             for (i, (segment, prep)) in input.segments.iter().zip(&preps).enumerate() {
                 let mut sep = separation_prepared(prep, obstacle, position);
+                if SENSE {
+                    let s = sep.signed_distance();
+                    let gap = if s > 0.0 { s } else { 0.0 };
+                    if gap <= sensing_range && s < nearest[i] {
+                        nearest[i] = s;
+                        sensed.links[i] = Some(LinkProximity {
+                            obstacle: j,
+                            separation: sep,
+                        });
+                    }
+                }
                 if sweep != Vec2::zeros() {
                     for k in 1..=SWEEP_SAMPLES {
                         let at = position + sweep * (k as f64 / SWEEP_SAMPLES as f64);
@@ -424,7 +457,7 @@ impl SafetyFilter {
             rows[n_rows] = HalfPlane { a: [a.x, a.y], c };
             n_rows += 1;
         }
-        (rows, n_rows, barrier_min)
+        (rows, n_rows, barrier_min, sensed)
     }
 
     /// The filtered torque (N m) for the nominal `tau` of this tick, sensing `obstacles`
@@ -438,6 +471,18 @@ impl SafetyFilter {
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
         let (rows, n, barrier_min) = self.barriers(state, input, obstacles, sensing_range);
+        self.apply(&rows[..n], barrier_min, tau)
+    }
+
+    /// The filtered torque for the nominal `tau` under this tick's `rows` (from
+    /// [`Self::barriers`], the joint row last when there is one) and the report.
+    pub(crate) fn apply(
+        &self,
+        rows: &[HalfPlane],
+        barrier_min: f64,
+        tau: Vec2,
+    ) -> (Vec2, SafetyReport) {
+        let n = rows.len();
         let n_obstacle_rows = n - usize::from(self.joint_row());
         // Saturation alone is not the filter's doing (the simulator saturates anyway).
         let tau = self.arm.saturate(tau);

@@ -126,6 +126,25 @@ fn dist2(x: [f64; 2], y: [f64; 2]) -> f64 {
 /// allowed). Never panics; a non-finite input gives `tau0` back, reported feasible only
 /// if `tau0` satisfies every row.
 pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> Projection {
+    let barriers = rows.len().min(MAX_BARRIERS);
+    // Most ticks: `tau0` already satisfies every line (the same test as `Set::feasible`
+    // below, without building the set).
+    if tau0[0].is_finite()
+        && tau0[1].is_finite()
+        && rows[..barriers].iter().all(|h| h.holds(tau0))
+        && (0..2).all(|i| {
+            let mut e = [0.0; 2];
+            e[i] = 1.0;
+            let low = !lo[i].is_finite() || HalfPlane { a: e, c: lo[i] }.holds(tau0);
+            e[i] = -1.0;
+            low && (!hi[i].is_finite() || HalfPlane { a: e, c: -hi[i] }.holds(tau0))
+        })
+    {
+        return Projection {
+            tau: tau0,
+            feasible: true,
+        };
+    }
     let mut set = Set {
         rows: [HalfPlane {
             a: [0.0; 2],
@@ -133,7 +152,6 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
         }; MAX_LINES],
         n: 0,
     };
-    let barriers = rows.len().min(MAX_BARRIERS);
     for r in &rows[..barriers] {
         set.push(*r);
     }
