@@ -94,7 +94,7 @@ use crate::control::clearance_rate::next_rate;
 use crate::control::ControlInput;
 use crate::error::{finite, non_negative, positive, ArmError};
 use crate::geometry::capsule::LinkCapsule;
-use crate::geometry::distance::{separation_prepared, Prepared};
+use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{LinkProximity, Proximity};
@@ -166,6 +166,10 @@ impl SafetyConfig {
 
 /// Obstacles (the first, by index) whose clearance history the filter keeps (module docs).
 pub const TRACKED: usize = 8;
+
+/// Slack (m) of the sensing-range cull: a pair is skipped only when its lower bound
+/// exceeds the range by more than any rounding of the separation could.
+const CULL_SLACK: f64 = 1e-9;
 
 /// Poses along a swept obstacle's path besides its current one (`sweep_time`).
 pub const SWEEP_SAMPLES: usize = 4;
@@ -366,6 +370,16 @@ impl SafetyFilter {
                 }
             }
             for (i, (segment, prep)) in input.segments.iter().zip(&preps).enumerate() {
+                // A pair whose bounding circle is beyond the sensing range (by more than
+                // rounding) is neither sensed nor a row: one point-segment distance
+                // instead of the separation. The swept poses are not bounded: a mover's
+                // pair is always computed.
+                if sweep == Vec2::zeros()
+                    && lower_bound(prep, obstacle, position) > sensing_range + CULL_SLACK
+                {
+                    state.lose(i, j);
+                    continue;
+                }
                 let mut sep = separation_prepared(prep, obstacle, position);
                 if SENSE {
                     let s = sep.signed_distance();
