@@ -369,14 +369,21 @@ impl SafetyFilter {
                     sweep = (position - last) * (t_s / dt);
                 }
             }
+            // The cull's pose and reach (below).
+            let (middle, reach) = if sweep == Vec2::zeros() {
+                (position, sensing_range + CULL_SLACK)
+            } else {
+                (
+                    position + sweep * 0.5,
+                    sensing_range + CULL_SLACK + 0.5 * sweep.norm(),
+                )
+            };
             for (i, (segment, prep)) in input.segments.iter().zip(&preps).enumerate() {
                 // A pair whose bounding circle is beyond the sensing range (by more than
-                // rounding) is neither sensed nor a row: one point-segment distance
-                // instead of the separation. The swept poses are not bounded: a mover's
-                // pair is always computed.
-                if sweep == Vec2::zeros()
-                    && lower_bound(prep, obstacle, position) > sensing_range + CULL_SLACK
-                {
+                // rounding) at every pose it is taken at is neither sensed nor a row: one
+                // point-segment distance instead of the separations. Swept, the poses lie
+                // within half the sweep of its middle (the distance is 1-Lipschitz).
+                if lower_bound(prep, obstacle, middle) > reach {
                     state.lose(i, j);
                     continue;
                 }
