@@ -1,6 +1,8 @@
 //! Any controller behind the safety filter, as one [`Controller`] for a user's own loop
 //! ([`crate::control::control_tick`], a firmware loop): [`Filtered`] commands
-//! `filter(controller.torque(..))`, the filter sensing the given obstacles. The simulator
+//! `filter(controller.torque(..))`, the filter sensing the given obstacles;
+//! [`Filtered::tick`] runs a whole tick with one pass over them (the controller's sensing
+//! taken from the filter's separations). The simulator
 //! does not need it: it runs the filter itself after its torque shaping
 //! ([`crate::sim::simulator::Simulator::with_safety`]).
 

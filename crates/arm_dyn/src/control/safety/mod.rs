@@ -78,8 +78,11 @@
 //! about 2.8 rad for the paper's arm).
 //!
 //! Cost: one `M^-1`, one forward dynamics at zero torque, `2 n` capsule-obstacle
-//! separations for `n` obstacles, the rows; when the nominal torque already satisfies every
-//! row (most ticks) the projection ends after one check. No allocation.
+//! separations for `n` obstacles (a pair whose bounding circle is beyond the sensing range
+//! at every pose it is taken at costs one point-segment distance instead), the rows; when
+//! the nominal torque already satisfies every row (most ticks) the projection ends after
+//! one check. No allocation. [`crate::control::filtered::Filtered::tick`] also takes the
+//! controller's sensing from these separations.
 
 pub mod projection;
 
