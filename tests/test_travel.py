@@ -86,6 +86,8 @@ SAMPLES: dict[str, list[Callable[[], Any]]] = {
     "PdGravity": [lambda: pf.PdGravity(kp=(3.0, 6.0))],
     "Khatib": [lambda: pf.Khatib(eta=0.01)],
     "Harmonic": [lambda: pf.Harmonic([DISK], (-1.0, 0.3), grid=24, t=0.5)],
+    "SafetyFilter": [pf.SafetyFilter, lambda: pf.SafetyFilter(
+        pf.TwoLinkArm.paper().with_torque_limits((150.0, 40.0)), margin=0.03, sweep_time=1.0, q2_range=(-2.0, 2.5))],
     "Scenario": [lambda: pf.paper_scenario("2"), lambda: pf.paper_scenario("1a")],
     "SimResult": [lambda: pf.simulate(_short("2"))],
     "Engine": [lambda: pf.Engine.paper(1.5, 0.05, 0.15)],

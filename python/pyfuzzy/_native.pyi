@@ -15,7 +15,7 @@ value; those are unhashable (``__hash__ = None``) except the memberships.
 
 import os
 import pathlib
-from typing import Any, Callable, ClassVar, Iterable, Literal, Mapping, Sequence, final, overload
+from typing import Any, Callable, ClassVar, Iterable, Literal, Mapping, Sequence, TypedDict, final, overload
 
 from typing_extensions import Self, disjoint_base
 
@@ -65,6 +65,7 @@ __all__ = [
     "Khatib",
     "Harmonic",
     "FuzzyReactive",
+    "SafetyFilter",
     "Scenario",
     "SimResult",
     "simulate",
@@ -665,6 +666,45 @@ class Harmonic(Controller):
     def lyapunov(self, q: Vec2Like, qdot: Vec2Like) -> float: ...
     @property
     def panel_count(self) -> int: ...
+
+class _SafetyReport(TypedDict):
+    active: bool
+    infeasible: bool
+    barrier_min: float
+
+@final
+class SafetyFilter:
+    __hash__: ClassVar[None]  # type: ignore[assignment]  # == by value, unhashable
+    def __new__(
+        cls,
+        arm: TwoLinkArm | None = None,
+        *,
+        q2_range: Vec2Like | None = None,
+        k0: float | None = None,
+        k1: float | None = None,
+        margin: float | None = None,
+        joint_range: bool | None = None,
+        joint_margin: float | None = None,
+        rate_smoothing: float | None = None,
+        torque_bound: Vec2Like | None = None,
+        sweep_time: float | None = None,
+    ) -> Self: ...
+    def filter(
+        self,
+        tau: Vec2Like,
+        q: Vec2Like,
+        qdot: Vec2Like,
+        t: float = 0.0,
+        obstacles: Iterable[Obstacle] | None = None,
+        sensing_range: float = ...,
+    ) -> tuple[FloatArray, _SafetyReport]: ...
+    def reset(self) -> None: ...
+    @property
+    def settings(self) -> dict[str, Any]: ...
+    @property
+    def arm(self) -> TwoLinkArm: ...
+    @property
+    def q2_range(self) -> tuple[float, float] | None: ...
 
 # --------------------------------------------------------------------------- scenarios
 

@@ -38,7 +38,7 @@ use crate::travel::{from_state, reduce, state, Reduced};
 use crate::value::{from_kwargs, to_py};
 
 /// The arm of a controller constructor (`None` = the paper's arm).
-fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
+pub(crate) fn arm_arg(arm: Option<&Bound<'_, PyAny>>) -> PyResult<TwoLinkArm> {
     match arm {
         None => Ok(TwoLinkArm::paper()),
         Some(a) if a.is_none() => Ok(TwoLinkArm::paper()),
@@ -60,7 +60,7 @@ pub struct PyController {
 
 /// The scene arguments of a tick: `t` (s, finite), `sensing_range` (m, >= 0, inf =
 /// unlimited) and the obstacles.
-fn scene_args(
+pub(crate) fn scene_args(
     t: f64,
     obstacles: Option<&Bound<'_, PyAny>>,
     sensing_range: f64,

@@ -14,6 +14,7 @@ mod engine;
 mod errors;
 mod fis;
 mod geometry;
+mod safety_filter;
 mod scenario;
 mod scene_objects;
 mod scenes;
@@ -28,6 +29,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     arm::register(m)?;
     geometry::register(m)?;
     controllers::register(m)?;
+    safety_filter::register(m)?;
     scenario::register(m)?;
     sim::register(m)?;
     scenes::register(m)?;

@@ -102,7 +102,8 @@ use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{LinkProximity, Proximity};
 use crate::model::arm::TwoLinkArm;
-use crate::model::state::{Point, Vec2};
+use crate::model::state::{ArmState, Point, Vec2};
+use crate::Trig;
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
 
 /// The `[safety]` table (module docs). Every key optional.
@@ -265,8 +266,8 @@ pub struct SafetyFilter {
 }
 
 impl SafetyFilter {
-    /// A filter for `arm` with validated `config`; `q2_range` (rad, `[lo, hi]`) is the
-    /// joint's range, used when `config.joint_range`.
+    /// A filter for `arm` with validated `config`; `q2_range` (rad, `[lo, hi]`, finite,
+    /// `lo < hi`) is the joint's range, used when `config.joint_range`.
     pub fn new(
         arm: TwoLinkArm,
         config: SafetyConfig,
@@ -276,6 +277,13 @@ impl SafetyFilter {
         if let Some([lo, hi]) = q2_range {
             finite("q2.min", lo)?;
             finite("q2.max", hi)?;
+            if hi <= lo {
+                return Err(ArmError::OutOfRange {
+                    name: "q2.max",
+                    value: hi,
+                    expected: "> q2.min",
+                });
+            }
         }
         Ok(Self {
             arm,
@@ -287,6 +295,41 @@ impl SafetyFilter {
     /// The settings.
     pub fn config(&self) -> &SafetyConfig {
         &self.config
+    }
+
+    /// The arm model (M, C, G, friction, torque limits, link geometry).
+    pub fn arm(&self) -> &TwoLinkArm {
+        &self.arm
+    }
+
+    /// Joint 2's range (rad, `[lo, hi]`) of the joint barrier, if any.
+    pub fn q2_range(&self) -> Option<[f64; 2]> {
+        self.q2_range
+    }
+
+    /// [`Self::filter`] for a state read from a plant: the filter's arm posed at `state.q`
+    /// (the goal and the controller's sensing play no part in the filter). For a loop
+    /// outside the simulator, e.g. the Python `SafetyFilter`.
+    pub fn filter_state(
+        &self,
+        memory: &mut SafetyState,
+        state: ArmState,
+        t: f64,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+        tau: Vec2,
+    ) -> (Vec2, SafetyReport) {
+        let trig = Trig::new(state.q);
+        let unsensed = Proximity::default();
+        let input = ControlInput {
+            t,
+            state,
+            goal: state.q,
+            trig,
+            segments: self.arm.link_segments_at(&trig),
+            proximity: &unsensed,
+        };
+        self.filter(memory, &input, obstacles, sensing_range, tau)
     }
 
     /// Whether the rows end with joint 2's range barrier.

@@ -1,0 +1,218 @@
+//! arm_dyn's safety filter (`control::safety`) in Python, for a user's own loop: any
+//! controller's torque in, the filtered torque and what the filter did out. The object keeps
+//! one run's memory (the sensed clearance history the barriers differentiate); every
+//! `filter` call is the next tick of that run, and `reset()` starts a new one.
+
+use std::sync::Mutex;
+
+use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
+use arm_dyn::model::arm_config::ArmConfig;
+use arm_dyn::ArmState;
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyType};
+use serde::{Deserialize, Serialize};
+
+use crate::arm::PyArm;
+use crate::controllers::{arm_arg, scene_args};
+use crate::convert::{pair, vec2, vec2_out};
+use crate::errors::{arm_err, input_err};
+use crate::travel::{from_state, reduce, state, Reduced};
+use crate::value::{from_kwargs, to_py};
+
+/// What a filter object is, as data (pickling and `==`): its arm, its `[safety]` table and
+/// joint 2's range.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FilterState {
+    arm: ArmConfig,
+    safety: SafetyConfig,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    q2_range: Option<[f64; 2]>,
+}
+
+impl FilterState {
+    fn of(f: &SafetyFilter) -> Self {
+        Self {
+            arm: ArmConfig::of(f.arm()),
+            safety: *f.config(),
+            q2_range: f.q2_range(),
+        }
+    }
+
+    fn build(&self) -> PyResult<SafetyFilter> {
+        let arm = self.arm.build().map_err(arm_err)?;
+        SafetyFilter::new(arm, self.safety, self.q2_range).map_err(arm_err)
+    }
+}
+
+/// The safety filter around any controller (docs/design.md section 8): an exponential
+/// control barrier function on every sensed link-obstacle clearance,
+/// h'' + k1 h' + k0 h >= 0 with h = clearance - margin (m), and on joint 2's range, enforced
+/// each tick as the smallest change of the nominal torque within the arm's torque limits.
+///
+/// Keyword settings (the scenario files' `[safety]` table): k0 (1/s^2, 36), k1 (1/s, 12),
+/// margin (m, 0.02), joint_range (bool, True), joint_margin (rad, 0.05), rate_smoothing
+/// (s, 0), torque_bound ((N m, N m), (500, 200): the box for an arm without torque limits),
+/// sweep_time (s, 0 here: a mover's barrier is the clearance to the region it sweeps in
+/// that time). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
+#[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
+pub struct PySafetyFilter {
+    inner: SafetyFilter,
+    memory: Mutex<SafetyState>,
+}
+
+impl PySafetyFilter {
+    fn new_inner(inner: SafetyFilter) -> Self {
+        Self {
+            inner,
+            memory: Mutex::new(SafetyState::default()),
+        }
+    }
+
+    /// The run's memory (a poisoned lock still holds a valid `Copy` state).
+    fn memory(&self) -> std::sync::MutexGuard<'_, SafetyState> {
+        self.memory.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+#[pymethods]
+impl PySafetyFilter {
+    #[new]
+    #[pyo3(signature = (arm = None, *, q2_range = None, k0 = None, k1 = None, margin = None,
+        joint_range = None, joint_margin = None, rate_smoothing = None, torque_bound = None,
+        sweep_time = None))]
+    fn new(
+        py: Python<'_>,
+        arm: Option<&Bound<'_, PyAny>>,
+        q2_range: Option<&Bound<'_, PyAny>>,
+        k0: Option<&Bound<'_, PyAny>>,
+        k1: Option<&Bound<'_, PyAny>>,
+        margin: Option<&Bound<'_, PyAny>>,
+        joint_range: Option<&Bound<'_, PyAny>>,
+        joint_margin: Option<&Bound<'_, PyAny>>,
+        rate_smoothing: Option<&Bound<'_, PyAny>>,
+        torque_bound: Option<&Bound<'_, PyAny>>,
+        sweep_time: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let arm = arm_arg(arm)?;
+        let config: SafetyConfig = from_kwargs(
+            py,
+            &[
+                ("k0", k0),
+                ("k1", k1),
+                ("margin", margin),
+                ("joint_range", joint_range),
+                ("joint_margin", joint_margin),
+                ("rate_smoothing", rate_smoothing),
+                ("torque_bound", torque_bound),
+                ("sweep_time", sweep_time),
+            ],
+            true,
+        )?;
+        let range = match q2_range {
+            Some(r) if !r.is_none() => pair("q2_range", r)?,
+            _ => DEFAULT_Q2_RANGE,
+        };
+        let inner = SafetyFilter::new(arm, config, Some(range)).map_err(arm_err)?;
+        Ok(Self::new_inner(inner))
+    }
+
+    /// The filtered torque (numpy (2,), N m) for the nominal torque `tau` (N m) at state
+    /// q (rad), qdot (rad/s), time t (s), among `obstacles` (posed at t; those within
+    /// `sensing_range` m of a link make barriers), and what the filter did: a dict with
+    /// `active` (the torque was changed), `infeasible` (the barriers could not all hold
+    /// within the torque limits: the torque is then the best it could do) and
+    /// `barrier_min` (the smallest link-obstacle barrier value, m; inf when nothing is
+    /// sensed). The next tick of this object's run; call it every control period, after
+    /// the controller, with the same t as the controller.
+    #[pyo3(signature = (tau, q, qdot, t = 0.0, obstacles = None, sensing_range = f64::INFINITY))]
+    fn filter<'py>(
+        &self,
+        py: Python<'py>,
+        tau: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qdot: &Bound<'py, PyAny>,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
+        obstacles: Option<&Bound<'py, PyAny>>,
+        #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyDict>)> {
+        let nominal = vec2("tau", tau)?;
+        let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
+        let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
+        let (out, report) =
+            self.inner
+                .filter_state(&mut self.memory(), s, t, &obs, sensing_range, nominal);
+        if !out.iter().all(|v| v.is_finite()) {
+            return Err(input_err(format!(
+                "the filter returned a non-finite torque ({}, {})",
+                out.x, out.y
+            )));
+        }
+        let d = PyDict::new(py);
+        d.set_item("active", report.active)?;
+        d.set_item("infeasible", report.infeasible)?;
+        d.set_item("barrier_min", report.barrier_min)?;
+        Ok((vec2_out(py, out), d))
+    }
+
+    /// Forgets the sensed history, so the next `filter` call is the first tick of a new run.
+    fn reset(&self) {
+        *self.memory() = SafetyState::default();
+    }
+
+    /// The settings as a dict (the `[safety]` table's keys).
+    #[getter]
+    fn settings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, self.inner.config())
+    }
+
+    /// The filter's model of the arm.
+    #[getter]
+    fn arm(&self) -> PyArm {
+        PyArm {
+            inner: *self.inner.arm(),
+        }
+    }
+
+    /// Joint 2's range (lo, hi) of the joint barrier (rad).
+    #[getter]
+    fn q2_range(&self) -> Option<(f64, f64)> {
+        self.inner.q2_range().map(|[lo, hi]| (lo, hi))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        Ok(format!("SafetyFilter({})", self.settings(py)?.str()?))
+    }
+
+    /// Equal arm model, settings and range.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PySafetyFilter>()
+            .map(|o| FilterState::of(&self.inner) == FilterState::of(&o.get().inner))
+            .unwrap_or(false)
+    }
+
+    #[classattr]
+    const __hash__: Option<Py<PyAny>> = None;
+
+    /// Pickling: `{arm, safety, q2_range}`, built back exactly (a fresh run's memory).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(
+            slf.as_any(),
+            state(slf.py(), &FilterState::of(&slf.get().inner))?,
+        )
+    }
+
+    /// A filter from its description.
+    #[classmethod]
+    fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let s: FilterState = from_state(cls.py(), state, "SafetyFilter")?;
+        Ok(Self::new_inner(s.build()?))
+    }
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PySafetyFilter>()
+}

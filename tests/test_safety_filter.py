@@ -1,0 +1,128 @@
+"""pyfuzzy.SafetyFilter, the safety filter for a user's own loop: a numpy loop of the robust
+controller behind it is the simulator's run bit for bit, it leaves a torque alone when
+nothing is near, a reset (or a copy) starts a fresh run, and bad settings name the key."""
+
+from __future__ import annotations
+
+import pickle
+from typing import Any
+
+import numpy as np
+import pytest
+
+import pyfuzzy as pf
+
+LIMITS = (150.0, 40.0)
+DT = 1e-3
+
+
+def arm() -> pf.TwoLinkArm:
+    return pf.TwoLinkArm.paper().with_torque_limits(LIMITS)
+
+
+def rising_disk_scene() -> pf.Scenario:
+    """Case 2 with a disk rising at 0.4 m/s from (0.4, -2.6) under the torque-limited arm:
+    the filter acts in about half the ticks, and in hundreds of them the barriers cannot
+    all hold."""
+    data = pf.paper_scenario("2").to_dict()
+    data["controller"] = {"kind": "fuzzy", "preset": "robust"}
+    data["arm"] = {"preset": "paper", "torque_limits": list(LIMITS)}
+    data["obstacles"][2]["center"] = [0.4, -2.6]
+    data["obstacles"][2]["motion"]["velocity"] = [0.0, 0.4]
+    data["sim"] = {"duration": 8.0, "sensing_range": 1.0}
+    return pf.Scenario.from_dict(data)
+
+
+def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulators_run() -> None:
+    scene = rising_disk_scene()
+    r = pf.simulate(scene)
+    ctl = pf.FuzzyController.robust(arm())
+    # The robust preset's filter: the defaults with 1 s swept barriers (scenario.safety).
+    settings = scene.safety
+    assert settings is not None and settings["sweep_time"] == 1.0
+    sf = pf.SafetyFilter(arm(), **{k: v for k, v in settings.items() if k != "enabled"})
+    goal = np.asarray(scene.to_dict()["goal"]["q"], float)
+    q, qd = np.asarray(scene.to_dict()["start"]["q"], float), np.zeros(2)
+    qs, reports = [], []
+    for k in range(len(r.t)):
+        t = k * DT
+        qs.append(q)
+        tau = ctl.torque(q, qd, goal, t, scene.obstacles, 1.0)
+        tau, report = sf.filter(tau, q, qd, t, scene.obstacles, 1.0)
+        reports.append(report)
+        q, qd = arm().step(q, qd, tau, DT)
+    np.testing.assert_array_equal(np.array(qs), np.asarray(r.q))
+    active = np.mean([rep["active"] for rep in reports[:-1]])
+    assert active == pytest.approx(r.metrics["safety_active_fraction"], abs=1e-12)
+    assert active > 0.3
+    assert sum(rep["infeasible"] for rep in reports[:-1]) == r.metrics["safety_infeasible_ticks"] > 0
+    assert min(rep["barrier_min"] for rep in reports) == pytest.approx(r.metrics["min_barrier"], abs=1e-12)
+
+
+def test_nothing_near_leaves_the_torque_alone_and_a_near_mover_changes_it() -> None:
+    sf = pf.SafetyFilter(arm())
+    tau, report = sf.filter((20.0, -5.0), (0.3, 0.2), (0.0, 0.0))
+    np.testing.assert_array_equal(tau, [20.0, -5.0])
+    assert report == {"active": False, "infeasible": False, "barrier_min": np.inf}
+    # A disk 3 cm below link 2's tip, closing at 0.5 m/s, while the nominal torque drives
+    # the tip down into it: the filter holds it back.
+    q = np.array([0.0, 0.0])  # the arm hangs straight down; the tip at (0, -1.79)
+    tip = arm().tip(q)
+    disk = pf.Disk((tip[0] + 0.05 + 0.03 + 0.1, tip[1]), 0.1,
+                   motion=pf.Motion.constant_velocity((-0.5, 0.0)))
+    sf.reset()
+    pushed = []
+    for k in range(3):
+        tau, report = sf.filter((0.0, 20.0), q, (0.0, 0.0), k * DT, [disk])
+        pushed.append((tau, report))
+    tau, report = pushed[-1]
+    assert report["active"] and tau[1] < 20.0
+    assert report["barrier_min"] < 0.05
+
+
+def run(sf: pf.SafetyFilter, disk: pf.Obstacle) -> list[tuple[list[float], dict[str, Any]]]:
+    out = []
+    for k in range(5):
+        tau, rep = sf.filter((0.0, 30.0), (0.0, 0.1 * k), (0.0, 1.0), k * DT, [disk])
+        out.append((tau.tolist(), rep))
+    return out
+
+
+def test_reset_and_copies_start_a_fresh_run_with_the_same_settings() -> None:
+    disk = pf.Disk((0.25, -1.75), 0.1, motion=pf.Motion.constant_velocity((-0.5, 0.0)))
+    sf = pf.SafetyFilter(arm(), margin=0.03, sweep_time=0.5, q2_range=(-2.4, 2.4))
+    first = run(sf, disk)
+    assert first[0] != first[1]  # the history matters
+    sf.reset()
+    assert run(sf, disk) == first
+    copy = pickle.loads(pickle.dumps(sf))
+    assert copy == sf and copy != pf.SafetyFilter(arm())
+    assert run(copy, disk) == first
+    assert copy.settings["margin"] == 0.03 and copy.q2_range == (-2.4, 2.4)
+    assert copy.arm.torque_limits == LIMITS
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, key",
+    [
+        ({"margin": -1.0}, pf.ArmError, "margin"),
+        ({"k0": float("nan")}, pf.InputError, "k0"),
+        ({"torque_bound": (0.0, 1.0)}, pf.ArmError, "torque_bound[0]"),
+        ({"q2_range": (1.0, 0.0)}, pf.ArmError, "q2.max"),
+        ({"joint_range": "yes"}, pf.InputTypeError, "joint_range"),
+        ({"arm": 3}, pf.InputTypeError, "arm"),
+    ],
+)
+def test_bad_settings_name_the_key(kwargs: dict[str, Any], error: type, key: str) -> None:
+    with pytest.raises(error, match=key.replace("[", r"\[")):
+        pf.SafetyFilter(**({"arm": arm()} | kwargs))
+
+
+def test_bad_tick_input_names_the_argument() -> None:
+    sf = pf.SafetyFilter(arm())
+    with pytest.raises(pf.InputError, match="tau"):
+        sf.filter((np.nan, 0.0), (0.0, 0.0), (0.0, 0.0))
+    with pytest.raises(pf.InputError, match="sensing_range"):
+        sf.filter((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), sensing_range=-1.0)
+    with pytest.raises(TypeError):
+        sf.filter((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), 0.0, [3])
