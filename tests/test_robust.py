@@ -75,9 +75,13 @@ def test_safety_table_errors_name_the_key_and_round_trip():
 
 def test_suite_ablation_variants_exist_and_the_table_has_filter_columns():
     res = pf.suite(families=["rising"], count=2, seed=1,
-                   controllers=["robust", "robust_no_safety", "fuzzy_safety"], jobs=2, progress=False)
+                   controllers=["robust", "robust_no_safety", "robust_no_evasion", "fuzzy_safety"], jobs=2,
+                   progress=False)
     rows = {r["controller"]: r for r in res.rows}
     assert rows["robust"]["filter_active_pct"] is not None
     assert rows["fuzzy_safety"]["filter_active_pct"] is not None
     assert rows["robust_no_safety"]["filter_active_pct"] is None
-    assert "filter active %" in res.markdown()
+    # Evasion runs behind the robust preset only, and only when told elsewhere.
+    assert rows["robust_no_evasion"]["evading_pct"] == 0.0 == rows["fuzzy_safety"]["evading_pct"]
+    assert rows["robust_no_safety"]["evading_pct"] is None
+    assert "filter active %" in res.markdown() and "evading %" in res.markdown()

@@ -22,8 +22,7 @@ def arm() -> pf.TwoLinkArm:
 
 def rising_disk_scene() -> pf.Scenario:
     """Case 2 with a disk rising at 0.4 m/s from (0.4, -2.6) under the torque-limited arm:
-    the filter acts in about half the ticks, and in hundreds of them the barriers cannot
-    all hold."""
+    evasion takes over in about a third of the ticks and the barriers act in a fifth."""
     data = pf.paper_scenario("2").to_dict()
     data["controller"] = {"kind": "fuzzy", "preset": "robust"}
     data["arm"] = {"preset": "paper", "torque_limits": list(LIMITS)}
@@ -37,9 +36,10 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     scene = rising_disk_scene()
     r = pf.simulate(scene)
     ctl = pf.FuzzyController.robust(arm())
-    # The robust preset's filter: the defaults with 1 s swept barriers (scenario.safety).
+    # The robust preset's filter: the defaults with 1 s swept barriers and 3 s evasion
+    # (scenario.safety).
     settings = scene.safety
-    assert settings is not None and settings["sweep_time"] == 1.0
+    assert settings is not None and (settings["sweep_time"], settings["evasion_horizon"]) == (1.0, 3.0)
     sf = pf.SafetyFilter(arm(), **{k: v for k, v in settings.items() if k != "enabled"})
     goal = np.asarray(scene.to_dict()["goal"]["q"], float)
     q, qd = np.asarray(scene.to_dict()["start"]["q"], float), np.zeros(2)
@@ -48,22 +48,24 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
         t = k * DT
         qs.append(q)
         tau = ctl.torque(q, qd, goal, t, scene.obstacles, 1.0)
-        tau, report = sf.filter(tau, q, qd, t, scene.obstacles, 1.0)
+        tau, report = sf.filter(tau, q, qd, t, scene.obstacles, 1.0, q_goal=goal)
         reports.append(report)
         q, qd = arm().step(q, qd, tau, DT)
     np.testing.assert_array_equal(np.array(qs), np.asarray(r.q))
     active = np.mean([rep["active"] for rep in reports[:-1]])
     assert active == pytest.approx(r.metrics["safety_active_fraction"], abs=1e-12)
-    assert active > 0.3
-    assert sum(rep["infeasible"] for rep in reports[:-1]) == r.metrics["safety_infeasible_ticks"] > 0
+    assert active > 0.1
+    assert sum(rep["infeasible"] for rep in reports[:-1]) == r.metrics["safety_infeasible_ticks"]
     assert min(rep["barrier_min"] for rep in reports) == pytest.approx(r.metrics["min_barrier"], abs=1e-12)
+    evading = np.mean([rep["evading"] for rep in reports[:-1]])
+    assert evading == pytest.approx(r.metrics["safety_evasion_fraction"], abs=1e-12) and evading > 0
 
 
 def test_nothing_near_leaves_the_torque_alone_and_a_near_mover_changes_it() -> None:
     sf = pf.SafetyFilter(arm())
     tau, report = sf.filter((20.0, -5.0), (0.3, 0.2), (0.0, 0.0))
     np.testing.assert_array_equal(tau, [20.0, -5.0])
-    assert report == {"active": False, "infeasible": False, "barrier_min": np.inf}
+    assert report == {"active": False, "infeasible": False, "barrier_min": np.inf, "evading": False}
     # A disk 3 cm below link 2's tip, closing at 0.5 m/s, while the nominal torque drives
     # the tip down into it: the filter holds it back.
     q = np.array([0.0, 0.0])  # the arm hangs straight down; the tip at (0, -1.79)

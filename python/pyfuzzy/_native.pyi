@@ -671,6 +671,7 @@ class _SafetyReport(TypedDict):
     active: bool
     infeasible: bool
     barrier_min: float
+    evading: bool
 
 @final
 class SafetyFilter:
@@ -688,6 +689,7 @@ class SafetyFilter:
         rate_smoothing: float | None = None,
         torque_bound: Vec2Like | None = None,
         sweep_time: float | None = None,
+        evasion_horizon: float | None = None,
     ) -> Self: ...
     def filter(
         self,
@@ -697,6 +699,7 @@ class SafetyFilter:
         t: float = 0.0,
         obstacles: Iterable[Obstacle] | None = None,
         sensing_range: float = ...,
+        q_goal: Vec2Like | None = None,
     ) -> tuple[FloatArray, _SafetyReport]: ...
     def reset(self) -> None: ...
     @property

@@ -55,7 +55,9 @@ impl FilterState {
 /// margin (m, 0.02), joint_range (bool, True), joint_margin (rad, 0.05), rate_smoothing
 /// (s, 0), torque_bound ((N m, N m), (500, 200): the box for an arm without torque limits),
 /// sweep_time (s, 0 here: a mover's barrier is the clearance to the region it sweeps in
-/// that time). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
+/// that time), evasion_horizon (s, 0 here: the look ahead of evasion, which takes over the
+/// torque when holding the course would meet a mover's predicted path; pass `q_goal` to
+/// `filter` for its progress term). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
     inner: SafetyFilter,
@@ -82,7 +84,7 @@ impl PySafetyFilter {
     #[new]
     #[pyo3(signature = (arm = None, *, q2_range = None, k0 = None, k1 = None, margin = None,
         joint_range = None, joint_margin = None, rate_smoothing = None, torque_bound = None,
-        sweep_time = None))]
+        sweep_time = None, evasion_horizon = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -95,6 +97,7 @@ impl PySafetyFilter {
         rate_smoothing: Option<&Bound<'_, PyAny>>,
         torque_bound: Option<&Bound<'_, PyAny>>,
         sweep_time: Option<&Bound<'_, PyAny>>,
+        evasion_horizon: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let arm = arm_arg(arm)?;
         let config: SafetyConfig = from_kwargs(
@@ -108,6 +111,7 @@ impl PySafetyFilter {
                 ("rate_smoothing", rate_smoothing),
                 ("torque_bound", torque_bound),
                 ("sweep_time", sweep_time),
+                ("evasion_horizon", evasion_horizon),
             ],
             true,
         )?;
@@ -127,7 +131,7 @@ impl PySafetyFilter {
     /// `barrier_min` (the smallest link-obstacle barrier value, m; inf when nothing is
     /// sensed). The next tick of this object's run; call it every control period, after
     /// the controller, with the same t as the controller.
-    #[pyo3(signature = (tau, q, qdot, t = 0.0, obstacles = None, sensing_range = f64::INFINITY))]
+    #[pyo3(signature = (tau, q, qdot, t = 0.0, obstacles = None, sensing_range = f64::INFINITY, q_goal = None))]
     fn filter<'py>(
         &self,
         py: Python<'py>,
@@ -137,13 +141,19 @@ impl PySafetyFilter {
         #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
         obstacles: Option<&Bound<'py, PyAny>>,
         #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
+        q_goal: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyDict>)> {
         let nominal = vec2("tau", tau)?;
         let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
+        // Evasion's progress term; without a goal, holding still is progress.
+        let goal = match q_goal {
+            Some(g) if !g.is_none() => vec2("q_goal", g)?,
+            _ => s.q,
+        };
         let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
         let (out, report) =
             self.inner
-                .filter_state(&mut self.memory(), s, t, &obs, sensing_range, nominal);
+                .filter_state(&mut self.memory(), s, goal, t, &obs, sensing_range, nominal);
         if !out.iter().all(|v| v.is_finite()) {
             return Err(input_err(format!(
                 "the filter returned a non-finite torque ({}, {})",
@@ -154,6 +164,7 @@ impl PySafetyFilter {
         d.set_item("active", report.active)?;
         d.set_item("infeasible", report.infeasible)?;
         d.set_item("barrier_min", report.barrier_min)?;
+        d.set_item("evading", report.evading)?;
         Ok((vec2_out(py, out), d))
     }
 

@@ -21,7 +21,7 @@ were never seen by the tuner.
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_sweep``,
-``robust_no_anticipation``, ``robust_no_self_avoidance``, ``robust_no_goal_fade``), and the safety filter alone around the paper's law and the
+``robust_no_evasion``, ``robust_no_anticipation``, ``robust_no_self_avoidance``, ``robust_no_goal_fade``), and the safety filter alone around the paper's law and the
 baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 
 The controllers that need a newer wheel than the one installed are reported by
@@ -98,6 +98,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_no_sweep", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the filter's swept barriers of movers",
                        extra={"safety": {"sweep_time": 0.0}}),
+        ControllerSpec("robust_no_evasion", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset without evasion (the look ahead along movers' predicted paths)",
+                       extra={"safety": {"evasion_horizon": 0.0}}),
         ControllerSpec("robust_no_anticipation", {"kind": "fuzzy", "preset": "robust", "anticipation": False},
                        "robust preset without anticipation"),
         ControllerSpec("robust_no_self_avoidance", {"kind": "fuzzy", "preset": "robust", "self_avoidance": False},

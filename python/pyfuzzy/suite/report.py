@@ -22,6 +22,8 @@ Definitions (per family and controller, over its ``n`` runs):
   filter changed the torque, the runs' summed ticks on which its constraints could not all
   hold within the torque limits, and the smallest barrier value ``clearance - margin`` it
   saw (negative: inside its margin).
+* ``evading %``: the share of those ticks on which evasion (``[safety] evasion_horizon``)
+  replaced the nominal torque.
 * ``main failure``: the most frequent outcome other than success, with its count, and for
   ``not_built`` the reason of the first such run: how a family is a limit for a controller.
 """
@@ -47,7 +49,7 @@ TABLE_COLUMNS = [
     "family", "controller", "n", *(f"{o}" for o in OUTCOMES), "success_pct", "collision_pct",
     "self_collision_pct", "stall_pct", "time_limit_pct", "diverged_pct", "not_built_pct",
     "median_time_to_goal_s", "median_joint_path_rad", "min_clearance_m", "p99_torque_step_Nm",
-    "compute_per_tick_us", "filter_active_pct", "filter_infeasible_ticks", "min_barrier_m",
+    "compute_per_tick_us", "filter_active_pct", "filter_infeasible_ticks", "min_barrier_m", "evading_pct",
     "main_failure",
 ]
 
@@ -107,8 +109,12 @@ def aggregate(records: Sequence[RunRecord]) -> list[dict[str, Any]]:
             row["filter_infeasible_ticks"] = sum(int(r.metrics.get("safety_infeasible_ticks") or 0) for r in filt)
             barriers = _finite(r.metrics.get("min_barrier") for r in filt)
             row["min_barrier_m"] = min(barriers) if barriers else None
+            evading = sum(float(r.metrics.get("safety_evasion_fraction") or 0.0) * int(r.metrics.get("ticks") or 0)
+                          for r in filt)
+            row["evading_pct"] = 100.0 * evading / f_ticks if f_ticks else None
         else:
             row["filter_active_pct"] = row["filter_infeasible_ticks"] = row["min_barrier_m"] = None
+            row["evading_pct"] = None
         row["main_failure"] = _main_failure(runs)
         rows.append(row)
     return rows
@@ -129,7 +135,7 @@ _MD = [("controller", "controller", 0), ("n", "n", 0), ("success_pct", "success 
        ("min_clearance_m", "min clearance (m)", 3), ("p99_torque_step_Nm", "p99 torque step (N m)", 1),
        ("compute_per_tick_us", "compute/tick (us)", 2), ("filter_active_pct", "filter active %", 1),
        ("filter_infeasible_ticks", "infeasible ticks", 0), ("min_barrier_m", "min barrier (m)", 3),
-       ("main_failure", "main failure", 0)]
+       ("evading_pct", "evading %", 1), ("main_failure", "main failure", 0)]
 
 
 def markdown(rows: Sequence[dict[str, Any]], families: dict[str, str] | None = None) -> str:

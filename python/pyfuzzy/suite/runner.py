@@ -30,7 +30,7 @@ OUTCOMES = ("goal_reached", "collision", "self_collision", "stalled", "time_limi
 
 #: The per-run metrics a record keeps.
 METRIC_KEYS = ("time_to_goal", "joint_path_length", "min_clearance", "max_torque_step", "final_error", "ticks",
-               "safety_active_fraction", "safety_infeasible_ticks", "min_barrier")
+               "safety_active_fraction", "safety_infeasible_ticks", "min_barrier", "safety_evasion_fraction")
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,9 @@
 //! (docs/design.md section 8).
 
 use crate::control::config::ControllerConfig;
-use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
+use crate::control::safety::{
+    SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_EVASION_HORIZON, ROBUST_SWEEP_TIME,
+};
 use crate::model::arm::TwoLinkArm;
 use crate::scenario::error::{arm_error, ScenarioError};
 use crate::scenario::Scenario;
@@ -21,6 +23,9 @@ impl Scenario {
         }?;
         if robust && config.sweep_time.is_none() {
             config.sweep_time = Some(ROBUST_SWEEP_TIME);
+        }
+        if robust && config.evasion_horizon.is_none() {
+            config.evasion_horizon = Some(ROBUST_EVASION_HORIZON);
         }
         Some(config)
     }

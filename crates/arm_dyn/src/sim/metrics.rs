@@ -116,6 +116,9 @@ pub struct Metrics {
     /// With swept barriers (`[safety] sweep_time`) a mover's clearance is to the region it
     /// sweeps, so `h` may be far below `-margin` without any contact.
     pub min_barrier: Option<f64>,
+    /// Fraction of the control ticks on which evasion (`[safety] evasion_horizon`) replaced
+    /// the nominal torque; `None` without a filter.
+    pub safety_evasion_fraction: Option<f64>,
 }
 
 /// `sqrt(x^2 + y^2)` without `hypot`'s overflow guard (the magnitudes here are far from
@@ -173,6 +176,7 @@ struct SafetyCounts {
     active: usize,
     infeasible: usize,
     min_barrier: f64,
+    evading: usize,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -290,11 +294,13 @@ impl MetricsAccumulator {
             active: 0,
             infeasible: 0,
             min_barrier: f64::INFINITY,
+            evading: 0,
         });
         s.ticks += 1;
         s.active += usize::from(report.active);
         s.infeasible += usize::from(report.infeasible);
         s.min_barrier = s.min_barrier.min(report.barrier_min);
+        s.evading += usize::from(report.evading);
     }
 
     /// The smaller link clearance (m) at a plant substep.
@@ -363,6 +369,9 @@ impl MetricsAccumulator {
             safety_active_fraction: self.safety.map(|s| s.active as f64 / s.ticks.max(1) as f64),
             safety_infeasible_ticks: self.safety.map(|s| s.infeasible),
             min_barrier: self.safety.map(|s| s.min_barrier),
+            safety_evasion_fraction: self
+                .safety
+                .map(|s| s.evading as f64 / s.ticks.max(1) as f64),
         }
     }
 }

@@ -6,7 +6,7 @@ use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_preset::ROBUST_GOAL_FADE;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
+use arm_dyn::control::safety::{SafetyConfig, ROBUST_EVASION_HORIZON, ROBUST_SWEEP_TIME};
 use arm_dyn::scenario::Scenario;
 
 use crate::common::load;
@@ -26,9 +26,10 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     assert_eq!(r.metrics.min_barrier, None);
 
     let rob = robust(load("paper_case2.toml"));
-    // The defaults, with the robust preset's swept barriers of movers.
+    // The defaults, with the robust preset's swept barriers of movers and evasion.
     let swept = SafetyConfig {
         sweep_time: Some(ROBUST_SWEEP_TIME),
+        evasion_horizon: Some(ROBUST_EVASION_HORIZON),
         ..SafetyConfig::default()
     };
     assert_eq!(rob.safety_config(), Some(swept));
@@ -40,6 +41,16 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
         ..SafetyConfig::default()
     });
     assert_eq!(no_sweep.safety_config().unwrap().sweep_time, Some(0.0));
+    let mut no_evasion = rob.clone();
+    no_evasion.safety = Some(SafetyConfig {
+        evasion_horizon: Some(0.0),
+        ..SafetyConfig::default()
+    });
+    let cfg = no_evasion.safety_config().unwrap();
+    assert_eq!(
+        (cfg.evasion_horizon, cfg.sweep_time),
+        (Some(0.0), Some(ROBUST_SWEEP_TIME))
+    );
     let mut margin = rob.clone();
     margin.safety = Some(SafetyConfig {
         margin: 0.03,
@@ -60,8 +71,9 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     let mut pd = load("paper_case2.toml");
     pd.controller = ControllerConfig::PdGravity(PdGains::default());
     pd.safety = Some(SafetyConfig::default());
-    // No sweep behind another controller unless asked for.
+    // No sweep and no evasion behind another controller unless asked for.
     assert_eq!(pd.safety_config().unwrap().sweep_time, None);
+    assert_eq!(pd.safety_config().unwrap().evasion_horizon, None);
     let m = pd.run().unwrap().metrics;
     let active = m.safety_active_fraction.expect("a filter ran");
     assert!(active > 0.0 && active < 1.0, "{active}");

@@ -84,89 +84,31 @@
 //! one check. No allocation. [`crate::control::filtered::Filtered::tick`] also takes the
 //! controller's sensing from these separations.
 
+mod config;
+pub mod evasion;
 pub mod projection;
+mod state;
 
 /// The q2 range (rad) of the joint barrier when a scenario has no `[limits.q2]`: the
 /// suite's realistic elbow range, below the angle (about 2.8 rad for the paper's arm) where
 /// link 2's capsule meets link 1's.
 pub const DEFAULT_Q2_RANGE: [f64; 2] = [-2.6, 2.6];
 
-use serde::{Deserialize, Serialize};
-
-use crate::control::clearance_rate::next_rate;
 use crate::control::ControlInput;
-use crate::error::{finite, non_negative, positive, ArmError};
+use crate::error::{finite, ArmError};
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{LinkProximity, Proximity};
 use crate::model::arm::TwoLinkArm;
-use crate::model::state::{ArmState, Point, Vec2};
+use crate::model::state::{ArmState, Vec2};
 use crate::Trig;
+pub use config::SafetyConfig;
+pub use evasion::ROBUST_EVASION_HORIZON;
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
+pub use state::SafetyState;
 
-/// The `[safety]` table (module docs). Every key optional.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct SafetyConfig {
-    /// Whether the filter runs (`true`; `false` switches off one implied by a preset).
-    pub enabled: bool,
-    /// `k0` (1/s^2) of `h'' + k1 h' + k0 h >= 0`. Finite, >= 0.
-    pub k0: f64,
-    /// `k1` (1/s). Finite, >= 0.
-    pub k1: f64,
-    /// `margin` (m): the clearance kept, `h = s - margin`. Finite, >= 0.
-    pub margin: f64,
-    /// Whether joint 2's range (the scenario's `[limits.q2]`) is a barrier too.
-    pub joint_range: bool,
-    /// `joint_margin` (rad) kept from each q2 bound. Finite, >= 0.
-    pub joint_margin: f64,
-    /// `rate_smoothing` (s): the smoothing time `T_r` of the sensed closing speed. Finite, >= 0.
-    pub rate_smoothing: f64,
-    /// `torque_bound` (N m per joint): the box of the projection for an arm without torque
-    /// limits (with limits, the limits). A barrier pair nearly parallel in torque space can
-    /// otherwise ask for thousands of N m. Finite, > 0 (`[500, 200]`).
-    pub torque_bound: [f64; 2],
-    /// `sweep_time` (s): a moving obstacle's barrier is the clearance to the region it
-    /// sweeps in the next `sweep_time` seconds at its sensed velocity (module docs).
-    /// Finite, >= 0; 0 is off. Absent: [`ROBUST_SWEEP_TIME`] behind the robust preset, else 0.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub sweep_time: Option<f64>,
-}
-
-impl Default for SafetyConfig {
-    fn default() -> Self {
-        Self {
-            enabled: true,
-            k0: 36.0,
-            k1: 12.0,
-            margin: 0.02,
-            joint_range: true,
-            joint_margin: 0.05,
-            rate_smoothing: 0.0,
-            torque_bound: [500.0, 200.0],
-            sweep_time: None,
-        }
-    }
-}
-
-impl SafetyConfig {
-    /// Checks every number (field docs); errors name the key.
-    pub fn validate(&self) -> Result<(), ArmError> {
-        non_negative("k0", self.k0)?;
-        non_negative("k1", self.k1)?;
-        non_negative("margin", self.margin)?;
-        non_negative("joint_margin", self.joint_margin)?;
-        non_negative("rate_smoothing", self.rate_smoothing)?;
-        positive("torque_bound[0]", self.torque_bound[0])?;
-        positive("torque_bound[1]", self.torque_bound[1])?;
-        if let Some(t) = self.sweep_time {
-            non_negative("sweep_time", t)?;
-        }
-        Ok(())
-    }
-}
 
 /// Obstacles (the first, by index) whose clearance history the filter keeps (module docs).
 pub const TRACKED: usize = 8;
@@ -182,67 +124,6 @@ pub const SWEEP_SAMPLES: usize = 4;
 /// one (chosen on suite seed 2 among 0.5, 1 and 2 s; SUITE.md measures it on other seeds).
 pub const ROBUST_SWEEP_TIME: f64 = 1.0;
 
-/// The filter's memory of one run: each tracked link-obstacle pair's last sensed signed
-/// clearance and its filtered closing speed (the `h'` estimate). `Default` = a fresh run.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SafetyState {
-    /// Last signed clearance (m) per `[link][obstacle]`; NaN = not sensed at the last tick.
-    last: [[f64; TRACKED]; 2],
-    /// Filtered closing speed (m/s, > 0 approaching) per pair; `None` until it rests on at
-    /// least one difference.
-    rate: [[Option<f64>; TRACKED]; 2],
-    /// Time of the last tick (s); NaN before the first.
-    t_last: f64,
-    /// Each tracked obstacle's sensed position at the last tick (m); NaN = none.
-    position: [Point; TRACKED],
-}
-
-impl Default for SafetyState {
-    fn default() -> Self {
-        Self {
-            last: [[f64::NAN; TRACKED]; 2],
-            rate: [[None; TRACKED]; 2],
-            t_last: f64::NAN,
-            position: [Point::new(f64::NAN, f64::NAN); TRACKED],
-        }
-    }
-}
-
-impl SafetyState {
-    /// Feeds pair `(link, j)`'s clearance `c` (m) at a tick `dt` (s) after the previous
-    /// one (`advanced`: time moved forward) and returns its closing speed if it has a
-    /// history; `None` for an untracked obstacle or a fresh pair.
-    fn update(
-        &mut self,
-        link: usize,
-        j: usize,
-        c: f64,
-        dt: f64,
-        advanced: bool,
-        smoothing: f64,
-    ) -> Option<f64> {
-        if j >= TRACKED {
-            return None;
-        }
-        let last = self.last[link][j];
-        self.last[link][j] = c;
-        if !(advanced && last.is_finite() && c.is_finite()) {
-            self.rate[link][j] = None;
-            return None;
-        }
-        let r = next_rate(self.rate[link][j], last, c, dt, smoothing);
-        self.rate[link][j] = r;
-        r
-    }
-
-    /// Marks pair `(link, j)` as not sensed at this tick.
-    fn lose(&mut self, link: usize, j: usize) {
-        if j < TRACKED {
-            self.last[link][j] = f64::NAN;
-            self.rate[link][j] = None;
-        }
-    }
-}
 
 /// What the filter did in one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -254,6 +135,8 @@ pub struct SafetyReport {
     /// Smallest link-obstacle barrier value `h_i` (m) this tick; `INFINITY` when nothing
     /// is sensed.
     pub barrier_min: f64,
+    /// Evasion replaced the nominal torque ([`evasion`]).
+    pub evading: bool,
 }
 
 /// The filter: settings, the arm model (M, C, G, friction, torque limits) and joint 2's
@@ -307,13 +190,14 @@ impl SafetyFilter {
         self.q2_range
     }
 
-    /// [`Self::filter`] for a state read from a plant: the filter's arm posed at `state.q`
-    /// (the goal and the controller's sensing play no part in the filter). For a loop
-    /// outside the simulator, e.g. the Python `SafetyFilter`.
+    /// [`Self::filter`] for a state read from a plant: the filter's arm posed at `state.q`,
+    /// toward `goal` (rad; evasion's progress term). For a loop outside the simulator, e.g.
+    /// the Python `SafetyFilter`.
     pub fn filter_state(
         &self,
         memory: &mut SafetyState,
         state: ArmState,
+        goal: Vec2,
         t: f64,
         obstacles: &[Obstacle],
         sensing_range: f64,
@@ -324,7 +208,7 @@ impl SafetyFilter {
         let input = ControlInput {
             t,
             state,
-            goal: state.q,
+            goal,
             trig,
             segments: self.arm.link_segments_at(&trig),
             proximity: &unsensed,
@@ -408,11 +292,20 @@ impl SafetyFilter {
             let mut sweep = Vec2::zeros();
             // Positions are kept only when the sweep is on (off, the tick does no extra work).
             let t_s = cfg.sweep_time.unwrap_or(0.0);
-            if j < TRACKED && t_s > 0.0 {
+            let evading = cfg.evasion_horizon.is_some_and(|h| h > 0.0);
+            if j < TRACKED && (t_s > 0.0 || evading) {
                 let last = state.position[j];
                 state.position[j] = position;
-                if advanced && last.x.is_finite() && last.y.is_finite() {
+                let known = advanced && last.x.is_finite() && last.y.is_finite();
+                if known && t_s > 0.0 {
                     sweep = (position - last) * (t_s / dt);
+                }
+                if evading {
+                    state.velocity[j] = if known {
+                        (position - last) / dt
+                    } else {
+                        Vec2::zeros()
+                    };
                 }
             }
             // The cull's pose and reach (below).
@@ -538,7 +431,9 @@ impl SafetyFilter {
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
         let (rows, n, barrier_min) = self.barriers(state, input, obstacles, sensing_range);
-        self.apply(&rows[..n], barrier_min, tau)
+        let (tau, evading) = self.evade(state, input, obstacles, sensing_range, tau);
+        let (tau, report) = self.apply(&rows[..n], barrier_min, tau);
+        (tau, SafetyReport { evading, ..report })
     }
 
     /// The filtered torque for the nominal `tau` under this tick's `rows` (from
@@ -575,6 +470,7 @@ impl SafetyFilter {
                 active: out.tau != nominal,
                 infeasible,
                 barrier_min,
+                evading: false,
             },
         )
     }

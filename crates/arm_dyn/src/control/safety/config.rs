@@ -1,0 +1,78 @@
+//! The `[safety]` table: the filter's settings ([`SafetyConfig`], module docs of
+//! [`crate::control::safety`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{non_negative, positive, ArmError};
+
+/// The `[safety]` table (module docs). Every key optional.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SafetyConfig {
+    /// Whether the filter runs (`true`; `false` switches off one implied by a preset).
+    pub enabled: bool,
+    /// `k0` (1/s^2) of `h'' + k1 h' + k0 h >= 0`. Finite, >= 0.
+    pub k0: f64,
+    /// `k1` (1/s). Finite, >= 0.
+    pub k1: f64,
+    /// `margin` (m): the clearance kept, `h = s - margin`. Finite, >= 0.
+    pub margin: f64,
+    /// Whether joint 2's range (the scenario's `[limits.q2]`) is a barrier too.
+    pub joint_range: bool,
+    /// `joint_margin` (rad) kept from each q2 bound. Finite, >= 0.
+    pub joint_margin: f64,
+    /// `rate_smoothing` (s): the smoothing time `T_r` of the sensed closing speed. Finite, >= 0.
+    pub rate_smoothing: f64,
+    /// `torque_bound` (N m per joint): the box of the projection for an arm without torque
+    /// limits (with limits, the limits). A barrier pair nearly parallel in torque space can
+    /// otherwise ask for thousands of N m. Finite, > 0 (`[500, 200]`).
+    pub torque_bound: [f64; 2],
+    /// `sweep_time` (s): a moving obstacle's barrier is the clearance to the region it
+    /// sweeps in the next `sweep_time` seconds at its sensed velocity (module docs).
+    /// Finite, >= 0; 0 is off. Absent: [`ROBUST_SWEEP_TIME`] behind the robust preset, else 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sweep_time: Option<f64>,
+    /// `evasion_horizon` (s): the look ahead of evasion, which takes over the nominal torque
+    /// when holding the course would meet a sensed obstacle's predicted path
+    /// ([`crate::control::safety::evasion`]). Finite, >= 0; 0 is off. Absent:
+    /// [`crate::control::safety::ROBUST_EVASION_HORIZON`] behind the robust preset, else 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evasion_horizon: Option<f64>,
+}
+
+impl Default for SafetyConfig {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            k0: 36.0,
+            k1: 12.0,
+            margin: 0.02,
+            joint_range: true,
+            joint_margin: 0.05,
+            rate_smoothing: 0.0,
+            torque_bound: [500.0, 200.0],
+            sweep_time: None,
+            evasion_horizon: None,
+        }
+    }
+}
+
+impl SafetyConfig {
+    /// Checks every number (field docs); errors name the key.
+    pub fn validate(&self) -> Result<(), ArmError> {
+        non_negative("k0", self.k0)?;
+        non_negative("k1", self.k1)?;
+        non_negative("margin", self.margin)?;
+        non_negative("joint_margin", self.joint_margin)?;
+        non_negative("rate_smoothing", self.rate_smoothing)?;
+        positive("torque_bound[0]", self.torque_bound[0])?;
+        positive("torque_bound[1]", self.torque_bound[1])?;
+        if let Some(t) = self.sweep_time {
+            non_negative("sweep_time", t)?;
+        }
+        if let Some(t) = self.evasion_horizon {
+            non_negative("evasion_horizon", t)?;
+        }
+        Ok(())
+    }
+}

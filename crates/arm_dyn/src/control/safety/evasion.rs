@@ -1,0 +1,192 @@
+//! Evasion (`evasion_horizon`): a short look ahead that takes over the nominal torque when
+//! holding the arm's course would run it into a sensed obstacle's predicted path.
+//!
+//! The barriers keep a clearance from what is near now; they cannot see that the arm waits
+//! in a mover's path until the mover is close, nor that the nearest way out leads into a
+//! corner (docs/design.md section 8, the fold corner). Every [`EVASION_PERIOD`] seconds,
+//! with `T_e` the horizon (s):
+//!
+//! ```text
+//! c(v) = min over tau = T_e k / S (k = 1..S), links, sensed obstacles j of
+//!        s( capsules at q + v tau  (q2 clamped inside its range and joint margin),
+//!           obstacle j at x_j + u_j tau )                               (m, signed)
+//! ```
+//!
+//! a kinematic rollout at constant joint velocity `v` (rad/s) against every sensed obstacle
+//! moved at its sensed velocity `u_j` (the backward difference of its sensed position, 0 for
+//! an untracked one; `S` = [`EVASION_SAMPLES`]). If holding the course keeps the moving
+//! obstacles (a sensed velocity other than zero) farther than [`EVASION_CLEARANCE`], the
+//! nominal torque is kept: near static obstacles the controller and the barriers are
+//! enough. Otherwise each `v` of the grid
+//! `v_max {-1, -1/2, 0, 1/2, 1}^2` ([`EVASION_SPEED`] = `v_max`) is scored by
+//! `100 min(c(v), 0.15) - |q + v T_e - q_d|_1` (clearance first, up to 0.15 m; then
+//! progress toward the goal `q_d`), and the best one, if it keeps more clearance than
+//! holding the course, is tracked until the next evaluation:
+//!
+//! ```text
+//! tau_nom = G(q) + K_v (v - qdot),   K_v = EVASION_GAIN = (60, 20) N m s/rad
+//! ```
+//!
+//! and the barriers filter it as any nominal torque. The controller's own torque comes
+//! back as soon as an evaluation finds the course clear. Cost: one rollout
+//! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
+//! evading (about 2 and 50 us with 4 obstacles); nothing between evaluations. No
+//! allocation.
+
+use crate::control::safety::{SafetyFilter, SafetyState, TRACKED};
+use crate::control::ControlInput;
+use crate::geometry::capsule::LinkCapsule;
+use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
+use crate::geometry::obstacle::Obstacle;
+use crate::model::state::Vec2;
+use crate::Trig;
+
+/// Seconds between evaluations.
+pub const EVASION_PERIOD: f64 = 0.05;
+/// Poses per rollout.
+pub const EVASION_SAMPLES: usize = 10;
+/// Clearance (m) below which holding the course calls for evasion.
+pub const EVASION_CLEARANCE: f64 = 0.08;
+/// Largest joint speed (rad/s) of the candidate velocities.
+pub const EVASION_SPEED: f64 = 1.2;
+/// Velocity-tracking gains (N m s/rad) of the evasive torque.
+pub const EVASION_GAIN: [f64; 2] = [60.0, 20.0];
+/// Clearance (m) beyond which a candidate's score counts only its progress.
+const SCORE_CAP: f64 = 0.15;
+/// Weight (rad per m) of clearance against progress in the score.
+const SCORE_WEIGHT: f64 = 100.0;
+
+/// The `evasion_horizon` (s) behind the robust preset when `[safety]` does not set one
+/// (chosen on suite seed 2 among 1, 1.5, 2, 3 and 4 s; SUITE.md measures it on seeds 1 and 3).
+pub const ROBUST_EVASION_HORIZON: f64 = 3.0;
+
+impl SafetyFilter {
+    /// The nominal torque after evasion (module docs) and whether evasion replaced it.
+    /// Updates the evasion's memory in `state`; needs the obstacles' sensed velocities,
+    /// which [`SafetyFilter::barriers`] of this tick has just stored.
+    pub(crate) fn evade(
+        &self,
+        state: &mut SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+        tau: Vec2,
+    ) -> (Vec2, bool) {
+        let horizon = self.config().evasion_horizon.unwrap_or(0.0);
+        if !(horizon > 0.0) {
+            return (tau, false);
+        }
+        let t = input.t;
+        let since = t - state.evasion_at;
+        if !(since >= 0.0 && since < EVASION_PERIOD) {
+            state.evasion_at = t;
+            state.evasion = self.choose(state, input, obstacles, sensing_range, horizon);
+        }
+        match state.evasion {
+            Some(v) => {
+                let qdot = input.state.qdot;
+                let g = self.arm().gravity_at(&input.trig);
+                let track = Vec2::new(
+                    EVASION_GAIN[0] * (v.x - qdot.x),
+                    EVASION_GAIN[1] * (v.y - qdot.y),
+                );
+                (g + track, true)
+            }
+            None => (tau, false),
+        }
+    }
+
+    /// The velocity to track, or `None` to keep the nominal torque (module docs).
+    fn choose(
+        &self,
+        state: &SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+        horizon: f64,
+    ) -> Option<Vec2> {
+        let (q, qdot) = (input.state.q, input.state.qdot);
+        let now = [
+            Prepared::new(&LinkCapsule::from_segment(
+                &input.segments[0],
+                self.arm().radius(),
+            )),
+            Prepared::new(&LinkCapsule::from_segment(
+                &input.segments[1],
+                self.arm().radius(),
+            )),
+        ];
+        let rollout =
+            |v: Vec2| self.rollout(state, &now, q, v, horizon, obstacles, input.t, sensing_range);
+        let (keep, keep_moving) = rollout(qdot);
+        // Only a mover's predicted path calls for evasion: near static obstacles the
+        // controller and the barriers are enough (and a goal beside one stays reachable).
+        if !(keep_moving < EVASION_CLEARANCE) {
+            return None;
+        }
+        let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
+        let mut best: Option<(f64, f64, Vec2)> = None;
+        for a in steps {
+            for b in steps {
+                let v = Vec2::new(a, b) * EVASION_SPEED;
+                let (c, _) = rollout(v);
+                let end = q + v * horizon - input.goal;
+                let score = SCORE_WEIGHT * c.min(SCORE_CAP) - (end.x.abs() + end.y.abs());
+                if best.is_none_or(|(s, _, _)| score > s) {
+                    best = Some((score, c, v));
+                }
+            }
+        }
+        best.filter(|&(_, c, _)| c > keep).map(|(_, _, v)| v)
+    }
+
+    /// `c(v)` of the module docs: the smallest signed clearance (m) of the rollout at joint
+    /// velocity `v` over `horizon` seconds from `q`, against the obstacles sensed at `t`
+    /// (those whose bounding circle is within `sensing_range` of a link in `now`), and the
+    /// same against the moving ones alone (a sensed velocity other than zero).
+    #[allow(clippy::too_many_arguments)]
+    fn rollout(
+        &self,
+        state: &SafetyState,
+        now: &[Prepared; 2],
+        q: Vec2,
+        v: Vec2,
+        horizon: f64,
+        obstacles: &[Obstacle],
+        t: f64,
+        sensing_range: f64,
+    ) -> (f64, f64) {
+        let jm = self.config().joint_margin;
+        let (mut least, mut least_moving) = (f64::INFINITY, f64::INFINITY);
+        for k in 1..=EVASION_SAMPLES {
+            let tau = horizon * k as f64 / EVASION_SAMPLES as f64;
+            let mut qk = q + v * tau;
+            if let Some([lo, hi]) = self.q2_range() {
+                qk.y = qk.y.clamp(lo + jm, (hi - jm).max(lo + jm));
+            }
+            let segments = self.arm().link_segments_at(&Trig::new(qk));
+            let preps = segments
+                .map(|s| Prepared::new(&LinkCapsule::from_segment(&s, self.arm().radius())));
+            for (j, obstacle) in obstacles.iter().enumerate() {
+                let position = obstacle.position_at(t);
+                if now.iter().all(|p| lower_bound(p, obstacle, position) > sensing_range) {
+                    continue;
+                }
+                let u = if j < TRACKED {
+                    state.velocity[j]
+                } else {
+                    Vec2::zeros()
+                };
+                let at = position + u * tau;
+                for prep in &preps {
+                    let c = separation_prepared(prep, obstacle, at).signed_distance();
+                    least = least.min(c);
+                    if u != Vec2::zeros() {
+                        least_moving = least_moving.min(c);
+                    }
+                }
+            }
+        }
+        (least, least_moving)
+    }
+}

@@ -1,0 +1,119 @@
+//! Evasion (`[safety] evasion_horizon`, `control::safety::evasion`): it takes over before
+//! the barriers have to when holding the course meets a mover's predicted path, its torque
+//! is `G(q) + K_v (v - qdot)`, and it leaves a scene without movers to the filter alone, bit
+//! for bit.
+
+use arm_dyn::control::safety::evasion::EVASION_GAIN;
+use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
+use arm_dyn::geometry::motion::Motion;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::geometry::proximity::link_clearances;
+use arm_dyn::integrate::rk4::Rk4;
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::{ArmState, Point, Vec2};
+
+const DT: f64 = 1e-3;
+
+fn arm() -> TwoLinkArm {
+    TwoLinkArm::paper()
+        .with_torque_limits([150.0, 40.0])
+        .unwrap()
+}
+
+fn filter(evasion: f64) -> SafetyFilter {
+    let config = SafetyConfig {
+        evasion_horizon: Some(evasion),
+        ..SafetyConfig::default()
+    };
+    SafetyFilter::new(arm(), config, Some(DEFAULT_Q2_RANGE)).unwrap()
+}
+
+struct Run {
+    first_active: Option<usize>,
+    first_evading: Option<usize>,
+    min_clearance: f64,
+    torques: Vec<[u64; 2]>,
+}
+
+/// The arm from rest at `q0` under the nominal torque `G(q) + push` (goal `q0`) behind `f`
+/// among `obstacles` for `seconds`.
+fn hold(f: &SafetyFilter, q0: Vec2, push: Vec2, obstacles: &[Obstacle], seconds: f64) -> Run {
+    let a = arm();
+    let mut memory = SafetyState::default();
+    let mut state = ArmState::at_rest(q0);
+    let mut run = Run {
+        first_active: None,
+        first_evading: None,
+        min_clearance: f64::INFINITY,
+        torques: Vec::new(),
+    };
+    for k in 0..(seconds / DT) as usize {
+        let t = k as f64 * DT;
+        let nominal = a.gravity(state.q) + push;
+        let (tau, report) = f.filter_state(&mut memory, state, q0, t, obstacles, 1.0, nominal);
+        if report.active && !report.evading {
+            run.first_active.get_or_insert(k);
+        }
+        if report.evading {
+            run.first_evading.get_or_insert(k);
+            let g = a.gravity(state.q);
+            // The evasive torque tracks a velocity of the grid with the fixed gains
+            // (before the barriers, which may still change it).
+            if !report.active {
+                let v = Vec2::new(
+                    (tau.x - g.x) / EVASION_GAIN[0] + state.qdot.x,
+                    (tau.y - g.y) / EVASION_GAIN[1] + state.qdot.y,
+                );
+                let step = 1.2 * 0.5;
+                for c in [v.x, v.y] {
+                    let r = c / step;
+                    assert!((r - r.round()).abs() < 1e-6 && r.abs() <= 2.0 + 1e-9, "{v:?}");
+                }
+            }
+        }
+        run.torques.push([tau.x.to_bits(), tau.y.to_bits()]);
+        state = a.step(&Rk4, &state, tau, DT);
+        let c = link_clearances(&a.link_segments(state.q), a.radius(), obstacles, t + DT);
+        run.min_clearance = run.min_clearance.min(c[0].min(c[1]));
+    }
+    run
+}
+
+#[test]
+fn evasion_moves_the_arm_out_of_a_movers_path_before_the_barriers_have_to() {
+    let q = Vec2::new(0.3, 0.4);
+    let tip = arm().link_segments(q)[1].1;
+    // A disk heading for the tip at 0.3 m/s from 0.8 m away.
+    let disk = Obstacle::disk(Point::new(tip.x + 0.8, tip.y), 0.12)
+        .unwrap()
+        .with_motion(Motion::constant_velocity(Vec2::new(-0.3, 0.0)).unwrap())
+        .unwrap();
+    let plain = hold(&filter(0.0), q, Vec2::zeros(), &[disk.clone()], 4.0);
+    let evading = hold(&filter(3.0), q, Vec2::zeros(), &[disk], 4.0);
+    assert_eq!(plain.first_evading, None);
+    let (first_active, first_evading) = (plain.first_active.unwrap(), evading.first_evading.unwrap());
+    // The look ahead: the 3 s rollout sees the path about a second and more before the
+    // barriers start pushing.
+    assert!(
+        first_evading + 1000 < first_active,
+        "evading at tick {first_evading}, barriers at {first_active}"
+    );
+    assert!(evading.min_clearance > 0.0, "{}", evading.min_clearance);
+}
+
+#[test]
+fn evasion_leaves_a_scene_without_movers_to_the_barriers_bit_for_bit() {
+    // The arm driven counter-clockwise into a static disk where its tip is headed (0.3 rad
+    // on about the base): the barriers act, evasion must not.
+    let q = Vec2::new(0.3, 0.4);
+    let tip = arm().link_segments(q)[1].1;
+    let (s, c) = 0.3f64.sin_cos();
+    let ahead = Point::new(c * tip.x - s * tip.y, s * tip.x + c * tip.y);
+    let obstacles = [Obstacle::disk(ahead, 0.12).unwrap()];
+    let push = Vec2::new(60.0, 10.0);
+    let plain = hold(&filter(0.0), q, push, &obstacles, 2.0);
+    let on = hold(&filter(3.0), q, push, &obstacles, 2.0);
+    assert!(plain.first_active.is_some(), "the barriers must act in this scene");
+    assert_eq!(on.first_evading, None);
+    assert_eq!(plain.torques, on.torques);
+}
