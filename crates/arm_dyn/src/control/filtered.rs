@@ -101,7 +101,7 @@ impl<C: Controller> Filtered<'_, C> {
         );
         input.proximity = &sensed;
         let nominal = self.controller.torque(&mut memory.controller, &input);
-        let (tau, evading) = self.filter.evade(
+        let (tau, evading) = self.filter.evasion().evade(
             &mut memory.filter,
             &input,
             self.obstacles,

@@ -3,9 +3,8 @@
 //! (docs/design.md section 8).
 
 use crate::control::config::ControllerConfig;
-use crate::control::safety::{
-    SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_EVASION_HORIZON, ROBUST_SWEEP_TIME,
-};
+use crate::control::safety::evasion::ROBUST_EVASION_HORIZON;
+use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
 use crate::model::arm::TwoLinkArm;
 use crate::scenario::error::{arm_error, ScenarioError};
 use crate::scenario::Scenario;

@@ -67,7 +67,10 @@ fn hold(f: &SafetyFilter, q0: Vec2, push: Vec2, obstacles: &[Obstacle], seconds:
                 let step = 1.2 * 0.5;
                 for c in [v.x, v.y] {
                     let r = c / step;
-                    assert!((r - r.round()).abs() < 1e-6 && r.abs() <= 2.0 + 1e-9, "{v:?}");
+                    assert!(
+                        (r - r.round()).abs() < 1e-6 && r.abs() <= 2.0 + 1e-9,
+                        "{v:?}"
+                    );
                 }
             }
         }
@@ -88,10 +91,17 @@ fn evasion_moves_the_arm_out_of_a_movers_path_before_the_barriers_have_to() {
         .unwrap()
         .with_motion(Motion::constant_velocity(Vec2::new(-0.3, 0.0)).unwrap())
         .unwrap();
-    let plain = hold(&filter(0.0), q, Vec2::zeros(), &[disk.clone()], 4.0);
+    let plain = hold(
+        &filter(0.0),
+        q,
+        Vec2::zeros(),
+        std::slice::from_ref(&disk),
+        4.0,
+    );
     let evading = hold(&filter(3.0), q, Vec2::zeros(), &[disk], 4.0);
     assert_eq!(plain.first_evading, None);
-    let (first_active, first_evading) = (plain.first_active.unwrap(), evading.first_evading.unwrap());
+    let (first_active, first_evading) =
+        (plain.first_active.unwrap(), evading.first_evading.unwrap());
     // The look ahead: the 3 s rollout sees the path about a second and more before the
     // barriers start pushing.
     assert!(
@@ -113,7 +123,10 @@ fn evasion_leaves_a_scene_without_movers_to_the_barriers_bit_for_bit() {
     let push = Vec2::new(60.0, 10.0);
     let plain = hold(&filter(0.0), q, push, &obstacles, 2.0);
     let on = hold(&filter(3.0), q, push, &obstacles, 2.0);
-    assert!(plain.first_active.is_some(), "the barriers must act in this scene");
+    assert!(
+        plain.first_active.is_some(),
+        "the barriers must act in this scene"
+    );
     assert_eq!(on.first_evading, None);
     assert_eq!(plain.torques, on.torques);
 }

@@ -6,7 +6,8 @@ use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_preset::ROBUST_GOAL_FADE;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::{SafetyConfig, ROBUST_EVASION_HORIZON, ROBUST_SWEEP_TIME};
+use arm_dyn::control::safety::evasion::ROBUST_EVASION_HORIZON;
+use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
 use arm_dyn::scenario::Scenario;
 
 use crate::common::load;

@@ -144,6 +144,7 @@ fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
     robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
     robust.safety = Some(SafetyConfig {
         sweep_time: Some(0.0),
+        evasion_horizon: Some(0.0),
         ..SafetyConfig::default()
     });
     let r = run(&robust);
@@ -249,9 +250,10 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
 /// torque, which folds the light link 2 first; a slow disk rising under the folded arm then
 /// corners it at the elbow stop, where joint 1 alone cannot open the gap within its limit.
 /// PD plus gravity meets it with or without the swept barriers, the robust preset without
-/// them; with them (its default) the robust preset gets out of the disk's path and does not
-/// collide, but is still on its way at the end of the scene (this scene is of suite seed 2,
-/// on which the sweep time was chosen: not a held-out measurement, SUITE.md has those).
+/// them; with them the robust preset gets out of the disk's path and does not collide, but
+/// is still on its way at the end of the scene, and with evasion as well (its default) it
+/// reaches its goal (this scene is of suite seed 2, on which the sweep time and the evasion
+/// horizon were chosen: not a held-out measurement, SUITE.md has those).
 #[test]
 fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     let s = load("limits/filter_fold_corner.toml");
@@ -260,6 +262,8 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     let with_sweep = |t: f64| {
         let mut c = s.safety.unwrap();
         c.sweep_time = Some(t);
+        // Without evasion: the corner as the barriers alone meet it.
+        c.evasion_horizon = Some(0.0);
         Some(c)
     };
     for (label, controller, safety) in [
@@ -292,12 +296,29 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         let infeasible = m.safety_infeasible_ticks.expect("filter metrics");
         assert!(infeasible > 100, "{label}: {infeasible} infeasible ticks");
     }
+    // The robust preset with its swept barriers but without evasion leaves the disk's path
+    // and does not collide, still on its way at the end; with evasion too (its default:
+    // the look ahead sees the disk's path while the arm still waits in it) it reaches its
+    // goal. Both were chosen on suite seed 2, of which this scene is one.
     let mut scene = s.clone();
     scene.controller = robust;
+    scene.safety = with_sweep(1.0);
     let r = run(&scene);
-    report("fold corner, robust preset (swept barriers)", &r);
+    report("fold corner, robust preset (swept barriers, no evasion)", &r);
     assert!(
         !r.metrics.collided && !r.metrics.success,
+        "{:?}",
+        r.metrics.stop_reason
+    );
+    scene.safety = s.safety.map(|c| SafetyConfig {
+        sweep_time: None,
+        evasion_horizon: None,
+        ..c
+    });
+    let r = run(&scene);
+    report("fold corner, robust preset (swept barriers and evasion)", &r);
+    assert!(
+        !r.metrics.collided && r.metrics.success,
         "{:?}",
         r.metrics.stop_reason
     );

@@ -35,7 +35,7 @@ pub struct SafetyConfig {
     /// `evasion_horizon` (s): the look ahead of evasion, which takes over the nominal torque
     /// when holding the course would meet a sensed obstacle's predicted path
     /// ([`crate::control::safety::evasion`]). Finite, >= 0; 0 is off. Absent:
-    /// [`crate::control::safety::ROBUST_EVASION_HORIZON`] behind the robust preset, else 0.
+    /// [`crate::control::safety::evasion::ROBUST_EVASION_HORIZON`] behind the robust preset, else 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evasion_horizon: Option<f64>,
 }

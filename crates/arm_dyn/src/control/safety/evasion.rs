@@ -33,11 +33,13 @@
 //! evading (about 2 and 50 us with 4 obstacles); nothing between evaluations. No
 //! allocation.
 
-use crate::control::safety::{SafetyFilter, SafetyState, TRACKED};
+use crate::control::safety::config::SafetyConfig;
+use crate::control::safety::state::{SafetyState, TRACKED};
 use crate::control::ControlInput;
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
 use crate::geometry::obstacle::Obstacle;
+use crate::model::arm::TwoLinkArm;
 use crate::model::state::Vec2;
 use crate::Trig;
 
@@ -60,10 +62,18 @@ const SCORE_WEIGHT: f64 = 100.0;
 /// (chosen on suite seed 2 among 1, 1.5, 2, 3 and 4 s; SUITE.md measures it on seeds 1 and 3).
 pub const ROBUST_EVASION_HORIZON: f64 = 3.0;
 
-impl SafetyFilter {
+/// What evasion reads of the filter: its arm model, settings and joint 2's range.
+#[derive(Clone, Copy)]
+pub(crate) struct Evasion<'a> {
+    pub(crate) arm: &'a TwoLinkArm,
+    pub(crate) config: &'a SafetyConfig,
+    pub(crate) q2_range: Option<[f64; 2]>,
+}
+
+impl Evasion<'_> {
     /// The nominal torque after evasion (module docs) and whether evasion replaced it.
     /// Updates the evasion's memory in `state`; needs the obstacles' sensed velocities,
-    /// which [`SafetyFilter::barriers`] of this tick has just stored.
+    /// which the filter's barriers of this tick have just stored.
     pub(crate) fn evade(
         &self,
         state: &mut SafetyState,
@@ -72,20 +82,21 @@ impl SafetyFilter {
         sensing_range: f64,
         tau: Vec2,
     ) -> (Vec2, bool) {
-        let horizon = self.config().evasion_horizon.unwrap_or(0.0);
-        if !(horizon > 0.0) {
+        let horizon = self.config.evasion_horizon.unwrap_or(0.0);
+        // NaN-safe: only a positive horizon evades.
+        if horizon.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
             return (tau, false);
         }
         let t = input.t;
         let since = t - state.evasion_at;
-        if !(since >= 0.0 && since < EVASION_PERIOD) {
+        if !(0.0..EVASION_PERIOD).contains(&since) {
             state.evasion_at = t;
             state.evasion = self.choose(state, input, obstacles, sensing_range, horizon);
         }
         match state.evasion {
             Some(v) => {
                 let qdot = input.state.qdot;
-                let g = self.arm().gravity_at(&input.trig);
+                let g = self.arm.gravity_at(&input.trig);
                 let track = Vec2::new(
                     EVASION_GAIN[0] * (v.x - qdot.x),
                     EVASION_GAIN[1] * (v.y - qdot.y),
@@ -109,19 +120,29 @@ impl SafetyFilter {
         let now = [
             Prepared::new(&LinkCapsule::from_segment(
                 &input.segments[0],
-                self.arm().radius(),
+                self.arm.radius(),
             )),
             Prepared::new(&LinkCapsule::from_segment(
                 &input.segments[1],
-                self.arm().radius(),
+                self.arm.radius(),
             )),
         ];
-        let rollout =
-            |v: Vec2| self.rollout(state, &now, q, v, horizon, obstacles, input.t, sensing_range);
+        let rollout = |v: Vec2| {
+            self.rollout(
+                state,
+                &now,
+                q,
+                v,
+                horizon,
+                obstacles,
+                input.t,
+                sensing_range,
+            )
+        };
         let (keep, keep_moving) = rollout(qdot);
         // Only a mover's predicted path calls for evasion: near static obstacles the
         // controller and the barriers are enough (and a goal beside one stays reachable).
-        if !(keep_moving < EVASION_CLEARANCE) {
+        if keep_moving.partial_cmp(&EVASION_CLEARANCE) != Some(core::cmp::Ordering::Less) {
             return None;
         }
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
@@ -156,20 +177,23 @@ impl SafetyFilter {
         t: f64,
         sensing_range: f64,
     ) -> (f64, f64) {
-        let jm = self.config().joint_margin;
+        let jm = self.config.joint_margin;
         let (mut least, mut least_moving) = (f64::INFINITY, f64::INFINITY);
         for k in 1..=EVASION_SAMPLES {
             let tau = horizon * k as f64 / EVASION_SAMPLES as f64;
             let mut qk = q + v * tau;
-            if let Some([lo, hi]) = self.q2_range() {
+            if let Some([lo, hi]) = self.q2_range {
                 qk.y = qk.y.clamp(lo + jm, (hi - jm).max(lo + jm));
             }
-            let segments = self.arm().link_segments_at(&Trig::new(qk));
-            let preps = segments
-                .map(|s| Prepared::new(&LinkCapsule::from_segment(&s, self.arm().radius())));
+            let segments = self.arm.link_segments_at(&Trig::new(qk));
+            let preps =
+                segments.map(|s| Prepared::new(&LinkCapsule::from_segment(&s, self.arm.radius())));
             for (j, obstacle) in obstacles.iter().enumerate() {
                 let position = obstacle.position_at(t);
-                if now.iter().all(|p| lower_bound(p, obstacle, position) > sensing_range) {
+                if now
+                    .iter()
+                    .all(|p| lower_bound(p, obstacle, position) > sensing_range)
+                {
                     continue;
                 }
                 let u = if j < TRACKED {

@@ -84,10 +84,10 @@
 //! one check. No allocation. [`crate::control::filtered::Filtered::tick`] also takes the
 //! controller's sensing from these separations.
 
-mod config;
+pub mod config;
 pub mod evasion;
 pub mod projection;
-mod state;
+pub mod state;
 
 /// The q2 range (rad) of the joint barrier when a scenario has no `[limits.q2]`: the
 /// suite's realistic elbow range, below the angle (about 2.8 rad for the paper's arm) where
@@ -105,13 +105,8 @@ use crate::model::arm::TwoLinkArm;
 use crate::model::state::{ArmState, Vec2};
 use crate::Trig;
 pub use config::SafetyConfig;
-pub use evasion::ROBUST_EVASION_HORIZON;
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
-pub use state::SafetyState;
-
-
-/// Obstacles (the first, by index) whose clearance history the filter keeps (module docs).
-pub const TRACKED: usize = 8;
+pub use state::{SafetyState, TRACKED};
 
 /// Slack (m) of the sensing-range cull: a pair is skipped only when its lower bound
 /// exceeds the range by more than any rounding of the separation could.
@@ -123,7 +118,6 @@ pub const SWEEP_SAMPLES: usize = 4;
 /// The `sweep_time` (s) of the filter behind the robust preset when `[safety]` does not set
 /// one (chosen on suite seed 2 among 0.5, 1 and 2 s; SUITE.md measures it on other seeds).
 pub const ROBUST_SWEEP_TIME: f64 = 1.0;
-
 
 /// What the filter did in one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -180,6 +174,15 @@ impl SafetyFilter {
         &self.config
     }
 
+    /// What evasion reads of the filter.
+    pub(crate) fn evasion(&self) -> evasion::Evasion<'_> {
+        evasion::Evasion {
+            arm: &self.arm,
+            config: &self.config,
+            q2_range: self.q2_range,
+        }
+    }
+
     /// The arm model (M, C, G, friction, torque limits, link geometry).
     pub fn arm(&self) -> &TwoLinkArm {
         &self.arm
@@ -193,6 +196,7 @@ impl SafetyFilter {
     /// [`Self::filter`] for a state read from a plant: the filter's arm posed at `state.q`,
     /// toward `goal` (rad; evasion's progress term). For a loop outside the simulator, e.g.
     /// the Python `SafetyFilter`.
+    #[allow(clippy::too_many_arguments)]
     pub fn filter_state(
         &self,
         memory: &mut SafetyState,
@@ -431,7 +435,9 @@ impl SafetyFilter {
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
         let (rows, n, barrier_min) = self.barriers(state, input, obstacles, sensing_range);
-        let (tau, evading) = self.evade(state, input, obstacles, sensing_range, tau);
+        let (tau, evading) = self
+            .evasion()
+            .evade(state, input, obstacles, sensing_range, tau);
         let (tau, report) = self.apply(&rows[..n], barrier_min, tau);
         (tau, SafetyReport { evading, ..report })
     }

@@ -1,8 +1,11 @@
 //! The filter's memory of one run ([`SafetyState`]): what the barriers differentiate.
 
 use crate::control::clearance_rate::next_rate;
-use crate::control::safety::TRACKED;
 use crate::model::state::{Point, Vec2};
+
+/// Obstacles (the first, by index) whose clearance history the filter keeps (module docs
+/// of [`crate::control::safety`]).
+pub const TRACKED: usize = 8;
 
 /// The filter's memory of one run: each tracked link-obstacle pair's last sensed signed
 /// clearance and its filtered closing speed (the `h'` estimate). `Default` = a fresh run.
