@@ -304,7 +304,10 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     scene.controller = robust;
     scene.safety = with_sweep(1.0);
     let r = run(&scene);
-    report("fold corner, robust preset (swept barriers, no evasion)", &r);
+    report(
+        "fold corner, robust preset (swept barriers, no evasion)",
+        &r,
+    );
     assert!(
         !r.metrics.collided && !r.metrics.success,
         "{:?}",
@@ -316,7 +319,10 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         ..c
     });
     let r = run(&scene);
-    report("fold corner, robust preset (swept barriers and evasion)", &r);
+    report(
+        "fold corner, robust preset (swept barriers and evasion)",
+        &r,
+    );
     assert!(
         !r.metrics.collided && r.metrics.success,
         "{:?}",
