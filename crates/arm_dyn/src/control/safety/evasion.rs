@@ -30,7 +30,8 @@
 //! and the barriers filter it as any nominal torque. The controller's own torque comes
 //! back as soon as an evaluation finds the course clear. Cost: one rollout
 //! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
-//! evading (about 2 and 50 us with 4 obstacles); nothing between evaluations. No
+//! evading (about 2.4 and 47 us with 4 obstacles, measured: BENCHMARKS.md); nothing between
+//! evaluations. No
 //! allocation.
 
 use crate::control::safety::config::SafetyConfig;
