@@ -101,15 +101,15 @@ impl<C: Controller> Filtered<'_, C> {
         );
         input.proximity = &sensed;
         let nominal = self.controller.torque(&mut memory.controller, &input);
-        let (tau, evading) = self.filter.evasion().evade(
+        let (tau, report) = self.filter.guard(
             &mut memory.filter,
             &input,
             self.obstacles,
             self.sensing_range,
+            &rows[..n],
+            barrier_min,
             nominal.tau,
         );
-        let (tau, report) = self.filter.apply(&rows[..n], barrier_min, tau);
-        let report = SafetyReport { evading, ..report };
         (
             ControlOutput {
                 tau,

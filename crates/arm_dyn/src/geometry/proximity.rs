@@ -253,12 +253,13 @@ pub fn sense(
     t: f64,
     sensing_range: f64,
 ) -> Proximity {
-    let preps = [
-        Prepared::new(&LinkCapsule::from_segment(&segments[0], radius)),
-        Prepared::new(&LinkCapsule::from_segment(&segments[1], radius)),
-    ];
     Proximity {
-        links: scan(&preps, obstacles, t, sensing_range),
+        links: scan(
+            &Prepared::links(segments, radius),
+            obstacles,
+            t,
+            sensing_range,
+        ),
     }
 }
 

@@ -37,7 +37,6 @@
 use crate::control::safety::config::SafetyConfig;
 use crate::control::safety::state::{SafetyState, TRACKED};
 use crate::control::ControlInput;
-use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
@@ -118,16 +117,7 @@ impl Evasion<'_> {
         horizon: f64,
     ) -> Option<Vec2> {
         let (q, qdot) = (input.state.q, input.state.qdot);
-        let now = [
-            Prepared::new(&LinkCapsule::from_segment(
-                &input.segments[0],
-                self.arm.radius(),
-            )),
-            Prepared::new(&LinkCapsule::from_segment(
-                &input.segments[1],
-                self.arm.radius(),
-            )),
-        ];
+        let now = Prepared::links(&input.segments, self.arm.radius());
         let rollout = |v: Vec2| {
             self.rollout(
                 state,
@@ -179,31 +169,34 @@ impl Evasion<'_> {
         sensing_range: f64,
     ) -> (f64, f64) {
         let jm = self.config.joint_margin;
-        let (mut least, mut least_moving) = (f64::INFINITY, f64::INFINITY);
-        for k in 1..=EVASION_SAMPLES {
-            let tau = horizon * k as f64 / EVASION_SAMPLES as f64;
+        // The rollout's poses, each capsule prepared once.
+        let poses: [(f64, [Prepared; 2]); EVASION_SAMPLES] = core::array::from_fn(|k| {
+            let tau = horizon * (k + 1) as f64 / EVASION_SAMPLES as f64;
             let mut qk = q + v * tau;
             if let Some([lo, hi]) = self.q2_range {
                 qk.y = qk.y.clamp(lo + jm, (hi - jm).max(lo + jm));
             }
             let segments = self.arm.link_segments_at(&Trig::new(qk));
-            let preps =
-                segments.map(|s| Prepared::new(&LinkCapsule::from_segment(&s, self.arm.radius())));
-            for (j, obstacle) in obstacles.iter().enumerate() {
-                let position = obstacle.position_at(t);
-                if now
-                    .iter()
-                    .all(|p| lower_bound(p, obstacle, position) > sensing_range)
-                {
-                    continue;
-                }
-                let u = if j < TRACKED {
-                    state.velocity[j]
-                } else {
-                    Vec2::zeros()
-                };
-                let at = position + u * tau;
-                for prep in &preps {
+            (tau, Prepared::links(&segments, self.arm.radius()))
+        });
+        let (mut least, mut least_moving) = (f64::INFINITY, f64::INFINITY);
+        for (j, obstacle) in obstacles.iter().enumerate() {
+            // Each obstacle posed, tested for sensing and given its velocity once.
+            let position = obstacle.position_at(t);
+            if now
+                .iter()
+                .all(|p| lower_bound(p, obstacle, position) > sensing_range)
+            {
+                continue;
+            }
+            let u = if j < TRACKED {
+                state.velocity[j]
+            } else {
+                Vec2::zeros()
+            };
+            for (tau, preps) in &poses {
+                let at = position + u * *tau;
+                for prep in preps {
                     let c = separation_prepared(prep, obstacle, at).signed_distance();
                     least = least.min(c);
                     if u != Vec2::zeros() {

@@ -96,7 +96,6 @@ pub const DEFAULT_Q2_RANGE: [f64; 2] = [-2.6, 2.6];
 
 use crate::control::ControlInput;
 use crate::error::{finite, ArmError};
-use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
@@ -279,22 +278,15 @@ impl SafetyFilter {
         let mut n_rows = 0;
         let mut barrier_min = f64::INFINITY;
         // Each capsule's constants once, each obstacle posed once.
-        let preps = [
-            Prepared::new(&LinkCapsule::from_segment(
-                &input.segments[0],
-                self.arm.radius(),
-            )),
-            Prepared::new(&LinkCapsule::from_segment(
-                &input.segments[1],
-                self.arm.radius(),
-            )),
-        ];
+        let preps = Prepared::links(&input.segments, self.arm.radius());
         for (j, obstacle) in obstacles.iter().enumerate() {
             let position = obstacle.position_at(input.t);
             // The sensed velocity (a backward difference of the sensed position), for the
             // swept barrier.
             let mut sweep = Vec2::zeros();
-            // Positions are kept only when the sweep is on (off, the tick does no extra work).
+            // Positions are kept only when the sweep or evasion is on (off, the tick does no
+            // extra work). The sweep keeps its own expression of the difference (its rows are
+            // bit for bit those from before evasion).
             let t_s = cfg.sweep_time.unwrap_or(0.0);
             let evading = cfg.evasion_horizon.is_some_and(|h| h > 0.0);
             if j < TRACKED && (t_s > 0.0 || evading) {
@@ -435,21 +427,34 @@ impl SafetyFilter {
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
         let (rows, n, barrier_min) = self.barriers(state, input, obstacles, sensing_range);
-        let (tau, evading) = self
-            .evasion()
-            .evade(state, input, obstacles, sensing_range, tau);
-        let (tau, report) = self.apply(&rows[..n], barrier_min, tau);
-        (tau, SafetyReport { evading, ..report })
+        self.guard(
+            state,
+            input,
+            obstacles,
+            sensing_range,
+            &rows[..n],
+            barrier_min,
+            tau,
+        )
     }
 
-    /// The filtered torque for the nominal `tau` under this tick's `rows` (from
-    /// [`Self::barriers`], the joint row last when there is one) and the report.
-    pub(crate) fn apply(
+    /// The second half of a tick, after its `rows` (from [`Self::barriers`], the joint row
+    /// last when there is one) are built: evasion of the nominal `tau`, then the
+    /// projection; the filtered torque and the report.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn guard(
         &self,
+        state: &mut SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
         rows: &[HalfPlane],
         barrier_min: f64,
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
+        let (tau, evading) = self
+            .evasion()
+            .evade(state, input, obstacles, sensing_range, tau);
         let n = rows.len();
         let n_obstacle_rows = n - usize::from(self.joint_row());
         // Saturation alone is not the filter's doing (the simulator saturates anyway).
@@ -476,7 +481,7 @@ impl SafetyFilter {
                 active: out.tau != nominal,
                 infeasible,
                 barrier_min,
-                evading: false,
+                evading,
             },
         )
     }

@@ -100,6 +100,21 @@ impl Set {
     }
 }
 
+/// The finite sides of the box `[lo, hi]` as lines `e . tau >= c`, in the order
+/// `lo[0]`, `hi[0]`, `lo[1]`, `hi[1]`.
+fn box_sides(lo: [f64; 2], hi: [f64; 2]) -> impl Iterator<Item = HalfPlane> {
+    (0..2).flat_map(move |i| {
+        let mut e = [0.0; 2];
+        e[i] = 1.0;
+        let low = HalfPlane { a: e, c: lo[i] };
+        e[i] = -1.0;
+        let high = HalfPlane { a: e, c: -hi[i] };
+        [(lo[i].is_finite(), low), (hi[i].is_finite(), high)]
+            .into_iter()
+            .filter_map(|(finite, h)| finite.then_some(h))
+    })
+}
+
 /// Intersection of the lines `a_i . x = c_i` and `a_j . x = c_j`; `None` when (nearly)
 /// parallel.
 #[inline]
@@ -132,13 +147,7 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
     if tau0[0].is_finite()
         && tau0[1].is_finite()
         && rows[..barriers].iter().all(|h| h.holds(tau0))
-        && (0..2).all(|i| {
-            let mut e = [0.0; 2];
-            e[i] = 1.0;
-            let low = !lo[i].is_finite() || HalfPlane { a: e, c: lo[i] }.holds(tau0);
-            e[i] = -1.0;
-            low && (!hi[i].is_finite() || HalfPlane { a: e, c: -hi[i] }.holds(tau0))
-        })
+        && box_sides(lo, hi).all(|h| h.holds(tau0))
     {
         return Projection {
             tau: tau0,
@@ -155,16 +164,8 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
     for r in &rows[..barriers] {
         set.push(*r);
     }
-    for i in 0..2 {
-        let mut e = [0.0; 2];
-        e[i] = 1.0;
-        if lo[i].is_finite() {
-            set.push(HalfPlane { a: e, c: lo[i] });
-        }
-        e[i] = -1.0;
-        if hi[i].is_finite() {
-            set.push(HalfPlane { a: e, c: -hi[i] });
-        }
+    for h in box_sides(lo, hi) {
+        set.push(h);
     }
     if set.feasible(tau0) {
         return Projection {

@@ -29,6 +29,13 @@ impl Prepared {
         }
     }
 
+    /// Both links' capsules (`segments` = `[(base, elbow), (elbow, tip)]`, m) of `radius`
+    /// (m), prepared.
+    #[inline(always)]
+    pub(crate) fn links(segments: &[(Point, Point); 2], radius: f64) -> [Self; 2] {
+        segments.map(|s| Self::new(&LinkCapsule::from_segment(&s, radius)))
+    }
+
     /// The point of the axis closest to `q`: `a + lambda d`,
     /// `lambda = clamp((q - a).d / |d|^2, 0, 1)`; `lambda == 0` gives exactly `a`.
     #[inline(always)]
