@@ -30,9 +30,8 @@
 //! and the barriers filter it as any nominal torque. The controller's own torque comes
 //! back as soon as an evaluation finds the course clear. Cost: one rollout
 //! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
-//! evading (about 2.4 and 47 us with 4 obstacles, measured: BENCHMARKS.md); nothing between
-//! evaluations. No
-//! allocation.
+//! evading, pruned without changing the choice ([`Evasion::choose`]; about 2 and 20 us with 4
+//! obstacles, measured: BENCHMARKS.md); nothing between evaluations. No allocation.
 
 use crate::control::safety::config::SafetyConfig;
 use crate::control::safety::state::{SafetyState, TRACKED};
@@ -57,6 +56,8 @@ pub const EVASION_GAIN: [f64; 2] = [60.0, 20.0];
 const SCORE_CAP: f64 = 0.15;
 /// Weight (rad per m) of clearance against progress in the score.
 const SCORE_WEIGHT: f64 = 100.0;
+/// Slack (m) of the rollout's cull over the rounding of the lower bound.
+const CULL_SLACK: f64 = 1e-9;
 
 /// The `evasion_horizon` (s) behind the robust preset when `[safety]` does not set one
 /// (chosen on suite seed 2 among 1, 1.5, 2, 3 and 4 s; SUITE.md measures it on seeds 1 and 3).
@@ -91,7 +92,7 @@ impl Evasion<'_> {
         let since = t - state.evasion_at;
         if !(0.0..EVASION_PERIOD).contains(&since) {
             state.evasion_at = t;
-            state.evasion = self.choose(state, input, obstacles, sensing_range, horizon);
+            state.evasion = self.choose::<true>(state, input, obstacles, sensing_range, horizon);
         }
         match state.evasion {
             Some(v) => {
@@ -107,8 +108,11 @@ impl Evasion<'_> {
         }
     }
 
-    /// The velocity to track, or `None` to keep the nominal torque (module docs).
-    fn choose(
+    /// The velocity to track, or `None` to keep the nominal torque (module docs). `PRUNE`
+    /// skips what cannot change the choice (rollouts that can no longer win, poses beyond
+    /// the clearance so far); off, every pose of every candidate is separated (the test's
+    /// reference).
+    fn choose<const PRUNE: bool>(
         &self,
         state: &SafetyState,
         input: &ControlInput<'_>,
@@ -118,8 +122,8 @@ impl Evasion<'_> {
     ) -> Option<Vec2> {
         let (q, qdot) = (input.state.q, input.state.qdot);
         let now = Prepared::links(&input.segments, self.arm.radius());
-        let rollout = |v: Vec2| {
-            self.rollout(
+        let rollout = |v: Vec2, hopeless: &dyn Fn(f64) -> bool| {
+            self.rollout::<PRUNE>(
                 state,
                 &now,
                 q,
@@ -128,9 +132,10 @@ impl Evasion<'_> {
                 obstacles,
                 input.t,
                 sensing_range,
+                hopeless,
             )
         };
-        let (keep, keep_moving) = rollout(qdot);
+        let (keep, keep_moving) = rollout(qdot, &|_| false);
         // Only a mover's predicted path calls for evasion: near static obstacles the
         // controller and the barriers are enough (and a goal beside one stays reachable).
         if keep_moving.partial_cmp(&EVASION_CLEARANCE) != Some(core::cmp::Ordering::Less) {
@@ -141,9 +146,16 @@ impl Evasion<'_> {
         for a in steps {
             for b in steps {
                 let v = Vec2::new(a, b) * EVASION_SPEED;
-                let (c, _) = rollout(v);
                 let end = q + v * horizon - input.goal;
-                let score = SCORE_WEIGHT * c.min(SCORE_CAP) - (end.x.abs() + end.y.abs());
+                let progress = end.x.abs() + end.y.abs();
+                let score = |c: f64| SCORE_WEIGHT * c.min(SCORE_CAP) - progress;
+                // The score only falls as the rollout's clearance does: once it cannot
+                // beat the best so far the rest of the rollout is skipped (same choice).
+                let (c, _) = match best {
+                    Some((s, _, _)) => rollout(v, &|c| score(c) <= s),
+                    None => rollout(v, &|_| false),
+                };
+                let score = score(c);
                 if best.is_none_or(|(s, _, _)| score > s) {
                     best = Some((score, c, v));
                 }
@@ -155,9 +167,12 @@ impl Evasion<'_> {
     /// `c(v)` of the module docs: the smallest signed clearance (m) of the rollout at joint
     /// velocity `v` over `horizon` seconds from `q`, against the obstacles sensed at `t`
     /// (those whose bounding circle is within `sensing_range` of a link in `now`), and the
-    /// same against the moving ones alone (a sensed velocity other than zero).
+    /// same against the moving ones alone (a sensed velocity other than zero). Stops early
+    /// once `hopeless` holds for the smallest clearance so far (the result is then an upper
+    /// bound for which `hopeless` holds). A pose whose bounding circle is beyond the
+    /// smallest clearance so far is not separated (it cannot lower it).
     #[allow(clippy::too_many_arguments)]
-    fn rollout(
+    fn rollout<const PRUNE: bool>(
         &self,
         state: &SafetyState,
         now: &[Prepared; 2],
@@ -167,6 +182,7 @@ impl Evasion<'_> {
         obstacles: &[Obstacle],
         t: f64,
         sensing_range: f64,
+        hopeless: &dyn Fn(f64) -> bool,
     ) -> (f64, f64) {
         let jm = self.config.joint_margin;
         // The rollout's poses, each capsule prepared once.
@@ -194,17 +210,115 @@ impl Evasion<'_> {
             } else {
                 Vec2::zeros()
             };
+            let moving = u != Vec2::zeros();
             for (tau, preps) in &poses {
                 let at = position + u * *tau;
                 for prep in preps {
+                    // The pair can lower `least` (and, moving, `least_moving`) only if its
+                    // lower bound (within rounding) is below it.
+                    let floor = if moving { least_moving } else { least };
+                    if PRUNE && lower_bound(prep, obstacle, at) > floor + CULL_SLACK {
+                        continue;
+                    }
                     let c = separation_prepared(prep, obstacle, at).signed_distance();
                     least = least.min(c);
-                    if u != Vec2::zeros() {
+                    if moving {
                         least_moving = least_moving.min(c);
+                    }
+                    if PRUNE && hopeless(least) {
+                        return (least, least_moving);
                     }
                 }
             }
         }
         (least, least_moving)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::motion::Motion;
+    use crate::geometry::proximity::Proximity;
+    use crate::model::state::{ArmState, Point};
+
+    /// A reproducible uniform sample in `[lo, hi)` (xorshift64*).
+    fn uniform(seed: &mut u64, lo: f64, hi: f64) -> f64 {
+        *seed ^= *seed >> 12;
+        *seed ^= *seed << 25;
+        *seed ^= *seed >> 27;
+        let u = (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * u
+    }
+
+    #[test]
+    fn pruned_search_chooses_what_the_exhaustive_search_does() {
+        let arm = TwoLinkArm::paper()
+            .with_torque_limits([150.0, 40.0])
+            .unwrap();
+        let config = SafetyConfig {
+            evasion_horizon: Some(ROBUST_EVASION_HORIZON),
+            ..SafetyConfig::default()
+        };
+        let evasion = Evasion {
+            arm: &arm,
+            config: &config,
+            q2_range: Some([-2.6, 2.6]),
+        };
+        let mut seed = 0x9e37_79b9_7f4a_7c15;
+        let (mut evading, mut cases) = (0, 0);
+        for _ in 0..400 {
+            let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.5, 2.5));
+            let qdot = Vec2::new(uniform(&mut seed, -1.0, 1.0), uniform(&mut seed, -1.0, 1.0));
+            let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.0, 1.0));
+            let tip = arm.link_segments(q)[1].1;
+            let mut state = SafetyState::default();
+            // Up to four obstacles near the arm, movers heading for its tip and static ones.
+            let n = 1 + (uniform(&mut seed, 0.0, 4.0) as usize).min(3);
+            let obstacles: Vec<Obstacle> = (0..n)
+                .map(|j| {
+                    let at = Point::new(
+                        tip.x + uniform(&mut seed, -0.9, 0.9),
+                        tip.y + uniform(&mut seed, -0.9, 0.9),
+                    );
+                    let o = if j % 2 == 0 {
+                        Obstacle::disk(at, uniform(&mut seed, 0.05, 0.2)).unwrap()
+                    } else {
+                        let half = Vec2::new(uniform(&mut seed, 0.05, 0.3), 0.08);
+                        Obstacle::boxed(at, half, uniform(&mut seed, 0.0, 3.0)).unwrap()
+                    };
+                    if j < 2 {
+                        let u = (tip - at) * uniform(&mut seed, 0.1, 0.5);
+                        state.velocity[j] = u;
+                        o.with_motion(Motion::constant_velocity(u).unwrap())
+                            .unwrap()
+                    } else {
+                        o
+                    }
+                })
+                .collect();
+            let trig = Trig::new(q);
+            let unsensed = Proximity::default();
+            let input = ControlInput {
+                t: 0.0,
+                state: ArmState { q, qdot },
+                goal,
+                trig,
+                segments: arm.link_segments_at(&trig),
+                proximity: &unsensed,
+            };
+            let h = ROBUST_EVASION_HORIZON;
+            let pruned = evasion.choose::<true>(&state, &input, &obstacles, 1.0, h);
+            let full = evasion.choose::<false>(&state, &input, &obstacles, 1.0, h);
+            assert_eq!(
+                pruned.map(|v| [v.x.to_bits(), v.y.to_bits()]),
+                full.map(|v| [v.x.to_bits(), v.y.to_bits()]),
+                "q {q:?} qdot {qdot:?} goal {goal:?} obstacles {obstacles:?}"
+            );
+            cases += 1;
+            evading += usize::from(full.is_some());
+        }
+        // Not vacuous: a good share of the cases evade.
+        assert!(evading * 5 > cases, "{evading} of {cases} evade");
     }
 }
