@@ -416,7 +416,7 @@ impl FuzzyReactive {
     /// ([`crate::control::fuzzy_preset`]): anticipated clearances (updating the closing
     /// speeds in `memory`), the goal fade (the largest joint error against `goal_fade`),
     /// then joint 2's fold. With all off, [`Self::distance_inputs`].
-    #[inline]
+    #[inline(always)]
     pub fn robust_distance_inputs(
         &self,
         memory: &mut FuzzyState,

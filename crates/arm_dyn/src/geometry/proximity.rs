@@ -331,6 +331,7 @@ pub fn side(joint: Point, link: &(Point, Point), point_on_link: Point, normal: V
     }
 }
 
+#[inline]
 fn joint_distance(
     joint: Point,
     segment: &(Point, Point),
@@ -355,6 +356,7 @@ fn joint_distance(
 /// * Joint 2 (axis at the elbow, `segments[1].0`) sees link 2's nearest obstacle only.
 ///
 /// `None` for a joint that senses no obstacle. No allocation.
+#[inline]
 pub fn joint_distances(
     segments: &[(Point, Point); 2],
     proximity: &Proximity,
