@@ -6,7 +6,7 @@
 //! does not need it: it runs the filter itself after its torque shaping
 //! ([`crate::sim::simulator::Simulator::with_safety`]).
 
-use crate::control::safety::{SafetyFilter, SafetyReport, SafetyState};
+use crate::control::safety::{HalfPlane, SafetyFilter, SafetyReport, SafetyState, MAX_BARRIERS};
 use crate::control::{ControlInput, ControlOutput, Controller};
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::Proximity;
@@ -93,11 +93,18 @@ impl<C: Controller> Filtered<'_, C> {
             segments,
             proximity: &unsensed,
         };
-        let (rows, n, barrier_min, sensed) = self.filter.barriers_sensing::<true>(
+        let mut rows = [HalfPlane {
+            a: [0.0; 2],
+            c: 0.0,
+        }; MAX_BARRIERS];
+        let mut sensed = Proximity::default();
+        let (n, barrier_min) = self.filter.barriers_sensing::<true>(
             &mut memory.filter,
             &input,
             self.obstacles,
             self.sensing_range,
+            &mut rows,
+            &mut sensed,
         );
         input.proximity = &sensed;
         let nominal = self.controller.torque(&mut memory.controller, &input);

@@ -235,24 +235,42 @@ impl SafetyFilter {
         obstacles: &[Obstacle],
         sensing_range: f64,
     ) -> ([HalfPlane; MAX_BARRIERS], usize, f64) {
-        let (rows, n, barrier_min, _) =
-            self.barriers_sensing::<false>(state, input, obstacles, sensing_range);
+        let mut rows = [HalfPlane {
+            a: [0.0; 2],
+            c: 0.0,
+        }; MAX_BARRIERS];
+        let mut unsensed = Proximity::default();
+        let (n, barrier_min) = self.barriers_sensing::<false>(
+            state,
+            input,
+            obstacles,
+            sensing_range,
+            &mut rows,
+            &mut unsensed,
+        );
         (rows, n, barrier_min)
     }
 
-    /// [`Self::barriers`] and, with `SENSE`, what
+    /// [`Self::barriers`] written into `rows` (its first `n` entries; the rest untouched),
+    /// returning `n` and the smallest barrier value, and, with `SENSE`, into `sensed` what
     /// [`crate::geometry::proximity::sense`] returns for `input.segments`, `obstacles` at
     /// `input.t` and `sensing_range`, bit for bit, from the same separations (the
     /// nearest sensed obstacle of each link by signed distance, the lower index on ties);
-    /// `input.proximity` is not read. Without `SENSE` the proximity is empty.
+    /// `input.proximity` is not read. Without `SENSE` `sensed` is left as it is. Out
+    /// parameters rather than a returned tuple: the caller's arrays are filled in place,
+    /// not copied out.
     pub(crate) fn barriers_sensing<const SENSE: bool>(
         &self,
         state: &mut SafetyState,
         input: &ControlInput<'_>,
         obstacles: &[Obstacle],
         sensing_range: f64,
-    ) -> ([HalfPlane; MAX_BARRIERS], usize, f64, Proximity) {
-        let mut sensed = Proximity::default();
+        rows: &mut [HalfPlane; MAX_BARRIERS],
+        sensed: &mut Proximity,
+    ) -> (usize, f64) {
+        if SENSE {
+            *sensed = Proximity::default();
+        }
         // The nearest signed distance so far per link (`sense`'s rule; obstacles are
         // visited in index order, so a tie keeps the earlier one).
         let mut nearest = [f64::INFINITY; 2];
@@ -269,10 +287,6 @@ impl SafetyFilter {
         let (base, elbow) = input.segments[0];
         let rot = |v: Vec2| Vec2::new(-v.y, v.x);
         let elbow_vel = rot(elbow - base) * qdot.x;
-        let mut rows = [HalfPlane {
-            a: [0.0; 2],
-            c: 0.0,
-        }; MAX_BARRIERS];
         // The MAX_OBSTACLE_ROWS smallest barriers, kept sorted by h.
         let mut hs = [f64::INFINITY; MAX_OBSTACLE_ROWS];
         let mut n_rows = 0;
@@ -413,7 +427,7 @@ impl SafetyFilter {
             rows[n_rows] = HalfPlane { a: [a.x, a.y], c };
             n_rows += 1;
         }
-        (rows, n_rows, barrier_min, sensed)
+        (n_rows, barrier_min)
     }
 
     /// The filtered torque (N m) for the nominal `tau` of this tick, sensing `obstacles`
