@@ -50,8 +50,10 @@
 //! region is across it), not along it ahead of the mover, which is where a plain distance
 //! barrier slides it and where the mover keeps catching up (the fold corner,
 //! docs/design.md section 8). Everything else (the history of `s`, `h''`) is unchanged.
-//! Cost: `SWEEP_SAMPLES` more separations per pair with a moving obstacle. Behind the
-//! robust preset `T_s` is [`ROBUST_SWEEP_TIME`] unless `[safety]` sets it.
+//! Cost per pair with a moving obstacle: `SWEEP_SAMPLES` more signed distances (closed
+//! form for disks and boxes, the nearest pose's whole separation once; parry's whole
+//! separation at every pose for polygons). Behind the robust preset `T_s` is
+//! [`ROBUST_SWEEP_TIME`] unless `[safety]` sets it.
 //!
 //! The history ([`SafetyState`]) is kept for the first [`TRACKED`] obstacles (by index);
 //! beyond them `h'` is the obstacle-at-rest value `-g . qdot`, which misses the obstacle's
@@ -96,7 +98,7 @@ pub const DEFAULT_Q2_RANGE: [f64; 2] = [-2.6, 2.6];
 
 use crate::control::ControlInput;
 use crate::error::{finite, ArmError};
-use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
+use crate::geometry::distance::{lower_bound, nearest_on_sweep, separation_prepared, Prepared};
 use crate::geometry::math::cross;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::proximity::{LinkProximity, Proximity};
@@ -349,13 +351,7 @@ impl SafetyFilter {
                     }
                 }
                 if sweep != Vec2::zeros() {
-                    for k in 1..=SWEEP_SAMPLES {
-                        let at = position + sweep * (k as f64 / SWEEP_SAMPLES as f64);
-                        let other = separation_prepared(prep, obstacle, at);
-                        if other.signed_distance() < sep.signed_distance() {
-                            sep = other;
-                        }
-                    }
+                    sep = nearest_on_sweep(prep, obstacle, position, sweep, SWEEP_SAMPLES, sep);
                 }
                 if matches!(
                     sep.distance.partial_cmp(&sensing_range),

@@ -38,6 +38,8 @@ mod capsule_polygon_closed;
 #[cfg(feature = "std")]
 mod parry_reference;
 mod prepared;
+#[cfg(test)]
+mod tests;
 
 pub use capsule_polygon_closed::capsule_polygon_closed;
 #[cfg(feature = "std")]
@@ -54,7 +56,7 @@ use crate::geometry::distance::capsule_polygon::capsule_polygon;
 use crate::geometry::distance::capsule_polygon_closed::capsule_polygon_closed as capsule_polygon;
 use crate::geometry::obstacle::Obstacle;
 use crate::geometry::separation::Separation;
-use crate::model::state::Point;
+use crate::model::state::{Point, Vec2};
 
 /// Separation of `capsule` from `obstacle` at time `t` (s): the obstacle is posed with
 /// [`Obstacle::position_at`]. See [`capsule_obstacle_at`].
@@ -94,6 +96,62 @@ pub(crate) fn separation_prepared(
         Kind::Polygon { polygon } => capsule_polygon(&prep.cap, polygon, position),
         #[cfg(not(feature = "std"))]
         Kind::Polygon { vertices } => capsule_polygon(&prep.cap, vertices, position),
+    }
+}
+
+/// The separation of the capsule `prep` from `obstacle` posed at `position + sweep k /
+/// samples`, `k = 0 ..= samples`, with the smallest signed distance (the first such pose;
+/// `at_position` is the separation at `k = 0`): what taking [`separation_prepared`] at
+/// every pose and keeping the first strictly nearer one gives, bit for bit. Disks' and
+/// boxes' poses are ranked by their closed-form signed distance alone (inlined, so the
+/// compiler drops the witnesses and the normal) and the whole separation is computed for
+/// the winner only; polygons take parry's whole separation at every pose. Out of line:
+/// only pairs with a moving obstacle take it.
+#[inline(never)]
+pub(crate) fn nearest_on_sweep(
+    prep: &Prepared,
+    obstacle: &Obstacle,
+    position: Point,
+    sweep: Vec2,
+    samples: usize,
+    at_position: Separation,
+) -> Separation {
+    let pose = |k: usize| position + sweep * (k as f64 / samples as f64);
+    // The first pose after `k = 0` strictly nearer than every earlier one, by `signed`.
+    let nearest = |signed: &dyn Fn(Point) -> f64| {
+        let mut best = (at_position.signed_distance(), None);
+        for k in 1..=samples {
+            let at = pose(k);
+            let s = signed(at);
+            if s < best.0 {
+                best = (s, Some(at));
+            }
+        }
+        best.1
+    };
+    let winner = match obstacle.collider().kind() {
+        Kind::Disk { radius } => nearest(&|at| capsule_disk(prep, at, *radius).signed_distance()),
+        Kind::Box {
+            half_extents,
+            cos,
+            sin,
+            ..
+        } => nearest(&|at| capsule_box(prep, at, *half_extents, *cos, *sin).signed_distance()),
+        #[allow(unreachable_patterns)]
+        _ => {
+            let mut sep = at_position;
+            for k in 1..=samples {
+                let other = separation_prepared(prep, obstacle, pose(k));
+                if other.signed_distance() < sep.signed_distance() {
+                    sep = other;
+                }
+            }
+            return sep;
+        }
+    };
+    match winner {
+        Some(at) => separation_prepared(prep, obstacle, at),
+        None => at_position,
     }
 }
 
