@@ -452,6 +452,7 @@ impl SafetyFilter {
     /// last when there is one) are built: evasion of the nominal `tau`, then the
     /// projection; the filtered torque and the report.
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub(crate) fn guard(
         &self,
         state: &mut SafetyState,

@@ -136,10 +136,26 @@ fn dist2(x: [f64; 2], y: [f64; 2]) -> f64 {
     dx * dx + dy * dy
 }
 
+/// Whether the finite `x` satisfies every finite side of the box `[lo, hi]` as
+/// [`box_sides`]' lines test it ([`HalfPlane::holds`]), without building them: for a
+/// finite `x` the side `e_i . x >= lo_i` has the value `1 x_i + 0 x_j = x_i` and the side
+/// `-e_i . x >= -hi_i` the value `-x_i` (up to the sign of a zero, which no comparison
+/// sees), so each test is the line's own comparison.
+#[inline(always)]
+fn box_holds(x: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> bool {
+    let tolerance = |c: f64| c - 1e-9 * (1.0 + c.abs());
+    (0..2).all(|i| {
+        (!lo[i].is_finite() || x[i] >= tolerance(lo[i]))
+            && (!hi[i].is_finite() || -x[i] >= tolerance(-hi[i]))
+    })
+}
+
 /// Solves the problem of the module docs for `rows` (at most [`MAX_BARRIERS`]; extra rows
 /// are ignored), nominal `tau0` and the box `[lo, hi]` (N m; `lo <= hi`, infinite sides
 /// allowed). Never panics; a non-finite input gives `tau0` back, reported feasible only
-/// if `tau0` satisfies every row.
+/// if `tau0` satisfies every row. Inlined: most ticks end in its first check (`tau0`
+/// satisfies every line); the search is out of line.
+#[inline]
 pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> Projection {
     let barriers = rows.len().min(MAX_BARRIERS);
     // Most ticks: `tau0` already satisfies every line (the same test as `Set::feasible`
@@ -147,13 +163,20 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
     if tau0[0].is_finite()
         && tau0[1].is_finite()
         && rows[..barriers].iter().all(|h| h.holds(tau0))
-        && box_sides(lo, hi).all(|h| h.holds(tau0))
+        && box_holds(tau0, lo, hi)
     {
         return Projection {
             tau: tau0,
             feasible: true,
         };
     }
+    search(&rows[..barriers], tau0, lo, hi)
+}
+
+/// [`project`] past its first check: `rows` at most [`MAX_BARRIERS`].
+#[inline(never)]
+fn search(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> Projection {
+    let barriers = rows.len();
     let mut set = Set {
         rows: [HalfPlane {
             a: [0.0; 2],
