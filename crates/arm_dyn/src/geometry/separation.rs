@@ -69,7 +69,11 @@ pub(crate) fn finish(
 ) -> Separation {
     let s = delta - radius;
     // `0.0 - s` rather than `-s`: touching gives +0.0, never -0.0.
-    let (distance, penetration) = if s > 0.0 { (s, 0.0) } else { (0.0, 0.0 - s) };
+    // Two selects of one comparison, not a select of pairs (which compiles to mask
+    // shuffles); the same values.
+    let outside = s > 0.0;
+    let distance = if outside { s } else { 0.0 };
+    let penetration = if outside { 0.0 } else { 0.0 - s };
     Separation {
         distance,
         penetration,

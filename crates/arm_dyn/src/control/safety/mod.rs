@@ -81,7 +81,8 @@
 //!
 //! Cost: one `M^-1`, one forward dynamics at zero torque, `2 n` capsule-obstacle
 //! separations for `n` obstacles (a pair whose bounding circle is beyond the sensing range
-//! at every pose it is taken at costs one point-segment distance instead), the rows; when
+//! at every pose it is taken at costs one point-segment distance instead; a pair sensed at
+//! the last tick goes straight to its separations), the rows; when
 //! the nominal torque already satisfies every row (most ticks) the projection ends after
 //! one check. No allocation. [`crate::control::filtered::Filtered::tick`] also takes the
 //! controller's sensing from these separations.
@@ -333,8 +334,10 @@ impl SafetyFilter {
                 // A pair whose bounding circle is beyond the sensing range (by more than
                 // rounding) at every pose it is taken at is neither sensed nor a row: one
                 // point-segment distance instead of the separations. Swept, the poses lie
-                // within half the sweep of its middle (the distance is 1-Lipschitz).
-                if lower_bound(prep, obstacle, middle) > reach {
+                // within half the sweep of its middle (the distance is 1-Lipschitz). The
+                // cull only saves work (the separations below drop such a pair too), so a
+                // pair sensed at the last tick, likely within range again, skips it.
+                if !state.was_sensed(i, j) && lower_bound(prep, obstacle, middle) > reach {
                     state.lose(i, j);
                     continue;
                 }

@@ -70,6 +70,13 @@ impl SafetyState {
         r
     }
 
+    /// Whether pair `(link, j)` was sensed (within range, its clearance finite) at the
+    /// last tick; `false` for an untracked obstacle.
+    #[inline(always)]
+    pub(super) fn was_sensed(&self, link: usize, j: usize) -> bool {
+        j < TRACKED && self.last[link][j].is_finite()
+    }
+
     /// Marks pair `(link, j)` as not sensed at this tick.
     pub(super) fn lose(&mut self, link: usize, j: usize) {
         if j < TRACKED {
