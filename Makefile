@@ -1,6 +1,6 @@
 # pyfuzzy: everything a fresh machine needs is installed by these targets.
 #   make demo   - create .venv, build + install the release wheel, reproduce the paper into ./out/
-#   make test   - fmt, clippy, layout check (tools/check_layout.py), stubtest + mypy, cargo test, no_std build, firmware in QEMU, wheel into .venv, pytest
+#   make test   - fmt, clippy, rustdoc (warnings denied), layout check (tools/check_layout.py), stubtest + mypy, cargo test, no_std build, firmware in QEMU, wheel into .venv, pytest
 #   make firmware-test - the Case 2 loop on an emulated Cortex-M4F (QEMU) against the host simulator
 #   make bench  - criterion benches of the Rust crates + the Python bench script
 #   make bench-peers - pyfuzzy against ferrifuzz, pyfuzzylite, simpful, scikit-fuzzy, numpy, Pinocchio
@@ -27,6 +27,7 @@ lint: $(STAMP) typecheck
 	cargo fmt --all --check
 	cargo fmt --manifest-path crates/arm_firmware/Cargo.toml --check
 	cargo clippy --workspace --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -q -p fuzzy_core -p arm_dyn
 	$(PYTHON) tools/check_layout.py --allow-list
 
 # The stubs against the wheel built from this tree: stubtest compares python/pyfuzzy/_native.pyi

@@ -7,7 +7,7 @@
 //! capsule is `S` grown by `radius`), and a [`Separation`] splits it into a gap
 //! (`distance >= 0`) and a depth (`penetration >= 0`). Every query of
 //! [`crate::geometry::distance`] computes `delta` and its witnesses and ends in
-//! [`finish`].
+//! `finish`.
 
 use crate::model::state::{Point, Vec2};
 

@@ -41,7 +41,7 @@ pub enum StopReason {
     },
     /// The arm (or an obstacle) would move farther within one plant substep than the
     /// [`crate::sim::config::MAX_SWEEP_CHECKS`] contact checks of a substep can follow
-    /// (more than 1024 capsule radii, [`crate::sim::contacts`]): a collision could pass
+    /// (more than 1024 capsule radii, `sim::contacts`): a collision could pass
     /// between two checks, so the run stops at the last checked instant instead of being
     /// reported collision-free. Raise `substeps` (or `control_rate`).
     TooFast {

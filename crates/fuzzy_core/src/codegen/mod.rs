@@ -12,7 +12,7 @@
 //!   the results differ from the engine only by those functions' last-bit differences
 //!   (the tests bound the difference by 1e-12).
 //!
-//! [`plan`] writes the body shared by both languages.
+//! `plan` writes the body shared by both languages.
 
 mod c;
 mod plan;

@@ -297,7 +297,7 @@ impl PanelSet {
     ///   `previous` it is copied from there instead of evaluated (one `atan2` and two `ln`);
     /// * when the panels and the right-hand side are bit-identical to `previous`'s, the
     ///   densities and the report are `previous`'s (no factorisation);
-    /// * otherwise the matrix is factored by [`crate::control::harmonic::lu`], which gives
+    /// * otherwise the matrix is factored by `control::harmonic::lu`, which gives
     ///   nalgebra's LU bit for bit, faster.
     pub fn solve_kim_khosla_reusing(
         &mut self,

@@ -56,7 +56,7 @@ impl Default for HarmonicParams {
 
 /// Largest clearance grid per axis accepted by [`HarmonicParams::validate`].
 pub const MAX_GRID: usize = 512;
-/// Most source panels [`HarmonicField::from_clearance`] builds (the dense density solve:
+/// Most source panels [`crate::control::harmonic::HarmonicField::from_clearance`] builds (the dense density solve:
 /// 32 MiB and about 3e9 flops at this size); more is refused naming `panels`.
 pub const MAX_PANELS: usize = 2048;
 /// Smallest `max_panel_len` (rad) accepted by [`HarmonicParams::validate`].

@@ -30,7 +30,7 @@
 //! and the barriers filter it as any nominal torque. The controller's own torque comes
 //! back as soon as an evaluation finds the course clear. Cost: one rollout
 //! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
-//! evading, pruned without changing the choice ([`Evasion::choose`]; about 2 and 20 us with 4
+//! evading, pruned without changing the choice (`Evasion::choose`; about 2 and 20 us with 4
 //! obstacles, measured: BENCHMARKS.md); nothing between evaluations. No allocation.
 
 use crate::control::safety::config::SafetyConfig;

@@ -17,7 +17,7 @@
 //!    the filter comes last so that nothing after it undoes its constraint. The result is
 //!    held over the tick (zero-order hold); `tau_command` records the controller's command.
 //! 3. **Record** the row (state, torques, errors, observation, tip, clearances,
-//!    potential, Lyapunov function) and update the streaming [`Metrics`].
+//!    potential, Lyapunov function) and update the streaming [`crate::sim::metrics::Metrics`].
 //! 4. **Stop checks** on the state at `t_k`: settled at the goal, stalled, time limit.
 //! 5. **Integrate** `substeps` plant steps of `h = dt / substeps` with the chosen
 //!    [`crate::integrate::Scheme`] (RK4 by default), with the optional `q2` stop ([`crate::model::joint_limit::JointLimit`]) inside the
@@ -28,7 +28,7 @@
 //! Contacts are never passed through silently: a substep along which the arm or an
 //! obstacle may move more than one capsule radius is also checked at evenly spaced
 //! intermediate instants (the bound and the count: the `contacts` module, at most
-//! [`MAX_SWEEP_CHECKS`]). At the default 1 ms step this only triggers above about 28 rad/s
+//! [`crate::sim::config::MAX_SWEEP_CHECKS`]). At the default 1 ms step this only triggers above about 28 rad/s
 //! or 50 m/s; a substep that would need more than 1,024 checks (about 28,000 rad/s) stops
 //! the run as **too fast** instead.
 //!
@@ -43,7 +43,7 @@
 //!   on);
 //! * **diverged**: a non-finite state or commanded torque (not recorded: the run ends on
 //!   the last finite state, so the final state and every row are finite);
-//! * **too fast**: a substep's travel bound exceeds [`MAX_SWEEP_CHECKS`] capsule radii, so
+//! * **too fast**: a substep's travel bound exceeds [`crate::sim::config::MAX_SWEEP_CHECKS`] capsule radii, so
 //!   its contacts cannot be checked; the run ends on the last checked state;
 //! * **stalled**: `|e|_inf > goal_tolerance` and `|qdot|_inf < stall_speed` (default
 //!   0.01 rad/s) for `stall_time` (default 3 s): a local minimum or deadlock, reported as
