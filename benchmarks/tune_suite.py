@@ -1,17 +1,20 @@
 """Tuning the robust preset on the suite's moving-obstacle families, checked on held-out seeds.
 
-    .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 264] [--out docs/img]
+    .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 120] [--out docs/img]
+        [--families rising,crossing,two_movers] [--near 0.0]
 
-Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 14
-coordinates, the swept barriers' ``sweep_time`` among them) with
-``pf.tune`` (CMA-ES, seed 0, the default objective: collisions, then success, then time)
-on ``--train`` scenes per moving family (``rising``, ``crossing``, ``two_movers``) of suite
-seed 2 at 0.1-0.4 m/s, starting from the preset's defaults. Then runs the default preset
-and the tuned one on scenes the tuner never saw: ``--eval`` scenes per family of suite
-seeds 1 and 3 at 0.1-0.4 m/s (the issue's goal band), the same families at 0.4-0.6 m/s
-(seed 1), the static families (seed 1) and the paper's Case 2. Writes
-``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv`` and
-``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
+Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
+coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
+them) with ``pf.tune`` (CMA-ES, seed 0, the default objective: collisions, then success,
+then time) on ``--train`` scenes per family of ``--families`` (default the moving ones:
+``rising``, ``crossing``, ``two_movers``) of suite seed 2 at 0.1-0.4 m/s, starting from the
+preset's defaults. ``--near D`` (m, > 0) ranks by a stricter objective: a run that did not
+collide but came within ``D`` of an obstacle counts a tenth of a collision. Then runs the
+default preset and the tuned one on scenes the tuner never saw: ``--eval`` scenes per
+moving family of suite seeds 1 and 3 at 0.1-0.4 m/s (the issue's goal band), the same
+families at 0.4-0.6 m/s (seed 1), the static families (seed 1) and the paper's Case 2.
+Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
+and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
 
 from __future__ import annotations
@@ -41,6 +44,7 @@ SPACE = {
     "safety.k1": (2.0, 40.0, "log"),
     "safety.margin": (0.0, 0.1),
     "safety.sweep_time": (0.0, 2.0),
+    "safety.evasion_horizon": (0.0, 4.0),
 }
 
 
@@ -64,20 +68,39 @@ def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.S
     return out
 
 
+def near_miss_objective(near: float) -> Any:
+    """The default objective plus a tenth of a collision for each run that did not collide
+    but whose smallest clearance fell below ``near`` (m)."""
+
+    def objective(metrics: list[dict[str, Any]], params: Any = None) -> float:
+        s = summarize(metrics)
+        close = sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
+                    and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
+        return float(1e4 * s["collision_rate"] + 1e3 * close + 1e2 * (1.0 - s["success_rate"])
+                     + s["mean_time"] / s["max_time"])
+
+    return objective
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--train", type=int, default=40)
     ap.add_argument("--eval", type=int, default=100)
-    ap.add_argument("--budget", type=int, default=264)
+    ap.add_argument("--budget", type=int, default=120)
     ap.add_argument("--out", default="docs/img")
+    ap.add_argument("--families", default=",".join(MOVING))
+    ap.add_argument("--near", type=float, default=0.0)
     a = ap.parse_args()
+    families = tuple(f for f in a.families.split(",") if f)
     out = out_dir(a.out)
-    train = scenes(MOVING, a.train, 2, (0.1, 0.4), BASE)
+    train = scenes(families, a.train, 2, (0.1, 0.4), BASE)
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the
     # scene's controller, so the tuner would start them at the box centre).
-    start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02, "safety.sweep_time": 1.0}
-    r = tune(SPACE, train, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
+    start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02, "safety.sweep_time": 1.0,
+             "safety.evasion_horizon": 3.0}
+    objective = near_miss_objective(a.near) if a.near > 0 else None
+    r = tune(SPACE, train, objective=objective, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0
     write_tune_outputs(r, out, "tune_suite")
     best = r.best_params
@@ -98,6 +121,7 @@ def main() -> None:
     eval_wall = time.perf_counter() - t1
     res = {
         "tune_wall_s": wall, "eval_wall_s": eval_wall, "candidates": len(r.rows), "train_scenes": len(train),
+        "train_families": list(families), "near": a.near,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
         "train": train_summary(r, "default"),
         "held_out": table,

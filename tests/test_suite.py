@@ -254,13 +254,14 @@ def test_pf_suite_is_the_function_and_the_subpackage():
 
 
 def test_robust_tuned_is_the_published_tuning_and_runs():
-    """``robust_tuned`` carries the best candidate of ``docs/img/tune_suite.json`` (the
-    output of ``benchmarks/tune_suite.py``) rounded to 4 significant digits, and builds."""
+    """``robust_tuned`` carries the best candidate of ``docs/img/tune_suite_before_evasion.json``
+    (the output of ``benchmarks/tune_suite.py`` before evasion was among its coordinates)
+    rounded to 4 significant digits, and builds."""
     import json
 
     from pyfuzzy.suite.controllers import CONTROLLERS, ROBUST_TUNED, available
 
-    best = json.loads((Path(__file__).parent.parent / "docs" / "img" / "tune_suite.json").read_text())["best"]
+    best = json.loads((Path(__file__).parent.parent / "docs" / "img" / "tune_suite_before_evasion.json").read_text())["best"]
     r4 = lambda v: [float(f"{x:.4g}") for x in v] if isinstance(v, list) else float(f"{v:.4g}")  # noqa: E731
     for key, v in best.items():
         section, _, name = key.partition(".")

@@ -43,10 +43,12 @@ __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REP
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
 HARMONIC_REPLAN_PERIOD = 0.25
 
-#: The robust preset's tuned settings (``benchmarks/tune_suite.py``, seed 0, 265 candidates
-#: on 120 scenes of suite seed 2; ``docs/img/tune_suite.json``, rounded to 4 digits): the
-#: ``[controller]`` keys and the ``[safety]`` table, ``sweep_time`` (the swept barriers) tuned
-#: with the rest.
+#: The robust preset's tuned settings (``benchmarks/tune_suite.py`` before evasion was among
+#: its coordinates, seed 0, 265 candidates on 120 scenes of suite seed 2;
+#: ``docs/img/tune_suite_before_evasion.json``, rounded to 4 digits): the ``[controller]`` keys
+#: and the ``[safety]`` table, ``sweep_time`` (the swept barriers) tuned with the rest. The
+#: re-tunings with evasion among the coordinates did worse on held-out scenes than the
+#: preset's defaults (docs/fitting.md), so this set stays.
 ROBUST_TUNED: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [35.08, 103.7], "Df": [0.2218, 0.3238],
                    "d_a": 0.03339, "kd": [12.12, 22.57], "lookahead": 0.5173},
