@@ -112,6 +112,8 @@ def test_reset_and_copies_start_a_fresh_run_with_the_same_settings() -> None:
         ({"torque_bound": (0.0, 1.0)}, pf.ArmError, "torque_bound[0]"),
         ({"q2_range": (1.0, 0.0)}, pf.ArmError, "q2.max"),
         ({"joint_range": "yes"}, pf.InputTypeError, "joint_range"),
+        ({"return_clearance": -0.1}, pf.ArmError, "return_clearance"),
+        ({"return_clearance": float("inf")}, pf.InputError, "return_clearance"),
         ({"arm": 3}, pf.InputTypeError, "arm"),
     ],
 )
@@ -128,3 +130,24 @@ def test_bad_tick_input_names_the_argument() -> None:
         sf.filter((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), sensing_range=-1.0)
     with pytest.raises(TypeError):
         sf.filter((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), 0.0, [3])
+
+
+def test_return_drives_the_arm_to_a_clear_goal_only_when_it_is_on() -> None:
+    """``return_clearance`` (with evasion on): the straight joint-space course to a goal the
+    rollout finds clear is tracked; off, the nominal torque (gravity alone here) is kept."""
+    a = arm()
+    goal = np.array([1.2, 0.1])
+
+    def run(sf: pf.SafetyFilter) -> tuple[float, bool]:
+        q, qd = np.array([0.2, 0.4]), np.zeros(2)
+        evaded = False
+        for k in range(6000):
+            tau, report = sf.filter(a.gravity(q), q, qd, k * DT, [], 1.0, q_goal=goal)
+            evaded |= report["evading"]
+            q, qd = a.step(q, qd, tau, DT)
+        return float(np.abs(goal - q).sum()), evaded
+
+    off = run(pf.SafetyFilter(a, evasion_horizon=3.0))
+    on = run(pf.SafetyFilter(a, evasion_horizon=3.0, return_clearance=0.1))
+    assert off == (pytest.approx(1.3), False)
+    assert on[1] and on[0] < 0.35, on

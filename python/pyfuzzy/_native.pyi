@@ -690,6 +690,7 @@ class SafetyFilter:
         torque_bound: Vec2Like | None = None,
         sweep_time: float | None = None,
         evasion_horizon: float | None = None,
+        return_clearance: float | None = None,
     ) -> Self: ...
     def filter(
         self,

@@ -57,7 +57,8 @@ impl FilterState {
 /// sweep_time (s, 0 here: a mover's barrier is the clearance to the region it sweeps in
 /// that time), evasion_horizon (s, 0 here: the look ahead of evasion, which takes over the
 /// torque when holding the course would meet a mover's predicted path; pass `q_goal` to
-/// `filter` for its progress term). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
+/// `filter` for its progress term), return_clearance (m, 0: with evasion on, the straight
+/// joint-space course to `q_goal` is tracked while it keeps this clearance). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
     inner: SafetyFilter,
@@ -84,7 +85,7 @@ impl PySafetyFilter {
     #[new]
     #[pyo3(signature = (arm = None, *, q2_range = None, k0 = None, k1 = None, margin = None,
         joint_range = None, joint_margin = None, rate_smoothing = None, torque_bound = None,
-        sweep_time = None, evasion_horizon = None))]
+        sweep_time = None, evasion_horizon = None, return_clearance = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -98,6 +99,7 @@ impl PySafetyFilter {
         torque_bound: Option<&Bound<'_, PyAny>>,
         sweep_time: Option<&Bound<'_, PyAny>>,
         evasion_horizon: Option<&Bound<'_, PyAny>>,
+        return_clearance: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let arm = arm_arg(arm)?;
         let config: SafetyConfig = from_kwargs(
@@ -112,6 +114,7 @@ impl PySafetyFilter {
                 ("torque_bound", torque_bound),
                 ("sweep_time", sweep_time),
                 ("evasion_horizon", evasion_horizon),
+                ("return_clearance", return_clearance),
             ],
             true,
         )?;

@@ -1,9 +1,10 @@
 //! Evasion (`[safety] evasion_horizon`, `control::safety::evasion`): it takes over before
 //! the barriers have to when holding the course meets a mover's predicted path, its torque
 //! is `G(q) + K_v (v - qdot)`, and it leaves a scene without movers to the filter alone, bit
-//! for bit.
+//! for bit; return (`return_clearance`) takes the straight course to a goal it finds clear
+//! and leaves the controller alone when that course meets an obstacle.
 
-use arm_dyn::control::safety::evasion::EVASION_GAIN;
+use arm_dyn::control::safety::evasion::{EVASION_GAIN, RETURN_MIN_ERROR, RETURN_SPEED};
 use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
@@ -129,4 +130,79 @@ fn evasion_leaves_a_scene_without_movers_to_the_barriers_bit_for_bit() {
     );
     assert_eq!(on.first_evading, None);
     assert_eq!(plain.torques, on.torques);
+}
+
+fn filter_returning(clearance: f64) -> SafetyFilter {
+    let config = SafetyConfig {
+        evasion_horizon: Some(3.0),
+        return_clearance: Some(clearance),
+        ..SafetyConfig::default()
+    };
+    SafetyFilter::new(arm(), config, Some(DEFAULT_Q2_RANGE)).unwrap()
+}
+
+/// The arm from rest at `q0` under the nominal torque `G(q)` behind `f`, goal `goal`, for
+/// `seconds`: the torques, whether any tick evaded, and the smallest joint error `|e|_1`.
+fn toward(
+    f: &SafetyFilter,
+    q0: Vec2,
+    goal: Vec2,
+    obstacles: &[Obstacle],
+    seconds: f64,
+) -> (Vec<[u64; 2]>, bool, f64) {
+    let a = arm();
+    let mut memory = SafetyState::default();
+    let mut state = ArmState::at_rest(q0);
+    let (mut torques, mut evaded, mut closest) = (Vec::new(), false, f64::INFINITY);
+    for k in 0..(seconds / DT) as usize {
+        let t = k as f64 * DT;
+        let nominal = a.gravity(state.q);
+        let (tau, report) = f.filter_state(&mut memory, state, goal, t, obstacles, 1.0, nominal);
+        if k == 0 && report.evading && !report.active {
+            // Return's course: v = e / max(T_e, |e|_inf / RETURN_SPEED), tracked with the
+            // evasion gains from rest.
+            let e = goal - q0;
+            let v = e / 3.0f64.max(e.x.abs().max(e.y.abs()) / RETURN_SPEED);
+            let g = a.gravity(q0);
+            assert!(
+                (tau.x - g.x - EVASION_GAIN[0] * v.x).abs() < 1e-9,
+                "{tau:?}"
+            );
+            assert!(
+                (tau.y - g.y - EVASION_GAIN[1] * v.y).abs() < 1e-9,
+                "{tau:?}"
+            );
+        }
+        evaded |= report.evading;
+        torques.push([tau.x.to_bits(), tau.y.to_bits()]);
+        state = a.step(&Rk4, &state, tau, DT);
+        let e = goal - state.q;
+        closest = closest.min(e.x.abs() + e.y.abs());
+    }
+    (torques, evaded, closest)
+}
+
+#[test]
+fn return_takes_the_straight_course_to_a_goal_it_finds_clear() {
+    let (q0, goal) = (Vec2::new(0.3, 0.4), Vec2::new(1.5, 0.1));
+    let far = [Obstacle::disk(Point::new(-1.5, -1.5), 0.1).unwrap()];
+    let (_, evaded_off, e_off) = toward(&filter(3.0), q0, goal, &far, 8.0);
+    let (_, evaded_on, e_on) = toward(&filter_returning(0.1), q0, goal, &far, 8.0);
+    // Off, nothing moves the arm (the nominal torque only holds it against gravity).
+    assert!(!evaded_off && (e_off - 1.5).abs() < 1e-6, "{e_off}");
+    // On, it tracks the course until the goal is within RETURN_MIN_ERROR (the course
+    // slows as it nears the goal: e / T_e).
+    assert!(evaded_on && e_on <= RETURN_MIN_ERROR, "{e_on}");
+}
+
+#[test]
+fn return_leaves_the_controller_alone_when_the_course_meets_an_obstacle() {
+    // A static disk on the straight course of link 2's tip, halfway to the goal.
+    let (q0, goal) = (Vec2::new(0.3, 0.4), Vec2::new(1.5, 0.1));
+    let mid = arm().link_segments((q0 + goal) * 0.5)[1].1;
+    let blocking = [Obstacle::disk(mid, 0.12).unwrap()];
+    let (off, _, _) = toward(&filter(3.0), q0, goal, &blocking, 2.0);
+    let (on, evaded, _) = toward(&filter_returning(0.1), q0, goal, &blocking, 2.0);
+    assert!(!evaded);
+    assert_eq!(off, on);
 }

@@ -38,6 +38,12 @@ pub struct SafetyConfig {
     /// [`crate::control::safety::evasion::ROBUST_EVASION_HORIZON`] behind the robust preset, else 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evasion_horizon: Option<f64>,
+    /// `return_clearance` (m): with evasion on, an evaluation that finds the course clear of
+    /// movers but the arm away from its goal also rolls out the straight joint-space course
+    /// to the goal, and tracks it when it keeps this clearance from every sensed obstacle
+    /// ([`crate::control::safety::evasion`], "return"). Finite, >= 0; absent or 0 is off.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub return_clearance: Option<f64>,
 }
 
 impl Default for SafetyConfig {
@@ -53,6 +59,7 @@ impl Default for SafetyConfig {
             torque_bound: [500.0, 200.0],
             sweep_time: None,
             evasion_horizon: None,
+            return_clearance: None,
         }
     }
 }
@@ -72,6 +79,9 @@ impl SafetyConfig {
         }
         if let Some(t) = self.evasion_horizon {
             non_negative("evasion_horizon", t)?;
+        }
+        if let Some(c) = self.return_clearance {
+            non_negative("return_clearance", c)?;
         }
         Ok(())
     }

@@ -28,7 +28,21 @@
 //! ```
 //!
 //! and the barriers filter it as any nominal torque. The controller's own torque comes
-//! back as soon as an evaluation finds the course clear. Cost: one rollout
+//! back as soon as an evaluation finds the course clear.
+//!
+//! **Return** (`return_clearance` `c_r` > 0 m, off by default): an evaluation that finds
+//! the course clear of movers, with the goal more than [`RETURN_MIN_ERROR`] away, also rolls
+//! out the straight joint-space course to the goal,
+//!
+//! ```text
+//! v_r = e / max(T_e, |e|_inf / RETURN_SPEED),   e = q_d - q   (rad/s)
+//! ```
+//!
+//! and tracks it (the same `tau_nom` as above) while `c(v_r) > c_r` against every sensed
+//! obstacle, static ones included; else the controller's torque. After an evasion has
+//! carried the arm away, the fuzzy law's way back is slow (Table 2 near an obstacle, joint
+//! 2's weak pull within a few tenths of a radian); return takes the straight course when
+//! it is clear. One more rollout per evaluation. Cost: one rollout
 //! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
 //! evading, pruned without changing the choice (`Evasion::choose`; about 2 and 20 us with 4
 //! obstacles, measured: BENCHMARKS.md); nothing between evaluations. No allocation.
@@ -52,6 +66,12 @@ pub const EVASION_CLEARANCE: f64 = 0.08;
 pub const EVASION_SPEED: f64 = 1.2;
 /// Velocity-tracking gains (N m s/rad) of the evasive torque.
 pub const EVASION_GAIN: [f64; 2] = [60.0, 20.0];
+/// Largest joint speed (rad/s) of the return course (`return_clearance`; chosen on suite
+/// seed 2 between 0.6 and 1.2).
+pub const RETURN_SPEED: f64 = 0.6;
+/// Goal error (rad, `|q_d - q|_1`) within which return leaves the arm to its controller
+/// (the robust preset's goal fade acts within 0.3 rad too).
+pub const RETURN_MIN_ERROR: f64 = 0.3;
 /// Clearance (m) beyond which a candidate's score counts only its progress.
 const SCORE_CAP: f64 = 0.15;
 /// Weight (rad per m) of clearance against progress in the score.
@@ -139,7 +159,7 @@ impl Evasion<'_> {
         // Only a mover's predicted path calls for evasion: near static obstacles the
         // controller and the barriers are enough (and a goal beside one stays reachable).
         if keep_moving.partial_cmp(&EVASION_CLEARANCE) != Some(core::cmp::Ordering::Less) {
-            return None;
+            return self.return_course(input, horizon, |v| rollout(v, &|_| false).0);
         }
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
         let mut best: Option<(f64, f64, Vec2)> = None;
@@ -162,6 +182,30 @@ impl Evasion<'_> {
             }
         }
         best.filter(|&(_, c, _)| c > keep).map(|(_, _, v)| v)
+    }
+
+    /// Return (`return_clearance` > 0, module docs): the straight joint-space course to the
+    /// goal, `v = e / max(T_e, |e|_inf / RETURN_SPEED)` with `e = q_d - q` (it reaches the
+    /// goal at the horizon's end or moves at `RETURN_SPEED` on the farther joint), when the
+    /// goal is more than [`RETURN_MIN_ERROR`] away (`|e|_1`) and `c(v)`, from `clearance`,
+    /// keeps more than `return_clearance` from every sensed obstacle; else `None`.
+    fn return_course(
+        &self,
+        input: &ControlInput<'_>,
+        horizon: f64,
+        clearance: impl Fn(Vec2) -> f64,
+    ) -> Option<Vec2> {
+        let keep = self.config.return_clearance.unwrap_or(0.0);
+        // NaN-safe: only a positive clearance returns.
+        if keep.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+            return None;
+        }
+        let e = input.goal - input.state.q;
+        if e.x.abs() + e.y.abs() <= RETURN_MIN_ERROR {
+            return None;
+        }
+        let v = e / horizon.max(e.x.abs().max(e.y.abs()) / RETURN_SPEED);
+        (clearance(v) > keep).then_some(v)
     }
 
     /// `c(v)` of the module docs: the smallest signed clearance (m) of the rollout at joint
