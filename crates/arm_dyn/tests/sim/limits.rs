@@ -5,9 +5,11 @@
 
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+use arm_dyn::control::pd_gravity::PdGains;
 use arm_dyn::control::safety::SafetyConfig;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
+use arm_dyn::model::kinematics::Link;
 use arm_dyn::sim::outcome::StopReason;
 use arm_dyn::sim::simulator::SimResult;
 use arm_dyn::{Point, Vec2};
@@ -328,6 +330,83 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         "{:?}",
         r.metrics.stop_reason
     );
+}
+
+/// docs/design.md section 8, evasion's limit: a corner that no constant joint velocity
+/// leaves. A disk crossing just under the shoulder makes link 1 swing ahead of it until it
+/// lies above the disk's path, where link 2 hangs into that path below the static disk;
+/// every one of evasion's 25 candidate velocities then collides within its rollout, the best
+/// of them is to stand still, and the crossing disk touches link 2. Without evasion the
+/// same preset folds link 2 up behind the disk and reaches the goal, as Khatib's
+/// controller does; the paper's law and PD plus gravity are hit by link 1 much earlier.
+/// (Suite seed 2, on which evasion's settings were chosen: a limit of the design, not luck
+/// of a held-out scene.)
+#[test]
+fn evasion_holds_still_in_a_corner_no_constant_velocity_leaves() {
+    let s = load("limits/evasion_corner_two_movers.toml");
+    assert!(
+        s.safety.is_some(),
+        "the scenario runs the robust preset's filter"
+    );
+    let r = run(&s);
+    report("evasion corner, robust preset", &r);
+    let m = &r.metrics;
+    assert!(
+        matches!(
+            m.stop_reason,
+            StopReason::Collision {
+                link: Link::Second,
+                obstacle: 3,
+                ..
+            }
+        ),
+        "{:?}",
+        m.stop_reason
+    );
+    let evading = m.safety_evasion_fraction.expect("filter metrics");
+    assert!(evading > 0.1, "evading in {evading} of the ticks");
+
+    let mut no_evasion = s.clone();
+    no_evasion.safety = s.safety.map(|c| SafetyConfig {
+        evasion_horizon: Some(0.0),
+        ..c
+    });
+    let r = run(&no_evasion);
+    report("evasion corner, robust preset without evasion", &r);
+    assert!(
+        r.metrics.success && !r.metrics.collided,
+        "{:?}",
+        r.metrics.stop_reason
+    );
+
+    for (label, controller) in [
+        (
+            "the paper's law",
+            ControllerConfig::Fuzzy(FuzzyGains::default()),
+        ),
+        (
+            "PD plus gravity",
+            ControllerConfig::PdGravity(PdGains::default()),
+        ),
+    ] {
+        let mut scene = s.clone();
+        scene.controller = controller;
+        scene.safety = None;
+        let r = run(&scene);
+        report(&format!("evasion corner, {label}"), &r);
+        assert!(
+            matches!(
+                r.metrics.stop_reason,
+                StopReason::Collision {
+                    link: Link::First,
+                    obstacle: 3,
+                    ..
+                }
+            ),
+            "{label}: {:?}",
+            r.metrics.stop_reason
+        );
+    }
 }
 
 #[test]
