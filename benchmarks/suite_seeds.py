@@ -1,0 +1,82 @@
+"""Success and collision rates of suite controllers over many seeds, with 95 % intervals.
+
+    .venv/bin/python benchmarks/suite_seeds.py [--seeds 1,3,4,5,6,7,8,9] [--count 100]
+        [--controllers robust,robust_return] [--families rising,crossing,two_movers]
+
+One seed's 100 scenes per family cannot tell a 1 % collision rate from 3 % (docs/fitting.md):
+this runs ``count`` scenes per family, speed band (0.1-0.4 and 0.4-0.6 m/s) and seed, for
+each controller, and prints per family and band the successes and collisions summed over
+the seeds, with Wilson's 95 % interval of each rate, and the spread of the per-seed counts
+(min-max). Seed 2 is left out by default: the robust preset's evasion and return settings
+were chosen on it. Every controller runs on the same scenes. Self-collisions count as
+collisions. Runs on local threads (``pf.simulate_batch``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+
+import pyfuzzy as pf
+from pyfuzzy.suite.controllers import CONTROLLERS
+from pyfuzzy.suite.families import generate
+
+BANDS = ((0.1, 0.4), (0.4, 0.6))
+
+
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson's score interval (fractions) for k events in n trials."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return (max(0.0, c - h), min(1.0, c + h))
+
+
+def pct(k: int, n: int) -> str:
+    lo, hi = wilson(k, n)
+    return f"{100 * k / n:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", default="1,3,4,5,6,7,8,9")
+    ap.add_argument("--count", type=int, default=100)
+    ap.add_argument("--controllers", default="robust,robust_return")
+    ap.add_argument("--families", default="rising,crossing,two_movers")
+    a = ap.parse_args()
+    seeds = [int(s) for s in a.seeds.split(",") if s]
+    controllers = [CONTROLLERS[c] for c in a.controllers.split(",") if c]
+    families = [f for f in a.families.split(",") if f]
+    t0 = time.perf_counter()
+    # (controller, family, band) -> per-seed (successes, collisions, runs)
+    cells: dict[tuple[str, str, tuple[float, float]], list[tuple[int, int, int]]] = {}
+    for seed in seeds:
+        for family in families:
+            for band in BANDS:
+                scenes = generate(family, a.count, seed=seed, speed=band)
+                for spec in controllers:
+                    runs = [s.scenario(spec.controller, spec.moving_sim if s.moving else {}, spec.extra) for s in scenes]
+                    ms = [r.metrics for r in pf.simulate_batch(runs, progress=False)]
+                    ok = sum(bool(m["success"]) for m in ms)
+                    hit = sum(bool(m["collided"] or m["self_collided"]) for m in ms)
+                    cells.setdefault((spec.name, family, band), []).append((ok, hit, len(ms)))
+    wall = time.perf_counter() - t0
+    print(f"seeds {','.join(map(str, seeds))}, {a.count} scenes per family, band and seed; {wall:.0f} s\n")
+    print("| family | speeds | controller | n | success [95 % CI] | collisions [95 % CI] | per seed: success, collisions (min-max) |")
+    print("|---|---|---|---:|---|---|---|")
+    for family in families:
+        for band in BANDS:
+            for spec in controllers:
+                per = cells[(spec.name, family, band)]
+                ok, hit, n = (sum(x[i] for x in per) for i in range(3))
+                spread = (f"{min(x[0] for x in per)}-{max(x[0] for x in per)}, "
+                          f"{min(x[1] for x in per)}-{max(x[1] for x in per)}")
+                print(f"| {family} | {band[0]}-{band[1]} m/s | {spec.name} | {n} | {pct(ok, n)} | {pct(hit, n)} | {spread} |")
+
+
+if __name__ == "__main__":
+    main()
