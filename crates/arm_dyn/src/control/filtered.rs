@@ -93,10 +93,7 @@ impl<C: Controller> Filtered<'_, C> {
             segments,
             proximity: &unsensed,
         };
-        let mut rows = [HalfPlane {
-            a: [0.0; 2],
-            c: 0.0,
-        }; MAX_BARRIERS];
+        let mut rows = [HalfPlane::NONE; MAX_BARRIERS];
         let mut sensed = Proximity::default();
         let (n, barrier_min) = self.filter.barriers_sensing::<true>(
             &mut memory.filter,

@@ -238,10 +238,7 @@ impl SafetyFilter {
         obstacles: &[Obstacle],
         sensing_range: f64,
     ) -> ([HalfPlane; MAX_BARRIERS], usize, f64) {
-        let mut rows = [HalfPlane {
-            a: [0.0; 2],
-            c: 0.0,
-        }; MAX_BARRIERS];
+        let mut rows = [HalfPlane::NONE; MAX_BARRIERS];
         let mut unsensed = Proximity::default();
         let (n, barrier_min) = self.barriers_sensing::<false>(
             state,

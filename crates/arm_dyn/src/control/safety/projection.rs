@@ -56,6 +56,13 @@ pub struct HalfPlane {
 }
 
 impl HalfPlane {
+    /// The row `0 . tau >= 0`, which every torque satisfies: the filler of row arrays
+    /// whose first `n` entries are in use.
+    pub const NONE: HalfPlane = HalfPlane {
+        a: [0.0; 2],
+        c: 0.0,
+    };
+
     #[inline]
     fn value(&self, x: [f64; 2]) -> f64 {
         self.a[0] * x[0] + self.a[1] * x[1]
@@ -178,10 +185,7 @@ pub fn project(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -
 fn search(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2]) -> Projection {
     let barriers = rows.len();
     let mut set = Set {
-        rows: [HalfPlane {
-            a: [0.0; 2],
-            c: 0.0,
-        }; MAX_LINES],
+        rows: [HalfPlane::NONE; MAX_LINES],
         n: 0,
     };
     for r in &rows[..barriers] {
@@ -296,10 +300,7 @@ fn least_shortfall(rows: &[HalfPlane], tau0: [f64; 2], lo: [f64; 2], hi: [f64; 2
     }
     // Lines where two shortfalls are equal: (a_j - a_k) . x = c_j - c_k.
     let m = rows.len();
-    let mut ties = [HalfPlane {
-        a: [0.0; 2],
-        c: 0.0,
-    }; MAX_TIES];
+    let mut ties = [HalfPlane::NONE; MAX_TIES];
     let mut nt = 0;
     for j in 0..m {
         for k in j + 1..m {
