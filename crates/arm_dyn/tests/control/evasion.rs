@@ -5,7 +5,9 @@
 //! and leaves the controller alone when that course meets an obstacle.
 
 use arm_dyn::control::safety::evasion::{EVASION_GAIN, RETURN_MIN_ERROR, RETURN_SPEED};
-use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
+use arm_dyn::control::safety::{
+    SafetyConfig, SafetyFilter, SafetyReport, SafetyState, DEFAULT_Q2_RANGE,
+};
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::link_clearances;
@@ -33,12 +35,22 @@ struct Run {
     first_active: Option<usize>,
     first_evading: Option<usize>,
     min_clearance: f64,
+    /// The smallest joint error `|goal - q|_1` (rad) after a step.
+    closest: f64,
     torques: Vec<[u64; 2]>,
 }
 
-/// The arm from rest at `q0` under the nominal torque `G(q) + push` (goal `q0`) behind `f`
-/// among `obstacles` for `seconds`.
-fn hold(f: &SafetyFilter, q0: Vec2, push: Vec2, obstacles: &[Obstacle], seconds: f64) -> Run {
+/// The arm from rest at `q0` under the nominal torque `G(q) + push` behind `f`, goal
+/// `goal`, among `obstacles` for `seconds`; `check(state, tau, report)` sees every tick's
+/// filtered torque before the step.
+fn drive(
+    f: &SafetyFilter,
+    (q0, goal): (Vec2, Vec2),
+    push: Vec2,
+    obstacles: &[Obstacle],
+    seconds: f64,
+    mut check: impl FnMut(&ArmState, Vec2, &SafetyReport),
+) -> Run {
     let a = arm();
     let mut memory = SafetyState::default();
     let mut state = ArmState::at_rest(q0);
@@ -46,21 +58,43 @@ fn hold(f: &SafetyFilter, q0: Vec2, push: Vec2, obstacles: &[Obstacle], seconds:
         first_active: None,
         first_evading: None,
         min_clearance: f64::INFINITY,
+        closest: f64::INFINITY,
         torques: Vec::new(),
     };
     for k in 0..(seconds / DT) as usize {
         let t = k as f64 * DT;
         let nominal = a.gravity(state.q) + push;
-        let (tau, report) = f.filter_state(&mut memory, state, q0, t, obstacles, 1.0, nominal);
+        let (tau, report) = f.filter_state(&mut memory, state, goal, t, obstacles, 1.0, nominal);
+        check(&state, tau, &report);
         if report.active && !report.evading {
             run.first_active.get_or_insert(k);
         }
         if report.evading {
             run.first_evading.get_or_insert(k);
-            let g = a.gravity(state.q);
-            // The evasive torque tracks a velocity of the grid with the fixed gains
-            // (before the barriers, which may still change it).
-            if !report.active {
+        }
+        run.torques.push([tau.x.to_bits(), tau.y.to_bits()]);
+        state = a.step(&Rk4, &state, tau, DT);
+        let c = link_clearances(&a.link_segments(state.q), a.radius(), obstacles, t + DT);
+        run.min_clearance = run.min_clearance.min(c[0].min(c[1]));
+        let e = goal - state.q;
+        run.closest = run.closest.min(e.x.abs() + e.y.abs());
+    }
+    run
+}
+
+/// [`drive`] holding the goal at `q0`; an evading tick's torque must track a velocity of
+/// the grid with the fixed gains (before the barriers, which may still change it).
+fn hold(f: &SafetyFilter, q0: Vec2, push: Vec2, obstacles: &[Obstacle], seconds: f64) -> Run {
+    let a = arm();
+    drive(
+        f,
+        (q0, q0),
+        push,
+        obstacles,
+        seconds,
+        |state, tau, report| {
+            if report.evading && !report.active {
+                let g = a.gravity(state.q);
                 let v = Vec2::new(
                     (tau.x - g.x) / EVASION_GAIN[0] + state.qdot.x,
                     (tau.y - g.y) / EVASION_GAIN[1] + state.qdot.y,
@@ -74,13 +108,8 @@ fn hold(f: &SafetyFilter, q0: Vec2, push: Vec2, obstacles: &[Obstacle], seconds:
                     );
                 }
             }
-        }
-        run.torques.push([tau.x.to_bits(), tau.y.to_bits()]);
-        state = a.step(&Rk4, &state, tau, DT);
-        let c = link_clearances(&a.link_segments(state.q), a.radius(), obstacles, t + DT);
-        run.min_clearance = run.min_clearance.min(c[0].min(c[1]));
-    }
-    run
+        },
+    )
 }
 
 #[test]
@@ -141,8 +170,9 @@ fn filter_returning(clearance: f64) -> SafetyFilter {
     SafetyFilter::new(arm(), config, Some(DEFAULT_Q2_RANGE)).unwrap()
 }
 
-/// The arm from rest at `q0` under the nominal torque `G(q)` behind `f`, goal `goal`, for
-/// `seconds`: the torques, whether any tick evaded, and the smallest joint error `|e|_1`.
+/// [`drive`] from rest at `q0` under `G(q)` toward `goal`: the torques, whether any tick
+/// evaded, and the smallest joint error `|e|_1`. The first tick, if it evades unfiltered,
+/// must track return's course from rest.
 fn toward(
     f: &SafetyFilter,
     q0: Vec2,
@@ -151,35 +181,32 @@ fn toward(
     seconds: f64,
 ) -> (Vec<[u64; 2]>, bool, f64) {
     let a = arm();
-    let mut memory = SafetyState::default();
-    let mut state = ArmState::at_rest(q0);
-    let (mut torques, mut evaded, mut closest) = (Vec::new(), false, f64::INFINITY);
-    for k in 0..(seconds / DT) as usize {
-        let t = k as f64 * DT;
-        let nominal = a.gravity(state.q);
-        let (tau, report) = f.filter_state(&mut memory, state, goal, t, obstacles, 1.0, nominal);
-        if k == 0 && report.evading && !report.active {
-            // Return's course: v = e / max(T_e, |e|_inf / RETURN_SPEED), tracked with the
-            // evasion gains from rest.
-            let e = goal - q0;
-            let v = e / 3.0f64.max(e.x.abs().max(e.y.abs()) / RETURN_SPEED);
-            let g = a.gravity(q0);
-            assert!(
-                (tau.x - g.x - EVASION_GAIN[0] * v.x).abs() < 1e-9,
-                "{tau:?}"
-            );
-            assert!(
-                (tau.y - g.y - EVASION_GAIN[1] * v.y).abs() < 1e-9,
-                "{tau:?}"
-            );
-        }
-        evaded |= report.evading;
-        torques.push([tau.x.to_bits(), tau.y.to_bits()]);
-        state = a.step(&Rk4, &state, tau, DT);
-        let e = goal - state.q;
-        closest = closest.min(e.x.abs() + e.y.abs());
-    }
-    (torques, evaded, closest)
+    let mut first = true;
+    let run = drive(
+        f,
+        (q0, goal),
+        Vec2::zeros(),
+        obstacles,
+        seconds,
+        |_, tau, report| {
+            if std::mem::take(&mut first) && report.evading && !report.active {
+                // Return's course: v = e / max(T_e, |e|_inf / RETURN_SPEED), tracked with the
+                // evasion gains from rest.
+                let e = goal - q0;
+                let v = e / 3.0f64.max(e.x.abs().max(e.y.abs()) / RETURN_SPEED);
+                let g = a.gravity(q0);
+                assert!(
+                    (tau.x - g.x - EVASION_GAIN[0] * v.x).abs() < 1e-9,
+                    "{tau:?}"
+                );
+                assert!(
+                    (tau.y - g.y - EVASION_GAIN[1] * v.y).abs() < 1e-9,
+                    "{tau:?}"
+                );
+            }
+        },
+    );
+    (run.torques, run.first_evading.is_some(), run.closest)
 }
 
 #[test]
