@@ -95,7 +95,7 @@ def main() -> None:
             for band in BANDS:
                 scenes = generate(family, a.count, seed=seed, speed=band)
                 for label, spec, overrides in controllers:
-                    runs = [s.scenario(spec.controller, spec.moving_sim if s.moving else {}, spec.extra) for s in scenes]
+                    runs = [spec.on(s.scenario()) for s in scenes]
                     if overrides:
                         runs = [r.replace(overrides) for r in runs]
                     ms = [r.metrics for r in pf.simulate_batch(runs, progress=False)]

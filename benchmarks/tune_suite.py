@@ -26,7 +26,7 @@ from typing import Any
 
 import pyfuzzy as pf
 from pyfuzzy.suite.families import generate
-from pyfuzzy.tune import summarize, tune
+from pyfuzzy.tune import default_objective, summarize, tune
 from scene_sets import out_dir, train_summary, write_tune_outputs
 
 MOVING = ("rising", "crossing", "two_movers")
@@ -73,11 +73,9 @@ def near_miss_objective(near: float) -> Any:
     but whose smallest clearance fell below ``near`` (m)."""
 
     def objective(metrics: list[dict[str, Any]], params: Any = None) -> float:
-        s = summarize(metrics)
         close = sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
                     and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
-        return float(1e4 * s["collision_rate"] + 1e3 * close + 1e2 * (1.0 - s["success_rate"])
-                     + s["mean_time"] / s["max_time"])
+        return default_objective(metrics) + 1e3 * close
 
     return objective
 
