@@ -32,8 +32,11 @@ def rising_disk_scene() -> pf.Scenario:
     return pf.Scenario.from_dict(data)
 
 
-def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulators_run() -> None:
+@pytest.mark.parametrize("search", [None, "velocities", "space_time"])
+def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulators_run(search: str | None) -> None:
     scene = rising_disk_scene()
+    if search is not None:
+        scene = scene.replace({"safety.evasion_search": search})
     r = pf.simulate(scene)
     ctl = pf.FuzzyController.robust(arm())
     # The robust preset's filter: the defaults with 1 s swept barriers and 3 s evasion
@@ -114,6 +117,8 @@ def test_reset_and_copies_start_a_fresh_run_with_the_same_settings() -> None:
         ({"joint_range": "yes"}, pf.InputTypeError, "joint_range"),
         ({"return_clearance": -0.1}, pf.ArmError, "return_clearance"),
         ({"return_clearance": float("inf")}, pf.InputError, "return_clearance"),
+        ({"evasion_search": "astar"}, pf.InputError, "evasion_search"),
+        ({"evasion_search": 3}, pf.InputTypeError, "evasion_search"),
         ({"arm": 3}, pf.InputTypeError, "arm"),
     ],
 )

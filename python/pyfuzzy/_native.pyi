@@ -691,6 +691,7 @@ class SafetyFilter:
         sweep_time: float | None = None,
         evasion_horizon: float | None = None,
         return_clearance: float | None = None,
+        evasion_search: Literal["velocities", "space_time"] | None = None,
     ) -> Self: ...
     def filter(
         self,

@@ -19,8 +19,13 @@ use arm_dyn::control::filtered::Filtered;
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
-use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
+use arm_dyn::control::safety::config::EvasionSearch;
+use arm_dyn::control::safety::evasion::ROBUST_EVASION_HORIZON;
+use arm_dyn::control::safety::{
+    SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME,
+};
 use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::{sense, Proximity};
 use arm_dyn::integrate::rk4::Rk4;
@@ -257,6 +262,96 @@ fn control(cr: &mut Criterion) {
         &obstacles,
         &cycle,
     );
+
+    // Evasion's evaluations, by each search (evasion 3 s, no sweep): at every fourth state of
+    // the cycle a disk (r 0.12 m) 0.5 m from the tip heads for it at 0.3 m/s (its direction
+    // turning from state to state), beside the scene's static box and disk; the filter's
+    // memory primed 60 ms earlier (so the disk's velocity is sensed and the tick evaluates,
+    // evasion's period being 50 ms). Printed: how many of the evaluations evade.
+    let statics: Vec<Obstacle> = obstacles
+        .iter()
+        .filter(|o| o.motion() == &Motion::Static)
+        .cloned()
+        .collect();
+    let evaluations: Vec<(f64, ArmState, Vec<Obstacle>)> = cycle
+        .iter()
+        .step_by(4)
+        .enumerate()
+        .map(|(k, &(t, state))| {
+            let tip = limited.link_segments(state.q)[1].1;
+            let (s, c) = (k as f64 * 0.7).sin_cos();
+            let dir = Vec2::new(c, s);
+            let velocity = -dir * 0.3;
+            let at = tip + dir * 0.5;
+            let mover = Obstacle::disk(at - velocity * t, 0.12)
+                .unwrap()
+                .with_motion(Motion::constant_velocity(velocity).unwrap())
+                .unwrap();
+            let mut scene = statics.clone();
+            scene.push(mover);
+            (t, state, scene)
+        })
+        .collect();
+    for (name, search) in [
+        ("velocities", EvasionSearch::Velocities),
+        ("space_time", EvasionSearch::SpaceTime),
+    ] {
+        let filter = SafetyFilter::new(
+            limited,
+            SafetyConfig {
+                evasion_horizon: Some(ROBUST_EVASION_HORIZON),
+                evasion_search: Some(search),
+                ..SafetyConfig::default()
+            },
+            Some(DEFAULT_Q2_RANGE),
+        )
+        .unwrap();
+        let primed: Vec<SafetyState> = evaluations
+            .iter()
+            .map(|(t, state, scene)| {
+                let mut memory = SafetyState::default();
+                let g = limited.gravity(state.q);
+                filter.filter_state(&mut memory, *state, GOAL, t - 0.06, scene, SENSING_RANGE, g);
+                memory
+            })
+            .collect();
+        let evaded = evaluations
+            .iter()
+            .zip(&primed)
+            .filter(|((t, state, scene), memory)| {
+                let mut memory = **memory;
+                let g = limited.gravity(state.q);
+                filter
+                    .filter_state(&mut memory, *state, GOAL, *t, scene, SENSING_RANGE, g)
+                    .1
+                    .evading
+            })
+            .count();
+        println!(
+            "evasion_evaluation/{name}: {evaded} of {} evaluations evade",
+            evaluations.len()
+        );
+        let mut i = 0;
+        cr.bench_function(&format!("evasion_evaluation/{name}"), |b| {
+            b.iter(|| {
+                i = common::next(i, evaluations.len());
+                let (t, state, scene) = &evaluations[i];
+                let mut memory = primed[i];
+                let g = limited.gravity(state.q);
+                black_box(&filter)
+                    .filter_state(
+                        &mut memory,
+                        *state,
+                        GOAL,
+                        *t,
+                        black_box(scene),
+                        SENSING_RANGE,
+                        g,
+                    )
+                    .0
+            })
+        });
+    }
 
     // The parts of the fuzzy tick: sensing alone, and the control law on sensed input.
     let mut i = 0;

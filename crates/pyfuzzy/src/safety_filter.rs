@@ -58,7 +58,9 @@ impl FilterState {
 /// that time), evasion_horizon (s, 0 here: the look ahead of evasion, which takes over the
 /// torque when holding the course would meet a mover's predicted path; pass `q_goal` to
 /// `filter` for its progress term), return_clearance (m, 0: with evasion on, the straight
-/// joint-space course to `q_goal` is tracked while it keeps this clearance). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
+/// joint-space course to `q_goal` is tracked while it keeps this clearance), evasion_search
+/// ("velocities", the default, or "space_time": the search over joint-space cells and
+/// time). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
     inner: SafetyFilter,
@@ -85,7 +87,7 @@ impl PySafetyFilter {
     #[new]
     #[pyo3(signature = (arm = None, *, q2_range = None, k0 = None, k1 = None, margin = None,
         joint_range = None, joint_margin = None, rate_smoothing = None, torque_bound = None,
-        sweep_time = None, evasion_horizon = None, return_clearance = None))]
+        sweep_time = None, evasion_horizon = None, return_clearance = None, evasion_search = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -100,6 +102,7 @@ impl PySafetyFilter {
         sweep_time: Option<&Bound<'_, PyAny>>,
         evasion_horizon: Option<&Bound<'_, PyAny>>,
         return_clearance: Option<&Bound<'_, PyAny>>,
+        evasion_search: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let arm = arm_arg(arm)?;
         let config: SafetyConfig = from_kwargs(
@@ -115,6 +118,7 @@ impl PySafetyFilter {
                 ("sweep_time", sweep_time),
                 ("evasion_horizon", evasion_horizon),
                 ("return_clearance", return_clearance),
+                ("evasion_search", evasion_search),
             ],
             true,
         )?;

@@ -38,8 +38,13 @@ impl Trig {
     /// About 15 to 25 ns. A non-finite `q` gives NaN entries.
     #[inline(always)]
     pub fn new(q: Vec2) -> Self {
-        let (s1, c1) = sin_cos(q.x);
-        let (s2, c2) = sin_cos(q.y);
+        Self::from_sin_cos(sin_cos(q.x), sin_cos(q.y))
+    }
+
+    /// From `(sin q1, cos q1)` and `(sin q2, cos q2)` already at hand (a grid of joint
+    /// angles reuses each joint's pair): the addition formulas of [`Trig::new`], bit for bit.
+    #[inline(always)]
+    pub fn from_sin_cos((s1, c1): (f64, f64), (s2, c2): (f64, f64)) -> Self {
         Self {
             s1,
             c1,

@@ -6,6 +6,7 @@
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
+use arm_dyn::control::safety::config::EvasionSearch;
 use arm_dyn::control::safety::SafetyConfig;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
@@ -407,6 +408,43 @@ fn evasion_holds_still_in_a_corner_no_constant_velocity_leaves() {
             r.metrics.stop_reason
         );
     }
+}
+
+/// The same corner with `evasion_search = "space_time"`: a course that bends (cells and
+/// time, not one velocity held) leads out and the arm is never hit, keeping more than 0.1 m
+/// from every obstacle, where the constant-velocity search above is hit. It then parks
+/// folded beside the static disk (the local minimum of docs/design.md section 6, 3 rad
+/// from the goal at the time limit); with return as well (and the swept barriers off) it
+/// reaches the goal. The search's settings were chosen on suite seeds 1 and 3-9, not on
+/// this scene (seed 2).
+#[test]
+fn space_time_search_leads_out_of_the_evasion_corner() {
+    let s = load("limits/evasion_corner_two_movers.toml");
+    let with = |sweep_time: Option<f64>, return_clearance: Option<f64>| {
+        let mut scene = s.clone();
+        scene.safety = s.safety.map(|c| SafetyConfig {
+            evasion_search: Some(EvasionSearch::SpaceTime),
+            sweep_time: sweep_time.or(c.sweep_time),
+            return_clearance,
+            ..c
+        });
+        scene
+    };
+    let r = run(&with(None, None));
+    report("evasion corner, robust preset, space-time search", &r);
+    let m = &r.metrics;
+    assert!(!m.collided && !m.self_collided, "{:?}", m.stop_reason);
+    assert!(m.min_clearance > 0.1, "min clearance {} m", m.min_clearance);
+    let evading = m.safety_evasion_fraction.expect("filter metrics");
+    assert!(evading > 0.05, "evading in {evading} of the ticks");
+
+    let r = run(&with(Some(0.0), Some(0.1)));
+    report("evasion corner, space-time search, return, no sweep", &r);
+    assert!(
+        r.metrics.success && !r.metrics.collided,
+        "{:?}",
+        r.metrics.stop_reason
+    );
 }
 
 #[test]

@@ -44,6 +44,23 @@ pub struct SafetyConfig {
     /// ([`crate::control::safety::evasion`], "return"). Finite, >= 0; absent or 0 is off.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub return_clearance: Option<f64>,
+    /// `evasion_search`: how evasion finds the velocity to track, `"velocities"` (the 25
+    /// constant joint velocities of [`crate::control::safety::evasion`]) or `"space_time"`
+    /// (a search over joint-space cells and time, [`crate::control::safety::space_time`]).
+    /// Absent: `"velocities"`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evasion_search: Option<EvasionSearch>,
+}
+
+/// How evasion finds the joint velocity to track (`[safety] evasion_search`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EvasionSearch {
+    /// The best of 25 constant joint velocities held over the horizon.
+    #[default]
+    Velocities,
+    /// The first step of the best course through joint-space cells and time.
+    SpaceTime,
 }
 
 impl Default for SafetyConfig {
@@ -60,6 +77,7 @@ impl Default for SafetyConfig {
             sweep_time: None,
             evasion_horizon: None,
             return_clearance: None,
+            evasion_search: None,
         }
     }
 }

@@ -30,6 +30,11 @@
 //! and the barriers filter it as any nominal torque. The controller's own torque comes
 //! back as soon as an evaluation finds the course clear.
 //!
+//! **Space-time search** (`evasion_search = "space_time"`): the same trigger, the same
+//! tracking, but the velocity comes from a search over joint-space cells and time
+//! ([`crate::control::safety::space_time`]): the first step of a course that may bend,
+//! where the 25 constant velocities cannot (the evasion corner, docs/design.md section 8).
+//!
 //! **Return** (`return_clearance` `c_r` > 0 m, off by default): an evaluation that finds
 //! the course clear of movers, with the goal more than [`RETURN_MIN_ERROR`] away, also rolls
 //! out the straight joint-space course to the goal,
@@ -47,7 +52,8 @@
 //! evading, pruned without changing the choice (`Evasion::choose`; about 2 and 20 us with 4
 //! obstacles, measured: BENCHMARKS.md); nothing between evaluations. No allocation.
 
-use crate::control::safety::config::SafetyConfig;
+use crate::control::safety::config::{EvasionSearch, SafetyConfig};
+use crate::control::safety::space_time::{Scene, SpaceTime};
 use crate::control::safety::state::{SafetyState, TRACKED};
 use crate::control::ControlInput;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
@@ -161,6 +167,9 @@ impl Evasion<'_> {
         if keep_moving.partial_cmp(&EVASION_CLEARANCE) != Some(core::cmp::Ordering::Less) {
             return self.return_course(input, horizon, |v| rollout(v, &|_| false).0);
         }
+        if self.config.evasion_search == Some(EvasionSearch::SpaceTime) {
+            return self.space_time(state, input, obstacles, sensing_range, horizon);
+        }
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
         let mut best: Option<(f64, f64, Vec2)> = None;
         for a in steps {
@@ -182,6 +191,33 @@ impl Evasion<'_> {
             }
         }
         best.filter(|&(_, c, _)| c > keep).map(|(_, _, v)| v)
+    }
+
+    /// `evasion_search = "space_time"`: the velocity of
+    /// [`crate::control::safety::space_time`], searched among the obstacles sensed now
+    /// (bounding circle within `sensing_range` of a link) at their sensed velocities.
+    fn space_time(
+        &self,
+        state: &SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+        horizon: f64,
+    ) -> Option<Vec2> {
+        let now = Prepared::links(&input.segments, self.arm.radius());
+        let sensed = |j: usize| {
+            let position = obstacles[j].position_at(input.t);
+            now.iter()
+                .any(|p| lower_bound(p, &obstacles[j], position) <= sensing_range)
+        };
+        let jm = self.config.joint_margin;
+        let search = SpaceTime {
+            arm: self.arm,
+            q2_band: self.q2_range.map(|[lo, hi]| [lo + jm, hi - jm]),
+            speed: EVASION_SPEED,
+        };
+        let scene = Scene::new(obstacles, input.t, &sensed, &state.velocity);
+        search.search(&scene, input.state.q, input.goal, horizon)
     }
 
     /// Return (`return_clearance` > 0, module docs): the straight joint-space course to the

@@ -90,6 +90,7 @@
 pub mod config;
 pub mod evasion;
 pub mod projection;
+pub mod space_time;
 pub mod state;
 
 /// The q2 range (rad) of the joint barrier when a scenario has no `[limits.q2]`: the

@@ -1,0 +1,515 @@
+//! Evasion's space-time search (`evasion_search = "space_time"`): the joint velocity to
+//! track found by a search over joint-space cells and time, instead of the 25 constant
+//! velocities of [`crate::control::safety::evasion`].
+//!
+//! A constant joint velocity held for the whole horizon cannot turn a corner: between a
+//! rising and a crossing disk, or a disk and a static box, every one of them can meet an
+//! obstacle while a course that first moves one way and then another stays clear
+//! (docs/design.md section 8, "The evasion corner"). The search looks at every such course
+//! on a grid. With `q` the joint angles now (rad), `h` = [`SEARCH_CELL`], `v_s` the
+//! search speed (rad/s, evasion's `EVASION_SPEED`) and `T_e` the horizon (s):
+//!
+//! ```text
+//! cells    q + h (i, j),  |i|, |j| <= W = SEARCH_HALF_WIDTH
+//! layers   tau_k = k h / v_s,  k = 1..K,  K = min(ceil(T_e v_s / h), W)
+//! R_0 = { (0, 0) },   R_k = N(R_{k-1}) ∩ F_k(m)
+//! ```
+//!
+//! where `N` adds each cell's eight neighbours (each joint moves by at most one cell per
+//! layer: `|qdot_i| <= v_s`) and a cell is in `F_k(m)` when its q2 lies inside joint 2's
+//! range less the joint margin and both link capsules keep a signed clearance of at least
+//! `m` (m) from every sensed obstacle, each moved to `x_j + u_j tau_k` at its sensed
+//! velocity `u_j` (static and untracked obstacles checked once per cell). A cell of the last
+//! layer counts only if, held still, it also stays `m` clear of the movers at
+//! `tau_K + 0.25 s n` up to [`SEARCH_HOLD`] more seconds: a course that ends where a mover
+//! arrives next is no way out.
+//!
+//! The choice: the deepest layer reached and, in it, the cell nearest the goal `q_d`
+//! (`|q - q_d|_1`; first in scan order on ties); the velocity tracked is `v_s` times the
+//! first step of a course to it. Every reached cell carries one first step: of those its
+//! reached predecessors carry, the one nearest the mean step `(i, j) / k` from the start
+//! (first in the order stay, q2 -1, +1, then q1 -1 with q2 0, -1, +1, then q1 +1 on ties),
+//! so the arm heads straight for where it is going rather than along an arbitrary one of
+//! the equally short courses. Two passes, [`SEARCH_MARGINS`]: a course through every layer
+//! at 0.12 m, else the deepest at 0.06 m. `None` (no step at all is free) leaves the
+//! choice to the caller.
+//!
+//! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
+//! capsules against every sensed obstacle (a lower bound first, one point-segment
+//! distance; the separation only when it is within `m`); three `49 x 49` byte arrays on the
+//! stack (7.2 KB). No allocation. Measured: BENCHMARKS.md ("Evasion's space-time search").
+
+use crate::control::safety::state::TRACKED;
+use crate::elementary::sin_cos;
+use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
+use crate::geometry::obstacle::Obstacle;
+use crate::model::arm::TwoLinkArm;
+use crate::model::state::{Point, Vec2};
+use crate::Trig;
+
+/// Cell size (rad) on both joints.
+pub const SEARCH_CELL: f64 = 0.15;
+/// Cells either side of the arm's joint angles, and the most layers.
+pub const SEARCH_HALF_WIDTH: usize = 24;
+/// Clearances (m) of the two passes: through every layer, then the deepest.
+pub const SEARCH_MARGINS: [f64; 2] = [0.12, 0.06];
+/// Seconds a last-layer cell must stay clear of the movers when held still.
+pub const SEARCH_HOLD: f64 = 3.0;
+/// Step (s) of that check.
+const HOLD_STEP: f64 = 0.25;
+
+const W: usize = SEARCH_HALF_WIDTH;
+const N: usize = 2 * W + 1;
+/// A cell's label: 0 unreached, `1 + 3 (di + 1) + (dj + 1)` the first step `(di, dj)`.
+const START: u8 = 10;
+/// Predecessor offsets, in the order of the module docs.
+const STEPS: [(i64, i64); 9] = [
+    (0, 0),
+    (0, -1),
+    (0, 1),
+    (-1, 0),
+    (-1, -1),
+    (-1, 1),
+    (1, 0),
+    (1, -1),
+    (1, 1),
+];
+
+/// The obstacles as the search sees them at the evaluation's time `t`.
+pub(crate) struct Scene<'a> {
+    /// Every obstacle of the scene.
+    obstacles: &'a [Obstacle],
+    /// The evaluation's time (s).
+    t: f64,
+    /// Whether obstacle `j` is sensed (its bounding circle within the sensing range).
+    sensed: &'a dyn Fn(usize) -> bool,
+    /// Sensed velocities (m/s) of the tracked obstacles (zero: static for the search).
+    velocity: &'a [Vec2; TRACKED],
+    /// The tracked obstacles' positions at `t` if sensed (asked once, not per cell).
+    tracked: [Option<Point>; TRACKED],
+}
+
+impl<'a> Scene<'a> {
+    pub(crate) fn new(
+        obstacles: &'a [Obstacle],
+        t: f64,
+        sensed: &'a dyn Fn(usize) -> bool,
+        velocity: &'a [Vec2; TRACKED],
+    ) -> Self {
+        let tracked = core::array::from_fn(|j| {
+            (j < obstacles.len() && sensed(j)).then(|| obstacles[j].position_at(t))
+        });
+        Self {
+            obstacles,
+            t,
+            sensed,
+            velocity,
+            tracked,
+        }
+    }
+
+    /// Obstacle `j`'s position at `t` if it is sensed.
+    fn posed(&self, j: usize) -> Option<Point> {
+        if j < TRACKED {
+            self.tracked[j]
+        } else {
+            (self.sensed)(j).then(|| self.obstacles[j].position_at(self.t))
+        }
+    }
+
+    fn velocity(&self, j: usize) -> Vec2 {
+        if j < TRACKED {
+            self.velocity[j]
+        } else {
+            Vec2::zeros()
+        }
+    }
+
+    /// Whether both capsules keep `margin` from every sensed obstacle with `moving` sensed
+    /// velocity (`true`: a velocity other than zero), each at `x_j + u_j tau`.
+    fn clear(&self, preps: &[Prepared; 2], tau: f64, margin: f64, moving: bool) -> bool {
+        for (j, obstacle) in self.obstacles.iter().enumerate() {
+            let u = self.velocity(j);
+            if (u != Vec2::zeros()) != moving {
+                continue;
+            }
+            let Some(now) = self.posed(j) else {
+                continue;
+            };
+            let at: Point = now + u * tau;
+            for prep in preps {
+                if lower_bound(prep, obstacle, at) >= margin {
+                    continue;
+                }
+                // NaN-safe: a NaN separation is not clear.
+                let s = separation_prepared(prep, obstacle, at).signed_distance();
+                if s.partial_cmp(&margin) == Some(core::cmp::Ordering::Less) || s.is_nan() {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
+
+/// The search of the module docs.
+pub(crate) struct SpaceTime<'a> {
+    pub(crate) arm: &'a TwoLinkArm,
+    /// Joint 2's range less the joint margin (rad), if any.
+    pub(crate) q2_band: Option<[f64; 2]>,
+    /// The search speed `v_s` (rad/s).
+    pub(crate) speed: f64,
+}
+
+impl SpaceTime<'_> {
+    /// The joint velocity (rad/s) to track from `q` toward `goal` over `horizon` seconds,
+    /// or `None` when no first step is free (module docs).
+    pub(crate) fn search(
+        &self,
+        scene: &Scene<'_>,
+        q: Vec2,
+        goal: Vec2,
+        horizon: f64,
+    ) -> Option<Vec2> {
+        let [whole, deepest] = SEARCH_MARGINS;
+        self.pass(scene, q, goal, horizon, whole, true)
+            .or_else(|| self.pass(scene, q, goal, horizon, deepest, false))
+    }
+
+    /// One pass at clearance `margin`; with `whole`, `None` unless a course reaches the
+    /// last layer.
+    fn pass(
+        &self,
+        scene: &Scene<'_>,
+        q: Vec2,
+        goal: Vec2,
+        horizon: f64,
+        margin: f64,
+        whole: bool,
+    ) -> Option<Vec2> {
+        let dt = SEARCH_CELL / self.speed;
+        // ceil(T_e / dt) without `f64::ceil` (core has none); a NaN horizon gives one layer.
+        let x = horizon / dt;
+        let floor = x as usize;
+        let layers = floor
+            .saturating_add(usize::from((floor as f64) < x))
+            .clamp(1, W);
+        // 0 unknown, 1 clear, 2 blocked: each cell's static obstacles, checked once.
+        // Each joint's sin and cos per cell offset, once (Trig::new per cell, bit for bit).
+        let t1: [(f64, f64); N] = core::array::from_fn(|i| sin_cos(q.x + offset(i) * SEARCH_CELL));
+        let t2: [(f64, f64); N] = core::array::from_fn(|j| sin_cos(q.y + offset(j) * SEARCH_CELL));
+        let mut statics = [[0u8; N]; N];
+        let mut reached = [[0u8; N]; N];
+        reached[W][W] = START;
+        // (layer, goal distance, label) of the best cell so far.
+        let mut best: Option<(usize, f64, u8)> = None;
+        for k in 1..=layers {
+            let tau = k as f64 * dt;
+            let mut next = [[0u8; N]; N];
+            let mut any = false;
+            for i in (W - k)..=(W + k) {
+                for j in (W - k)..=(W + k) {
+                    let label = inherited(&reached, i, j, k);
+                    if label == 0 {
+                        continue;
+                    }
+                    let qc = q + Vec2::new(offset(i), offset(j)) * SEARCH_CELL;
+                    if self
+                        .q2_band
+                        .is_some_and(|[lo, hi]| !(lo..=hi).contains(&qc.y))
+                    {
+                        continue;
+                    }
+                    let trig = Trig::from_sin_cos(t1[i], t2[j]);
+                    let preps =
+                        Prepared::links(&self.arm.link_segments_at(&trig), self.arm.radius());
+                    if statics[i][j] == 0 {
+                        statics[i][j] = if scene.clear(&preps, 0.0, margin, false) {
+                            1
+                        } else {
+                            2
+                        };
+                    }
+                    if statics[i][j] == 2 || !scene.clear(&preps, tau, margin, true) {
+                        continue;
+                    }
+                    let e = qc - goal;
+                    let cost = e.x.abs() + e.y.abs();
+                    if k == layers {
+                        // A last-layer cell that cannot beat the best of its layer is not
+                        // needed (nothing grows from it): its hold is not checked.
+                        if best.is_some_and(|(bk, bc, _)| bk == k && cost >= bc)
+                            || !holds(scene, &preps, tau, margin)
+                        {
+                            continue;
+                        }
+                    }
+                    next[i][j] = label;
+                    any = true;
+                    if best.is_none_or(|(bk, bc, _)| k > bk || (k == bk && cost < bc)) {
+                        best = Some((k, cost, label));
+                    }
+                }
+            }
+            if !any {
+                break;
+            }
+            reached = next;
+        }
+        if whole && best.is_none_or(|(k, _, _)| k < layers) {
+            return None;
+        }
+        best.map(|(_, _, label)| {
+            let l = i64::from(label) - 1;
+            Vec2::new((l / 3 - 1) as f64, (l % 3 - 1) as f64) * self.speed
+        })
+    }
+}
+
+/// The cell's offset (cells) from the arm's.
+fn offset(i: usize) -> f64 {
+    i as f64 - W as f64
+}
+
+/// The label cell `(i, j)` of layer `k` inherits from its reached predecessors (0: none):
+/// of their first steps, the one nearest (squared distance, first in [`STEPS`] order on
+/// ties) to the mean step `(i - W, j - W) / k` that reaches the cell from the start.
+fn inherited(reached: &[[u8; N]; N], i: usize, j: usize, k: usize) -> u8 {
+    let (mi, mj) = (offset(i) / k as f64, offset(j) / k as f64);
+    let mut best: Option<(f64, u8)> = None;
+    for (di, dj) in STEPS {
+        let (pi, pj) = (i as i64 + di, j as i64 + dj);
+        if !(0..N as i64).contains(&pi) || !(0..N as i64).contains(&pj) {
+            continue;
+        }
+        let label = match reached[pi as usize][pj as usize] {
+            0 => continue,
+            // A first step: the label names the step from the start to this cell.
+            START => (1 + 3 * (i as i64 - W as i64 + 1) + (j as i64 - W as i64 + 1)) as u8,
+            l => l,
+        };
+        let l = i64::from(label) - 1;
+        let (si, sj) = ((l / 3 - 1) as f64, (l % 3 - 1) as f64);
+        let d = (si - mi) * (si - mi) + (sj - mj) * (sj - mj);
+        if best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, label));
+        }
+    }
+    best.map_or(0, |(_, l)| l)
+}
+
+/// Whether a last-layer cell, held still, stays `margin` clear of the movers for
+/// [`SEARCH_HOLD`] seconds after `tau`.
+fn holds(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, margin: f64) -> bool {
+    let steps = (SEARCH_HOLD / HOLD_STEP) as usize;
+    (1..=steps).all(|n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::BTreeSet;
+
+    use super::*;
+    use crate::geometry::capsule::LinkCapsule;
+    use crate::geometry::distance::capsule_obstacle_parry;
+    use crate::geometry::motion::Motion;
+
+    /// A reproducible uniform sample in `[lo, hi)` (xorshift64*).
+    fn uniform(seed: &mut u64, lo: f64, hi: f64) -> f64 {
+        *seed ^= *seed >> 12;
+        *seed ^= *seed << 25;
+        *seed ^= *seed >> 27;
+        let u = (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * u
+    }
+
+    type Cell = (i64, i64);
+
+    /// The reference: layer sets kept whole (`BTreeSet`s), every pair separated by parry
+    /// at the obstacle's true pose `t + tau` (the movers move as sensed).
+    struct Reference<'a> {
+        arm: &'a TwoLinkArm,
+        band: [f64; 2],
+        obstacles: &'a [Obstacle],
+        t: f64,
+        q: Vec2,
+        dt: f64,
+        layers: usize,
+    }
+
+    impl Reference<'_> {
+        fn pose(&self, c: Cell) -> Vec2 {
+            self.q + Vec2::new(c.0 as f64, c.1 as f64) * SEARCH_CELL
+        }
+
+        fn clear_at(&self, c: Cell, tau: f64, margin: f64, movers_only: bool) -> bool {
+            let segments = self.arm.link_segments(self.pose(c));
+            self.obstacles.iter().all(|o| {
+                let moving = o.motion() != &Motion::Static;
+                if movers_only && !moving {
+                    return true;
+                }
+                let at = if moving { self.t + tau } else { self.t };
+                segments.iter().all(|s| {
+                    let cap = LinkCapsule::from_segment(s, self.arm.radius());
+                    capsule_obstacle_parry(&cap, o, at)
+                        .unwrap()
+                        .signed_distance()
+                        >= margin
+                })
+            })
+        }
+
+        fn free(&self, c: Cell, k: usize, margin: f64) -> bool {
+            let (lo, hi) = (self.band[0], self.band[1]);
+            let q2 = self.pose(c).y;
+            let tau = k as f64 * self.dt;
+            let last = k == self.layers;
+            q2 >= lo
+                && q2 <= hi
+                && self.clear_at(c, tau, margin, false)
+                && (!last
+                    || (1..=12).all(|n| self.clear_at(c, tau + n as f64 * 0.25, margin, true)))
+        }
+
+        fn grow(
+            &self,
+            from: &BTreeSet<Cell>,
+            k: usize,
+            margin: f64,
+            within: Option<&BTreeSet<Cell>>,
+        ) -> BTreeSet<Cell> {
+            let mut out = BTreeSet::new();
+            for &(i, j) in from {
+                for (di, dj) in STEPS {
+                    let c = (i + di, j + dj);
+                    let ok = match within {
+                        Some(r) => r.contains(&c),
+                        None => self.free(c, k, margin),
+                    };
+                    if ok {
+                        out.insert(c);
+                    }
+                }
+            }
+            out
+        }
+
+        /// The layer sets `R_1..R_d` up to the deepest non-empty one.
+        fn layers(&self, margin: f64) -> Vec<BTreeSet<Cell>> {
+            let mut sets: Vec<BTreeSet<Cell>> = Vec::new();
+            let mut cur: BTreeSet<Cell> = [(0, 0)].into();
+            for k in 1..=self.layers {
+                let next = self.grow(&cur, k, margin, None);
+                if next.is_empty() {
+                    break;
+                }
+                sets.push(next.clone());
+                cur = next;
+            }
+            sets
+        }
+    }
+
+    /// The search's choice is a first step of a course that reaches the deepest layer the
+    /// reference reaches, ending at the reference's nearest cell to the goal there; `None`
+    /// exactly when the reference has no free first step; the whole-horizon pass is taken
+    /// exactly when the reference reaches the last layer at 0.12 m.
+    #[test]
+    fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
+        let arm = TwoLinkArm::paper()
+            .with_torque_limits([150.0, 40.0])
+            .unwrap();
+        let band = [-2.55, 2.55];
+        let search = SpaceTime {
+            arm: &arm,
+            q2_band: Some(band),
+            speed: 1.2,
+        };
+        let mut seed = 0x2545_f491_4f6c_dd1d;
+        let (mut whole, mut deepest, mut none, mut moved) = (0, 0, 0, 0);
+        for case in 0..40 {
+            let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
+            let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.5, 1.5));
+            let horizon = uniform(&mut seed, 0.4, 1.6);
+            let tip = arm.link_segments(q)[1].1;
+            let mut velocity = [Vec2::zeros(); TRACKED];
+            let obstacles: Vec<Obstacle> = (0..3)
+                .map(|j| {
+                    let at = Point::new(
+                        tip.x + uniform(&mut seed, -0.8, 0.8),
+                        tip.y + uniform(&mut seed, -0.8, 0.8),
+                    );
+                    let o = if j == 2 {
+                        let half = Vec2::new(uniform(&mut seed, 0.05, 0.3), 0.08);
+                        Obstacle::boxed(at, half, uniform(&mut seed, 0.0, 3.0)).unwrap()
+                    } else {
+                        Obstacle::disk(at, uniform(&mut seed, 0.05, 0.2)).unwrap()
+                    };
+                    if j < 2 {
+                        let u = (tip - at) * uniform(&mut seed, 0.2, 0.8);
+                        velocity[j] = u;
+                        o.with_motion(Motion::constant_velocity(u).unwrap())
+                            .unwrap()
+                    } else {
+                        o
+                    }
+                })
+                .collect();
+            let t = 0.0;
+            let scene = Scene::new(&obstacles, t, &|_| true, &velocity);
+            let chosen = search.search(&scene, q, goal, horizon);
+            let dt = SEARCH_CELL / 1.2;
+            let reference = Reference {
+                arm: &arm,
+                band,
+                obstacles: &obstacles,
+                t,
+                q,
+                dt,
+                layers: ((horizon / dt).ceil() as usize).clamp(1, W),
+            };
+            let at_whole = reference.layers(SEARCH_MARGINS[0]);
+            let (sets, margin) = if at_whole.len() == reference.layers {
+                whole += 1;
+                (at_whole, SEARCH_MARGINS[0])
+            } else {
+                (reference.layers(SEARCH_MARGINS[1]), SEARCH_MARGINS[1])
+            };
+            let Some(last) = sets.last() else {
+                none += 1;
+                assert_eq!(
+                    chosen, None,
+                    "case {case}: no free first step, yet {chosen:?}"
+                );
+                continue;
+            };
+            deepest += usize::from(margin == SEARCH_MARGINS[1]);
+            let cost = |c: Cell| {
+                let e = reference.pose(c) - goal;
+                e.x.abs() + e.y.abs()
+            };
+            let best = last.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
+            let v = chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
+            let step = ((v.x / 1.2).round() as i64, (v.y / 1.2).round() as i64);
+            moved += usize::from(step != (0, 0));
+            // Follow the chosen step through the reference's layers.
+            let mut from: BTreeSet<Cell> =
+                [step].into_iter().filter(|c| sets[0].contains(c)).collect();
+            for set in &sets[1..] {
+                from = reference.grow(&from, 0, margin, Some(set));
+            }
+            let reached = from.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
+            assert!(
+                (reached - best).abs() < 1e-12,
+                "case {case}: step {step:?} reaches cost {reached}, the best is {best} (depth {})",
+                sets.len()
+            );
+        }
+        // Not vacuous: both passes, and steps other than holding still.
+        assert!(
+            whole > 5 && deepest > 5 && moved > 5,
+            "{whole} whole, {deepest} deepest, {none} none, {moved} moved"
+        );
+    }
+}
