@@ -1,7 +1,7 @@
 """Success and collision rates of suite controllers over many seeds, with 95 % intervals.
 
     .venv/bin/python benchmarks/suite_seeds.py [--seeds 1,3,4,5,6,7,8,9] [--count 100]
-        [--controllers robust,robust_return] [--families rising,crossing,two_movers]
+        [--controllers robust,robust_previous] [--families rising,crossing,two_movers]
 
 A controller is a suite controller's name, optionally with dotted scenario overrides in
 brackets, ``;`` between them: ``robust[safety.sweep_time=0]`` runs the robust preset with
@@ -71,7 +71,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", default="1,3,4,5,6,7,8,9")
     ap.add_argument("--count", type=int, default=100)
-    ap.add_argument("--controllers", default="robust,robust_return")
+    ap.add_argument("--controllers", default="robust,robust_previous")
     ap.add_argument("--families", default="rising,crossing,two_movers")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",") if s]

@@ -22,7 +22,8 @@ def arm() -> pf.TwoLinkArm:
 
 def rising_disk_scene() -> pf.Scenario:
     """Case 2 with a disk rising at 0.4 m/s from (0.4, -2.6) under the torque-limited arm:
-    evasion takes over in about a third of the ticks and the barriers act in a fifth."""
+    the robust preset's evasion (with its return) takes over in about 70 % of the ticks and the barriers
+    act in 8-16 %."""
     data = pf.paper_scenario("2").to_dict()
     data["controller"] = {"kind": "fuzzy", "preset": "robust"}
     data["arm"] = {"preset": "paper", "torque_limits": list(LIMITS)}
@@ -39,10 +40,11 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
         scene = scene.replace({"safety.evasion_search": search})
     r = pf.simulate(scene)
     ctl = pf.FuzzyController.robust(arm())
-    # The robust preset's filter: the defaults with 1 s swept barriers and 3 s evasion
-    # (scenario.safety).
+    # The robust preset's filter: the defaults with 3 s evasion (the space-time search unless
+    # told, return at 0.1 m) and no swept barriers (scenario.safety).
     settings = scene.safety
-    assert settings is not None and (settings["sweep_time"], settings["evasion_horizon"]) == (1.0, 3.0)
+    assert settings is not None and (settings["sweep_time"], settings["evasion_horizon"]) == (0.0, 3.0)
+    assert (settings["evasion_search"], settings["return_clearance"]) == (search or "space_time", 0.1)
     sf = pf.SafetyFilter(arm(), **{k: v for k, v in settings.items() if k != "enabled"})
     goal = np.asarray(scene.to_dict()["goal"]["q"], float)
     q, qd = np.asarray(scene.to_dict()["start"]["q"], float), np.zeros(2)
@@ -57,7 +59,7 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     np.testing.assert_array_equal(np.array(qs), np.asarray(r.q))
     active = np.mean([rep["active"] for rep in reports[:-1]])
     assert active == pytest.approx(r.metrics["safety_active_fraction"], abs=1e-12)
-    assert active > 0.1
+    assert active > 0.05
     assert sum(rep["infeasible"] for rep in reports[:-1]) == r.metrics["safety_infeasible_ticks"]
     assert min(rep["barrier_min"] for rep in reports) == pytest.approx(r.metrics["min_barrier"], abs=1e-12)
     evading = np.mean([rep["evading"] for rep in reports[:-1]])

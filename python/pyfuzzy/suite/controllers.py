@@ -20,9 +20,12 @@ moving families of suite seed 2 at 0.1-0.4 m/s, 40 scenes each): scenes of any o
 were never seen by the tuner.
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
-preset without each mechanism (``robust_no_safety``, ``robust_no_sweep``,
-``robust_no_evasion``, ``robust_no_anticipation``, ``robust_no_self_avoidance``, ``robust_no_goal_fade``), and the safety filter alone around the paper's law and the
-baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
+preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
+``robust_no_return``, ``robust_no_anticipation``, ``robust_no_self_avoidance``,
+``robust_no_goal_fade``), with the constant-velocity evasion instead of the space-time
+search (``robust_velocities``), with the swept barriers on (``robust_swept``), the preset
+before the space-time search (``robust_previous``), and the safety filter alone around the
+paper's law and the baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 
 The controllers that need a newer wheel than the one installed are reported by
 :func:`available` and left out of the default set, never silently replaced.
@@ -37,7 +40,7 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "ROBUST_TUNED", "available", "resolve"]
+           "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
@@ -48,12 +51,19 @@ HARMONIC_REPLAN_PERIOD = 0.25
 #: ``docs/img/tune_suite_before_evasion.json``, rounded to 4 digits): the ``[controller]`` keys
 #: and the ``[safety]`` table, ``sweep_time`` (the swept barriers) tuned with the rest. The
 #: re-tunings with evasion among the coordinates did worse on held-out scenes than the
-#: preset's defaults (docs/fitting.md), so this set stays.
+#: preset's defaults (docs/fitting.md), so this set stays. It was tuned on the preset
+#: before the space-time search, whose evasion (constant velocities, no return) it pins.
 ROBUST_TUNED: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [35.08, 103.7], "Df": [0.2218, 0.3238],
                    "d_a": 0.03339, "kd": [12.12, 22.57], "lookahead": 0.5173},
-    "safety": {"k0": 51.54, "k1": 5.319, "margin": 0.04899, "sweep_time": 1.58},
+    "safety": {"k0": 51.54, "k1": 5.319, "margin": 0.04899, "sweep_time": 1.58,
+               "evasion_search": "velocities", "return_clearance": 0.0},
 }
+
+#: The robust preset's ``[safety]`` defaults before the space-time search became its
+#: evasion (1 s swept barriers, the 25 constant velocities, no return): ``robust_previous``.
+ROBUST_PREVIOUS_SAFETY: dict[str, Any] = {"sweep_time": 1.0, "evasion_search": "velocities",
+                                          "return_clearance": 0.0}
 
 
 @dataclass(frozen=True)
@@ -97,15 +107,21 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter (and so without its goal fade)",
                        extra={"safety": {"enabled": False}}),
-        ControllerSpec("robust_no_sweep", {"kind": "fuzzy", "preset": "robust"},
-                       "robust preset without the filter's swept barriers of movers",
-                       extra={"safety": {"sweep_time": 0.0}}),
+        ControllerSpec("robust_swept", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset with the filter's swept barriers of movers (`[safety] sweep_time = 1`)",
+                       extra={"safety": {"sweep_time": 1.0}}),
         ControllerSpec("robust_no_evasion", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without evasion (the look ahead along movers' predicted paths)",
                        extra={"safety": {"evasion_horizon": 0.0}}),
-        ControllerSpec("robust_return", {"kind": "fuzzy", "preset": "robust"},
-                       "robust preset with evasion's return to the goal (`[safety] return_clearance = 0.1`)",
-                       extra={"safety": {"return_clearance": 0.1}}),
+        ControllerSpec("robust_no_return", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset without evasion's return to the goal (`[safety] return_clearance = 0`)",
+                       extra={"safety": {"return_clearance": 0.0}}),
+        ControllerSpec("robust_velocities", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset with evasion's 25 constant velocities instead of the space-time search",
+                       extra={"safety": {"evasion_search": "velocities"}}),
+        ControllerSpec("robust_previous", {"kind": "fuzzy", "preset": "robust"},
+                       "the robust preset before the space-time search (1 s swept barriers, 25 constant velocities, no return)",
+                       extra={"safety": dict(ROBUST_PREVIOUS_SAFETY)}),
         ControllerSpec("robust_no_anticipation", {"kind": "fuzzy", "preset": "robust", "anticipation": False},
                        "robust preset without anticipation"),
         ControllerSpec("robust_no_self_avoidance", {"kind": "fuzzy", "preset": "robust", "self_avoidance": False},

@@ -3,7 +3,9 @@
 //! (docs/design.md section 8).
 
 use crate::control::config::ControllerConfig;
-use crate::control::safety::evasion::ROBUST_EVASION_HORIZON;
+use crate::control::safety::evasion::{
+    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE,
+};
 use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
 use crate::model::arm::TwoLinkArm;
 use crate::scenario::error::{arm_error, ScenarioError};
@@ -13,7 +15,9 @@ use crate::sim::config::Limits;
 impl Scenario {
     /// The safety settings that apply: the `[safety]` table if it is there (`None` when it
     /// says `enabled = false`), else the defaults for the robust fuzzy preset, else none.
-    /// Behind the robust preset an absent `sweep_time` is [`ROBUST_SWEEP_TIME`].
+    /// Behind the robust preset an absent `sweep_time` is [`ROBUST_SWEEP_TIME`] (0, off), an
+    /// absent `evasion_horizon` [`ROBUST_EVASION_HORIZON`], `evasion_search`
+    /// [`ROBUST_EVASION_SEARCH`] and `return_clearance` [`ROBUST_RETURN_CLEARANCE`].
     pub fn safety_config(&self) -> Option<SafetyConfig> {
         let robust = matches!(&self.controller, ControllerConfig::Fuzzy(g) if g.preset.is_robust());
         let mut config = match self.safety {
@@ -25,6 +29,12 @@ impl Scenario {
         }
         if robust && config.evasion_horizon.is_none() {
             config.evasion_horizon = Some(ROBUST_EVASION_HORIZON);
+        }
+        if robust && config.evasion_search.is_none() {
+            config.evasion_search = Some(ROBUST_EVASION_SEARCH);
+        }
+        if robust && config.return_clearance.is_none() {
+            config.return_clearance = Some(ROBUST_RETURN_CLEARANCE);
         }
         Some(config)
     }

@@ -6,7 +6,9 @@ use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_preset::ROBUST_GOAL_FADE;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::evasion::ROBUST_EVASION_HORIZON;
+use arm_dyn::control::safety::evasion::{
+    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE,
+};
 use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
 use arm_dyn::scenario::Scenario;
 
@@ -27,21 +29,25 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     assert_eq!(r.metrics.min_barrier, None);
 
     let rob = robust(load("paper_case2.toml"));
-    // The defaults, with the robust preset's swept barriers of movers and evasion.
-    let swept = SafetyConfig {
+    // The defaults, with the robust preset's evasion (the space-time search, return) and
+    // its swept barriers (off).
+    let preset = SafetyConfig {
         sweep_time: Some(ROBUST_SWEEP_TIME),
         evasion_horizon: Some(ROBUST_EVASION_HORIZON),
+        evasion_search: Some(ROBUST_EVASION_SEARCH),
+        return_clearance: Some(ROBUST_RETURN_CLEARANCE),
         ..SafetyConfig::default()
     };
-    assert_eq!(rob.safety_config(), Some(swept));
-    // A [safety] table that sets sweep_time keeps it (0 switches the sweep off); one that
+    assert_eq!(rob.safety_config(), Some(preset));
+    assert_eq!(ROBUST_SWEEP_TIME, 0.0);
+    // A [safety] table that sets sweep_time keeps it (1 s switches the sweep on); one that
     // does not gets the preset's.
-    let mut no_sweep = rob.clone();
-    no_sweep.safety = Some(SafetyConfig {
-        sweep_time: Some(0.0),
+    let mut swept = rob.clone();
+    swept.safety = Some(SafetyConfig {
+        sweep_time: Some(1.0),
         ..SafetyConfig::default()
     });
-    assert_eq!(no_sweep.safety_config().unwrap().sweep_time, Some(0.0));
+    assert_eq!(swept.safety_config().unwrap().sweep_time, Some(1.0));
     let mut no_evasion = rob.clone();
     no_evasion.safety = Some(SafetyConfig {
         evasion_horizon: Some(0.0),
@@ -72,9 +78,11 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     let mut pd = load("paper_case2.toml");
     pd.controller = ControllerConfig::PdGravity(PdGains::default());
     pd.safety = Some(SafetyConfig::default());
-    // No sweep and no evasion behind another controller unless asked for.
-    assert_eq!(pd.safety_config().unwrap().sweep_time, None);
-    assert_eq!(pd.safety_config().unwrap().evasion_horizon, None);
+    // No sweep, no evasion, no return behind another controller unless asked for.
+    let cfg = pd.safety_config().unwrap();
+    assert_eq!(cfg.sweep_time, None);
+    assert_eq!(cfg.evasion_horizon, None);
+    assert_eq!((cfg.evasion_search, cfg.return_clearance), (None, None));
     let m = pd.run().unwrap().metrics;
     let active = m.safety_active_fraction.expect("a filter ran");
     assert!(active > 0.0 && active < 1.0, "{active}");

@@ -254,9 +254,12 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
 /// corners it at the elbow stop, where joint 1 alone cannot open the gap within its limit.
 /// PD plus gravity meets it with or without the swept barriers, the robust preset without
 /// them; with them the robust preset gets out of the disk's path and does not collide, but
-/// is still on its way at the end of the scene, and with evasion as well (its default) it
-/// reaches its goal (this scene is of suite seed 2, on which the sweep time and the evasion
-/// horizon were chosen: not a held-out measurement, SUITE.md has those).
+/// is still on its way at the end of the scene, and with the constant-velocity evasion as
+/// well (the preset before the space-time search) it reaches its goal. The preset as it is
+/// now (space-time search and return, no sweep) does not collide either but ends parked
+/// folded beside the static disk, 2.7 rad from its goal: a local minimum after the escape
+/// (this scene is of suite seed 2, on which the sweep time and the evasion horizon were
+/// chosen: not a held-out measurement, SUITE.md has those).
 #[test]
 fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     let s = load("limits/filter_fold_corner.toml");
@@ -317,13 +320,12 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         r.metrics.stop_reason
     );
     scene.safety = s.safety.map(|c| SafetyConfig {
-        sweep_time: None,
         evasion_horizon: None,
-        ..c
+        ..previous_preset(c)
     });
     let r = run(&scene);
     report(
-        "fold corner, robust preset (swept barriers and evasion)",
+        "fold corner, the previous robust preset (swept barriers, constant-velocity evasion)",
         &r,
     );
     assert!(
@@ -331,26 +333,54 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         "{:?}",
         r.metrics.stop_reason
     );
+    scene.safety = s.safety.map(|c| SafetyConfig {
+        sweep_time: None,
+        evasion_horizon: None,
+        ..c
+    });
+    let r = run(&scene);
+    report("fold corner, robust preset", &r);
+    let m = &r.metrics;
+    assert!(
+        !m.collided && !m.success && m.final_error > 2.0,
+        "{:?}, final error {}",
+        m.stop_reason,
+        m.final_error
+    );
+}
+
+/// The robust preset's `[safety]` as it was before the space-time search: 1 s swept
+/// barriers, the 25 constant velocities, no return (each key set, so the preset's present
+/// defaults do not fill them).
+fn previous_preset(c: SafetyConfig) -> SafetyConfig {
+    SafetyConfig {
+        sweep_time: Some(1.0),
+        evasion_search: Some(EvasionSearch::Velocities),
+        return_clearance: Some(0.0),
+        ..c
+    }
 }
 
 /// docs/design.md section 8, evasion's limit: a corner that no constant joint velocity
 /// leaves. A disk crossing just under the shoulder makes link 1 swing ahead of it until it
 /// lies above the disk's path, where link 2 hangs into that path below the static disk;
 /// every one of evasion's 25 candidate velocities then collides within its rollout, the best
-/// of them is to stand still, and the crossing disk touches link 2. Without evasion the
-/// same preset folds link 2 up behind the disk and reaches the goal, as Khatib's
-/// controller does; the paper's law and PD plus gravity are hit by link 1 much earlier.
-/// (Suite seed 2, on which evasion's settings were chosen: a limit of the design, not luck
-/// of a held-out scene.)
+/// of them is to stand still, and the crossing disk touches link 2 (the robust preset as it
+/// was, [`previous_preset`]; the preset now searches cells and time instead and leads out,
+/// `space_time_search_leads_out_of_the_evasion_corner`). Without evasion the same preset
+/// folds link 2 up behind the disk and reaches the goal, as Khatib's controller does; the
+/// paper's law and PD plus gravity are hit by link 1 much earlier. (Suite seed 2, on which
+/// evasion's settings were chosen: a limit of the design, not luck of a held-out scene.)
 #[test]
 fn evasion_holds_still_in_a_corner_no_constant_velocity_leaves() {
-    let s = load("limits/evasion_corner_two_movers.toml");
+    let mut s = load("limits/evasion_corner_two_movers.toml");
     assert!(
         s.safety.is_some(),
         "the scenario runs the robust preset's filter"
     );
+    s.safety = s.safety.map(previous_preset);
     let r = run(&s);
-    report("evasion corner, robust preset", &r);
+    report("evasion corner, the previous robust preset", &r);
     let m = &r.metrics;
     assert!(
         matches!(
@@ -412,34 +442,36 @@ fn evasion_holds_still_in_a_corner_no_constant_velocity_leaves() {
 
 /// The same corner with `evasion_search = "space_time"`: a course that bends (cells and
 /// time, not one velocity held) leads out and the arm is never hit, keeping more than 0.1 m
-/// from every obstacle, where the constant-velocity search above is hit. It then parks
-/// folded beside the static disk (the local minimum of docs/design.md section 6, 3 rad
-/// from the goal at the time limit); with return as well (and the swept barriers off) it
-/// reaches the goal. The search's settings were chosen on suite seeds 1 and 3-9, not on
-/// this scene (seed 2).
+/// from every obstacle, where the constant-velocity search above is hit. With the 1 s swept
+/// barriers and no return it then parks folded beside the static disk (the local minimum
+/// of docs/design.md section 6, 3 rad from the goal at the time limit); the robust preset
+/// (the search, return, no sweep) reaches the goal. The search's settings were chosen on
+/// suite seeds 1 and 3-9, not on this scene (seed 2).
 #[test]
 fn space_time_search_leads_out_of_the_evasion_corner() {
     let s = load("limits/evasion_corner_two_movers.toml");
-    let with = |sweep_time: Option<f64>, return_clearance: Option<f64>| {
-        let mut scene = s.clone();
-        scene.safety = s.safety.map(|c| SafetyConfig {
-            evasion_search: Some(EvasionSearch::SpaceTime),
-            sweep_time: sweep_time.or(c.sweep_time),
-            return_clearance,
-            ..c
-        });
-        scene
-    };
-    let r = run(&with(None, None));
-    report("evasion corner, robust preset, space-time search", &r);
+    let mut searched = s.clone();
+    searched.safety = s.safety.map(|c| SafetyConfig {
+        evasion_search: Some(EvasionSearch::SpaceTime),
+        ..previous_preset(c)
+    });
+    let r = run(&searched);
+    report(
+        "evasion corner, space-time search, swept barriers, no return",
+        &r,
+    );
     let m = &r.metrics;
-    assert!(!m.collided && !m.self_collided, "{:?}", m.stop_reason);
+    assert!(
+        !m.collided && !m.self_collided && !m.success,
+        "{:?}",
+        m.stop_reason
+    );
     assert!(m.min_clearance > 0.1, "min clearance {} m", m.min_clearance);
     let evading = m.safety_evasion_fraction.expect("filter metrics");
     assert!(evading > 0.05, "evading in {evading} of the ticks");
 
-    let r = run(&with(Some(0.0), Some(0.1)));
-    report("evasion corner, space-time search, return, no sweep", &r);
+    let r = run(&s);
+    report("evasion corner, robust preset", &r);
     assert!(
         r.metrics.success && !r.metrics.collided,
         "{:?}",

@@ -29,7 +29,8 @@ pub struct SafetyConfig {
     pub torque_bound: [f64; 2],
     /// `sweep_time` (s): a moving obstacle's barrier is the clearance to the region it
     /// sweeps in the next `sweep_time` seconds at its sensed velocity (module docs).
-    /// Finite, >= 0; 0 is off. Absent: [`crate::control::safety::ROBUST_SWEEP_TIME`] behind the robust preset, else 0.
+    /// Finite, >= 0; 0 is off. Absent: [`crate::control::safety::ROBUST_SWEEP_TIME`] (0)
+    /// behind the robust preset, else 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sweep_time: Option<f64>,
     /// `evasion_horizon` (s): the look ahead of evasion, which takes over the nominal torque
@@ -41,13 +42,16 @@ pub struct SafetyConfig {
     /// `return_clearance` (m): with evasion on, an evaluation that finds the course clear of
     /// movers but the arm away from its goal also rolls out the straight joint-space course
     /// to the goal, and tracks it when it keeps this clearance from every sensed obstacle
-    /// ([`crate::control::safety::evasion`], "return"). Finite, >= 0; absent or 0 is off.
+    /// ([`crate::control::safety::evasion`], "return"). Finite, >= 0; 0 is off. Absent:
+    /// [`crate::control::safety::evasion::ROBUST_RETURN_CLEARANCE`] behind the robust
+    /// preset, else off.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub return_clearance: Option<f64>,
     /// `evasion_search`: how evasion finds the velocity to track, `"velocities"` (the 25
     /// constant joint velocities of [`crate::control::safety::evasion`]) or `"space_time"`
     /// (a search over joint-space cells and time, [`crate::control::safety::space_time`]).
-    /// Absent: `"velocities"`.
+    /// Absent: [`crate::control::safety::evasion::ROBUST_EVASION_SEARCH`] (`"space_time"`)
+    /// behind the robust preset, else `"velocities"`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evasion_search: Option<EvasionSearch>,
 }

@@ -53,7 +53,7 @@
 //! Cost per pair with a moving obstacle: `SWEEP_SAMPLES` more signed distances (closed
 //! form for disks and boxes, the nearest pose's whole separation once; parry's whole
 //! separation at every pose for polygons). Behind the robust preset `T_s` is
-//! [`ROBUST_SWEEP_TIME`] unless `[safety]` sets it.
+//! [`ROBUST_SWEEP_TIME`] (0: off) unless `[safety]` sets it.
 //!
 //! The history ([`SafetyState`]) is kept for the first [`TRACKED`] obstacles (by index);
 //! beyond them `h'` is the obstacle-at-rest value `-g . qdot`, which misses the obstacle's
@@ -119,8 +119,10 @@ const CULL_SLACK: f64 = 1e-9;
 pub const SWEEP_SAMPLES: usize = 4;
 
 /// The `sweep_time` (s) of the filter behind the robust preset when `[safety]` does not set
-/// one (chosen on suite seed 2 among 0.5, 1 and 2 s; SUITE.md measures it on other seeds).
-pub const ROBUST_SWEEP_TIME: f64 = 1.0;
+/// one: 0, off. (It was 1 s, chosen on suite seed 2 among 0.5, 1 and 2 s before evasion
+/// existed; with the space-time search the swept barriers cost collisions on sixteen
+/// held-out seeds: SUITE.md.)
+pub const ROBUST_SWEEP_TIME: f64 = 0.0;
 
 /// What the filter did in one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
