@@ -36,8 +36,9 @@
 //!
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
-//! distance; the separation only when it is within `m`); three `49 x 49` byte arrays on the
-//! stack (7.2 KB). No allocation. Measured: BENCHMARKS.md ("Evasion's space-time search").
+//! distance; the separation only when it is within `m`); three `49 x 49` byte arrays and
+//! each joint's 49 sines and cosines on the stack (8.8 KB). No allocation. Measured:
+//! BENCHMARKS.md ("Evasion's space-time search").
 
 use crate::control::safety::state::TRACKED;
 use crate::elementary::sin_cos;
@@ -194,10 +195,10 @@ impl SpaceTime<'_> {
         let layers = floor
             .saturating_add(usize::from((floor as f64) < x))
             .clamp(1, W);
-        // 0 unknown, 1 clear, 2 blocked: each cell's static obstacles, checked once.
         // Each joint's sin and cos per cell offset, once (Trig::new per cell, bit for bit).
         let t1: [(f64, f64); N] = core::array::from_fn(|i| sin_cos(q.x + offset(i) * SEARCH_CELL));
         let t2: [(f64, f64); N] = core::array::from_fn(|j| sin_cos(q.y + offset(j) * SEARCH_CELL));
+        // 0 unknown, 1 clear, 2 blocked: each cell's static obstacles, checked once.
         let mut statics = [[0u8; N]; N];
         let mut reached = [[0u8; N]; N];
         reached[W][W] = START;
