@@ -4,15 +4,17 @@
         [--controllers robust,robust_previous] [--families rising,crossing,two_movers]
 
 A controller is a suite controller's name, optionally with dotted scenario overrides in
-brackets, ``;`` between them: ``robust[safety.sweep_time=0]`` runs the robust preset with
-``[safety] sweep_time = 0`` (values are read as JSON, else kept as strings).
+brackets, ``;`` between them: ``robust[safety.sweep_time=1]`` runs the robust preset with
+``[safety] sweep_time = 1`` (values are read as JSON, else kept as strings).
 
 One seed's 100 scenes per family cannot tell a 1 % collision rate from 3 % (docs/fitting.md):
 this runs ``count`` scenes per family, speed band (0.1-0.4 and 0.4-0.6 m/s) and seed, for
 each controller, and prints per family and band the successes and collisions summed over
 the seeds, with Wilson's 95 % interval of each rate, and the spread of the per-seed counts
 (min-max). Seed 2 is left out by default: the robust preset's evasion and return settings
-were chosen on it. Every controller runs on the same scenes. Self-collisions count as
+were chosen on it. The space-time search's settings were chosen on the default seeds (1
+and 3-9), so for the preset as it is now a held-out run takes other seeds (SUITE.md used
+18-33). Every controller runs on the same scenes. Self-collisions count as
 collisions. Runs on local threads (``pf.simulate_batch``).
 """
 

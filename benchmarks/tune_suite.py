@@ -94,9 +94,10 @@ def main() -> None:
     train = scenes(families, a.train, 2, (0.1, 0.4), BASE)
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the
-    # scene's controller, so the tuner would start them at the box centre).
-    start = {"safety.k0": 36.0, "safety.k1": 12.0, "safety.margin": 0.02, "safety.sweep_time": 1.0,
-             "safety.evasion_horizon": 3.0}
+    # scene's controller, so the tuner would start them at the box centre): the settings a
+    # run of the preset uses (Scenario.safety, its defaults filled in).
+    shipped = train[0].safety or {}
+    start = {f"safety.{k}": float(shipped[k]) for k in ("k0", "k1", "margin", "sweep_time", "evasion_horizon")}
     objective = near_miss_objective(a.near) if a.near > 0 else None
     r = tune(SPACE, train, objective=objective, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0

@@ -66,6 +66,16 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     assert evading == pytest.approx(r.metrics["safety_evasion_fraction"], abs=1e-12) and evading > 0
 
 
+def test_the_preset_evades_by_the_space_time_search_unless_told_otherwise() -> None:
+    """The preset's run is the space-time search's (the same trajectory as asking for it),
+    and the constant-velocity search gives another one: the key reaches the filter."""
+    scene = rising_disk_scene()
+    runs = {k: pf.simulate(scene.replace({"safety.evasion_search": k}) if k else scene)
+            for k in (None, "space_time", "velocities")}
+    np.testing.assert_array_equal(np.asarray(runs[None].q), np.asarray(runs["space_time"].q))
+    assert not np.array_equal(np.asarray(runs[None].q)[-1], np.asarray(runs["velocities"].q)[-1])
+
+
 def test_nothing_near_leaves_the_torque_alone_and_a_near_mover_changes_it() -> None:
     sf = pf.SafetyFilter(arm())
     tau, report = sf.filter((20.0, -5.0), (0.3, 0.2), (0.0, 0.0))

@@ -21,9 +21,7 @@ use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
 use arm_dyn::control::safety::config::EvasionSearch;
 use arm_dyn::control::safety::evasion::ROBUST_EVASION_HORIZON;
-use arm_dyn::control::safety::{
-    SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME,
-};
+use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
 use arm_dyn::control::{ControlInput, Controller};
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
@@ -217,11 +215,12 @@ fn control(cr: &mut Criterion) {
         &limited,
         &cycle,
     );
-    // As a scenario runs the robust preset: the filter's swept barriers of movers (1 s).
+    // The filter's swept barriers of movers (1 s; the previous robust preset's, off behind
+    // the preset since its evasion became the space-time search).
     let swept = SafetyFilter::new(
         limited,
         SafetyConfig {
-            sweep_time: Some(ROBUST_SWEEP_TIME),
+            sweep_time: Some(1.0),
             ..SafetyConfig::default()
         },
         Some(DEFAULT_Q2_RANGE),

@@ -311,7 +311,8 @@ impl PyScenario {
 
     /// The safety filter's settings a run of this scenario uses, defaults included
     /// (arm_dyn's `Scenario::safety_config`: the `[safety]` table, or the robust preset's
-    /// defaults with its `sweep_time`; k0 1/s^2, k1 1/s, margins m and rad, s, N m), or None
+    /// defaults with its evasion, search and return; k0 1/s^2, k1 1/s, margins m and rad, s,
+    /// N m), or None
     /// when no filter runs.
     #[getter]
     fn safety<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {

@@ -6,6 +6,7 @@ use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_preset::ROBUST_GOAL_FADE;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
+use arm_dyn::control::safety::config::EvasionSearch;
 use arm_dyn::control::safety::evasion::{
     ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE,
 };
@@ -48,6 +49,26 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
         ..SafetyConfig::default()
     });
     assert_eq!(swept.safety_config().unwrap().sweep_time, Some(1.0));
+    // So do the search and return: a table's choice survives the preset's filling.
+    let mut previous = rob.clone();
+    previous.safety = Some(SafetyConfig {
+        evasion_search: Some(EvasionSearch::Velocities),
+        return_clearance: Some(0.0),
+        ..SafetyConfig::default()
+    });
+    let cfg = previous.safety_config().unwrap();
+    assert_eq!(
+        (
+            cfg.evasion_search,
+            cfg.return_clearance,
+            cfg.evasion_horizon
+        ),
+        (
+            Some(EvasionSearch::Velocities),
+            Some(0.0),
+            Some(ROBUST_EVASION_HORIZON)
+        )
+    );
     let mut no_evasion = rob.clone();
     no_evasion.safety = Some(SafetyConfig {
         evasion_horizon: Some(0.0),

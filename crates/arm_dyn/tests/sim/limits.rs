@@ -154,22 +154,32 @@ fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
     report("no q2 limit, robust preset without the sweep", &r);
     assert!(r.metrics.self_collided, "{:?}", r.metrics.stop_reason);
     assert!(r.metrics.stop_reason.time() > m.stop_reason.time());
-    // With them (the preset's default; the sweep time was chosen on suite scenes, never on
-    // this one) link 2 leaves the disk's path instead of folding ahead of it: no contact of
-    // any kind, and the arm ends at its goal (docs/design.md sections 6 and 8).
-    robust.safety = None;
-    let r = run(&robust);
-    report("no q2 limit, robust preset (swept barriers)", &r);
-    assert!(
-        !r.metrics.self_collided && !r.metrics.collided,
-        "{:?}",
-        r.metrics.stop_reason
-    );
-    assert!(
-        r.metrics.final_error < 0.01,
-        "final error {}",
-        r.metrics.final_error
-    );
+    // With them (the previous preset: 1 s sweep, constant-velocity evasion; the sweep time
+    // was chosen on suite scenes, never on this one) link 2 leaves the disk's path instead of
+    // folding ahead of it, and so it does with the preset's evasion now (the space-time
+    // search and return, no sweep): no contact of any kind, and the arm ends at its goal
+    // (docs/design.md sections 6 and 8).
+    for (label, safety) in [
+        (
+            "no q2 limit, the previous robust preset (swept barriers)",
+            Some(previous_preset(SafetyConfig::default())),
+        ),
+        ("no q2 limit, robust preset", None),
+    ] {
+        robust.safety = safety;
+        let r = run(&robust);
+        report(label, &r);
+        assert!(
+            !r.metrics.self_collided && !r.metrics.collided,
+            "{label}: {:?}",
+            r.metrics.stop_reason
+        );
+        assert!(
+            r.metrics.final_error < 0.01,
+            "{label}: final error {}",
+            r.metrics.final_error
+        );
+    }
 }
 
 #[test]
@@ -302,10 +312,11 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         let infeasible = m.safety_infeasible_ticks.expect("filter metrics");
         assert!(infeasible > 100, "{label}: {infeasible} infeasible ticks");
     }
-    // The robust preset with its swept barriers but without evasion leaves the disk's path
-    // and does not collide, still on its way at the end; with evasion too (its default:
-    // the look ahead sees the disk's path while the arm still waits in it) it reaches its
-    // goal. Both were chosen on suite seed 2, of which this scene is one.
+    // The robust preset with the swept barriers but without evasion leaves the disk's path
+    // and does not collide, still on its way at the end; with the constant-velocity evasion
+    // too (the previous preset: the look ahead sees the disk's path while the arm still
+    // waits in it) it reaches its goal. Both were chosen on suite seed 2, of which this
+    // scene is one.
     let mut scene = s.clone();
     scene.controller = robust;
     scene.safety = with_sweep(1.0);

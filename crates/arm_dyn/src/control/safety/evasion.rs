@@ -34,8 +34,10 @@
 //! tracking, but the velocity comes from a search over joint-space cells and time
 //! ([`crate::control::safety::space_time`]): the first step of a course that may bend,
 //! where the 25 constant velocities cannot (the evasion corner, docs/design.md section 8).
+//! About 0.36 ms per evaluation against 10 us (BENCHMARKS.md).
 //!
-//! **Return** (`return_clearance` `c_r` > 0 m, off by default): an evaluation that finds
+//! **Return** (`return_clearance` `c_r` > 0 m; off unless set, 0.1 m behind the robust
+//! preset): an evaluation that finds
 //! the course clear of movers, with the goal more than [`RETURN_MIN_ERROR`] away, also rolls
 //! out the straight joint-space course to the goal,
 //!

@@ -11,7 +11,7 @@
 //!
 //! ```text
 //! cells    q + h (i, j),  |i|, |j| <= W = SEARCH_HALF_WIDTH
-//! layers   tau_k = k h / v_s,  k = 1..K,  K = min(ceil(T_e v_s / h), W)
+//! layers   tau_k = k h / v_s,  k = 1..K,  K = clamp(ceil(T_e v_s / h), 1, W)
 //! R_0 = { (0, 0) },   R_k = N(R_{k-1}) ∩ F_k(m)
 //! ```
 //!
@@ -22,13 +22,17 @@
 //! velocity `u_j` (static and untracked obstacles checked once per cell). A cell of the last
 //! layer counts only if, held still, it also stays `m` clear of the movers at
 //! `tau_K + 0.25 s n` up to [`SEARCH_HOLD`] more seconds: a course that ends where a mover
-//! arrives next is no way out.
+//! arrives next is no way out. Clearances are checked at the layer times only: between two
+//! layers a diagonal step moves the tip by up to about 0.4 m, and an obstacle thinner than
+//! that may lie between the samples (the margins and the barriers are the guard).
 //!
 //! The choice: the deepest layer reached and, in it, the cell nearest the goal `q_d`
-//! (`|q - q_d|_1`; first in scan order on ties); the velocity tracked is `v_s` times the
-//! first step of a course to it. Every reached cell carries one first step: of those its
-//! reached predecessors carry, the one nearest the mean step `(i, j) / k` from the start
-//! (first in the order stay, q2 -1, +1, then q1 -1 with q2 0, -1, +1, then q1 +1 on ties),
+//! (`|q - q_d|_1`; on ties the first in scan order, `i` outer and `j` inner, both
+//! ascending); the velocity tracked is `v_s` times the first step of a course to it. Every
+//! reached cell carries one first step: of those its reached predecessors carry, the one
+//! nearest the mean step `(i, j) / k` from the start (on ties, the predecessor first in
+//! [`STEPS`] order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
+//! (-1, 1), (1, 0), (1, -1), (1, 1)),
 //! so the arm heads straight for where it is going rather than along an arbitrary one of
 //! the equally short courses. Two passes, [`SEARCH_MARGINS`]: a course through every layer
 //! at 0.12 m, else the deepest at 0.06 m. `None` (no step at all is free) leaves the
@@ -36,7 +40,8 @@
 //!
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
-//! distance; the separation only when it is within `m`); three `49 x 49` byte arrays and
+//! distance; the separation only when it is within `m`), and for a last-layer cell that
+//! could be the best, 12 more checks against the movers (the hold); three `49 x 49` byte arrays and
 //! each joint's 49 sines and cosines on the stack (8.8 KB). No allocation. Measured:
 //! BENCHMARKS.md ("Evasion's space-time search").
 
