@@ -31,7 +31,7 @@
 //! ascending); the velocity tracked is `v_s` times the first step of a course to it. Every
 //! reached cell carries one first step: of those its reached predecessors carry, the one
 //! nearest the mean step `(i, j) / k` from the start (on ties, the predecessor first in
-//! [`STEPS`] order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
+//! the `STEPS` order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
 //! (-1, 1), (1, 0), (1, -1), (1, 1)),
 //! so the arm heads straight for where it is going rather than along an arbitrary one of
 //! the equally short courses. Two passes, [`SEARCH_MARGINS`]: a course through every layer
