@@ -305,12 +305,20 @@ fn control(cr: &mut Criterion) {
             Some(DEFAULT_Q2_RANGE),
         )
         .unwrap();
+        // One filter tick at t from a memory, the nominal torque gravity alone.
+        let tick = |filter: &SafetyFilter,
+                    memory: &mut SafetyState,
+                    t: f64,
+                    state: ArmState,
+                    scene: &[Obstacle]| {
+            let g = limited.gravity(state.q);
+            filter.filter_state(memory, state, GOAL, t, scene, SENSING_RANGE, g)
+        };
         let primed: Vec<SafetyState> = evaluations
             .iter()
             .map(|(t, state, scene)| {
                 let mut memory = SafetyState::default();
-                let g = limited.gravity(state.q);
-                filter.filter_state(&mut memory, *state, GOAL, t - 0.06, scene, SENSING_RANGE, g);
+                tick(&filter, &mut memory, t - 0.06, *state, scene);
                 memory
             })
             .collect();
@@ -319,11 +327,7 @@ fn control(cr: &mut Criterion) {
             .zip(&primed)
             .filter(|((t, state, scene), memory)| {
                 let mut memory = **memory;
-                let g = limited.gravity(state.q);
-                filter
-                    .filter_state(&mut memory, *state, GOAL, *t, scene, SENSING_RANGE, g)
-                    .1
-                    .evading
+                tick(&filter, &mut memory, *t, *state, scene).1.evading
             })
             .count();
         println!(
@@ -336,18 +340,14 @@ fn control(cr: &mut Criterion) {
                 i = common::next(i, evaluations.len());
                 let (t, state, scene) = &evaluations[i];
                 let mut memory = primed[i];
-                let g = limited.gravity(state.q);
-                black_box(&filter)
-                    .filter_state(
-                        &mut memory,
-                        *state,
-                        GOAL,
-                        *t,
-                        black_box(scene),
-                        SENSING_RANGE,
-                        g,
-                    )
-                    .0
+                tick(
+                    black_box(&filter),
+                    &mut memory,
+                    *t,
+                    *state,
+                    black_box(scene),
+                )
+                .0
             })
         });
     }

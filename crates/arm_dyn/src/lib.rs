@@ -31,6 +31,9 @@ pub mod sim;
 #[cfg(feature = "std")]
 pub mod scenario;
 
+#[cfg(test)]
+mod test_rng;
+
 pub use error::ArmError;
 pub use model::state::{ArmState, Mat2, Point, Vec2};
 pub use model::trig::Trig;

@@ -61,7 +61,7 @@ use crate::control::ControlInput;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
 use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
-use crate::model::state::Vec2;
+use crate::model::state::{Point, Vec2};
 use crate::Trig;
 
 /// Seconds between evaluations.
@@ -145,6 +145,14 @@ impl Evasion<'_> {
         }
     }
 
+    /// Joint 2's range less the joint margin (rad), `[lo + jm, max(hi - jm, lo + jm)]`: the
+    /// q2 a rollout is clamped to and the cells the space-time search may use.
+    fn q2_band(&self) -> Option<[f64; 2]> {
+        let jm = self.config.joint_margin;
+        self.q2_range
+            .map(|[lo, hi]| [lo + jm, (hi - jm).max(lo + jm)])
+    }
+
     /// The velocity to track, or `None` to keep the nominal torque (module docs). `PRUNE`
     /// skips what cannot change the choice (rollouts that can no longer win, poses beyond
     /// the clearance so far); off, every pose of every candidate is separated (the test's
@@ -179,7 +187,7 @@ impl Evasion<'_> {
             return self.return_course(input, horizon, |v| rollout(v, &|_| false).0);
         }
         if self.config.evasion_search == Some(EvasionSearch::SpaceTime) {
-            return self.space_time(state, input, obstacles, sensing_range, horizon);
+            return self.space_time(state, input, &now, obstacles, sensing_range, horizon);
         }
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
         let mut best: Option<(f64, f64, Vec2)> = None;
@@ -211,23 +219,21 @@ impl Evasion<'_> {
         &self,
         state: &SafetyState,
         input: &ControlInput<'_>,
+        now: &[Prepared; 2],
         obstacles: &[Obstacle],
         sensing_range: f64,
         horizon: f64,
     ) -> Option<Vec2> {
-        let now = Prepared::links(&input.segments, self.arm.radius());
-        let sensed = |j: usize| {
-            let position = obstacles[j].position_at(input.t);
-            now.iter()
-                .any(|p| lower_bound(p, &obstacles[j], position) <= sensing_range)
+        let is_sensed = |j: usize| {
+            let o = &obstacles[j];
+            sensed(now, o, o.position_at(input.t), sensing_range)
         };
-        let jm = self.config.joint_margin;
         let search = SpaceTime {
             arm: self.arm,
-            q2_band: self.q2_range.map(|[lo, hi]| [lo + jm, hi - jm]),
+            q2_band: self.q2_band(),
             speed: EVASION_SPEED,
         };
-        let scene = Scene::new(obstacles, input.t, &sensed, &state.velocity);
+        let scene = Scene::new(obstacles, input.t, &is_sensed, &state.velocity);
         search.search(&scene, input.state.q, input.goal, horizon)
     }
 
@@ -275,13 +281,13 @@ impl Evasion<'_> {
         sensing_range: f64,
         hopeless: &dyn Fn(f64) -> bool,
     ) -> (f64, f64) {
-        let jm = self.config.joint_margin;
+        let band = self.q2_band();
         // The rollout's poses, each capsule prepared once.
         let poses: [(f64, [Prepared; 2]); EVASION_SAMPLES] = core::array::from_fn(|k| {
             let tau = horizon * (k + 1) as f64 / EVASION_SAMPLES as f64;
             let mut qk = q + v * tau;
-            if let Some([lo, hi]) = self.q2_range {
-                qk.y = qk.y.clamp(lo + jm, (hi - jm).max(lo + jm));
+            if let Some([lo, hi]) = band {
+                qk.y = qk.y.clamp(lo, hi);
             }
             let segments = self.arm.link_segments_at(&Trig::new(qk));
             (tau, Prepared::links(&segments, self.arm.radius()))
@@ -290,10 +296,7 @@ impl Evasion<'_> {
         for (j, obstacle) in obstacles.iter().enumerate() {
             // Each obstacle posed, tested for sensing and given its velocity once.
             let position = obstacle.position_at(t);
-            if now
-                .iter()
-                .all(|p| lower_bound(p, obstacle, position) > sensing_range)
-            {
+            if !sensed(now, obstacle, position, sensing_range) {
                 continue;
             }
             let u = if j < TRACKED {
@@ -326,21 +329,20 @@ impl Evasion<'_> {
     }
 }
 
+/// Whether `obstacle` at `position` is sensed from the links `now`: its bounding circle is
+/// within `sensing_range` of a link (not beyond it from both).
+fn sensed(now: &[Prepared; 2], obstacle: &Obstacle, position: Point, sensing_range: f64) -> bool {
+    !now.iter()
+        .all(|p| lower_bound(p, obstacle, position) > sensing_range)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geometry::motion::Motion;
     use crate::geometry::proximity::Proximity;
     use crate::model::state::{ArmState, Point};
-
-    /// A reproducible uniform sample in `[lo, hi)` (xorshift64*).
-    fn uniform(seed: &mut u64, lo: f64, hi: f64) -> f64 {
-        *seed ^= *seed >> 12;
-        *seed ^= *seed << 25;
-        *seed ^= *seed >> 27;
-        let u = (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
+    use crate::test_rng::uniform;
 
     #[test]
     fn pruned_search_chooses_what_the_exhaustive_search_does() {

@@ -178,15 +178,23 @@ impl SpaceTime<'_> {
         horizon: f64,
     ) -> Option<Vec2> {
         let [whole, deepest] = SEARCH_MARGINS;
-        self.pass(scene, q, goal, horizon, whole, true)
-            .or_else(|| self.pass(scene, q, goal, horizon, deepest, false))
+        // Each joint's sin and cos per cell offset, once for both passes (Trig::new per
+        // cell, bit for bit).
+        let trig = Tables {
+            q1: core::array::from_fn(|i| sin_cos(q.x + offset(i) * SEARCH_CELL)),
+            q2: core::array::from_fn(|j| sin_cos(q.y + offset(j) * SEARCH_CELL)),
+        };
+        self.pass(scene, &trig, q, goal, horizon, whole, true)
+            .or_else(|| self.pass(scene, &trig, q, goal, horizon, deepest, false))
     }
 
     /// One pass at clearance `margin`; with `whole`, `None` unless a course reaches the
     /// last layer.
+    #[allow(clippy::too_many_arguments)]
     fn pass(
         &self,
         scene: &Scene<'_>,
+        trig: &Tables,
         q: Vec2,
         goal: Vec2,
         horizon: f64,
@@ -200,9 +208,6 @@ impl SpaceTime<'_> {
         let layers = floor
             .saturating_add(usize::from((floor as f64) < x))
             .clamp(1, W);
-        // Each joint's sin and cos per cell offset, once (Trig::new per cell, bit for bit).
-        let t1: [(f64, f64); N] = core::array::from_fn(|i| sin_cos(q.x + offset(i) * SEARCH_CELL));
-        let t2: [(f64, f64); N] = core::array::from_fn(|j| sin_cos(q.y + offset(j) * SEARCH_CELL));
         // 0 unknown, 1 clear, 2 blocked: each cell's static obstacles, checked once.
         let mut statics = [[0u8; N]; N];
         let mut reached = [[0u8; N]; N];
@@ -226,9 +231,8 @@ impl SpaceTime<'_> {
                     {
                         continue;
                     }
-                    let trig = Trig::from_sin_cos(t1[i], t2[j]);
-                    let preps =
-                        Prepared::links(&self.arm.link_segments_at(&trig), self.arm.radius());
+                    let at = Trig::from_sin_cos(trig.q1[i], trig.q2[j]);
+                    let preps = Prepared::links(&self.arm.link_segments_at(&at), self.arm.radius());
                     if statics[i][j] == 0 {
                         statics[i][j] = if scene.clear(&preps, 0.0, margin, false) {
                             1
@@ -266,10 +270,28 @@ impl SpaceTime<'_> {
             return None;
         }
         best.map(|(_, _, label)| {
-            let l = i64::from(label) - 1;
-            Vec2::new((l / 3 - 1) as f64, (l % 3 - 1) as f64) * self.speed
+            let (di, dj) = step_of(label);
+            Vec2::new(di as f64, dj as f64) * self.speed
         })
     }
+}
+
+/// `(sin, cos)` of each joint at each cell offset: `q1[i]` of `q.x + offset(i) h`, `q2[j]`
+/// of `q.y + offset(j) h`.
+struct Tables {
+    q1: [(f64, f64); N],
+    q2: [(f64, f64); N],
+}
+
+/// The label of the first step `(di, dj)` (each in -1..=1): `1 + 3 (di + 1) + (dj + 1)`.
+fn label_of(di: i64, dj: i64) -> u8 {
+    (1 + 3 * (di + 1) + (dj + 1)) as u8
+}
+
+/// The first step `(di, dj)` a label (1..=9) names; [`label_of`]'s inverse.
+fn step_of(label: u8) -> (i64, i64) {
+    let l = i64::from(label) - 1;
+    (l / 3 - 1, l % 3 - 1)
 }
 
 /// The cell's offset (cells) from the arm's.
@@ -291,12 +313,12 @@ fn inherited(reached: &[[u8; N]; N], i: usize, j: usize, k: usize) -> u8 {
         let label = match reached[pi as usize][pj as usize] {
             0 => continue,
             // A first step: the label names the step from the start to this cell.
-            START => (1 + 3 * (i as i64 - W as i64 + 1) + (j as i64 - W as i64 + 1)) as u8,
+            START => label_of(i as i64 - W as i64, j as i64 - W as i64),
             l => l,
         };
-        let l = i64::from(label) - 1;
-        let (si, sj) = ((l / 3 - 1) as f64, (l % 3 - 1) as f64);
-        let d = (si - mi) * (si - mi) + (sj - mj) * (sj - mj);
+        let (si, sj) = step_of(label);
+        let (si, sj) = (si as f64 - mi, sj as f64 - mj);
+        let d = si * si + sj * sj;
         if best.is_none_or(|(bd, _)| d < bd) {
             best = Some((d, label));
         }
@@ -319,15 +341,7 @@ mod tests {
     use crate::geometry::capsule::LinkCapsule;
     use crate::geometry::distance::capsule_obstacle_parry;
     use crate::geometry::motion::Motion;
-
-    /// A reproducible uniform sample in `[lo, hi)` (xorshift64*).
-    fn uniform(seed: &mut u64, lo: f64, hi: f64) -> f64 {
-        *seed ^= *seed >> 12;
-        *seed ^= *seed << 25;
-        *seed ^= *seed >> 27;
-        let u = (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
+    use crate::test_rng::uniform;
 
     type Cell = (i64, i64);
 
