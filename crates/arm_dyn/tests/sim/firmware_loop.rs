@@ -11,6 +11,7 @@ use arm_dyn::control::harmonic::{HarmonicController, HarmonicParams};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
 use arm_dyn::control::{ControlInput, Controller};
+use arm_dyn::geometry::motion::Motion;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::geometry::proximity::sense;
 use arm_dyn::integrate::rk4::Rk4;
@@ -120,6 +121,8 @@ fn four_obstacles() -> Vec<Obstacle> {
 fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     use arm_dyn::control::filtered::Filtered;
     use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+    use arm_dyn::control::safety::config::EvasionSearch;
+    use arm_dyn::control::safety::evasion::{ROBUST_EVASION_HORIZON, ROBUST_RETURN_CLEARANCE};
     use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
     let arm = TwoLinkArm::paper()
         .with_torque_limits([150.0, 40.0])
@@ -155,6 +158,47 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     }
     assert_eq!(allocations() - before, 0, "Filtered::tick allocated");
     assert!(state.is_finite(), "{state:?}");
+
+    // With evasion as the robust preset runs it (each search, and return), ticks that
+    // evaluate and evade included: the static box and disk, and a disk 0.5 m to the right of
+    // the tip heading for it at 0.3 m/s.
+    let tip = arm.link_segments(PAPER_START)[1].1;
+    let mut threatened: Vec<Obstacle> = case2().into_iter().take(2).collect();
+    threatened.push(
+        Obstacle::disk(tip + Vec2::new(0.5, 0.0), 0.12)
+            .unwrap()
+            .with_motion(Motion::constant_velocity(Vec2::new(-0.3, 0.0)).unwrap())
+            .unwrap(),
+    );
+    let obstacles = &threatened[..];
+    for search in [EvasionSearch::Velocities, EvasionSearch::SpaceTime] {
+        let config = SafetyConfig {
+            evasion_horizon: Some(ROBUST_EVASION_HORIZON),
+            evasion_search: Some(search),
+            return_clearance: Some(ROBUST_RETURN_CLEARANCE),
+            ..SafetyConfig::default()
+        };
+        let evading = Filtered {
+            controller: robust,
+            filter: SafetyFilter::new(arm, config, Some(DEFAULT_Q2_RANGE)).unwrap(),
+            obstacles,
+            sensing_range,
+        };
+        let mut memory = Default::default();
+        let mut state = ArmState::at_rest(PAPER_START);
+        let (before, mut evaded) = (allocations(), 0);
+        for k in 0..TICKS {
+            let (out, report) = evading.tick(&mut memory, &arm, state, PAPER_GOAL, k as f64 * DT);
+            evaded += usize::from(report.evading);
+            state = arm.step(&Rk4, &state, out.tau, DT);
+        }
+        assert_eq!(
+            allocations() - before,
+            0,
+            "{search:?}: Filtered::tick allocated"
+        );
+        assert!(evaded > 0, "{search:?}: evasion never took over");
+    }
 }
 
 #[test]
