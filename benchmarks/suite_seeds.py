@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/suite_seeds.py [--seeds 1,3,4,5,6,7,8,9] [--count 100]
         [--controllers robust,robust_previous] [--families rising,crossing,two_movers]
+        [--bands 0.1:0.4,0.4:0.6]
 
 A controller is a suite controller's name, optionally with dotted scenario overrides in
 brackets, ``;`` between them: ``robust[safety.sweep_time=1]`` runs the robust preset with
@@ -29,8 +30,6 @@ from typing import Any
 import pyfuzzy as pf
 from pyfuzzy.suite.controllers import CONTROLLERS
 from pyfuzzy.suite.families import generate
-
-BANDS = ((0.1, 0.4), (0.4, 0.6))
 
 
 def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -75,7 +74,13 @@ def main() -> None:
     ap.add_argument("--count", type=int, default=100)
     ap.add_argument("--controllers", default="robust,robust_previous")
     ap.add_argument("--families", default="rising,crossing,two_movers")
+    ap.add_argument("--bands", default="0.1:0.4,0.4:0.6",
+                    help="speed bands lo:hi (m/s), comma-separated; one is enough for static families")
     a = ap.parse_args()
+    try:
+        bands = [(float(lo), float(hi)) for lo, _, hi in (b.partition(":") for b in a.bands.split(",") if b)]
+    except ValueError:
+        raise SystemExit(f"--bands {a.bands!r}: expected lo:hi pairs such as 0.1:0.4") from None
     seeds = [int(s) for s in a.seeds.split(",") if s]
     # Commas inside brackets belong to the overrides' values, not to the list.
     names, depth, cur = [], 0, ""
@@ -94,7 +99,7 @@ def main() -> None:
     cells: dict[tuple[str, str, tuple[float, float]], list[tuple[int, int, int]]] = {}
     for seed in seeds:
         for family in families:
-            for band in BANDS:
+            for band in bands:
                 scenes = generate(family, a.count, seed=seed, speed=band)
                 for label, spec, overrides in controllers:
                     runs = [spec.on(s.scenario()) for s in scenes]
@@ -109,7 +114,7 @@ def main() -> None:
     print("| family | speeds | controller | n | successes (%) [95 % CI] | collisions (%) [95 % CI] | per seed: success, collisions (min-max) |")
     print("|---|---|---|---:|---|---|---|")
     for family in families:
-        for band in BANDS:
+        for band in bands:
             for label, _spec, _overrides in controllers:
                 per = cells[(label, family, band)]
                 ok, hit, n = (sum(x[i] for x in per) for i in range(3))

@@ -22,8 +22,8 @@ def arm() -> pf.TwoLinkArm:
 
 def rising_disk_scene() -> pf.Scenario:
     """Case 2 with a disk rising at 0.4 m/s from (0.4, -2.6) under the torque-limited arm:
-    the robust preset's evasion (with its return) takes over in about 70 % of the ticks and the barriers
-    act in 8-16 %."""
+    the robust preset's evasion (with its return and return's search) takes over in nearly every
+    tick and the barriers act in 3-6 % (return's straight course only: 70 % and 8-16 %)."""
     data = pf.paper_scenario("2").to_dict()
     data["controller"] = {"kind": "fuzzy", "preset": "robust"}
     data["arm"] = {"preset": "paper", "torque_limits": list(LIMITS)}
@@ -45,6 +45,7 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     settings = scene.safety
     assert settings is not None and (settings["sweep_time"], settings["evasion_horizon"]) == (0.0, 3.0)
     assert (settings["evasion_search"], settings["return_clearance"]) == (search or "space_time", 0.1)
+    assert settings["return_search"] == "space_time"
     sf = pf.SafetyFilter(arm(), **{k: v for k, v in settings.items() if k != "enabled"})
     goal = np.asarray(scene.to_dict()["goal"]["q"], float)
     q, qd = np.asarray(scene.to_dict()["start"]["q"], float), np.zeros(2)
@@ -59,7 +60,7 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     np.testing.assert_array_equal(np.array(qs), np.asarray(r.q))
     active = np.mean([rep["active"] for rep in reports[:-1]])
     assert active == pytest.approx(r.metrics["safety_active_fraction"], abs=1e-12)
-    assert active > 0.05
+    assert active > 0.02
     assert sum(rep["infeasible"] for rep in reports[:-1]) == r.metrics["safety_infeasible_ticks"]
     assert min(rep["barrier_min"] for rep in reports) == pytest.approx(r.metrics["min_barrier"], abs=1e-12)
     evading = np.mean([rep["evading"] for rep in reports[:-1]])
@@ -74,6 +75,23 @@ def test_the_preset_evades_by_the_space_time_search_unless_told_otherwise() -> N
             for k in (None, "space_time", "velocities")}
     np.testing.assert_array_equal(np.asarray(runs[None].q), np.asarray(runs["space_time"].q))
     assert not np.array_equal(np.asarray(runs[None].q)[-1], np.asarray(runs["velocities"].q)[-1])
+
+
+def test_return_search_leads_out_of_a_park_the_straight_course_leaves_the_arm_in() -> None:
+    """The arm folded beside Case 2's box with its goal across it (a pose two_movers scenes
+    park in after an escape), the movers gone: with return's straight course only the
+    fuzzy law holds the arm there; the preset's return search leads it round to the goal."""
+    d = rising_disk_scene().to_dict()
+    d["obstacles"] = [o for o in d["obstacles"] if "motion" not in o]
+    d["start"], d["goal"] = {"q": [2.17, 2.38]}, {"q": [1.2, 0.34]}
+    d["sim"]["duration"] = 20.0
+    scene = pf.Scenario.from_dict(d)
+    planned = pf.simulate(scene).metrics
+    straight = pf.simulate(scene.replace({"safety.return_search": "straight"})).metrics
+    assert planned["success"] and not planned["collided"], planned["stop_reason"]
+    assert planned["safety_evasion_fraction"] > 0.1
+    assert not straight["success"] and straight["final_error"] > 1.5, straight["stop_reason"]
+    assert straight["safety_evasion_fraction"] == 0.0
 
 
 def test_nothing_near_leaves_the_torque_alone_and_a_near_mover_changes_it() -> None:
@@ -131,6 +149,8 @@ def test_reset_and_copies_start_a_fresh_run_with_the_same_settings() -> None:
         ({"return_clearance": float("inf")}, pf.InputError, "return_clearance"),
         ({"evasion_search": "astar"}, pf.InputError, "evasion_search"),
         ({"evasion_search": 3}, pf.InputTypeError, "evasion_search"),
+        ({"return_search": "planned"}, pf.InputError, "return_search"),
+        ({"return_search": 1.0}, pf.InputTypeError, "return_search"),
         ({"arm": 3}, pf.InputTypeError, "arm"),
     ],
 )

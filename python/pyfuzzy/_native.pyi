@@ -692,6 +692,7 @@ class SafetyFilter:
         evasion_horizon: float | None = None,
         return_clearance: float | None = None,
         evasion_search: Literal["velocities", "space_time"] | None = None,
+        return_search: Literal["straight", "space_time"] | None = None,
     ) -> Self: ...
     def filter(
         self,

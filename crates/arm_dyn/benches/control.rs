@@ -19,8 +19,8 @@ use arm_dyn::control::filtered::Filtered;
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::khatib::Khatib;
 use arm_dyn::control::pd_gravity::PdGravity;
-use arm_dyn::control::safety::config::EvasionSearch;
-use arm_dyn::control::safety::evasion::ROBUST_EVASION_HORIZON;
+use arm_dyn::control::safety::config::{EvasionSearch, ReturnSearch};
+use arm_dyn::control::safety::evasion::{ROBUST_EVASION_HORIZON, ROBUST_RETURN_CLEARANCE};
 use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
 use arm_dyn::control::{ControlInput, Controller};
 use arm_dyn::geometry::motion::Motion;
@@ -348,6 +348,57 @@ fn control(cr: &mut Criterion) {
                     black_box(scene),
                 )
                 .0
+            })
+        });
+    }
+
+    // Return's evaluations, by each return (evasion 3 s, return 0.1 m, no sweep): the
+    // scene's static box and disk alone, each state of the cycle (every fourth) at rest
+    // with its goal the state's mirror image (-q1, -q2), so that the straight course often
+    // meets an obstacle and the space-time return plans around it. Printed: how many of
+    // the evaluations track a return course.
+    let homeward: Vec<(f64, ArmState, Vec2)> = cycle
+        .iter()
+        .step_by(4)
+        .map(|&(t, state)| (t, ArmState::at_rest(state.q), -state.q))
+        .collect();
+    for (name, search) in [
+        ("straight", ReturnSearch::Straight),
+        ("space_time", ReturnSearch::SpaceTime),
+    ] {
+        let filter = SafetyFilter::new(
+            limited,
+            SafetyConfig {
+                evasion_horizon: Some(ROBUST_EVASION_HORIZON),
+                evasion_search: Some(EvasionSearch::SpaceTime),
+                return_clearance: Some(ROBUST_RETURN_CLEARANCE),
+                return_search: Some(search),
+                ..SafetyConfig::default()
+            },
+            Some(DEFAULT_Q2_RANGE),
+        )
+        .unwrap();
+        let tick = |memory: &mut SafetyState, t: f64, state: ArmState, goal: Vec2| {
+            let g = limited.gravity(state.q);
+            filter.filter_state(memory, state, goal, t, &statics, SENSING_RANGE, g)
+        };
+        let returning = homeward
+            .iter()
+            .filter(|&&(t, state, goal)| {
+                tick(&mut SafetyState::default(), t, state, goal).1.evading
+            })
+            .count();
+        println!(
+            "return_evaluation/{name}: {returning} of {} evaluations return",
+            homeward.len()
+        );
+        let mut i = 0;
+        cr.bench_function(&format!("return_evaluation/{name}"), |b| {
+            b.iter(|| {
+                i = common::next(i, homeward.len());
+                let (t, state, goal) = homeward[i];
+                let mut memory = SafetyState::default();
+                tick(&mut memory, t, state, black_box(goal)).0
             })
         });
     }

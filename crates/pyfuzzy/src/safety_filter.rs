@@ -60,7 +60,8 @@ impl FilterState {
 /// `filter` for its progress term), return_clearance (m, 0: with evasion on, the straight
 /// joint-space course to `q_goal` is tracked while it keeps this clearance), evasion_search
 /// ("velocities", the default, or "space_time": the search over joint-space cells and
-/// time). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
+/// time), return_search ("straight", the default, or "space_time": when the straight course
+/// is blocked, the first step of the search's shortest way to the goal). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
     inner: SafetyFilter,
@@ -87,7 +88,8 @@ impl PySafetyFilter {
     #[new]
     #[pyo3(signature = (arm = None, *, q2_range = None, k0 = None, k1 = None, margin = None,
         joint_range = None, joint_margin = None, rate_smoothing = None, torque_bound = None,
-        sweep_time = None, evasion_horizon = None, return_clearance = None, evasion_search = None))]
+        sweep_time = None, evasion_horizon = None, return_clearance = None, evasion_search = None,
+        return_search = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -103,6 +105,7 @@ impl PySafetyFilter {
         evasion_horizon: Option<&Bound<'_, PyAny>>,
         return_clearance: Option<&Bound<'_, PyAny>>,
         evasion_search: Option<&Bound<'_, PyAny>>,
+        return_search: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let arm = arm_arg(arm)?;
         let config: SafetyConfig = from_kwargs(
@@ -119,6 +122,7 @@ impl PySafetyFilter {
                 ("evasion_horizon", evasion_horizon),
                 ("return_clearance", return_clearance),
                 ("evasion_search", evasion_search),
+                ("return_search", return_search),
             ],
             true,
         )?;

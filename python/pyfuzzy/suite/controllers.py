@@ -23,7 +23,8 @@ The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the 
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
 ``robust_no_return``, ``robust_no_anticipation``, ``robust_no_self_avoidance``,
 ``robust_no_goal_fade``), with the constant-velocity evasion instead of the space-time
-search (``robust_velocities``), with the swept barriers on (``robust_swept``), the preset
+search (``robust_velocities``), with return's straight course only (``robust_straight_return``,
+the preset before return's search), with the swept barriers on (``robust_swept``), the preset
 before the space-time search (``robust_previous``), and the safety filter alone around the
 paper's law and the baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 
@@ -116,6 +117,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_no_return", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without evasion's return to the goal (`[safety] return_clearance = 0`)",
                        extra={"safety": {"return_clearance": 0.0}}),
+        ControllerSpec("robust_straight_return", {"kind": "fuzzy", "preset": "robust"},
+                       "robust preset whose return only takes the straight course (`[safety] return_search = \"straight\"`)",
+                       extra={"safety": {"return_search": "straight"}}),
         ControllerSpec("robust_velocities", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset with evasion's 25 constant velocities instead of the space-time search",
                        extra={"safety": {"evasion_search": "velocities"}}),

@@ -4,7 +4,7 @@
 
 use crate::control::config::ControllerConfig;
 use crate::control::safety::evasion::{
-    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE,
+    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
 };
 use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
 use crate::model::arm::TwoLinkArm;
@@ -17,7 +17,8 @@ impl Scenario {
     /// says `enabled = false`), else the defaults for the robust fuzzy preset, else none.
     /// Behind the robust preset an absent `sweep_time` is [`ROBUST_SWEEP_TIME`] (0, off), an
     /// absent `evasion_horizon` [`ROBUST_EVASION_HORIZON`], `evasion_search`
-    /// [`ROBUST_EVASION_SEARCH`] and `return_clearance` [`ROBUST_RETURN_CLEARANCE`].
+    /// [`ROBUST_EVASION_SEARCH`], `return_clearance` [`ROBUST_RETURN_CLEARANCE`] and
+    /// `return_search` [`ROBUST_RETURN_SEARCH`].
     pub fn safety_config(&self) -> Option<SafetyConfig> {
         let robust = matches!(&self.controller, ControllerConfig::Fuzzy(g) if g.preset.is_robust());
         let mut config = match self.safety {
@@ -35,6 +36,9 @@ impl Scenario {
         }
         if robust && config.return_clearance.is_none() {
             config.return_clearance = Some(ROBUST_RETURN_CLEARANCE);
+        }
+        if robust && config.return_search.is_none() {
+            config.return_search = Some(ROBUST_RETURN_SEARCH);
         }
         Some(config)
     }

@@ -6,9 +6,9 @@ use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_preset::ROBUST_GOAL_FADE;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::config::EvasionSearch;
+use arm_dyn::control::safety::config::{EvasionSearch, ReturnSearch};
 use arm_dyn::control::safety::evasion::{
-    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE,
+    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
 };
 use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
 use arm_dyn::scenario::Scenario;
@@ -30,13 +30,14 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     assert_eq!(r.metrics.min_barrier, None);
 
     let rob = robust(load("paper_case2.toml"));
-    // The defaults, with the robust preset's evasion (the space-time search, return) and
-    // its swept barriers (off).
+    // The defaults, with the robust preset's evasion (the space-time search, return and its
+    // search) and its swept barriers (off).
     let preset = SafetyConfig {
         sweep_time: Some(ROBUST_SWEEP_TIME),
         evasion_horizon: Some(ROBUST_EVASION_HORIZON),
         evasion_search: Some(ROBUST_EVASION_SEARCH),
         return_clearance: Some(ROBUST_RETURN_CLEARANCE),
+        return_search: Some(ROBUST_RETURN_SEARCH),
         ..SafetyConfig::default()
     };
     assert_eq!(rob.safety_config(), Some(preset));
@@ -54,6 +55,7 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     previous.safety = Some(SafetyConfig {
         evasion_search: Some(EvasionSearch::Velocities),
         return_clearance: Some(0.0),
+        return_search: Some(ReturnSearch::Straight),
         ..SafetyConfig::default()
     });
     let cfg = previous.safety_config().unwrap();
@@ -61,11 +63,13 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
         (
             cfg.evasion_search,
             cfg.return_clearance,
+            cfg.return_search,
             cfg.evasion_horizon
         ),
         (
             Some(EvasionSearch::Velocities),
             Some(0.0),
+            Some(ReturnSearch::Straight),
             Some(ROBUST_EVASION_HORIZON)
         )
     );

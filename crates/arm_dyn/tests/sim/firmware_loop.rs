@@ -122,7 +122,9 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     use arm_dyn::control::filtered::Filtered;
     use arm_dyn::control::fuzzy_reactive::FuzzyGains;
     use arm_dyn::control::safety::config::EvasionSearch;
-    use arm_dyn::control::safety::evasion::{ROBUST_EVASION_HORIZON, ROBUST_RETURN_CLEARANCE};
+    use arm_dyn::control::safety::evasion::{
+        ROBUST_EVASION_HORIZON, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
+    };
     use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
     let arm = TwoLinkArm::paper()
         .with_torque_limits([150.0, 40.0])
@@ -159,7 +161,7 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     assert_eq!(allocations() - before, 0, "Filtered::tick allocated");
     assert!(state.is_finite(), "{state:?}");
 
-    // With evasion as the robust preset runs it (each search, and return), ticks that
+    // With evasion as the robust preset runs it (each search, and return with its search), ticks that
     // evaluate and evade included: the static box and disk, and a disk 0.5 m to the right of
     // the tip heading for it at 0.3 m/s.
     let tip = arm.link_segments(PAPER_START)[1].1;
@@ -176,6 +178,7 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
             evasion_horizon: Some(ROBUST_EVASION_HORIZON),
             evasion_search: Some(search),
             return_clearance: Some(ROBUST_RETURN_CLEARANCE),
+            return_search: Some(ROBUST_RETURN_SEARCH),
             ..SafetyConfig::default()
         };
         let evading = Filtered {

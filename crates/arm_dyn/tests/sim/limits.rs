@@ -6,7 +6,7 @@
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::config::EvasionSearch;
+use arm_dyn::control::safety::config::{EvasionSearch, ReturnSearch};
 use arm_dyn::control::safety::SafetyConfig;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
@@ -265,11 +265,12 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
 /// PD plus gravity meets it with or without the swept barriers, the robust preset without
 /// them; with them the robust preset gets out of the disk's path and does not collide, but
 /// is still on its way at the end of the scene, and with the constant-velocity evasion as
-/// well (the preset before the space-time search) it reaches its goal. The preset as it is
-/// now (space-time search and return, no sweep) does not collide either but ends parked
-/// folded beside the static disk, 2.7 rad from its goal: a local minimum after the escape
-/// (this scene is of suite seed 2, on which the sweep time and the evasion horizon were
-/// chosen: not a held-out measurement, SUITE.md has those).
+/// well (the preset before the space-time search) it reaches its goal. The preset with the
+/// space-time search and return's straight course only (no sweep) does not collide either
+/// but ends parked folded beside the static disk, 2.7 rad from its goal: a local minimum
+/// after the escape. Return's search (the preset now) leads out of it to the goal (this
+/// scene is of suite seed 2, on which the sweep time and the evasion horizon were chosen,
+/// not return's search: SUITE.md has the held-out measurements).
 #[test]
 fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     let s = load("limits/filter_fold_corner.toml");
@@ -351,6 +352,24 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     });
     let r = run(&scene);
     report("fold corner, robust preset", &r);
+    let m = &r.metrics;
+    assert!(
+        !m.collided && m.success,
+        "{:?}, final error {}",
+        m.stop_reason,
+        m.final_error
+    );
+    // Without return's search (its straight course only, the preset before it) the arm
+    // stays clear of the disk but parks folded beside the static disk, far from its goal.
+    scene.safety = scene.safety.map(|c| SafetyConfig {
+        return_search: Some(ReturnSearch::Straight),
+        ..c
+    });
+    let r = run(&scene);
+    report(
+        "fold corner, robust preset with return's straight course only",
+        &r,
+    );
     let m = &r.metrics;
     assert!(
         !m.collided && !m.success && m.final_error > 2.0,

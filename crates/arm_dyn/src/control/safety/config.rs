@@ -54,6 +54,24 @@ pub struct SafetyConfig {
     /// behind the robust preset, else `"velocities"`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evasion_search: Option<EvasionSearch>,
+    /// `return_search`: what return does when the straight course to the goal is blocked,
+    /// `"straight"` (nothing: the controller's torque) or `"space_time"` (the first step of
+    /// evasion's space-time search toward the goal, [`crate::control::safety::evasion`],
+    /// "Return"). Absent: [`crate::control::safety::evasion::ROBUST_RETURN_SEARCH`]
+    /// (`"space_time"`) behind the robust preset, else `"straight"`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub return_search: Option<ReturnSearch>,
+}
+
+/// What return does when its straight course is blocked (`[safety] return_search`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReturnSearch {
+    /// Nothing: the controller's torque.
+    #[default]
+    Straight,
+    /// The first step of the space-time search toward the goal.
+    SpaceTime,
 }
 
 /// How evasion finds the joint velocity to track (`[safety] evasion_search`).
@@ -82,6 +100,7 @@ impl Default for SafetyConfig {
             evasion_horizon: None,
             return_clearance: None,
             evasion_search: None,
+            return_search: None,
         }
     }
 }

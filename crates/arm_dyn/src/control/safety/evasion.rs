@@ -49,13 +49,18 @@
 //! obstacle, static ones included; else the controller's torque. After an evasion has
 //! carried the arm away, the fuzzy law's way back is slow (Table 2 near an obstacle, joint
 //! 2's weak pull within a few tenths of a radian); return takes the straight course when
-//! it is clear. One more rollout per evaluation. Cost: one rollout
+//! it is clear. One more rollout per evaluation. With `return_search = "space_time"` (the
+//! robust preset's, [`ROBUST_RETURN_SEARCH`]) a blocked straight course hands the choice to
+//! the space-time search toward the goal ([`crate::control::safety::space_time`], return's
+//! aim: [`RETURN_SPEED`] over [`RETURN_SEARCH_HORIZON`]), whose first step is tracked the same
+//! way; it leads the arm round the static obstacles out of the parks an escape leaves it in
+//! (about 0.46 ms per evaluation that plans, BENCHMARKS.md). Cost: one rollout
 //! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
 //! evading, pruned without changing the choice (`Evasion::choose`; about 2 and 20 us with 4
 //! obstacles, measured: BENCHMARKS.md); nothing between evaluations. No allocation.
 
-use crate::control::safety::config::{EvasionSearch, SafetyConfig};
-use crate::control::safety::space_time::{Scene, SpaceTime};
+use crate::control::safety::config::{EvasionSearch, ReturnSearch, SafetyConfig};
+use crate::control::safety::space_time::{Aim, Scene, SpaceTime, SEARCH_CELL, SEARCH_HALF_WIDTH};
 use crate::control::safety::state::{SafetyState, TRACKED};
 use crate::control::ControlInput;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
@@ -77,6 +82,9 @@ pub const EVASION_GAIN: [f64; 2] = [60.0, 20.0];
 /// Largest joint speed (rad/s) of the return course (`return_clearance`; chosen on suite
 /// seed 2 between 0.6 and 1.2).
 pub const RETURN_SPEED: f64 = 0.6;
+/// Seconds the return's search looks ahead (`return_search = "space_time"`): every layer of
+/// the grid ([`SEARCH_HALF_WIDTH`] of them) at [`RETURN_SPEED`], 0.25 s apart.
+pub const RETURN_SEARCH_HORIZON: f64 = SEARCH_HALF_WIDTH as f64 * SEARCH_CELL / RETURN_SPEED;
 /// Goal error (rad, `|q_d - q|_1`) within which return leaves the arm to its controller
 /// (the robust preset's goal fade acts within 0.3 rad too).
 pub const RETURN_MIN_ERROR: f64 = 0.3;
@@ -99,6 +107,11 @@ pub const ROBUST_EVASION_SEARCH: EvasionSearch = EvasionSearch::SpaceTime;
 /// (chosen on suite seed 2 among 0.05, 0.1, 0.15 and 0.2 m; SUITE.md measures it on seeds
 /// 18-33 with the space-time search).
 pub const ROBUST_RETURN_CLEARANCE: f64 = 0.1;
+
+/// The `return_search` behind the robust preset when `[safety]` does not set one (its
+/// speed, horizon and the goal-pose test chosen on suite seeds 3-9; SUITE.md measures it on
+/// seeds 34-49).
+pub const ROBUST_RETURN_SEARCH: ReturnSearch = ReturnSearch::SpaceTime;
 
 /// What evasion reads of the filter: its arm model, settings and joint 2's range.
 #[derive(Clone, Copy)]
@@ -180,14 +193,37 @@ impl Evasion<'_> {
                 hopeless,
             )
         };
+        let space_time = |speed: f64, horizon: f64, aim: Aim| {
+            let search = SpaceTime {
+                arm: self.arm,
+                q2_band: self.q2_band(),
+                speed,
+            };
+            self.space_time(
+                &search,
+                state,
+                input,
+                &now,
+                obstacles,
+                sensing_range,
+                horizon,
+                aim,
+            )
+        };
         let (keep, keep_moving) = rollout(qdot, &|_| false);
         // Only a mover's predicted path calls for evasion: near static obstacles the
         // controller and the barriers are enough (and a goal beside one stays reachable).
         if keep_moving.partial_cmp(&EVASION_CLEARANCE) != Some(core::cmp::Ordering::Less) {
-            return self.return_course(input, horizon, |v| rollout(v, &|_| false).0);
+            return match self.return_course(input, horizon, |v| rollout(v, &|_| false).0) {
+                Return::Clear(v) => Some(v),
+                Return::Blocked if self.config.return_search == Some(ReturnSearch::SpaceTime) => {
+                    space_time(RETURN_SPEED, RETURN_SEARCH_HORIZON, Aim::Return)
+                }
+                Return::Off | Return::Blocked => None,
+            };
         }
         if self.config.evasion_search == Some(EvasionSearch::SpaceTime) {
-            return self.space_time(state, input, &now, obstacles, sensing_range, horizon);
+            return space_time(EVASION_SPEED, horizon, Aim::Evade);
         }
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
         let mut best: Option<(f64, f64, Vec2)> = None;
@@ -212,29 +248,27 @@ impl Evasion<'_> {
         best.filter(|&(_, c, _)| c > keep).map(|(_, _, v)| v)
     }
 
-    /// `evasion_search = "space_time"`: the velocity of
-    /// [`crate::control::safety::space_time`], searched among the obstacles sensed now
+    /// `evasion_search = "space_time"` and `return_search = "space_time"`: the velocity of
+    /// [`crate::control::safety::space_time`]'s `search`, among the obstacles sensed now
     /// (bounding circle within `sensing_range` of a link) at their sensed velocities.
+    #[allow(clippy::too_many_arguments)]
     fn space_time(
         &self,
+        search: &SpaceTime<'_>,
         state: &SafetyState,
         input: &ControlInput<'_>,
         now: &[Prepared; 2],
         obstacles: &[Obstacle],
         sensing_range: f64,
         horizon: f64,
+        aim: Aim,
     ) -> Option<Vec2> {
         let is_sensed = |j: usize| {
             let o = &obstacles[j];
             sensed(now, o, o.position_at(input.t), sensing_range)
         };
-        let search = SpaceTime {
-            arm: self.arm,
-            q2_band: self.q2_band(),
-            speed: EVASION_SPEED,
-        };
         let scene = Scene::new(obstacles, input.t, &is_sensed, &state.velocity);
-        search.search(&scene, input.state.q, input.goal, horizon)
+        search.search(&scene, input.state.q, input.goal, horizon, aim)
     }
 
     /// Return (`return_clearance` > 0, module docs): the straight joint-space course to the
@@ -247,18 +281,22 @@ impl Evasion<'_> {
         input: &ControlInput<'_>,
         horizon: f64,
         clearance: impl Fn(Vec2) -> f64,
-    ) -> Option<Vec2> {
+    ) -> Return {
         let keep = self.config.return_clearance.unwrap_or(0.0);
         // NaN-safe: only a positive clearance returns.
         if keep.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
-            return None;
+            return Return::Off;
         }
         let e = input.goal - input.state.q;
         if e.x.abs() + e.y.abs() <= RETURN_MIN_ERROR {
-            return None;
+            return Return::Off;
         }
         let v = e / horizon.max(e.x.abs().max(e.y.abs()) / RETURN_SPEED);
-        (clearance(v) > keep).then_some(v)
+        if clearance(v) > keep {
+            Return::Clear(v)
+        } else {
+            Return::Blocked
+        }
     }
 
     /// `c(v)` of the module docs: the smallest signed clearance (m) of the rollout at joint
@@ -327,6 +365,16 @@ impl Evasion<'_> {
         }
         (least, least_moving)
     }
+}
+
+/// What return finds (`Evasion::return_course`).
+enum Return {
+    /// Return is off, or the goal is within [`RETURN_MIN_ERROR`].
+    Off,
+    /// The straight course to the goal, clear: its joint velocity (rad/s).
+    Clear(Vec2),
+    /// The straight course meets a sensed obstacle within `return_clearance`.
+    Blocked,
 }
 
 /// Whether `obstacle` at `position` is sensed from the links `now`: its bounding circle is

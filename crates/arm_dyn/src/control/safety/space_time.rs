@@ -38,6 +38,16 @@
 //! at 0.12 m, else the deepest at 0.06 m. `None` (no step at all is free) leaves the
 //! choice to the caller.
 //!
+//! **Return's aim** (`Aim::Return`, `return_search = "space_time"`, from
+//! [`crate::control::safety::evasion`]'s return when its straight course is blocked): the same
+//! layers and passes, at the caller's speed and horizon (return's 0.6 rad/s over all `W`
+//! layers), but the choice is the cell nearest the goal in *any* layer reached (the earliest
+//! layer on ties: its label is then the first step of a shortest course to it) among those
+//! that, held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond;
+//! the whole-horizon pass needs only a course through every layer. `None` also when the goal
+//! pose itself is within the first margin of a static obstacle (the cells cannot reach it;
+//! the controller can) and when the step is to stay.
+//!
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
 //! distance; the separation only when it is within `m`), and for a last-layer cell that
@@ -158,6 +168,16 @@ impl<'a> Scene<'a> {
     }
 }
 
+/// What the search looks for (module docs): a way out for evasion, or a way back to the
+/// goal for return.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Aim {
+    /// The deepest layer, then the cell nearest the goal.
+    Evade,
+    /// The cell nearest the goal in any layer, held to the end (return's search).
+    Return,
+}
+
 /// The search of the module docs.
 pub(crate) struct SpaceTime<'a> {
     pub(crate) arm: &'a TwoLinkArm,
@@ -169,23 +189,33 @@ pub(crate) struct SpaceTime<'a> {
 
 impl SpaceTime<'_> {
     /// The joint velocity (rad/s) to track from `q` toward `goal` over `horizon` seconds,
-    /// or `None` when no first step is free (module docs).
+    /// or `None` when no first step is free (module docs); with [`Aim::Return`] also
+    /// `None` when the goal pose is within the first margin of a static obstacle or the
+    /// step is to stay.
     pub(crate) fn search(
         &self,
         scene: &Scene<'_>,
         q: Vec2,
         goal: Vec2,
         horizon: f64,
+        aim: Aim,
     ) -> Option<Vec2> {
         let [whole, deepest] = SEARCH_MARGINS;
+        if aim == Aim::Return {
+            let at = Trig::new(goal);
+            let preps = Prepared::links(&self.arm.link_segments_at(&at), self.arm.radius());
+            if !scene.clear(&preps, 0.0, whole, false) {
+                return None;
+            }
+        }
         // Each joint's sin and cos per cell offset, once for both passes (Trig::new per
         // cell, bit for bit).
         let trig = Tables {
             q1: core::array::from_fn(|i| sin_cos(q.x + offset(i) * SEARCH_CELL)),
             q2: core::array::from_fn(|j| sin_cos(q.y + offset(j) * SEARCH_CELL)),
         };
-        self.pass(scene, &trig, q, goal, horizon, whole, true)
-            .or_else(|| self.pass(scene, &trig, q, goal, horizon, deepest, false))
+        self.pass(scene, &trig, q, goal, horizon, whole, true, aim)
+            .or_else(|| self.pass(scene, &trig, q, goal, horizon, deepest, false, aim))
     }
 
     /// One pass at clearance `margin`; with `whole`, `None` unless a course reaches the
@@ -200,6 +230,7 @@ impl SpaceTime<'_> {
         horizon: f64,
         margin: f64,
         whole: bool,
+        aim: Aim,
     ) -> Option<Vec2> {
         let dt = SEARCH_CELL / self.speed;
         // ceil(T_e / dt) without `f64::ceil` (core has none); a NaN horizon gives one layer.
@@ -214,6 +245,8 @@ impl SpaceTime<'_> {
         reached[W][W] = START;
         // (layer, goal distance, label) of the best cell so far.
         let mut best: Option<(usize, f64, u8)> = None;
+        // The deepest layer reached.
+        let mut depth = 0;
         for k in 1..=layers {
             let tau = k as f64 * dt;
             let mut next = [[0u8; N]; N];
@@ -245,16 +278,30 @@ impl SpaceTime<'_> {
                     }
                     let e = qc - goal;
                     let cost = e.x.abs() + e.y.abs();
+                    next[i][j] = label;
+                    if aim == Aim::Return {
+                        // Any layer; the earliest on ties (strictly nearer only). The cell,
+                        // held still, must stay clear of the movers to the last layer and
+                        // SEARCH_HOLD beyond it.
+                        any = true;
+                        let rest = (layers - k) as f64 * dt + SEARCH_HOLD;
+                        if best.is_none_or(|(_, bc, _)| cost < bc)
+                            && holds(scene, &preps, tau, rest, margin)
+                        {
+                            best = Some((k, cost, label));
+                        }
+                        continue;
+                    }
                     if k == layers {
                         // A last-layer cell that cannot beat the best of its layer is not
                         // needed (nothing grows from it): its hold is not checked.
                         if best.is_some_and(|(bk, bc, _)| bk == k && cost >= bc)
-                            || !holds(scene, &preps, tau, margin)
+                            || !holds(scene, &preps, tau, SEARCH_HOLD, margin)
                         {
+                            next[i][j] = 0;
                             continue;
                         }
                     }
-                    next[i][j] = label;
                     any = true;
                     if best.is_none_or(|(bk, bc, _)| k > bk || (k == bk && cost < bc)) {
                         best = Some((k, cost, label));
@@ -264,15 +311,21 @@ impl SpaceTime<'_> {
             if !any {
                 break;
             }
+            depth = k;
             reached = next;
         }
-        if whole && best.is_none_or(|(k, _, _)| k < layers) {
+        let shallow = match aim {
+            Aim::Evade => best.is_none_or(|(k, _, _)| k < layers),
+            Aim::Return => depth < layers,
+        };
+        if whole && shallow {
             return None;
         }
-        best.map(|(_, _, label)| {
-            let (di, dj) = step_of(label);
-            Vec2::new(di as f64, dj as f64) * self.speed
-        })
+        let (di, dj) = step_of(best?.2);
+        if aim == Aim::Return && (di, dj) == (0, 0) {
+            return None;
+        }
+        Some(Vec2::new(di as f64, dj as f64) * self.speed)
     }
 }
 
@@ -326,210 +379,12 @@ fn inherited(reached: &[[u8; N]; N], i: usize, j: usize, k: usize) -> u8 {
     best.map_or(0, |(_, l)| l)
 }
 
-/// Whether a last-layer cell, held still, stays `margin` clear of the movers for
-/// [`SEARCH_HOLD`] seconds after `tau`.
-fn holds(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, margin: f64) -> bool {
-    let steps = (SEARCH_HOLD / HOLD_STEP) as usize;
+/// Whether a cell, held still, stays `margin` clear of the movers at `tau + n HOLD_STEP`
+/// for `n = 1..=floor(seconds / HOLD_STEP)` (evasion's last layer: [`SEARCH_HOLD`]).
+fn holds(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, seconds: f64, margin: f64) -> bool {
+    let steps = (seconds / HOLD_STEP) as usize;
     (1..=steps).all(|n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
 }
 
 #[cfg(test)]
-mod tests {
-    use std::collections::BTreeSet;
-
-    use super::*;
-    use crate::geometry::capsule::LinkCapsule;
-    use crate::geometry::distance::capsule_obstacle_parry;
-    use crate::geometry::motion::Motion;
-    use crate::test_rng::uniform;
-
-    type Cell = (i64, i64);
-
-    /// The reference: layer sets kept whole (`BTreeSet`s), every pair separated by parry
-    /// at the obstacle's true pose `t + tau` (the movers move as sensed).
-    struct Reference<'a> {
-        arm: &'a TwoLinkArm,
-        band: [f64; 2],
-        obstacles: &'a [Obstacle],
-        t: f64,
-        q: Vec2,
-        dt: f64,
-        layers: usize,
-    }
-
-    impl Reference<'_> {
-        fn pose(&self, c: Cell) -> Vec2 {
-            self.q + Vec2::new(c.0 as f64, c.1 as f64) * SEARCH_CELL
-        }
-
-        fn clear_at(&self, c: Cell, tau: f64, margin: f64, movers_only: bool) -> bool {
-            let segments = self.arm.link_segments(self.pose(c));
-            self.obstacles.iter().all(|o| {
-                let moving = o.motion() != &Motion::Static;
-                if movers_only && !moving {
-                    return true;
-                }
-                let at = if moving { self.t + tau } else { self.t };
-                segments.iter().all(|s| {
-                    let cap = LinkCapsule::from_segment(s, self.arm.radius());
-                    capsule_obstacle_parry(&cap, o, at)
-                        .unwrap()
-                        .signed_distance()
-                        >= margin
-                })
-            })
-        }
-
-        fn free(&self, c: Cell, k: usize, margin: f64) -> bool {
-            let (lo, hi) = (self.band[0], self.band[1]);
-            let q2 = self.pose(c).y;
-            let tau = k as f64 * self.dt;
-            let last = k == self.layers;
-            q2 >= lo
-                && q2 <= hi
-                && self.clear_at(c, tau, margin, false)
-                && (!last
-                    || (1..=12).all(|n| self.clear_at(c, tau + n as f64 * 0.25, margin, true)))
-        }
-
-        fn grow(
-            &self,
-            from: &BTreeSet<Cell>,
-            k: usize,
-            margin: f64,
-            within: Option<&BTreeSet<Cell>>,
-        ) -> BTreeSet<Cell> {
-            let mut out = BTreeSet::new();
-            for &(i, j) in from {
-                for (di, dj) in STEPS {
-                    let c = (i + di, j + dj);
-                    let ok = match within {
-                        Some(r) => r.contains(&c),
-                        None => self.free(c, k, margin),
-                    };
-                    if ok {
-                        out.insert(c);
-                    }
-                }
-            }
-            out
-        }
-
-        /// The layer sets `R_1..R_d` up to the deepest non-empty one.
-        fn layers(&self, margin: f64) -> Vec<BTreeSet<Cell>> {
-            let mut sets: Vec<BTreeSet<Cell>> = Vec::new();
-            let mut cur: BTreeSet<Cell> = [(0, 0)].into();
-            for k in 1..=self.layers {
-                let next = self.grow(&cur, k, margin, None);
-                if next.is_empty() {
-                    break;
-                }
-                sets.push(next.clone());
-                cur = next;
-            }
-            sets
-        }
-    }
-
-    /// The search's choice is a first step of a course that reaches the deepest layer the
-    /// reference reaches, ending at the reference's nearest cell to the goal there; `None`
-    /// exactly when the reference has no free first step; the whole-horizon pass is taken
-    /// exactly when the reference reaches the last layer at 0.12 m.
-    #[test]
-    fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
-        let arm = TwoLinkArm::paper()
-            .with_torque_limits([150.0, 40.0])
-            .unwrap();
-        let band = [-2.55, 2.55];
-        let search = SpaceTime {
-            arm: &arm,
-            q2_band: Some(band),
-            speed: 1.2,
-        };
-        let mut seed = 0x2545_f491_4f6c_dd1d;
-        let (mut whole, mut deepest, mut none, mut moved) = (0, 0, 0, 0);
-        for case in 0..40 {
-            let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
-            let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.5, 1.5));
-            let horizon = uniform(&mut seed, 0.4, 1.6);
-            let tip = arm.link_segments(q)[1].1;
-            let mut velocity = [Vec2::zeros(); TRACKED];
-            let obstacles: Vec<Obstacle> = (0..3)
-                .map(|j| {
-                    let at = Point::new(
-                        tip.x + uniform(&mut seed, -0.8, 0.8),
-                        tip.y + uniform(&mut seed, -0.8, 0.8),
-                    );
-                    let o = if j == 2 {
-                        let half = Vec2::new(uniform(&mut seed, 0.05, 0.3), 0.08);
-                        Obstacle::boxed(at, half, uniform(&mut seed, 0.0, 3.0)).unwrap()
-                    } else {
-                        Obstacle::disk(at, uniform(&mut seed, 0.05, 0.2)).unwrap()
-                    };
-                    if j < 2 {
-                        let u = (tip - at) * uniform(&mut seed, 0.2, 0.8);
-                        velocity[j] = u;
-                        o.with_motion(Motion::constant_velocity(u).unwrap())
-                            .unwrap()
-                    } else {
-                        o
-                    }
-                })
-                .collect();
-            let t = 0.0;
-            let scene = Scene::new(&obstacles, t, &|_| true, &velocity);
-            let chosen = search.search(&scene, q, goal, horizon);
-            let dt = SEARCH_CELL / 1.2;
-            let reference = Reference {
-                arm: &arm,
-                band,
-                obstacles: &obstacles,
-                t,
-                q,
-                dt,
-                layers: ((horizon / dt).ceil() as usize).clamp(1, W),
-            };
-            let at_whole = reference.layers(SEARCH_MARGINS[0]);
-            let (sets, margin) = if at_whole.len() == reference.layers {
-                whole += 1;
-                (at_whole, SEARCH_MARGINS[0])
-            } else {
-                (reference.layers(SEARCH_MARGINS[1]), SEARCH_MARGINS[1])
-            };
-            let Some(last) = sets.last() else {
-                none += 1;
-                assert_eq!(
-                    chosen, None,
-                    "case {case}: no free first step, yet {chosen:?}"
-                );
-                continue;
-            };
-            deepest += usize::from(margin == SEARCH_MARGINS[1]);
-            let cost = |c: Cell| {
-                let e = reference.pose(c) - goal;
-                e.x.abs() + e.y.abs()
-            };
-            let best = last.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
-            let v = chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
-            let step = ((v.x / 1.2).round() as i64, (v.y / 1.2).round() as i64);
-            moved += usize::from(step != (0, 0));
-            // Follow the chosen step through the reference's layers.
-            let mut from: BTreeSet<Cell> =
-                [step].into_iter().filter(|c| sets[0].contains(c)).collect();
-            for set in &sets[1..] {
-                from = reference.grow(&from, 0, margin, Some(set));
-            }
-            let reached = from.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
-            assert!(
-                (reached - best).abs() < 1e-12,
-                "case {case}: step {step:?} reaches cost {reached}, the best is {best} (depth {})",
-                sets.len()
-            );
-        }
-        // Not vacuous: both passes, and steps other than holding still.
-        assert!(
-            whole > 5 && deepest > 5 && moved > 5,
-            "{whole} whole, {deepest} deepest, {none} none, {moved} moved"
-        );
-    }
-}
+mod tests;

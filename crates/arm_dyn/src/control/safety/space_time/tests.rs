@@ -1,0 +1,317 @@
+//! Tests of [`super`]: the evasion search and return's search against a reference written
+//! independently (layer sets kept whole, parry's separations).
+
+use std::collections::BTreeSet;
+
+use super::*;
+use crate::geometry::capsule::LinkCapsule;
+use crate::geometry::distance::capsule_obstacle_parry;
+use crate::geometry::motion::Motion;
+use crate::test_rng::uniform;
+
+type Cell = (i64, i64);
+
+/// The reference: layer sets kept whole (`BTreeSet`s), every pair separated by parry
+/// at the obstacle's true pose `t + tau` (the movers move as sensed).
+struct Reference<'a> {
+    arm: &'a TwoLinkArm,
+    band: [f64; 2],
+    obstacles: &'a [Obstacle],
+    t: f64,
+    q: Vec2,
+    dt: f64,
+    layers: usize,
+}
+
+impl Reference<'_> {
+    fn pose(&self, c: Cell) -> Vec2 {
+        self.q + Vec2::new(c.0 as f64, c.1 as f64) * SEARCH_CELL
+    }
+
+    fn clear_at(&self, c: Cell, tau: f64, margin: f64, movers_only: bool) -> bool {
+        let segments = self.arm.link_segments(self.pose(c));
+        self.obstacles.iter().all(|o| {
+            let moving = o.motion() != &Motion::Static;
+            if movers_only && !moving {
+                return true;
+            }
+            let at = if moving { self.t + tau } else { self.t };
+            segments.iter().all(|s| {
+                let cap = LinkCapsule::from_segment(s, self.arm.radius());
+                capsule_obstacle_parry(&cap, o, at)
+                    .unwrap()
+                    .signed_distance()
+                    >= margin
+            })
+        })
+    }
+
+    fn free(&self, c: Cell, k: usize, margin: f64) -> bool {
+        let (lo, hi) = (self.band[0], self.band[1]);
+        let q2 = self.pose(c).y;
+        let tau = k as f64 * self.dt;
+        let last = k == self.layers;
+        q2 >= lo
+            && q2 <= hi
+            && self.clear_at(c, tau, margin, false)
+            && (!last || (1..=12).all(|n| self.clear_at(c, tau + n as f64 * 0.25, margin, true)))
+    }
+
+    fn grow(
+        &self,
+        from: &BTreeSet<Cell>,
+        k: usize,
+        margin: f64,
+        within: Option<&BTreeSet<Cell>>,
+    ) -> BTreeSet<Cell> {
+        let mut out = BTreeSet::new();
+        for &(i, j) in from {
+            for (di, dj) in STEPS {
+                let c = (i + di, j + dj);
+                let ok = match within {
+                    Some(r) => r.contains(&c),
+                    None => self.free(c, k, margin),
+                };
+                if ok {
+                    out.insert(c);
+                }
+            }
+        }
+        out
+    }
+
+    /// The layer sets `R_1..R_d` up to the deepest non-empty one.
+    fn layers(&self, margin: f64) -> Vec<BTreeSet<Cell>> {
+        let mut sets: Vec<BTreeSet<Cell>> = Vec::new();
+        let mut cur: BTreeSet<Cell> = [(0, 0)].into();
+        for k in 1..=self.layers {
+            let next = self.grow(&cur, k, margin, None);
+            if next.is_empty() {
+                break;
+            }
+            sets.push(next.clone());
+            cur = next;
+        }
+        sets
+    }
+}
+
+/// The search's choice is a first step of a course that reaches the deepest layer the
+/// reference reaches, ending at the reference's nearest cell to the goal there; `None`
+/// exactly when the reference has no free first step; the whole-horizon pass is taken
+/// exactly when the reference reaches the last layer at 0.12 m.
+#[test]
+fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
+    let arm = TwoLinkArm::paper()
+        .with_torque_limits([150.0, 40.0])
+        .unwrap();
+    let band = [-2.55, 2.55];
+    let search = SpaceTime {
+        arm: &arm,
+        q2_band: Some(band),
+        speed: 1.2,
+    };
+    let mut seed = 0x2545_f491_4f6c_dd1d;
+    let (mut whole, mut deepest, mut none, mut moved) = (0, 0, 0, 0);
+    for case in 0..40 {
+        let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
+        let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.5, 1.5));
+        let horizon = uniform(&mut seed, 0.4, 1.6);
+        let tip = arm.link_segments(q)[1].1;
+        let mut velocity = [Vec2::zeros(); TRACKED];
+        let obstacles: Vec<Obstacle> = (0..3)
+            .map(|j| {
+                let at = Point::new(
+                    tip.x + uniform(&mut seed, -0.8, 0.8),
+                    tip.y + uniform(&mut seed, -0.8, 0.8),
+                );
+                let o = if j == 2 {
+                    let half = Vec2::new(uniform(&mut seed, 0.05, 0.3), 0.08);
+                    Obstacle::boxed(at, half, uniform(&mut seed, 0.0, 3.0)).unwrap()
+                } else {
+                    Obstacle::disk(at, uniform(&mut seed, 0.05, 0.2)).unwrap()
+                };
+                if j < 2 {
+                    let u = (tip - at) * uniform(&mut seed, 0.2, 0.8);
+                    velocity[j] = u;
+                    o.with_motion(Motion::constant_velocity(u).unwrap())
+                        .unwrap()
+                } else {
+                    o
+                }
+            })
+            .collect();
+        let t = 0.0;
+        let scene = Scene::new(&obstacles, t, &|_| true, &velocity);
+        let chosen = search.search(&scene, q, goal, horizon, Aim::Evade);
+        let dt = SEARCH_CELL / 1.2;
+        let reference = Reference {
+            arm: &arm,
+            band,
+            obstacles: &obstacles,
+            t,
+            q,
+            dt,
+            layers: ((horizon / dt).ceil() as usize).clamp(1, W),
+        };
+        let at_whole = reference.layers(SEARCH_MARGINS[0]);
+        let (sets, margin) = if at_whole.len() == reference.layers {
+            whole += 1;
+            (at_whole, SEARCH_MARGINS[0])
+        } else {
+            (reference.layers(SEARCH_MARGINS[1]), SEARCH_MARGINS[1])
+        };
+        let Some(last) = sets.last() else {
+            none += 1;
+            assert_eq!(
+                chosen, None,
+                "case {case}: no free first step, yet {chosen:?}"
+            );
+            continue;
+        };
+        deepest += usize::from(margin == SEARCH_MARGINS[1]);
+        let cost = |c: Cell| {
+            let e = reference.pose(c) - goal;
+            e.x.abs() + e.y.abs()
+        };
+        let best = last.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
+        let v = chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
+        let step = ((v.x / 1.2).round() as i64, (v.y / 1.2).round() as i64);
+        moved += usize::from(step != (0, 0));
+        // Follow the chosen step through the reference's layers.
+        let mut from: BTreeSet<Cell> = [step].into_iter().filter(|c| sets[0].contains(c)).collect();
+        for set in &sets[1..] {
+            from = reference.grow(&from, 0, margin, Some(set));
+        }
+        let reached = from.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
+        assert!(
+            (reached - best).abs() < 1e-12,
+            "case {case}: step {step:?} reaches cost {reached}, the best is {best} (depth {})",
+            sets.len()
+        );
+    }
+    // Not vacuous: both passes, and steps other than holding still.
+    assert!(
+        whole > 5 && deepest > 5 && moved > 5,
+        "{whole} whole, {deepest} deepest, {none} none, {moved} moved"
+    );
+}
+
+/// Return's search among static obstacles: `None` when the goal pose is within the
+/// first margin of an obstacle, when no first step is free or when the reference's
+/// cell nearest the goal is the arm's own; else a first step from which a course
+/// through the reference's layers reaches that cell as soon as any course does (a
+/// shortest way to it, around the obstacles if need be).
+#[test]
+fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
+    let arm = TwoLinkArm::paper()
+        .with_torque_limits([150.0, 40.0])
+        .unwrap();
+    let band = [-2.55, 2.55];
+    let speed = 0.6;
+    let search = SpaceTime {
+        arm: &arm,
+        q2_band: Some(band),
+        speed,
+    };
+    let horizon = W as f64 * SEARCH_CELL / speed;
+    let mut seed = 0x6a09_e667_f3bc_c908;
+    let (mut goal_blocked, mut home, mut moved, mut detours) = (0, 0, 0, 0);
+    for case in 0..60 {
+        let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
+        let goal = q + Vec2::new(uniform(&mut seed, -2.5, 2.5), uniform(&mut seed, -2.0, 2.0));
+        let mid = arm.link_segments((q + goal) * 0.5)[1].1;
+        let obstacles: Vec<Obstacle> = (0..3)
+            .map(|j| {
+                let at = Point::new(
+                    mid.x + uniform(&mut seed, -0.6, 0.6),
+                    mid.y + uniform(&mut seed, -0.6, 0.6),
+                );
+                if j == 2 {
+                    let half = Vec2::new(uniform(&mut seed, 0.05, 0.3), 0.08);
+                    Obstacle::boxed(at, half, uniform(&mut seed, 0.0, 3.0)).unwrap()
+                } else {
+                    Obstacle::disk(at, uniform(&mut seed, 0.05, 0.2)).unwrap()
+                }
+            })
+            .collect();
+        let velocity = [Vec2::zeros(); TRACKED];
+        let scene = Scene::new(&obstacles, 0.0, &|_| true, &velocity);
+        let chosen = search.search(&scene, q, goal, horizon, Aim::Return);
+        let reference = Reference {
+            arm: &arm,
+            band,
+            obstacles: &obstacles,
+            t: 0.0,
+            q,
+            dt: SEARCH_CELL / speed,
+            layers: W,
+        };
+        let goal_clear = arm.link_segments(goal).iter().all(|s| {
+            obstacles.iter().all(|o| {
+                let cap = LinkCapsule::from_segment(s, arm.radius());
+                capsule_obstacle_parry(&cap, o, 0.0)
+                    .unwrap()
+                    .signed_distance()
+                    >= SEARCH_MARGINS[0]
+            })
+        });
+        if !goal_clear {
+            goal_blocked += 1;
+            assert_eq!(
+                chosen, None,
+                "case {case}: the goal is blocked, yet {chosen:?}"
+            );
+            continue;
+        }
+        let at_whole = reference.layers(SEARCH_MARGINS[0]);
+        let (sets, margin) = if at_whole.len() == W {
+            (at_whole, SEARCH_MARGINS[0])
+        } else {
+            (reference.layers(SEARCH_MARGINS[1]), SEARCH_MARGINS[1])
+        };
+        let cost = |c: Cell| {
+            let e = reference.pose(c) - goal;
+            e.x.abs() + e.y.abs()
+        };
+        // The cell nearest the goal and the first layer that holds it.
+        let Some((target, first)) = sets
+            .iter()
+            .enumerate()
+            .flat_map(|(k, set)| set.iter().map(move |&c| (c, k + 1)))
+            .min_by(|a, b| cost(a.0).total_cmp(&cost(b.0)).then(a.1.cmp(&b.1)))
+        else {
+            assert_eq!(
+                chosen, None,
+                "case {case}: no free first step, yet {chosen:?}"
+            );
+            continue;
+        };
+        if target == (0, 0) {
+            home += 1;
+            assert_eq!(chosen, None, "case {case}: nearest at home, yet {chosen:?}");
+            continue;
+        }
+        let v = chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
+        let step = ((v.x / speed).round() as i64, (v.y / speed).round() as i64);
+        assert!(
+            step != (0, 0) && sets[0].contains(&step),
+            "case {case}: step {step:?}"
+        );
+        moved += 1;
+        detours += usize::from(first > target.0.abs().max(target.1.abs()) as usize);
+        let mut from: BTreeSet<Cell> = [step].into_iter().collect();
+        for set in &sets[1..first] {
+            from = reference.grow(&from, 0, margin, Some(set));
+        }
+        assert!(
+            from.contains(&target),
+            "case {case}: step {step:?} does not reach {target:?} by layer {first}"
+        );
+    }
+    // Not vacuous: blocked goals, moves, and ways around obstacles.
+    assert!(
+        goal_blocked > 2 && moved > 10 && detours > 2,
+        "{goal_blocked} goals blocked, {home} at home, {moved} moved, {detours} detours"
+    );
+}
