@@ -1,7 +1,7 @@
 """Tuning the robust preset on the suite's moving-obstacle families, checked on held-out seeds.
 
     .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 120] [--out docs/img]
-        [--families rising,crossing,two_movers] [--near 0.0]
+        [--families rising,crossing,two_movers] [--near 0.0] [--eval-seeds 1,3]
 
 Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
 coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
@@ -11,8 +11,9 @@ then time) on ``--train`` scenes per family of ``--families`` (default the movin
 preset's defaults. ``--near D`` (m, > 0) ranks by a stricter objective: a run that did not
 collide but came within ``D`` of an obstacle counts a tenth of a collision. Then runs the
 default preset and the tuned one on scenes the tuner never saw: ``--eval`` scenes per
-moving family of suite seeds 1 and 3 at 0.1-0.4 m/s (the issue's goal band), the same
-families at 0.4-0.6 m/s (seed 1), the static families (seed 1) and the paper's Case 2.
+moving family of suite seeds ``--eval-seeds`` (default 1 and 3) at 0.1-0.4 m/s (the
+issue's goal band), the same families at 0.4-0.6 m/s and the static families (the first of
+those seeds) and the paper's Case 2.
 Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
 and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
@@ -88,7 +89,14 @@ def main() -> None:
     ap.add_argument("--out", default="docs/img")
     ap.add_argument("--families", default=",".join(MOVING))
     ap.add_argument("--near", type=float, default=0.0)
+    ap.add_argument("--eval-seeds", default="1,3", help="suite seeds of the held-out sets, comma-separated")
     a = ap.parse_args()
+    try:
+        eval_seeds = [int(x) for x in a.eval_seeds.split(",") if x]
+    except ValueError:
+        raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: expected integers such as 1,3") from None
+    if not eval_seeds or 2 in eval_seeds:
+        raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: give at least one seed, and not 2 (the training seed)")
     families = tuple(f for f in a.families.split(",") if f)
     out = out_dir(a.out)
     train = scenes(families, a.train, 2, (0.1, 0.4), BASE)
@@ -106,13 +114,14 @@ def main() -> None:
     tuned_controller = {**BASE, **{k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("controller.")}}
     tuned_safety = {k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("safety.")}
     sets: dict[str, list[pf.Scenario]] = {}
-    for seed in (1, 3):
+    for seed in eval_seeds:
         for f in MOVING:
             sets[f"{f}, seed {seed}, 0.1-0.4 m/s"] = scenes((f,), a.eval, seed, (0.1, 0.4), BASE)
+    first = eval_seeds[0]
     for f in MOVING:
-        sets[f"{f}, seed 1, 0.4-0.6 m/s"] = scenes((f,), a.eval, 1, (0.4, 0.6), BASE)
+        sets[f"{f}, seed {first}, 0.4-0.6 m/s"] = scenes((f,), a.eval, first, (0.4, 0.6), BASE)
     for f in STATIC:
-        sets[f"{f}, seed 1"] = scenes((f,), a.eval, 1, (0.1, 0.4), BASE)
+        sets[f"{f}, seed {first}"] = scenes((f,), a.eval, first, (0.1, 0.4), BASE)
     sets["Case 2 (paper arm)"] = [pf.paper_scenario("2").replace({"sim.record": False})]
     t1 = time.perf_counter()
     table = {name: {"default": evaluate(BASE, {}, runs), "tuned": evaluate(tuned_controller, tuned_safety, runs)}
@@ -120,7 +129,7 @@ def main() -> None:
     eval_wall = time.perf_counter() - t1
     res = {
         "tune_wall_s": wall, "eval_wall_s": eval_wall, "candidates": len(r.rows), "train_scenes": len(train),
-        "train_families": list(families), "near": a.near,
+        "train_families": list(families), "near": a.near, "eval_seeds": eval_seeds,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
         "train": train_summary(r, "default"),
         "held_out": table,

@@ -60,8 +60,11 @@ impl FilterState {
 /// `filter` for its progress term), return_clearance (m, 0: with evasion on, the straight
 /// joint-space course to `q_goal` is tracked while it keeps this clearance), evasion_search
 /// ("velocities", the default, or "space_time": the search over joint-space cells and
-/// time), return_search ("straight", the default, or "space_time": when the straight course
-/// is blocked, the first step of the search's shortest way to the goal). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is the joint barrier's range.
+/// time), return_search ("straight", the default, or "space_time": when return's straight
+/// course is blocked, the first step of the search's shortest course to the reachable cell
+/// nearest `q_goal`; nothing when the goal pose is within 0.12 m of a static obstacle; it
+/// acts only with evasion and return on). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is
+/// the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
     inner: SafetyFilter,

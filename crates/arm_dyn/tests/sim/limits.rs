@@ -90,7 +90,7 @@ fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
 }
 
 #[test]
-fn local_minimum_with_the_obstacle_under_the_base_stays_folded() {
+fn local_minimum_under_the_base_holds_the_paper_law_and_the_robust_return_leads_out() {
     let s = load("limits/local_minimum_under_base.toml");
     let r = run(&s);
     report("local minimum", &r);
@@ -103,6 +103,30 @@ fn local_minimum_with_the_obstacle_under_the_base_stays_folded() {
     assert!(!m.success && !m.collided);
     let fold = r.final_state.q.y - s.goal_q().y;
     assert!(fold > 1.0, "q2 is only {fold} rad past its goal");
+    // The robust preset is not purely reactive (docs/design.md section 6): its return takes
+    // the straight way back once it is clear, and return's search plans round the disk
+    // sooner.
+    let mut robust = s.clone();
+    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    let planned = run(&robust);
+    report("local minimum, robust preset", &planned);
+    robust.safety = Some(SafetyConfig {
+        return_search: Some(ReturnSearch::Straight),
+        ..SafetyConfig::default()
+    });
+    let straight = run(&robust);
+    report(
+        "local minimum, robust preset, return's straight course only",
+        &straight,
+    );
+    let (p, q) = (&planned.metrics, &straight.metrics);
+    assert!(p.success && q.success && !p.collided && !q.collided);
+    assert!(
+        p.time_to_goal.unwrap() + 5.0 < q.time_to_goal.unwrap(),
+        "{:?} against {:?}",
+        p.time_to_goal,
+        q.time_to_goal
+    );
 }
 
 #[test]

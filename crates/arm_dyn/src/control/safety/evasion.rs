@@ -34,7 +34,8 @@
 //! tracking, but the velocity comes from a search over joint-space cells and time
 //! ([`crate::control::safety::space_time`]): the first step of a course that may bend,
 //! where the 25 constant velocities cannot (the evasion corner, docs/design.md section 8).
-//! About 0.36 ms per evaluation against 10 us (BENCHMARKS.md).
+//! About 0.3-0.4 ms per evaluation against 10 us (BENCHMARKS.md, two benches on differently
+//! loaded machines).
 //!
 //! **Return** (`return_clearance` `c_r` > 0 m; off unless set, 0.1 m behind the robust
 //! preset): an evaluation that finds

@@ -1,6 +1,7 @@
-//! Evasion's space-time search (`evasion_search = "space_time"`): the joint velocity to
-//! track found by a search over joint-space cells and time, instead of the 25 constant
-//! velocities of [`crate::control::safety::evasion`].
+//! The space-time search of evasion (`evasion_search = "space_time"`) and of return
+//! (`return_search = "space_time"`): the joint velocity to track found by a search over
+//! joint-space cells and time, instead of the 25 constant velocities of
+//! [`crate::control::safety::evasion`] (and of leaving a blocked return to the controller).
 //!
 //! A constant joint velocity held for the whole horizon cannot turn a corner: between a
 //! rising and a crossing disk, or a disk and a static box, every one of them can meet an
@@ -43,15 +44,21 @@
 //! layers and passes, at the caller's speed and horizon (return's 0.6 rad/s over all `W`
 //! layers), but the choice is the cell nearest the goal in *any* layer reached (the earliest
 //! layer on ties: its label is then the first step of a shortest course to it) among those
-//! that, held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond;
-//! the whole-horizon pass needs only a course through every layer. `None` also when the goal
-//! pose itself is within the first margin of a static obstacle (the cells cannot reach it;
-//! the controller can) and when the step is to stay.
+//! that, held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond.
+//! The first pass answers when a course goes through every layer and its choice is a step;
+//! when it has none (no cell holds) or its step is to stay (the arm's own cell is the
+//! nearest, or the course must wait for a mover), the second pass is asked, and it too
+//! answers `None` for a stay. `None` also when the goal pose itself is within the first
+//! margin of a static obstacle (the cells cannot reach it; the controller can). The cost
+//! `|q - q_d|_1` is compared in floating point without a tolerance, so between cells whose
+//! costs are equal in exact arithmetic (a step that shortens one joint's error by what it
+//! lengthens the other's) rounding decides.
 //!
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
 //! distance; the separation only when it is within `m`), and for a last-layer cell that
-//! could be the best, 12 more checks against the movers (the hold); three `49 x 49` byte arrays and
+//! could be the best, 12 more checks against the movers (the hold; return's aim: every cell
+//! nearer the goal than the best so far, up to 35 checks); three `49 x 49` byte arrays and
 //! each joint's 49 sines and cosines on the stack (8.8 KB). No allocation. Measured:
 //! BENCHMARKS.md ("Evasion's space-time search").
 

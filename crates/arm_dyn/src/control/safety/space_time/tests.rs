@@ -10,6 +10,8 @@ use crate::geometry::motion::Motion;
 use crate::test_rng::uniform;
 
 type Cell = (i64, i64);
+/// A pass of return's reference: its layer sets, margin (m) and choice (cell, layer).
+type Pass = (Vec<BTreeSet<Cell>>, f64, Option<(Cell, usize)>);
 
 /// The reference: layer sets kept whole (`BTreeSet`s), every pair separated by parry
 /// at the obstacle's true pose `t + tau` (the movers move as sensed).
@@ -21,6 +23,9 @@ struct Reference<'a> {
     q: Vec2,
     dt: f64,
     layers: usize,
+    /// Whether a last-layer cell must hold for 3 s (evasion's aim; return's holds its
+    /// chosen cell instead).
+    last_hold: bool,
 }
 
 impl Reference<'_> {
@@ -54,7 +59,13 @@ impl Reference<'_> {
         q2 >= lo
             && q2 <= hi
             && self.clear_at(c, tau, margin, false)
-            && (!last || (1..=12).all(|n| self.clear_at(c, tau + n as f64 * 0.25, margin, true)))
+            && (!last || !self.last_hold || self.holds(c, tau, 12, margin))
+    }
+
+    /// Whether cell `c`, held still from `tau`, stays `margin` clear of the movers at
+    /// `tau + 0.25 n`, `n = 1..=steps`.
+    fn holds(&self, c: Cell, tau: f64, steps: usize, margin: f64) -> bool {
+        (1..=steps).all(|n| self.clear_at(c, tau + n as f64 * 0.25, margin, true))
     }
 
     fn grow(
@@ -153,6 +164,7 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
             q,
             dt,
             layers: ((horizon / dt).ceil() as usize).clamp(1, W),
+            last_hold: true,
         };
         let at_whole = reference.layers(SEARCH_MARGINS[0]);
         let (sets, margin) = if at_whole.len() == reference.layers {
@@ -197,11 +209,55 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
     );
 }
 
-/// Return's search among static obstacles: `None` when the goal pose is within the
-/// first margin of an obstacle, when no first step is free or when the reference's
-/// cell nearest the goal is the arm's own; else a first step from which a course
-/// through the reference's layers reaches that cell as soon as any course does (a
-/// shortest way to it, around the obstacles if need be).
+/// Return's choice by the reference at `margin`: the layer sets and, if any, the cell
+/// nearest the goal over every layer (the earliest on ties) among those that, held still,
+/// stay clear of the movers to the last layer and 3 s beyond, with its layer.
+fn return_target(
+    reference: &Reference<'_>,
+    goal: Vec2,
+    margin: f64,
+) -> (Vec<BTreeSet<Cell>>, Option<(Cell, usize)>) {
+    let sets = reference.layers(margin);
+    let cost = |c: Cell| {
+        let e = reference.pose(c) - goal;
+        e.x.abs() + e.y.abs()
+    };
+    let target = sets
+        .iter()
+        .enumerate()
+        .flat_map(|(k, set)| set.iter().map(move |&c| (c, k + 1)))
+        .filter(|&(c, k)| reference.holds(c, k as f64 * reference.dt, W - k + 12, margin))
+        .min_by(|a, b| cost(a.0).total_cmp(&cost(b.0)).then(a.1.cmp(&b.1)));
+    (sets, target)
+}
+
+/// Whether a course through `sets` from `first_step` (a cell of layer 1) is at `target`
+/// at layer `k`.
+fn reaches(
+    reference: &Reference<'_>,
+    sets: &[BTreeSet<Cell>],
+    margin: f64,
+    first_step: Cell,
+    (target, k): (Cell, usize),
+) -> bool {
+    if !sets[0].contains(&first_step) {
+        return false;
+    }
+    let mut from: BTreeSet<Cell> = [first_step].into_iter().collect();
+    for set in &sets[1..k] {
+        from = reference.grow(&from, 0, margin, Some(set));
+    }
+    from.contains(&target)
+}
+
+/// Return's search: `None` when the goal pose is within the first margin of a static
+/// obstacle; else the first pass (0.12 m) answers when a course goes through every layer
+/// and its choice is a step, the second (0.06 m) otherwise. A pass's choice is the
+/// reference's [`return_target`]: `None` when there is none or it is the arm's own cell
+/// (a stay), else a first step from which a course through the reference's layers is at
+/// that cell at its layer (a shortest way to it, around the obstacles if need be); with
+/// movers that course may begin with a stay, which the search also answers with `None`.
+/// Static scenes, then scenes with movers heading for the arm.
 #[test]
 fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
     let arm = TwoLinkArm::paper()
@@ -216,12 +272,17 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
     };
     let horizon = W as f64 * SEARCH_CELL / speed;
     let mut seed = 0x6a09_e667_f3bc_c908;
-    let (mut goal_blocked, mut home, mut moved, mut detours) = (0, 0, 0, 0);
-    for case in 0..60 {
+    let (mut goal_blocked, mut home, mut moved, mut detours, mut second, mut waits) =
+        (0, 0, 0, 0, 0, 0);
+    for case in 0..100 {
+        let with_movers = case >= 60;
         let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
         let goal = q + Vec2::new(uniform(&mut seed, -2.5, 2.5), uniform(&mut seed, -2.0, 2.0));
         let mid = arm.link_segments((q + goal) * 0.5)[1].1;
-        let obstacles: Vec<Obstacle> = (0..3)
+        let tip = arm.link_segments(q)[1].1;
+        let mut velocity = [Vec2::zeros(); TRACKED];
+        let goal_tip = arm.link_segments(goal)[1].1;
+        let obstacles: Vec<Obstacle> = (0..if with_movers { 5 } else { 3 })
             .map(|j| {
                 let at = Point::new(
                     mid.x + uniform(&mut seed, -0.6, 0.6),
@@ -230,12 +291,31 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
                 if j == 2 {
                     let half = Vec2::new(uniform(&mut seed, 0.05, 0.3), 0.08);
                     Obstacle::boxed(at, half, uniform(&mut seed, 0.0, 3.0)).unwrap()
+                } else if j >= 3 {
+                    // Movers from 0.8-2 m away heading for the arm's tip (j = 3) and for
+                    // the goal pose's tip (j = 4, arriving in 3-8 s: after a course could
+                    // be there, before the hold ends).
+                    let aim = if j == 3 { tip } else { goal_tip };
+                    let dir =
+                        Vec2::new(uniform(&mut seed, -1.0, 1.0), uniform(&mut seed, -1.0, 1.0));
+                    let d = uniform(&mut seed, 0.8, 2.0);
+                    let from = aim + dir.normalize() * d;
+                    let speed = if j == 3 {
+                        uniform(&mut seed, 0.1, 0.4)
+                    } else {
+                        d / uniform(&mut seed, 3.0, 8.0)
+                    };
+                    let u = (aim - from).normalize() * speed;
+                    velocity[j] = u;
+                    Obstacle::disk(from, uniform(&mut seed, 0.08, 0.15))
+                        .unwrap()
+                        .with_motion(Motion::constant_velocity(u).unwrap())
+                        .unwrap()
                 } else {
                     Obstacle::disk(at, uniform(&mut seed, 0.05, 0.2)).unwrap()
                 }
             })
             .collect();
-        let velocity = [Vec2::zeros(); TRACKED];
         let scene = Scene::new(&obstacles, 0.0, &|_| true, &velocity);
         let chosen = search.search(&scene, q, goal, horizon, Aim::Return);
         let reference = Reference {
@@ -246,15 +326,19 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
             q,
             dt: SEARCH_CELL / speed,
             layers: W,
+            last_hold: false,
         };
         let goal_clear = arm.link_segments(goal).iter().all(|s| {
-            obstacles.iter().all(|o| {
-                let cap = LinkCapsule::from_segment(s, arm.radius());
-                capsule_obstacle_parry(&cap, o, 0.0)
-                    .unwrap()
-                    .signed_distance()
-                    >= SEARCH_MARGINS[0]
-            })
+            obstacles
+                .iter()
+                .filter(|o| o.motion() == &Motion::Static)
+                .all(|o| {
+                    let cap = LinkCapsule::from_segment(s, arm.radius());
+                    capsule_obstacle_parry(&cap, o, 0.0)
+                        .unwrap()
+                        .signed_distance()
+                        >= SEARCH_MARGINS[0]
+                })
         });
         if !goal_clear {
             goal_blocked += 1;
@@ -264,54 +348,60 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
             );
             continue;
         }
-        let at_whole = reference.layers(SEARCH_MARGINS[0]);
-        let (sets, margin) = if at_whole.len() == W {
-            (at_whole, SEARCH_MARGINS[0])
-        } else {
-            (reference.layers(SEARCH_MARGINS[1]), SEARCH_MARGINS[1])
-        };
-        let cost = |c: Cell| {
-            let e = reference.pose(c) - goal;
-            e.x.abs() + e.y.abs()
-        };
-        // The cell nearest the goal and the first layer that holds it.
-        let Some((target, first)) = sets
-            .iter()
-            .enumerate()
-            .flat_map(|(k, set)| set.iter().map(move |&c| (c, k + 1)))
-            .min_by(|a, b| cost(a.0).total_cmp(&cost(b.0)).then(a.1.cmp(&b.1)))
-        else {
-            assert_eq!(
-                chosen, None,
-                "case {case}: no free first step, yet {chosen:?}"
-            );
-            continue;
-        };
-        if target == (0, 0) {
-            home += 1;
-            assert_eq!(chosen, None, "case {case}: nearest at home, yet {chosen:?}");
-            continue;
+        // Each pass in order: (sets, margin, target); the first only with a course
+        // through every layer.
+        let mut passes: Vec<Pass> = Vec::new();
+        let (sets, target) = return_target(&reference, goal, SEARCH_MARGINS[0]);
+        if sets.len() == W {
+            passes.push((sets, SEARCH_MARGINS[0], target));
         }
-        let v = chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
-        let step = ((v.x / speed).round() as i64, (v.y / speed).round() as i64);
-        assert!(
-            step != (0, 0) && sets[0].contains(&step),
-            "case {case}: step {step:?}"
-        );
-        moved += 1;
-        detours += usize::from(first > target.0.abs().max(target.1.abs()) as usize);
-        let mut from: BTreeSet<Cell> = [step].into_iter().collect();
-        for set in &sets[1..first] {
-            from = reference.grow(&from, 0, margin, Some(set));
+        let (sets, target) = return_target(&reference, goal, SEARCH_MARGINS[1]);
+        passes.push((sets, SEARCH_MARGINS[1], target));
+        // What a pass may answer: None (no target, home, or a course that must begin
+        // with a stay) or a step onto a course to its target.
+        let moves = |(sets, margin, target): &Pass, step: Cell| {
+            target.is_some_and(|t| t.0 != (0, 0) && reaches(&reference, sets, *margin, step, t))
+        };
+        let may_stay = |(sets, margin, target): &Pass| {
+            target.is_none_or(|t| t.0 == (0, 0) || reaches(&reference, sets, *margin, (0, 0), t))
+        };
+        match chosen {
+            Some(v) => {
+                let step = ((v.x / speed).round() as i64, (v.y / speed).round() as i64);
+                assert!(step != (0, 0), "case {case}: a stay is not a step");
+                // The first pass answers, or it had nothing to say and the second does.
+                let first = &passes[0];
+                let by_second = passes.len() == 2 && may_stay(first) && moves(&passes[1], step);
+                assert!(
+                    moves(first, step) || by_second,
+                    "case {case}: step {step:?} leads to neither pass's target"
+                );
+                second += usize::from(!moves(first, step));
+                moved += 1;
+                let (_, _, target) = if moves(first, step) {
+                    first
+                } else {
+                    &passes[1]
+                };
+                let (cell, k) = target.unwrap();
+                detours += usize::from(k > cell.0.abs().max(cell.1.abs()) as usize);
+            }
+            None => {
+                assert!(
+                    passes.iter().all(may_stay),
+                    "case {case}: None, yet a pass has a course: {:?}",
+                    passes.iter().map(|p| p.2).collect::<Vec<_>>()
+                );
+                let homed = passes.iter().any(|p| p.2.is_some_and(|t| t.0 == (0, 0)));
+                home += usize::from(homed);
+                waits += usize::from(!homed && with_movers);
+            }
         }
-        assert!(
-            from.contains(&target),
-            "case {case}: step {step:?} does not reach {target:?} by layer {first}"
-        );
     }
-    // Not vacuous: blocked goals, moves, and ways around obstacles.
+    // Not vacuous: blocked goals, moves, ways around obstacles, and movers.
     assert!(
-        goal_blocked > 2 && moved > 10 && detours > 2,
-        "{goal_blocked} goals blocked, {home} at home, {moved} moved, {detours} detours"
+        goal_blocked > 2 && moved > 20 && detours > 2,
+        "{goal_blocked} goals blocked, {home} at home, {moved} moved ({second} by the second \
+         pass), {detours} detours, {waits} waits"
     );
 }
