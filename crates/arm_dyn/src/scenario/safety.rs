@@ -25,20 +25,14 @@ impl Scenario {
             Some(c) => c.enabled.then_some(c),
             None => robust.then(SafetyConfig::default),
         }?;
-        if robust && config.sweep_time.is_none() {
-            config.sweep_time = Some(ROBUST_SWEEP_TIME);
-        }
-        if robust && config.evasion_horizon.is_none() {
-            config.evasion_horizon = Some(ROBUST_EVASION_HORIZON);
-        }
-        if robust && config.evasion_search.is_none() {
-            config.evasion_search = Some(ROBUST_EVASION_SEARCH);
-        }
-        if robust && config.return_clearance.is_none() {
-            config.return_clearance = Some(ROBUST_RETURN_CLEARANCE);
-        }
-        if robust && config.return_search.is_none() {
-            config.return_search = Some(ROBUST_RETURN_SEARCH);
+        if robust {
+            config.sweep_time.get_or_insert(ROBUST_SWEEP_TIME);
+            config.evasion_horizon.get_or_insert(ROBUST_EVASION_HORIZON);
+            config.evasion_search.get_or_insert(ROBUST_EVASION_SEARCH);
+            config
+                .return_clearance
+                .get_or_insert(ROBUST_RETURN_CLEARANCE);
+            config.return_search.get_or_insert(ROBUST_RETURN_SEARCH);
         }
         Some(config)
     }

@@ -194,22 +194,22 @@ impl Evasion<'_> {
                 hopeless,
             )
         };
+        // `evasion_search` and `return_search = "space_time"`: the first step of
+        // crate::control::safety::space_time's search at `speed` (rad/s) over `horizon` (s),
+        // among the obstacles sensed now (bounding circle within `sensing_range` of a link)
+        // at their sensed velocities.
         let space_time = |speed: f64, horizon: f64, aim: Aim| {
             let search = SpaceTime {
                 arm: self.arm,
                 q2_band: self.q2_band(),
                 speed,
             };
-            self.space_time(
-                &search,
-                state,
-                input,
-                &now,
-                obstacles,
-                sensing_range,
-                horizon,
-                aim,
-            )
+            let is_sensed = |j: usize| {
+                let o = &obstacles[j];
+                sensed(&now, o, o.position_at(input.t), sensing_range)
+            };
+            let scene = Scene::new(obstacles, input.t, &is_sensed, &state.velocity);
+            search.search(&scene, q, input.goal, horizon, aim)
         };
         let (keep, keep_moving) = rollout(qdot, &|_| false);
         // Only a mover's predicted path calls for evasion: near static obstacles the
@@ -247,29 +247,6 @@ impl Evasion<'_> {
             }
         }
         best.filter(|&(_, c, _)| c > keep).map(|(_, _, v)| v)
-    }
-
-    /// `evasion_search = "space_time"` and `return_search = "space_time"`: the velocity of
-    /// [`crate::control::safety::space_time`]'s `search`, among the obstacles sensed now
-    /// (bounding circle within `sensing_range` of a link) at their sensed velocities.
-    #[allow(clippy::too_many_arguments)]
-    fn space_time(
-        &self,
-        search: &SpaceTime<'_>,
-        state: &SafetyState,
-        input: &ControlInput<'_>,
-        now: &[Prepared; 2],
-        obstacles: &[Obstacle],
-        sensing_range: f64,
-        horizon: f64,
-        aim: Aim,
-    ) -> Option<Vec2> {
-        let is_sensed = |j: usize| {
-            let o = &obstacles[j];
-            sensed(now, o, o.position_at(input.t), sensing_range)
-        };
-        let scene = Scene::new(obstacles, input.t, &is_sensed, &state.velocity);
-        search.search(&scene, input.state.q, input.goal, horizon, aim)
     }
 
     /// Return (`return_clearance` > 0, module docs): the straight joint-space course to the

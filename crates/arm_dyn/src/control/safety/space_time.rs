@@ -252,7 +252,7 @@ impl SpaceTime<'_> {
         reached[W][W] = START;
         // (layer, goal distance, label) of the best cell so far.
         let mut best: Option<(usize, f64, u8)> = None;
-        // The deepest layer reached.
+        // The deepest layer reached (evasion's best cell is always in it).
         let mut depth = 0;
         for k in 1..=layers {
             let tau = k as f64 * dt;
@@ -285,34 +285,34 @@ impl SpaceTime<'_> {
                     }
                     let e = qc - goal;
                     let cost = e.x.abs() + e.y.abs();
+                    match aim {
+                        Aim::Return => {
+                            // Any layer; the earliest on ties (strictly nearer only). The
+                            // cell, held still, must stay clear of the movers to the last
+                            // layer and SEARCH_HOLD beyond it.
+                            let rest = (layers - k) as f64 * dt + SEARCH_HOLD;
+                            if best.is_none_or(|(_, bc, _)| cost < bc)
+                                && holds(scene, &preps, tau, rest, margin)
+                            {
+                                best = Some((k, cost, label));
+                            }
+                        }
+                        Aim::Evade => {
+                            // A last-layer cell that cannot beat the best of its layer is
+                            // not needed (nothing grows from it): its hold is not checked.
+                            if k == layers
+                                && (best.is_some_and(|(bk, bc, _)| bk == k && cost >= bc)
+                                    || !holds(scene, &preps, tau, SEARCH_HOLD, margin))
+                            {
+                                continue;
+                            }
+                            if best.is_none_or(|(bk, bc, _)| k > bk || (k == bk && cost < bc)) {
+                                best = Some((k, cost, label));
+                            }
+                        }
+                    }
                     next[i][j] = label;
-                    if aim == Aim::Return {
-                        // Any layer; the earliest on ties (strictly nearer only). The cell,
-                        // held still, must stay clear of the movers to the last layer and
-                        // SEARCH_HOLD beyond it.
-                        any = true;
-                        let rest = (layers - k) as f64 * dt + SEARCH_HOLD;
-                        if best.is_none_or(|(_, bc, _)| cost < bc)
-                            && holds(scene, &preps, tau, rest, margin)
-                        {
-                            best = Some((k, cost, label));
-                        }
-                        continue;
-                    }
-                    if k == layers {
-                        // A last-layer cell that cannot beat the best of its layer is not
-                        // needed (nothing grows from it): its hold is not checked.
-                        if best.is_some_and(|(bk, bc, _)| bk == k && cost >= bc)
-                            || !holds(scene, &preps, tau, SEARCH_HOLD, margin)
-                        {
-                            next[i][j] = 0;
-                            continue;
-                        }
-                    }
                     any = true;
-                    if best.is_none_or(|(bk, bc, _)| k > bk || (k == bk && cost < bc)) {
-                        best = Some((k, cost, label));
-                    }
                 }
             }
             if !any {
@@ -321,11 +321,7 @@ impl SpaceTime<'_> {
             depth = k;
             reached = next;
         }
-        let shallow = match aim {
-            Aim::Evade => best.is_none_or(|(k, _, _)| k < layers),
-            Aim::Return => depth < layers,
-        };
-        if whole && shallow {
+        if whole && depth < layers {
             return None;
         }
         let (di, dj) = step_of(best?.2);
