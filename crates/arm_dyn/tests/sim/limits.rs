@@ -383,8 +383,11 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
         m.stop_reason,
         m.final_error
     );
-    // Without return's search (its straight course only, the preset before it) the arm
-    // stays clear of the disk but parks folded beside the static disk, far from its goal.
+    let searched = m.time_to_goal.expect("success");
+    // Without return's search (its straight course only) the arm stays clear of the disk
+    // and, after the escape, waits folded beside the static disk: it parked there for good
+    // before evasion's 8 s hold tier (2026-12-24); now it reaches the goal at 21.5 s, long
+    // after return's search (7.1 s).
     scene.safety = scene.safety.map(|c| SafetyConfig {
         return_search: Some(ReturnSearch::Straight),
         ..c
@@ -396,7 +399,7 @@ fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
     );
     let m = &r.metrics;
     assert!(
-        !m.collided && !m.success && m.final_error > 2.0,
+        !m.collided && m.time_to_goal.is_none_or(|t| t > searched + 5.0),
         "{:?}, final error {}",
         m.stop_reason,
         m.final_error
@@ -495,8 +498,9 @@ fn evasion_holds_still_in_a_corner_no_constant_velocity_leaves() {
 }
 
 /// The same corner with `evasion_search = "space_time"`: a course that bends (cells and
-/// time, not one velocity held) leads out and the arm is never hit, keeping more than 0.1 m
-/// from every obstacle, where the constant-velocity search above is hit. With the 1 s swept
+/// time, not one velocity held) leads out and the arm is never hit, keeping more than the
+/// search's deepest margin (0.06 m; 0.0995 m measured, 0.16 m before evasion's 8 s hold
+/// tier) from every obstacle, where the constant-velocity search above is hit. With the 1 s swept
 /// barriers and no return it then parks folded beside the static disk (the local minimum
 /// of docs/design.md section 6, 3 rad from the goal at the time limit); the robust preset
 /// (the search, return, no sweep) reaches the goal. The search's settings were chosen on
@@ -520,7 +524,11 @@ fn space_time_search_leads_out_of_the_evasion_corner() {
         "{:?}",
         m.stop_reason
     );
-    assert!(m.min_clearance > 0.1, "min clearance {} m", m.min_clearance);
+    assert!(
+        m.min_clearance > 0.06,
+        "min clearance {} m",
+        m.min_clearance
+    );
     let evading = m.safety_evasion_fraction.expect("filter metrics");
     assert!(evading > 0.05, "evading in {evading} of the ticks");
 

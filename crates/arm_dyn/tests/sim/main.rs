@@ -14,3 +14,4 @@ mod fuzz_simulator;
 mod limits;
 mod reach;
 mod simulator_behaviour;
+mod squeeze;

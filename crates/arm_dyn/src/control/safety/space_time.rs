@@ -27,25 +27,31 @@
 //! layers a diagonal step moves the tip by up to about 0.4 m, and an obstacle thinner than
 //! that may lie between the samples (the margins and the barriers are the guard).
 //!
-//! The choice: the deepest layer reached and, in it, the cell nearest the goal `q_d`
-//! (`|q - q_d|_1`; on ties the first in scan order, `i` outer and `j` inner, both
-//! ascending); the velocity tracked is `v_s` times the first step of a course to it. Every
+//! The choice: the deepest layer reached and, in it, a cell that, held still, stays clear
+//! of the movers [`SEARCH_LONG_HOLD`] more seconds if there is one (else [`SEARCH_HOLD`]),
+//! and among those the one nearest the goal `q_d` (`|q - q_d|_1`; on ties the first in
+//! scan order, `i` outer and `j` inner, both ascending). The long hold is for goals in a
+//! mover's path: the cell nearest the goal that clears the mover for 3 s tends to lie just
+//! ahead of it, and an arm that keeps retreating so is caught between a crossing disk and
+//! its own joint range or a static obstacle (on suite seeds 3-17, 10 of two_movers' 1,500
+//! scenes at up to 0.4 m/s; docs/design.md section 8, "The squeeze"). The velocity tracked is `v_s` times the first step of a course to it. Every
 //! reached cell carries one first step: of those its reached predecessors carry, the one
 //! nearest the mean step `(i, j) / k` from the start (on ties, the predecessor first in
 //! the `STEPS` order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
 //! (-1, 1), (1, 0), (1, -1), (1, 1)),
 //! so the arm heads straight for where it is going rather than along an arbitrary one of
-//! the equally short courses. Two passes, [`SEARCH_MARGINS`]: a course through every layer
-//! at 0.12 m, else the deepest at 0.06 m. `None` (no step at all is free) leaves the
-//! choice to the caller.
+//! the equally short courses. Two passes, [`EVADE_MARGINS`]: a course through every layer
+//! at 0.16 m, else the deepest at 0.06 m (the wider first margin leaves room for the
+//! tracking's lag behind the planned course near a mover). `None` (no step at all is free)
+//! leaves the choice to the caller.
 //!
 //! **Return's aim** (`Aim::Return`, `return_search = "space_time"`, from
 //! [`crate::control::safety::evasion`]'s return when its straight course is blocked): the same
-//! layers and passes, at the caller's speed and horizon (return's 0.6 rad/s over all `W`
+//! layers, at the caller's speed and horizon (return's 0.6 rad/s over all `W`
 //! layers), but the choice is the cell nearest the goal in *any* layer reached (the earliest
 //! layer on ties: its label is then the first step of a shortest course to it) among those
 //! that, held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond.
-//! The first pass answers when a course goes through every layer and its choice is a step;
+//! Its passes are at [`RETURN_MARGINS`] (0.12 then 0.06 m). The first pass answers when a course goes through every layer and its choice is a step;
 //! when it has none (no cell holds) or its step is to stay (the arm's own cell is the
 //! nearest, or the course must wait for a mover), the second pass is asked, and it too
 //! answers `None` for a stay. `None` also when the goal pose itself is within the first
@@ -57,7 +63,8 @@
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
 //! distance; the separation only when it is within `m`), and for a last-layer cell that
-//! could be the best, 12 more checks against the movers (the hold; return's aim: every cell
+//! could be the best, up to 32 more checks against the movers (the hold tiers, every cell
+//! until one holds the long hold, then only those nearer the goal; return's aim: every cell
 //! nearer the goal than the best so far, up to 35 checks); three `49 x 49` byte arrays and
 //! each joint's 49 sines and cosines on the stack (8.8 KB). No allocation. Measured:
 //! BENCHMARKS.md ("Evasion's space-time search").
@@ -74,10 +81,17 @@ use crate::Trig;
 pub const SEARCH_CELL: f64 = 0.15;
 /// Cells either side of the arm's joint angles, and the most layers.
 pub const SEARCH_HALF_WIDTH: usize = 24;
-/// Clearances (m) of the two passes: through every layer, then the deepest.
-pub const SEARCH_MARGINS: [f64; 2] = [0.12, 0.06];
+/// Clearances (m) of evasion's two passes: through every layer, then the deepest (the
+/// first chosen on suite seeds 3-17 among 0.12, 0.14, 0.16 and 0.2 m).
+pub const EVADE_MARGINS: [f64; 2] = [0.16, 0.06];
+/// Clearances (m) of return's two passes, and of its goal-pose test.
+pub const RETURN_MARGINS: [f64; 2] = [0.12, 0.06];
 /// Seconds a last-layer cell must stay clear of the movers when held still.
 pub const SEARCH_HOLD: f64 = 3.0;
+/// Seconds a last-layer cell of evasion's, held still, stays clear of the movers to rank
+/// above those that stay clear only [`SEARCH_HOLD`] (chosen on suite seeds 3-17 between 8
+/// and 15 s, which chose alike).
+pub const SEARCH_LONG_HOLD: f64 = 8.0;
 /// Step (s) of that check.
 const HOLD_STEP: f64 = 0.25;
 
@@ -207,7 +221,18 @@ impl SpaceTime<'_> {
         horizon: f64,
         aim: Aim,
     ) -> Option<Vec2> {
-        let [whole, deepest] = SEARCH_MARGINS;
+        self.plan(scene, q, goal, horizon, aim).map(|plan| {
+            let (di, dj) = plan.step;
+            Vec2::new(di as f64, dj as f64) * self.speed
+        })
+    }
+
+    /// [`Self::search`]'s choice as cells: the first step and the chosen cell.
+    fn plan(&self, scene: &Scene<'_>, q: Vec2, goal: Vec2, horizon: f64, aim: Aim) -> Option<Plan> {
+        let [whole, deepest] = match aim {
+            Aim::Evade => EVADE_MARGINS,
+            Aim::Return => RETURN_MARGINS,
+        };
         if aim == Aim::Return {
             let at = Trig::new(goal);
             let preps = Prepared::links(&self.arm.link_segments_at(&at), self.arm.radius());
@@ -238,7 +263,7 @@ impl SpaceTime<'_> {
         margin: f64,
         whole: bool,
         aim: Aim,
-    ) -> Option<Vec2> {
+    ) -> Option<Plan> {
         let dt = SEARCH_CELL / self.speed;
         // ceil(T_e / dt) without `f64::ceil` (core has none); a NaN horizon gives one layer.
         let x = horizon / dt;
@@ -250,8 +275,7 @@ impl SpaceTime<'_> {
         let mut statics = [[0u8; N]; N];
         let mut reached = [[0u8; N]; N];
         reached[W][W] = START;
-        // (layer, goal distance, label) of the best cell so far.
-        let mut best: Option<(usize, f64, u8)> = None;
+        let mut best: Option<Best> = None;
         // The deepest layer reached (evasion's best cell is always in it).
         let mut depth = 0;
         for k in 1..=layers {
@@ -285,29 +309,48 @@ impl SpaceTime<'_> {
                     }
                     let e = qc - goal;
                     let cost = e.x.abs() + e.y.abs();
+                    let found = |tier: u8| Best {
+                        layer: k,
+                        tier,
+                        cost,
+                        label,
+                        cell: (i, j),
+                    };
                     match aim {
                         Aim::Return => {
                             // Any layer; the earliest on ties (strictly nearer only). The
                             // cell, held still, must stay clear of the movers to the last
                             // layer and SEARCH_HOLD beyond it.
                             let rest = (layers - k) as f64 * dt + SEARCH_HOLD;
-                            if best.is_none_or(|(_, bc, _)| cost < bc)
+                            if best.is_none_or(|b| cost < b.cost)
                                 && holds(scene, &preps, tau, rest, margin)
                             {
-                                best = Some((k, cost, label));
+                                best = Some(found(0));
                             }
                         }
-                        Aim::Evade => {
-                            // A last-layer cell that cannot beat the best of its layer is
-                            // not needed (nothing grows from it): its hold is not checked.
-                            if k == layers
-                                && (best.is_some_and(|(bk, bc, _)| bk == k && cost >= bc)
-                                    || !holds(scene, &preps, tau, SEARCH_HOLD, margin))
-                            {
+                        Aim::Evade if k == layers => {
+                            // Ranked by hold tier, then cost. A cell that cannot beat the
+                            // best of its layer is not needed (nothing grows from the last
+                            // layer): its hold is not checked past what could matter.
+                            let beats = |tier: u8| {
+                                best.is_none_or(|b| {
+                                    b.layer < k
+                                        || tier > b.tier
+                                        || (tier == b.tier && cost < b.cost)
+                                })
+                            };
+                            if !beats(LONG) {
                                 continue;
                             }
-                            if best.is_none_or(|(bk, bc, _)| k > bk || (k == bk && cost < bc)) {
-                                best = Some((k, cost, label));
+                            let tier = hold_tier(scene, &preps, tau, margin);
+                            if tier == 0 || !beats(tier) {
+                                continue;
+                            }
+                            best = Some(found(tier));
+                        }
+                        Aim::Evade => {
+                            if best.is_none_or(|b| k > b.layer || (k == b.layer && cost < b.cost)) {
+                                best = Some(found(0));
                             }
                         }
                     }
@@ -324,12 +367,43 @@ impl SpaceTime<'_> {
         if whole && depth < layers {
             return None;
         }
-        let (di, dj) = step_of(best?.2);
-        if aim == Aim::Return && (di, dj) == (0, 0) {
+        let Best {
+            label,
+            cell: (i, j),
+            ..
+        } = best?;
+        let step = step_of(label);
+        if aim == Aim::Return && step == (0, 0) {
             return None;
         }
-        Some(Vec2::new(di as f64, dj as f64) * self.speed)
+        Some(Plan {
+            step,
+            target: (i as i64 - W as i64, j as i64 - W as i64),
+        })
     }
+}
+
+/// The best cell of a pass so far.
+#[derive(Clone, Copy)]
+struct Best {
+    /// Its layer `k`.
+    layer: usize,
+    /// Its hold tier (evasion's last layer: [`SHORT`] or [`LONG`]; 0 elsewhere).
+    tier: u8,
+    /// Its goal distance `|q - q_d|_1` (rad).
+    cost: f64,
+    /// Its label (the first step of a course to it).
+    label: u8,
+    /// Its indices in the grid.
+    cell: (usize, usize),
+}
+
+/// A pass's choice, in cells from the arm's: the first step (each joint -1, 0 or 1) of a
+/// course to the chosen cell `target`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Plan {
+    step: (i64, i64),
+    target: (i64, i64),
 }
 
 /// `(sin, cos)` of each joint at each cell offset: `q1[i]` of `q.x + offset(i) h`, `q2[j]`
@@ -382,8 +456,29 @@ fn inherited(reached: &[[u8; N]; N], i: usize, j: usize, k: usize) -> u8 {
     best.map_or(0, |(_, l)| l)
 }
 
+/// Evasion's hold tiers: a last-layer cell that, held still, stays clear of the movers
+/// [`SEARCH_HOLD`] seconds (`SHORT`) or [`SEARCH_LONG_HOLD`] (`LONG`); 0 for less.
+const SHORT: u8 = 1;
+const LONG: u8 = 2;
+
+/// The hold tier of a last-layer cell at `tau` (s): 0, [`SHORT`] or [`LONG`] as it stays
+/// `margin` clear of the movers at `tau + n HOLD_STEP` for every `n` up to
+/// `SEARCH_HOLD / HOLD_STEP` (12), or up to `SEARCH_LONG_HOLD / HOLD_STEP` (32).
+fn hold_tier(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, margin: f64) -> u8 {
+    let short = (SEARCH_HOLD / HOLD_STEP) as usize;
+    let long = (SEARCH_LONG_HOLD / HOLD_STEP) as usize;
+    let held = (1..=long)
+        .take_while(|&n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
+        .count();
+    match held {
+        n if n == long => LONG,
+        n if n >= short => SHORT,
+        _ => 0,
+    }
+}
+
 /// Whether a cell, held still, stays `margin` clear of the movers at `tau + n HOLD_STEP`
-/// for `n = 1..=floor(seconds / HOLD_STEP)` (evasion's last layer: [`SEARCH_HOLD`]).
+/// for `n = 1..=floor(seconds / HOLD_STEP)` (return's chosen cell).
 fn holds(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, seconds: f64, margin: f64) -> bool {
     let steps = (seconds / HOLD_STEP) as usize;
     (1..=steps).all(|n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))

@@ -108,9 +108,10 @@ impl Reference<'_> {
 }
 
 /// The search's choice is a first step of a course that reaches the deepest layer the
-/// reference reaches, ending at the reference's nearest cell to the goal there; `None`
-/// exactly when the reference has no free first step; the whole-horizon pass is taken
-/// exactly when the reference reaches the last layer at 0.12 m.
+/// reference reaches, ending at the reference's best cell there: of the cells that, held
+/// still, stay clear of the movers 8 s more if any (else 3 s), the nearest to the goal;
+/// `None` exactly when the reference has no free first step; the whole-horizon pass is
+/// taken exactly when the reference reaches the last layer at 0.16 m.
 #[test]
 fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
     let arm = TwoLinkArm::paper()
@@ -123,7 +124,7 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
         speed: 1.2,
     };
     let mut seed = 0x2545_f491_4f6c_dd1d;
-    let (mut whole, mut deepest, mut none, mut moved) = (0, 0, 0, 0);
+    let (mut whole, mut deepest, mut none, mut moved, mut held_away) = (0, 0, 0, 0, 0);
     for case in 0..40 {
         let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
         let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.5, 1.5));
@@ -154,7 +155,11 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
             .collect();
         let t = 0.0;
         let scene = Scene::new(&obstacles, t, &|_| true, &velocity);
-        let chosen = search.search(&scene, q, goal, horizon, Aim::Evade);
+        let chosen = search.plan(&scene, q, goal, horizon, Aim::Evade);
+        assert_eq!(
+            search.search(&scene, q, goal, horizon, Aim::Evade),
+            chosen.map(|p| Vec2::new(p.step.0 as f64, p.step.1 as f64) * 1.2)
+        );
         let dt = SEARCH_CELL / 1.2;
         let reference = Reference {
             arm: &arm,
@@ -166,12 +171,12 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
             layers: ((horizon / dt).ceil() as usize).clamp(1, W),
             last_hold: true,
         };
-        let at_whole = reference.layers(SEARCH_MARGINS[0]);
+        let at_whole = reference.layers(EVADE_MARGINS[0]);
         let (sets, margin) = if at_whole.len() == reference.layers {
             whole += 1;
-            (at_whole, SEARCH_MARGINS[0])
+            (at_whole, EVADE_MARGINS[0])
         } else {
-            (reference.layers(SEARCH_MARGINS[1]), SEARCH_MARGINS[1])
+            (reference.layers(EVADE_MARGINS[1]), EVADE_MARGINS[1])
         };
         let Some(last) = sets.last() else {
             none += 1;
@@ -181,31 +186,53 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
             );
             continue;
         };
-        deepest += usize::from(margin == SEARCH_MARGINS[1]);
+        deepest += usize::from(margin == EVADE_MARGINS[1]);
         let cost = |c: Cell| {
             let e = reference.pose(c) - goal;
             e.x.abs() + e.y.abs()
         };
-        let best = last.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
-        let v = chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
-        let step = ((v.x / 1.2).round() as i64, (v.y / 1.2).round() as i64);
+        // The last layer's cells that hold 8 s (32 steps of 0.25 s) if any, else all of
+        // them (each holds 3 s: `free`'s last-layer test).
+        let tau = sets.len() as f64 * dt;
+        let long: BTreeSet<Cell> = if sets.len() == reference.layers {
+            last.iter()
+                .copied()
+                .filter(|&c| reference.holds(c, tau, 32, margin))
+                .collect()
+        } else {
+            BTreeSet::new()
+        };
+        let pool = if long.is_empty() { last } else { &long };
+        let nearest =
+            |set: &BTreeSet<Cell>| set.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
+        let best = nearest(pool);
+        // Not vacuous: the long hold changes the choice.
+        held_away += usize::from(!long.is_empty() && best > nearest(last));
+        let Plan { step, target } =
+            chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
         moved += usize::from(step != (0, 0));
-        // Follow the chosen step through the reference's layers.
+        assert!(
+            pool.contains(&target) && (cost(target) - best).abs() < 1e-12,
+            "case {case}: chose {target:?} at cost {}, the best is {best} (depth {}, {} hold 8 s)",
+            cost(target),
+            sets.len(),
+            long.len()
+        );
+        // Follow the chosen step through the reference's layers to the chosen cell.
         let mut from: BTreeSet<Cell> = [step].into_iter().filter(|c| sets[0].contains(c)).collect();
         for set in &sets[1..] {
             from = reference.grow(&from, 0, margin, Some(set));
         }
-        let reached = from.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
         assert!(
-            (reached - best).abs() < 1e-12,
-            "case {case}: step {step:?} reaches cost {reached}, the best is {best} (depth {})",
-            sets.len()
+            from.contains(&target),
+            "case {case}: step {step:?} does not lead to {target:?}"
         );
     }
-    // Not vacuous: both passes, and steps other than holding still.
+    // Not vacuous: both passes, steps other than holding still, and choices the long hold
+    // moved away from the nearest cell.
     assert!(
-        whole > 5 && deepest > 5 && moved > 5,
-        "{whole} whole, {deepest} deepest, {none} none, {moved} moved"
+        whole > 5 && deepest > 5 && moved > 5 && held_away > 2,
+        "{whole} whole, {deepest} deepest, {none} none, {moved} moved, {held_away} held away"
     );
 }
 
@@ -337,7 +364,7 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
                     capsule_obstacle_parry(&cap, o, 0.0)
                         .unwrap()
                         .signed_distance()
-                        >= SEARCH_MARGINS[0]
+                        >= RETURN_MARGINS[0]
                 })
         });
         if !goal_clear {
@@ -351,12 +378,12 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
         // Each pass in order: (sets, margin, target); the first only with a course
         // through every layer.
         let mut passes: Vec<Pass> = Vec::new();
-        let (sets, target) = return_target(&reference, goal, SEARCH_MARGINS[0]);
+        let (sets, target) = return_target(&reference, goal, RETURN_MARGINS[0]);
         if sets.len() == W {
-            passes.push((sets, SEARCH_MARGINS[0], target));
+            passes.push((sets, RETURN_MARGINS[0], target));
         }
-        let (sets, target) = return_target(&reference, goal, SEARCH_MARGINS[1]);
-        passes.push((sets, SEARCH_MARGINS[1], target));
+        let (sets, target) = return_target(&reference, goal, RETURN_MARGINS[1]);
+        passes.push((sets, RETURN_MARGINS[1], target));
         // What a pass may answer: None (no target, home, or a course that must begin
         // with a stay) or a step onto a course to its target.
         let moves = |(sets, margin, target): &Pass, step: Cell| {

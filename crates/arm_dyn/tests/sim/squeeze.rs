@@ -1,0 +1,111 @@
+//! The squeeze (docs/design.md section 8): a disk crossing the arm's sweep along a
+//! horizontal line through the goal pose, and one rising at the side. The cell nearest the
+//! goal that clears the crossing disk for 3 s lies just ahead of it; an evasion that keeps
+//! taking it retreats ahead of the disk, folded across its path, until joint 2's range or
+//! the rising disk stops it, and the disk hits link 2. Three scenes of suite family
+//! `two_movers` (seeds 7, 17 and 4, scenes 64, 49 and 91; speeds up to 0.4 m/s) where the
+//! robust preset with evasion's 3 s hold alone was hit at 6.7, 6.35 and 6.31 s. With the
+//! 8 s hold tier the search leaves the path and the arm reaches its goal. The tier and the
+//! 0.16 m margin were chosen on suite seeds 3-17, of which these scenes are three.
+
+use arm_dyn::scenario::Scenario;
+
+use crate::common::run;
+
+/// A two_movers scene of the suite: start and goal (rad), the rising disk's x (m), start y
+/// (m), speed (m/s) and radius (m), and the crossing disk's start (m), speed (m/s, signed
+/// along x) and radius (m).
+fn scene(
+    start: [f64; 2],
+    goal: [f64; 2],
+    rising: [f64; 4],
+    crossing: ([f64; 2], f64, f64),
+) -> Scenario {
+    let ([cx, cy], cv, cr) = crossing;
+    let [rx, ry, rv, rr] = rising;
+    Scenario::from_toml_str(&format!(
+        r#"
+name = "squeeze"
+[arm]
+preset = "paper"
+torque_limits = [150.0, 40.0]
+[controller]
+kind = "fuzzy"
+preset = "robust"
+[start]
+q = [{}, {}]
+[goal]
+q = [{}, {}]
+[limits.q2]
+min = -2.6
+max = 2.6
+stop = "spring_damper"
+[[obstacles]]
+shape = "box"
+center = [1.3, 0.5]
+half_extents = [0.25, 0.08]
+[[obstacles]]
+shape = "disk"
+center = [-1.3, 0.25]
+radius = 0.15
+[[obstacles]]
+shape = "disk"
+center = [{rx}, {ry}]
+radius = {rr}
+motion = {{ kind = "constant_velocity", velocity = [0.0, {rv}] }}
+[[obstacles]]
+shape = "disk"
+center = [{cx}, {cy}]
+radius = {cr}
+motion = {{ kind = "constant_velocity", velocity = [{cv}, 0.0] }}
+"#,
+        start[0], start[1], goal[0], goal[1]
+    ))
+    .expect("a valid scene")
+}
+
+#[test]
+fn evasion_leaves_a_crossing_disks_path_rather_than_retreat_ahead_of_it() {
+    let scenes = [
+        (
+            "two_movers 7/64",
+            scene(
+                [-0.9247, 0.1879],
+                [1.1895, 0.1113],
+                [-1.2797, -2.4216, 0.3821, 0.12],
+                ([2.5257, -0.4559], -0.3057, 0.1342),
+            ),
+        ),
+        (
+            "two_movers 17/49",
+            scene(
+                [-1.197, 0.334],
+                [0.8468, 0.3325],
+                [-0.8019, -2.5448, 0.3966, 0.12],
+                ([2.1576, -0.6273], -0.328, 0.1115),
+            ),
+        ),
+        (
+            "two_movers 4/91",
+            scene(
+                [1.1513, 0.1643],
+                [-0.959, 0.39],
+                [1.4478, -2.5884, 0.1972, 0.12],
+                ([-2.5814, -0.5646], 0.3582, 0.1245),
+            ),
+        ),
+    ];
+    for (label, s) in scenes {
+        let r = run(&s);
+        let m = &r.metrics;
+        eprintln!(
+            "{label}: {:?}, min clearance {:.3} m",
+            m.stop_reason, m.min_clearance
+        );
+        assert!(
+            m.success && !m.collided && !m.self_collided,
+            "{label}: {:?}",
+            m.stop_reason
+        );
+    }
+}
