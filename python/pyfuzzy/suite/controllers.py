@@ -23,8 +23,8 @@ The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the 
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
 ``robust_no_return``, ``robust_no_anticipation``, ``robust_no_self_avoidance``,
 ``robust_no_goal_fade``), with the constant-velocity evasion instead of the space-time
-search (``robust_velocities``), with return's straight course only (``robust_straight_return``,
-the preset before return's search), with the swept barriers on (``robust_swept``), the preset
+search (``robust_velocities``), with return's straight course only (``robust_straight_return``),
+with the swept barriers on (``robust_swept``), the preset
 before the space-time search (``robust_previous``), and the safety filter alone around the
 paper's law and the baselines (``fuzzy_safety``, ``pd_gravity_safety``, ``khatib_safety``).
 

@@ -6,9 +6,11 @@
 //! `two_movers` (seeds 7, 17 and 4, scenes 64, 49 and 91; speeds up to 0.4 m/s) where the
 //! robust preset with evasion's 3 s hold alone was hit at 6.7, 6.35 and 6.31 s. With the
 //! 8 s hold tier the search leaves the path and the arm reaches its goal. The tier and the
-//! 0.16 m margin were chosen on suite seeds 3-17, of which these scenes are three.
+//! 0.16 m margin were chosen on suite seeds 3-17, of which these scenes are three. What is
+//! left of the squeeze is a limit, tested as one below.
 
 use arm_dyn::scenario::Scenario;
+use arm_dyn::sim::outcome::StopReason;
 
 use crate::common::run;
 
@@ -108,4 +110,24 @@ fn evasion_leaves_a_crossing_disks_path_rather_than_retreat_ahead_of_it() {
             m.stop_reason
         );
     }
+}
+
+/// A limit (docs/design.md section 6): after an escape upward beside the box, the rising
+/// disk squeezes the arm against it (`scenarios/limits/squeeze_rising_disk_box.toml`, a
+/// held-out suite scene found after the measurement). The robust preset is hit by the
+/// rising disk; the test asserts the failure it documents.
+#[test]
+fn a_rising_disk_still_squeezes_the_escaped_arm_against_the_box() {
+    let s = crate::common::load("limits/squeeze_rising_disk_box.toml");
+    let r = run(&s);
+    let m = &r.metrics;
+    eprintln!(
+        "squeeze against the box, robust preset: {:?}, evading {:?} of the ticks",
+        m.stop_reason, m.safety_evasion_fraction
+    );
+    assert!(
+        matches!(m.stop_reason, StopReason::Collision { obstacle: 2, .. }),
+        "{:?}",
+        m.stop_reason
+    );
 }

@@ -34,7 +34,8 @@
 //! mover's path: the cell nearest the goal that clears the mover for 3 s tends to lie just
 //! ahead of it, and an arm that keeps retreating so is caught between a crossing disk and
 //! its own joint range or a static obstacle (on suite seeds 3-17, 10 of two_movers' 1,500
-//! scenes at up to 0.4 m/s; docs/design.md section 8, "The squeeze"). The velocity tracked is `v_s` times the first step of a course to it. Every
+//! scenes at up to 0.4 m/s; docs/design.md section 8, "The squeeze"). The velocity
+//! tracked is `v_s` times the first step of a course to it. Every
 //! reached cell carries one first step: of those its reached predecessors carry, the one
 //! nearest the mean step `(i, j) / k` from the start (on ties, the predecessor first in
 //! the `STEPS` order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
