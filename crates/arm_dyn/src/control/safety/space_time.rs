@@ -27,33 +27,33 @@
 //! layers a diagonal step moves the tip by up to about 0.4 m, and an obstacle thinner than
 //! that may lie between the samples (the margins and the barriers are the guard).
 //!
-//! The choice: the deepest layer reached and, in it, a cell that, held still, stays clear
-//! of the movers [`SEARCH_LONG_HOLD`] more seconds if there is one (else [`SEARCH_HOLD`]),
-//! and among those the one nearest the goal `q_d` (`|q - q_d|_1`; on ties the first in
-//! scan order, `i` outer and `j` inner, both ascending). The long hold is for goals in a
-//! mover's path: the cell nearest the goal that clears the mover for 3 s tends to lie just
-//! ahead of it, and an arm that keeps retreating so is caught between a crossing disk and
-//! its own joint range or a static obstacle (on suite seeds 3-17, 10 of two_movers' 1,500
-//! scenes at up to 0.4 m/s; docs/design.md section 8, "The squeeze"). The velocity
-//! tracked is `v_s` times the first step of a course to it. Every
-//! reached cell carries one first step: of those its reached predecessors carry, the one
-//! nearest the mean step `(i, j) / k` from the start (on ties, the predecessor first in
-//! the `STEPS` order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
-//! (-1, 1), (1, 0), (1, -1), (1, 1)),
-//! so the arm heads straight for where it is going rather than along an arbitrary one of
-//! the equally short courses. Two passes, [`EVADE_MARGINS`]: a course through every layer
-//! at 0.16 m, else the deepest at 0.06 m (the wider first margin leaves room for the
-//! tracking's lag behind the planned course near a mover). `None` (no step at all is free)
-//! leaves the choice to the caller.
+//! The choice: the deepest layer reached and, in it, the cell nearest the goal `q_d`
+//! (`|q - q_d|_1`; on ties the first in scan order, `i` outer and `j` inner, both
+//! ascending). When that layer is the last, the cells that, held still, stay clear of the
+//! movers [`SEARCH_LONG_HOLD`] more seconds come first: the nearest of them if there is
+//! one, else the nearest of those that hold [`SEARCH_HOLD`]. The long hold is for goals in
+//! a mover's path: the cell nearest the goal that clears the mover for 3 s tends to lie
+//! just ahead of it, and an arm that keeps retreating so is caught between a crossing disk
+//! and its own joint range or a static obstacle (on suite seeds 3-17, 10 of two_movers'
+//! 1,500 scenes at up to 0.4 m/s; docs/design.md section 8, "The squeeze"). The velocity
+//! tracked is `v_s` times the first step of a course to the chosen cell. Every reached
+//! cell carries one first step: of those its reached predecessors carry, the one nearest
+//! the mean step `(i, j) / k` from the start (on ties, the predecessor first in the
+//! `STEPS` order: the cell itself, then offsets (0, -1), (0, 1), (-1, 0), (-1, -1),
+//! (-1, 1), (1, 0), (1, -1), (1, 1)), so the arm heads straight for where it is going
+//! rather than along an arbitrary one of the equally short courses. Two passes,
+//! [`EVADE_MARGINS`]: a course through every layer at 0.16 m, else the deepest at 0.06 m
+//! (the wider first margin leaves room for the tracking's lag behind the planned course
+//! near a mover). `None` (no step at all is free) leaves the choice to the caller.
 //!
 //! **Return's aim** (`Aim::Return`, `return_search = "space_time"`, from
-//! [`crate::control::safety::evasion`]'s return when its straight course is blocked): the same
-//! layers, at the caller's speed and horizon (return's 0.6 rad/s over all `W`
-//! layers), but the choice is the cell nearest the goal in *any* layer reached (the earliest
-//! layer on ties: its label is then the first step of a shortest course to it) among those
-//! that, held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond.
-//! Its passes are at [`RETURN_MARGINS`] (0.12 then 0.06 m). The first pass answers when a course goes through every layer and its choice is a step;
-//! when it has none (no cell holds) or its step is to stay (the arm's own cell is the
+//! [`crate::control::safety::evasion`]'s return when its straight course is blocked): the
+//! same layers, at the caller's speed and horizon (return's 0.6 rad/s over all `W` layers),
+//! but the choice is the cell nearest the goal in *any* layer reached (the earliest layer on
+//! ties: its label is then the first step of a shortest course to it) among those that,
+//! held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond. Its
+//! passes are at [`RETURN_MARGINS`] (0.12 then 0.06 m). The first pass answers when a
+//! course goes through every layer and its choice is a step; when it has none (no cell holds) or its step is to stay (the arm's own cell is the
 //! nearest, or the course must wait for a mover), the second pass is asked, and it too
 //! answers `None` for a stay. `None` also when the goal pose itself is within the first
 //! margin of a static obstacle (the cells cannot reach it; the controller can). The cost

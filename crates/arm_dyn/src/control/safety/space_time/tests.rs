@@ -124,8 +124,8 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
         speed: 1.2,
     };
     let mut seed = 0x2545_f491_4f6c_dd1d;
-    let (mut whole, mut deepest, mut none, mut moved, mut held_away) = (0, 0, 0, 0, 0);
-    for case in 0..40 {
+    let (mut whole, mut deepest, mut none, mut moved, mut held_away, mut ties) = (0, 0, 0, 0, 0, 0);
+    for case in 0..400 {
         let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
         let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.5, 1.5));
         let horizon = uniform(&mut seed, 0.4, 1.6);
@@ -206,13 +206,17 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
         let nearest =
             |set: &BTreeSet<Cell>| set.iter().map(|&c| cost(c)).fold(f64::INFINITY, f64::min);
         let best = nearest(pool);
-        // Not vacuous: the long hold changes the choice.
+        // The first cell at that cost in scan order (a BTreeSet of (i, j) iterates so).
+        let first = pool.iter().copied().find(|&c| cost(c) == best);
+        // Not vacuous: the long hold changes the choice, and ties occur.
         held_away += usize::from(!long.is_empty() && best > nearest(last));
+        ties += usize::from(pool.iter().filter(|&&c| cost(c) == best).count() > 1);
         let Plan { step, target } =
             chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
         moved += usize::from(step != (0, 0));
-        assert!(
-            pool.contains(&target) && (cost(target) - best).abs() < 1e-12,
+        assert_eq!(
+            Some(target),
+            first,
             "case {case}: chose {target:?} at cost {}, the best is {best} (depth {}, {} hold 8 s)",
             cost(target),
             sets.len(),
@@ -231,8 +235,9 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
     // Not vacuous: both passes, steps other than holding still, and choices the long hold
     // moved away from the nearest cell.
     assert!(
-        whole > 5 && deepest > 5 && moved > 5 && held_away > 2,
-        "{whole} whole, {deepest} deepest, {none} none, {moved} moved, {held_away} held away"
+        whole > 50 && deepest > 50 && moved > 50 && held_away > 20 && ties > 5,
+        "{whole} whole, {deepest} deepest, {none} none, {moved} moved, {held_away} held away, \
+         {ties} ties"
     );
 }
 
