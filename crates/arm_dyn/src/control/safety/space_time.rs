@@ -53,13 +53,14 @@
 //! ties: its label is then the first step of a shortest course to it) among those that,
 //! held still, stay clear of the movers to the last layer and [`SEARCH_HOLD`] beyond. Its
 //! passes are at [`RETURN_MARGINS`] (0.12 then 0.06 m). The first pass answers when a
-//! course goes through every layer and its choice is a step; when it has none (no cell holds) or its step is to stay (the arm's own cell is the
-//! nearest, or the course must wait for a mover), the second pass is asked, and it too
-//! answers `None` for a stay. `None` also when the goal pose itself is within the first
-//! margin of a static obstacle (the cells cannot reach it; the controller can). The cost
-//! `|q - q_d|_1` is compared in floating point without a tolerance, so between cells whose
-//! costs are equal in exact arithmetic (a step that shortens one joint's error by what it
-//! lengthens the other's) rounding decides.
+//! course goes through every layer and its choice is a step; when it has none (no cell
+//! holds) or its step is to stay (the arm's own cell is the nearest, or the course must
+//! wait for a mover), the second pass is asked, and it too answers `None` for a stay.
+//! `None` also when the goal pose itself is within the first margin of a static obstacle
+//! (the cells cannot reach it; the controller can). The cost `|q - q_d|_1` is compared in
+//! floating point without a tolerance, so between cells whose costs are equal in exact
+//! arithmetic (a step that shortens one joint's error by what it lengthens the other's)
+//! rounding decides.
 //!
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
@@ -317,6 +318,14 @@ impl SpaceTime<'_> {
                         label,
                         cell: (i, j),
                     };
+                    // Evasion's ranking: a deeper layer, then (in the last layer) a higher
+                    // hold tier, then a nearer cell. Before the last layer every best has
+                    // tier 0, so there it is the deepest layer, then the nearest.
+                    let beats = |tier: u8| {
+                        best.is_none_or(|b| {
+                            b.layer < k || tier > b.tier || (tier == b.tier && cost < b.cost)
+                        })
+                    };
                     match aim {
                         Aim::Return => {
                             // Any layer; the earliest on ties (strictly nearer only). The
@@ -330,16 +339,9 @@ impl SpaceTime<'_> {
                             }
                         }
                         Aim::Evade if k == layers => {
-                            // Ranked by hold tier, then cost. A cell that cannot beat the
-                            // best of its layer is not needed (nothing grows from the last
-                            // layer): its hold is not checked past what could matter.
-                            let beats = |tier: u8| {
-                                best.is_none_or(|b| {
-                                    b.layer < k
-                                        || tier > b.tier
-                                        || (tier == b.tier && cost < b.cost)
-                                })
-                            };
+                            // A cell that cannot beat the best of its layer is not needed
+                            // (nothing grows from the last layer): its hold is not checked
+                            // past what could matter.
                             if !beats(LONG) {
                                 continue;
                             }
@@ -350,7 +352,7 @@ impl SpaceTime<'_> {
                             best = Some(found(tier));
                         }
                         Aim::Evade => {
-                            if best.is_none_or(|b| k > b.layer || (k == b.layer && cost < b.cost)) {
+                            if beats(0) {
                                 best = Some(found(0));
                             }
                         }
@@ -468,10 +470,7 @@ const LONG: u8 = 2;
 fn hold_tier(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, margin: f64) -> u8 {
     let short = (SEARCH_HOLD / HOLD_STEP) as usize;
     let long = (SEARCH_LONG_HOLD / HOLD_STEP) as usize;
-    let held = (1..=long)
-        .take_while(|&n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
-        .count();
-    match held {
+    match held_steps(scene, preps, tau, long, margin) {
         n if n == long => LONG,
         n if n >= short => SHORT,
         _ => 0,
@@ -482,7 +481,21 @@ fn hold_tier(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, margin: f64) ->
 /// for `n = 1..=floor(seconds / HOLD_STEP)` (return's chosen cell).
 fn holds(scene: &Scene<'_>, preps: &[Prepared; 2], tau: f64, seconds: f64, margin: f64) -> bool {
     let steps = (seconds / HOLD_STEP) as usize;
-    (1..=steps).all(|n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
+    held_steps(scene, preps, tau, steps, margin) == steps
+}
+
+/// How many of the checks at `tau + n HOLD_STEP`, `n = 1..=steps`, a cell held still
+/// passes before the first it fails (`margin` clear of the movers): `steps` if all.
+fn held_steps(
+    scene: &Scene<'_>,
+    preps: &[Prepared; 2],
+    tau: f64,
+    steps: usize,
+    margin: f64,
+) -> usize {
+    (1..=steps)
+        .take_while(|&n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
+        .count()
 }
 
 #[cfg(test)]
