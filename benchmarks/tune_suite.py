@@ -1,19 +1,24 @@
 """Tuning the robust preset on the suite's moving-obstacle families, checked on held-out seeds.
 
     .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 120] [--out docs/img]
-        [--families rising,crossing,two_movers] [--near 0.0] [--eval-seeds 1,3]
+        [--families rising,crossing,two_movers] [--speed 0.1:0.4] [--near 0.0] [--clearance 0.0]
+        [--eval-seeds 1,3] [--space all|gains]
 
 Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
 coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
-them) with ``pf.tune`` (CMA-ES, seed 0, the default objective: collisions, then success,
-then time) on ``--train`` scenes per family of ``--families`` (default the moving ones:
-``rising``, ``crossing``, ``two_movers``) of suite seed 2 at 0.1-0.4 m/s, starting from the
-preset's defaults. ``--near D`` (m, > 0) ranks by a stricter objective: a run that did not
-collide but came within ``D`` of an obstacle counts a tenth of a collision. Then runs the
-default preset and the tuned one on scenes the tuner never saw: ``--eval`` scenes per
-moving family of suite seeds ``--eval-seeds`` (default 1 and 3) at 0.1-0.4 m/s (the
-issue's goal band), the same families at 0.4-0.6 m/s and the static families (the first of
-those seeds) and the paper's Case 2.
+them; ``--space gains``: the controller's 8 alone, the filter at its defaults) with
+``pf.tune`` (CMA-ES, seed 0, the default objective: collisions, then success, then time)
+on ``--train`` scenes per family of ``--families`` (default the moving ones: ``rising``,
+``crossing``, ``two_movers``) of suite seed 2 with movers at ``--speed`` m/s (default
+0.1-0.4), starting from the preset's defaults. ``--near D`` (m, > 0) ranks by a stricter
+objective: a run that did not collide but came within ``D`` of an obstacle counts a tenth
+of a collision. ``--clearance D`` (m, > 0) keeps collisions and success first and ranks by
+the share of such near runs before time (collisions, then success, then near runs, then
+time; strictly so for up to 1,000 scenes). Then runs the default preset and the tuned one
+on scenes the tuner never saw: ``--eval`` scenes per moving family of suite seeds
+``--eval-seeds`` (default 1 and 3) at 0.1-0.4 m/s (the issue's goal band), the same
+families at 0.4-0.6 m/s and the static families (the first of those seeds) and the paper's
+Case 2.
 Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
 and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
@@ -81,6 +86,30 @@ def near_miss_objective(near: float) -> Any:
     return objective
 
 
+def clearance_objective(near: float) -> Any:
+    """Collisions, then success, then the share of runs that did not collide but came
+    within ``near`` (m) of an obstacle, then time: ``1e7 collision_rate + 1e4 (1 -
+    success_rate) + 10 near_share + 1e-2 mean_time / max_time``, lexicographic for up to
+    1,000 scenes (each step of one run in a term outweighs the whole of the next)."""
+
+    def objective(metrics: list[dict[str, Any]], params: Any = None) -> float:
+        s = summarize(metrics)
+        close = sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
+                    and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
+        return float(1e7 * s["collision_rate"] + 1e4 * (1.0 - s["success_rate"]) + 10.0 * close
+                     + 1e-2 * s["mean_time"] / s["max_time"])
+
+    return objective
+
+
+def speed_range(text: str) -> tuple[float, float]:
+    try:
+        lo, hi = (float(x) for x in text.split(":"))
+    except ValueError:
+        raise SystemExit(f"--speed {text!r}: expected LO:HI in m/s, such as 0.1:0.4") from None
+    return lo, hi
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--train", type=int, default=40)
@@ -89,6 +118,10 @@ def main() -> None:
     ap.add_argument("--out", default="docs/img")
     ap.add_argument("--families", default=",".join(MOVING))
     ap.add_argument("--near", type=float, default=0.0)
+    ap.add_argument("--clearance", type=float, default=0.0)
+    ap.add_argument("--space", choices=("all", "gains"), default="all",
+                    help="all: gains and the filter's settings; gains: the [controller] keys alone")
+    ap.add_argument("--speed", default="0.1:0.4", help="movers' speeds of the training scenes, LO:HI m/s")
     ap.add_argument("--eval-seeds", default="1,3", help="suite seeds of the held-out sets, comma-separated")
     a = ap.parse_args()
     try:
@@ -99,15 +132,21 @@ def main() -> None:
         raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: give at least one seed, and not 2 (the training seed)")
     families = tuple(f for f in a.families.split(",") if f)
     out = out_dir(a.out)
-    train = scenes(families, a.train, 2, (0.1, 0.4), BASE)
+    if a.near > 0 and a.clearance > 0:
+        raise SystemExit("--near and --clearance are two objectives: give one")
+    train_speed = speed_range(a.speed)
+    train = scenes(families, a.train, 2, train_speed, BASE)
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the
     # scene's controller, so the tuner would start them at the box centre): the settings a
     # run of the preset uses (Scenario.safety, its defaults filled in).
     shipped = train[0].safety or {}
-    start = {f"safety.{k}": float(shipped[k]) for k in ("k0", "k1", "margin", "sweep_time", "evasion_horizon")}
-    objective = near_miss_objective(a.near) if a.near > 0 else None
-    r = tune(SPACE, train, objective=objective, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
+    space = SPACE if a.space == "all" else {k: v for k, v in SPACE.items() if k.startswith("controller.")}
+    start = {f"safety.{k}": float(shipped[k]) for k in ("k0", "k1", "margin", "sweep_time", "evasion_horizon")
+             if f"safety.{k}" in space}
+    objective = (near_miss_objective(a.near) if a.near > 0
+                 else clearance_objective(a.clearance) if a.clearance > 0 else None)
+    r = tune(space, train, objective=objective, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0
     write_tune_outputs(r, out, "tune_suite")
     best = r.best_params
@@ -129,7 +168,8 @@ def main() -> None:
     eval_wall = time.perf_counter() - t1
     res = {
         "tune_wall_s": wall, "eval_wall_s": eval_wall, "candidates": len(r.rows), "train_scenes": len(train),
-        "train_families": list(families), "near": a.near, "eval_seeds": eval_seeds,
+        "train_families": list(families), "train_speed": list(train_speed), "near": a.near,
+        "clearance": a.clearance, "space": a.space, "eval_seeds": eval_seeds,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
         "train": train_summary(r, "default"),
         "held_out": table,
