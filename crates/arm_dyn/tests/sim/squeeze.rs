@@ -7,7 +7,9 @@
 //! robust preset with evasion's 3 s hold alone was hit at 6.7, 6.35 and 6.31 s. With the
 //! 8 s hold tier the search leaves the path and the arm reaches its goal. The tier and the
 //! 0.16 m margin were chosen on suite seeds 3-17, of which these scenes are three. What is
-//! left of the squeeze is a limit, tested as one below.
+//! left of the squeeze is a limit, tested as one below. Three more scenes of the family, at
+//! 0.4-0.6 m/s, guard swept returns (evasion's search, not the controller, takes the arm
+//! when return's search finds nothing that holds clear of the movers).
 
 use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
@@ -97,8 +99,56 @@ fn evasion_leaves_a_crossing_disks_path_rather_than_retreat_ahead_of_it() {
             ),
         ),
     ];
+    assert_all_reach_their_goals(&scenes);
+}
+
+/// Swept returns (docs/design.md section 8): when return's search finds no cell that, held
+/// still, stays clear of the movers, evasion's search takes the arm if its course goes
+/// through every layer, where the controller took it before. Three two_movers scenes of
+/// suite seeds 4, 6 and 8 (scenes 60, 51 and 88, movers at 0.4-0.6 m/s, chosen among the
+/// dev seeds where the change was measured): return's search is swept from 2.2, 2.0 and
+/// 3.5 s on, and with the controller holding the arm then the rising disk hit link 2 at 4.0
+/// and 3.8 s and the crossing disk at 5.7 s. With evasion the arm reaches its goal.
+#[test]
+// 0.5235 m/s is a disk's speed, not pi / 6.
+#[allow(clippy::approx_constant)]
+fn a_swept_return_hands_the_arm_to_evasion_rather_than_to_the_controller() {
+    let scenes = [
+        (
+            "two_movers 4/60 (0.4-0.6 m/s)",
+            scene(
+                [-1.1983, 0.1248],
+                [1.0537, 0.4446],
+                [-0.4368, -2.7235, 0.5579, 0.12],
+                ([-2.529, -0.7893], 0.4616, 0.1265),
+            ),
+        ),
+        (
+            "two_movers 6/51 (0.4-0.6 m/s)",
+            scene(
+                [-1.176, 0.1776],
+                [1.0076, 0.1137],
+                [-0.4028, -2.6542, 0.5743, 0.12],
+                ([2.1458, -0.8092], -0.4003, 0.1307),
+            ),
+        ),
+        (
+            "two_movers 8/88 (0.4-0.6 m/s)",
+            scene(
+                [0.9695, 0.3596],
+                [-0.8614, 0.4338],
+                [0.8024, -2.4693, 0.5235, 0.12],
+                ([-2.5608, -0.6491], 0.4283, 0.1331),
+            ),
+        ),
+    ];
+    assert_all_reach_their_goals(&scenes);
+}
+
+/// Each labelled scene reaches its goal without a collision.
+fn assert_all_reach_their_goals(scenes: &[(&str, Scenario)]) {
     for (label, s) in scenes {
-        let r = run(&s);
+        let r = run(s);
         let m = &r.metrics;
         eprintln!(
             "{label}: {:?}, min clearance {:.3} m",

@@ -55,13 +55,20 @@
 //! the space-time search toward the goal ([`crate::control::safety::space_time`], return's
 //! aim: [`RETURN_SPEED`] over [`RETURN_SEARCH_HORIZON`]), whose first step is tracked the same
 //! way; it leads the arm round the static obstacles out of the parks an escape leaves it in
-//! (about 0.46 ms per evaluation that plans, BENCHMARKS.md). Cost: one rollout
-//! (`S` poses, `2 n` separations each) per evaluation while nothing is near, 26 when
-//! evading, pruned without changing the choice (`Evasion::choose`; about 2 and 20 us with 4
-//! obstacles, measured: BENCHMARKS.md); nothing between evaluations. No allocation.
+//! (about 0.46 ms per evaluation that plans, BENCHMARKS.md). When that search finds no cell
+//! that, held still, stays clear of the movers (`Miss::Swept`: they will sweep every place
+//! a way back leads to) and evasion's search is the space-time one, evasion's search
+//! chooses instead of the controller when its course goes through its whole horizon (else
+//! the controller keeps the arm, as before; docs/design.md section 8, "Swept returns").
+//! Cost: one rollout (`S` poses, `2 n` separations each) per evaluation while nothing is
+//! near, 26 when evading, pruned without changing the choice (`Evasion::choose`; about 2
+//! and 20 us with 4 obstacles, measured: BENCHMARKS.md); nothing between evaluations. No
+//! allocation.
 
 use crate::control::safety::config::{EvasionSearch, ReturnSearch, SafetyConfig};
-use crate::control::safety::space_time::{Aim, Scene, SpaceTime, SEARCH_CELL, SEARCH_HALF_WIDTH};
+use crate::control::safety::space_time::{
+    Aim, Miss, Scene, SpaceTime, SEARCH_CELL, SEARCH_HALF_WIDTH,
+};
 use crate::control::safety::state::{SafetyState, TRACKED};
 use crate::control::ControlInput;
 use crate::geometry::distance::{lower_bound, separation_prepared, Prepared};
@@ -211,6 +218,7 @@ impl Evasion<'_> {
             let scene = Scene::new(obstacles, input.t, &is_sensed, &state.velocity);
             search.search(&scene, q, input.goal, horizon, aim)
         };
+        let evades_in_space_time = self.config.evasion_search == Some(EvasionSearch::SpaceTime);
         let (keep, keep_moving) = rollout(qdot, &|_| false);
         // Only a mover's predicted path calls for evasion: near static obstacles the
         // controller and the barriers are enough (and a goal beside one stays reachable).
@@ -218,13 +226,27 @@ impl Evasion<'_> {
             return match self.return_course(input, horizon, |v| rollout(v, &|_| false).0) {
                 Return::Clear(v) => Some(v),
                 Return::Blocked if self.config.return_search == Some(ReturnSearch::SpaceTime) => {
-                    space_time(RETURN_SPEED, RETURN_SEARCH_HORIZON, Aim::Return)
+                    match space_time(RETURN_SPEED, RETURN_SEARCH_HORIZON, Aim::Return) {
+                        Ok(c) => Some(c.velocity),
+                        // No place a way back leads to stays clear of the movers: evasion's
+                        // search keeps the arm rather than its controller, if it finds a way
+                        // out through its whole horizon.
+                        Err(Miss::Swept) if evades_in_space_time => {
+                            space_time(EVASION_SPEED, horizon, Aim::Evade)
+                                .ok()
+                                .filter(|c| c.through)
+                                .map(|c| c.velocity)
+                        }
+                        Err(_) => None,
+                    }
                 }
                 Return::Off | Return::Blocked => None,
             };
         }
-        if self.config.evasion_search == Some(EvasionSearch::SpaceTime) {
-            return space_time(EVASION_SPEED, horizon, Aim::Evade);
+        if evades_in_space_time {
+            return space_time(EVASION_SPEED, horizon, Aim::Evade)
+                .ok()
+                .map(|c| c.velocity);
         }
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
         let mut best: Option<(f64, f64, Vec2)> = None;

@@ -44,7 +44,7 @@
 //! rather than along an arbitrary one of the equally short courses. Two passes,
 //! [`EVADE_MARGINS`]: a course through every layer at 0.16 m, else the deepest at 0.06 m
 //! (the wider first margin leaves room for the tracking's lag behind the planned course
-//! near a mover). `None` (no step at all is free) leaves the choice to the caller.
+//! near a mover). `Miss::Leave` (no step at all is free) leaves the choice to the caller.
 //!
 //! **Return's aim** (`Aim::Return`, `return_search = "space_time"`, from
 //! [`crate::control::safety::evasion`]'s return when its straight course is blocked): the
@@ -55,12 +55,15 @@
 //! passes are at [`RETURN_MARGINS`] (0.12 then 0.06 m). The first pass answers when a
 //! course goes through every layer and its choice is a step; when it has none (no cell
 //! holds) or its step is to stay (the arm's own cell is the nearest, or the course must
-//! wait for a mover), the second pass is asked, and it too answers `None` for a stay.
-//! `None` also when the goal pose itself is within the first margin of a static obstacle
-//! (the cells cannot reach it; the controller can). The cost `|q - q_d|_1` is compared in
-//! floating point without a tolerance, so between cells whose costs are equal in exact
-//! arithmetic (a step that shortens one joint's error by what it lengthens the other's)
-//! rounding decides.
+//! wait for a mover), the second pass is asked, and it answers `Miss::Leave` for a stay
+//! and `Miss::Swept` when no cell it reaches holds (the movers will sweep every place a
+//! course could lead to: the caller then takes evasion's aim if its course goes through
+//! every layer, `Course::through`, rather than leave the arm to its controller).
+//! `Miss::Leave` also when the goal pose itself is within the first margin of a static
+//! obstacle (the cells cannot reach it; the controller can). The cost `|q - q_d|_1` is
+//! compared in floating point without a tolerance, so between cells whose costs are equal
+//! in exact arithmetic (a step that shortens one joint's error by what it lengthens the
+//! other's) rounding decides.
 //!
 //! Cost: at most `sum_k (2k + 1)^2` (about 20,000 for K = 24) cells per pass, each two
 //! capsules against every sensed obstacle (a lower bound first, one point-segment
@@ -211,10 +214,8 @@ pub(crate) struct SpaceTime<'a> {
 }
 
 impl SpaceTime<'_> {
-    /// The joint velocity (rad/s) to track from `q` toward `goal` over `horizon` seconds,
-    /// or `None` when no first step is free (module docs); with [`Aim::Return`] also
-    /// `None` when the goal pose is within the first margin of a static obstacle or the
-    /// step is to stay.
+    /// The course to follow from `q` toward `goal` over `horizon` seconds, or why there is
+    /// none ([`Miss`]; module docs).
     pub(crate) fn search(
         &self,
         scene: &Scene<'_>,
@@ -222,15 +223,25 @@ impl SpaceTime<'_> {
         goal: Vec2,
         horizon: f64,
         aim: Aim,
-    ) -> Option<Vec2> {
+    ) -> Result<Course, Miss> {
         self.plan(scene, q, goal, horizon, aim).map(|plan| {
             let (di, dj) = plan.step;
-            Vec2::new(di as f64, dj as f64) * self.speed
+            Course {
+                velocity: Vec2::new(di as f64, dj as f64) * self.speed,
+                through: plan.through,
+            }
         })
     }
 
     /// [`Self::search`]'s choice as cells: the first step and the chosen cell.
-    fn plan(&self, scene: &Scene<'_>, q: Vec2, goal: Vec2, horizon: f64, aim: Aim) -> Option<Plan> {
+    fn plan(
+        &self,
+        scene: &Scene<'_>,
+        q: Vec2,
+        goal: Vec2,
+        horizon: f64,
+        aim: Aim,
+    ) -> Result<Plan, Miss> {
         let [whole, deepest] = match aim {
             Aim::Evade => EVADE_MARGINS,
             Aim::Return => RETURN_MARGINS,
@@ -239,7 +250,7 @@ impl SpaceTime<'_> {
             let at = Trig::new(goal);
             let preps = Prepared::links(&self.arm.link_segments_at(&at), self.arm.radius());
             if !scene.clear(&preps, 0.0, whole, false) {
-                return None;
+                return Err(Miss::Leave);
             }
         }
         // Each joint's sin and cos per cell offset, once for both passes (Trig::new per
@@ -249,10 +260,10 @@ impl SpaceTime<'_> {
             q2: core::array::from_fn(|j| sin_cos(q.y + offset(j) * SEARCH_CELL)),
         };
         self.pass(scene, &trig, q, goal, horizon, whole, true, aim)
-            .or_else(|| self.pass(scene, &trig, q, goal, horizon, deepest, false, aim))
+            .or_else(|_| self.pass(scene, &trig, q, goal, horizon, deepest, false, aim))
     }
 
-    /// One pass at clearance `margin`; with `whole`, `None` unless a course reaches the
+    /// One pass at clearance `margin`; with `whole`, no answer unless a course reaches the
     /// last layer.
     #[allow(clippy::too_many_arguments)]
     fn pass(
@@ -265,7 +276,7 @@ impl SpaceTime<'_> {
         margin: f64,
         whole: bool,
         aim: Aim,
-    ) -> Option<Plan> {
+    ) -> Result<Plan, Miss> {
         let dt = SEARCH_CELL / self.speed;
         // ceil(T_e / dt) without `f64::ceil` (core has none); a NaN horizon gives one layer.
         let x = horizon / dt;
@@ -368,22 +379,45 @@ impl SpaceTime<'_> {
             reached = next;
         }
         if whole && depth < layers {
-            return None;
+            return Err(Miss::Leave);
         }
-        let Best {
+        let Some(Best {
             label,
             cell: (i, j),
             ..
-        } = best?;
+        }) = best
+        else {
+            // Return's aim keeps only the cells that hold: none did.
+            return Err(match aim {
+                Aim::Return => Miss::Swept,
+                Aim::Evade => Miss::Leave,
+            });
+        };
         let step = step_of(label);
         if aim == Aim::Return && step == (0, 0) {
-            return None;
+            return Err(Miss::Leave);
         }
-        Some(Plan {
+        Ok(Plan {
             step,
             target: (i as i64 - W as i64, j as i64 - W as i64),
+            through: depth == layers,
         })
     }
+}
+
+/// Why a search gives no velocity to track.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Miss {
+    /// The arm is left to its controller: (evasion's aim) no first step is free, or
+    /// (return's aim) the goal pose is within the first margin of a static obstacle or the
+    /// step is to stay.
+    Leave,
+    /// Return's aim: the last pass has no cell that, held still, stays clear of the movers
+    /// (none holds, or none is reached): the movers will sweep every place a course could
+    /// lead to. The
+    /// caller asks evasion's search for a course through every layer before it leaves the
+    /// arm to its controller.
+    Swept,
 }
 
 /// The best cell of a pass so far.
@@ -402,11 +436,21 @@ struct Best {
 }
 
 /// A pass's choice, in cells from the arm's: the first step (each joint -1, 0 or 1) of a
-/// course to the chosen cell `target`.
+/// course to the chosen cell `target`, and whether the course goes through every layer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Plan {
     step: (i64, i64),
     target: (i64, i64),
+    through: bool,
+}
+
+/// A search's answer: the joint velocity (rad/s) to track, the search speed times the first
+/// step, and whether its course goes through every layer (evasion's second pass may stop
+/// at the deepest layer it reaches).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Course {
+    pub(crate) velocity: Vec2,
+    pub(crate) through: bool,
 }
 
 /// `(sin, cos)` of each joint at each cell offset: `q1[i]` of `q.x + offset(i) h`, `q2[j]`

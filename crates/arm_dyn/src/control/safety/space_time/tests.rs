@@ -125,6 +125,7 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
     };
     let mut seed = 0x2545_f491_4f6c_dd1d;
     let (mut whole, mut deepest, mut none, mut moved, mut held_away, mut ties) = (0, 0, 0, 0, 0, 0);
+    let mut shallow = 0;
     for case in 0..400 {
         let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
         let goal = Vec2::new(uniform(&mut seed, -2.0, 2.0), uniform(&mut seed, -1.5, 1.5));
@@ -158,7 +159,15 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
         let chosen = search.plan(&scene, q, goal, horizon, Aim::Evade);
         assert_eq!(
             search.search(&scene, q, goal, horizon, Aim::Evade),
-            chosen.map(|p| Vec2::new(p.step.0 as f64, p.step.1 as f64) * 1.2)
+            chosen.map(|p| Course {
+                velocity: Vec2::new(p.step.0 as f64, p.step.1 as f64) * 1.2,
+                through: p.through
+            })
+        );
+        // Evasion's aim never answers Swept (that is return's).
+        assert!(
+            chosen != Err(Miss::Swept),
+            "case {case}: evasion answered Swept"
         );
         let dt = SEARCH_CELL / 1.2;
         let reference = Reference {
@@ -181,7 +190,8 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
         let Some(last) = sets.last() else {
             none += 1;
             assert_eq!(
-                chosen, None,
+                chosen,
+                Err(Miss::Leave),
                 "case {case}: no free first step, yet {chosen:?}"
             );
             continue;
@@ -211,8 +221,19 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
         // Not vacuous: the long hold changes the choice, and ties occur.
         held_away += usize::from(!long.is_empty() && best > nearest(last));
         ties += usize::from(pool.iter().filter(|&&c| cost(c) == best).count() > 1);
-        let Plan { step, target } =
-            chosen.unwrap_or_else(|| panic!("case {case}: the reference has a course"));
+        let Plan {
+            step,
+            target,
+            through,
+        } = chosen.unwrap_or_else(|_| panic!("case {case}: the reference has a course"));
+        assert_eq!(
+            through,
+            sets.len() == reference.layers,
+            "case {case}: through {through}, the reference's depth {} of {}",
+            sets.len(),
+            reference.layers
+        );
+        shallow += usize::from(!through);
         moved += usize::from(step != (0, 0));
         assert_eq!(
             Some(target),
@@ -235,9 +256,9 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
     // Not vacuous: both passes, steps other than holding still, and choices the long hold
     // moved away from the nearest cell.
     assert!(
-        whole > 50 && deepest > 50 && moved > 50 && held_away > 20 && ties > 5,
+        whole > 50 && deepest > 50 && moved > 50 && held_away > 20 && ties > 5 && shallow > 5,
         "{whole} whole, {deepest} deepest, {none} none, {moved} moved, {held_away} held away, \
-         {ties} ties"
+         {ties} ties, {shallow} not through every layer"
     );
 }
 
@@ -306,6 +327,7 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
     let mut seed = 0x6a09_e667_f3bc_c908;
     let (mut goal_blocked, mut home, mut moved, mut detours, mut second, mut waits) =
         (0, 0, 0, 0, 0, 0);
+    let mut swept = 0;
     for case in 0..100 {
         let with_movers = case >= 60;
         let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
@@ -375,7 +397,8 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
         if !goal_clear {
             goal_blocked += 1;
             assert_eq!(
-                chosen, None,
+                chosen,
+                Err(Miss::Leave),
                 "case {case}: the goal is blocked, yet {chosen:?}"
             );
             continue;
@@ -397,8 +420,8 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
         let may_stay = |(sets, margin, target): &Pass| {
             target.is_none_or(|t| t.0 == (0, 0) || reaches(&reference, sets, *margin, (0, 0), t))
         };
-        match chosen {
-            Some(v) => {
+        match chosen.map(|c| c.velocity) {
+            Ok(v) => {
                 let step = ((v.x / speed).round() as i64, (v.y / speed).round() as i64);
                 assert!(step != (0, 0), "case {case}: a stay is not a step");
                 // The first pass answers, or it had nothing to say and the second does.
@@ -418,12 +441,21 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
                 let (cell, k) = target.unwrap();
                 detours += usize::from(k > cell.0.abs().max(cell.1.abs()) as usize);
             }
-            None => {
+            Err(miss) => {
                 assert!(
                     passes.iter().all(may_stay),
-                    "case {case}: None, yet a pass has a course: {:?}",
+                    "case {case}: {miss:?}, yet a pass has a course: {:?}",
                     passes.iter().map(|p| p.2).collect::<Vec<_>>()
                 );
+                // Swept exactly when the last pass has no cell that holds.
+                let none_holds = passes.last().is_some_and(|p| p.2.is_none());
+                assert_eq!(
+                    miss == Miss::Swept,
+                    none_holds,
+                    "case {case}: {miss:?}, the last pass's target {:?}",
+                    passes.last().map(|p| p.2)
+                );
+                swept += usize::from(none_holds);
                 let homed = passes.iter().any(|p| p.2.is_some_and(|t| t.0 == (0, 0)));
                 home += usize::from(homed);
                 waits += usize::from(!homed && with_movers);
@@ -432,8 +464,8 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
     }
     // Not vacuous: blocked goals, moves, ways around obstacles, and movers.
     assert!(
-        goal_blocked > 2 && moved > 20 && detours > 2,
+        goal_blocked > 2 && moved > 20 && detours > 2 && swept > 0,
         "{goal_blocked} goals blocked, {home} at home, {moved} moved ({second} by the second \
-         pass), {detours} detours, {waits} waits"
+         pass), {detours} detours, {waits} waits, {swept} swept"
     );
 }
