@@ -9,7 +9,8 @@
 //! 0.16 m margin were chosen on suite seeds 3-17, of which these scenes are three. What is
 //! left of the squeeze is a limit, tested as one below. Three more scenes of the family, at
 //! 0.4-0.6 m/s, guard swept returns (evasion's search, not the controller, takes the arm
-//! when return's search finds nothing that holds clear of the movers).
+//! when return's search finds nothing that holds clear of the movers), and a `rising`
+//! scene that it does so only when evasion's course goes through every layer.
 
 use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
@@ -143,6 +144,49 @@ fn a_swept_return_hands_the_arm_to_evasion_rather_than_to_the_controller() {
         ),
     ];
     assert_all_reach_their_goals(&scenes);
+}
+
+/// Swept returns take evasion's course only when it goes through every layer. Suite family
+/// `rising`, seed 8, scene 18 (a dev scene, 0.23 m/s): return's search is swept from
+/// about 11.4 s on, when evasion's deepest course reaches 5 of its 24 layers; taking that
+/// step led the arm into a shrinking pocket and the rising disk hit link 2 at 12.9 s. Left to
+/// the controller there, as the preset does, the arm reaches its goal.
+#[test]
+fn a_swept_return_stays_with_the_controller_when_evasion_has_no_whole_course() {
+    let s = Scenario::from_toml_str(
+        r#"
+name = "swept return, short evasion course"
+[arm]
+preset = "paper"
+torque_limits = [150.0, 40.0]
+[controller]
+kind = "fuzzy"
+preset = "robust"
+[start]
+q = [0.9386, 0.1676]
+[goal]
+q = [-1.1589, 0.1899]
+[limits.q2]
+min = -2.6
+max = 2.6
+stop = "spring_damper"
+[[obstacles]]
+shape = "box"
+center = [1.3, 0.5]
+half_extents = [0.25, 0.08]
+[[obstacles]]
+shape = "disk"
+center = [-1.3, 0.25]
+radius = 0.15
+[[obstacles]]
+shape = "disk"
+center = [-0.8006, -2.7402]
+radius = 0.12
+motion = { kind = "constant_velocity", velocity = [0.0, 0.2303] }
+"#,
+    )
+    .expect("a valid scene");
+    assert_all_reach_their_goals(&[("rising 8/18", s)]);
 }
 
 /// Each labelled scene reaches its goal without a collision.

@@ -436,7 +436,9 @@ struct Best {
 }
 
 /// A pass's choice, in cells from the arm's: the first step (each joint -1, 0 or 1) of a
-/// course to the chosen cell `target`, and whether the course goes through every layer.
+/// course to the chosen cell `target`, and whether the pass reached the last layer (for
+/// evasion's aim, whose cell is in the deepest layer, whether the course goes through every
+/// layer; return's cell may lie in an earlier layer).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Plan {
     step: (i64, i64),
@@ -445,8 +447,8 @@ struct Plan {
 }
 
 /// A search's answer: the joint velocity (rad/s) to track, the search speed times the first
-/// step, and whether its course goes through every layer (evasion's second pass may stop
-/// at the deepest layer it reaches).
+/// step, and [`Plan`]'s `through` (evasion's aim: whether its course goes through every
+/// layer, which its second pass need not; read only for evasion's aim).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Course {
     pub(crate) velocity: Vec2,

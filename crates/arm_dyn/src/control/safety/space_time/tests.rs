@@ -256,7 +256,13 @@ fn space_time_search_steps_onto_a_deepest_course_a_reference_search_finds() {
     // Not vacuous: both passes, steps other than holding still, and choices the long hold
     // moved away from the nearest cell.
     assert!(
-        whole > 50 && deepest > 50 && moved > 50 && held_away > 20 && ties > 5 && shallow > 5,
+        whole > 50
+            && deepest > 50
+            && moved > 50
+            && held_away > 20
+            && ties > 5
+            && shallow > 5
+            && none > 5,
         "{whole} whole, {deepest} deepest, {none} none, {moved} moved, {held_away} held away, \
          {ties} ties, {shallow} not through every layer"
     );
@@ -327,7 +333,7 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
     let mut seed = 0x6a09_e667_f3bc_c908;
     let (mut goal_blocked, mut home, mut moved, mut detours, mut second, mut waits) =
         (0, 0, 0, 0, 0, 0);
-    let mut swept = 0;
+    let (mut swept, mut swept_reached) = (0, 0);
     for case in 0..100 {
         let with_movers = case >= 60;
         let q = Vec2::new(uniform(&mut seed, -3.0, 3.0), uniform(&mut seed, -2.4, 2.4));
@@ -456,6 +462,9 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
                     passes.last().map(|p| p.2)
                 );
                 swept += usize::from(none_holds);
+                // Of those, cells reached and none held (not merely no free first step).
+                swept_reached +=
+                    usize::from(none_holds && passes.last().is_some_and(|p| !p.0.is_empty()));
                 let homed = passes.iter().any(|p| p.2.is_some_and(|t| t.0 == (0, 0)));
                 home += usize::from(homed);
                 waits += usize::from(!homed && with_movers);
@@ -464,8 +473,8 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
     }
     // Not vacuous: blocked goals, moves, ways around obstacles, and movers.
     assert!(
-        goal_blocked > 2 && moved > 20 && detours > 2 && swept > 0,
+        goal_blocked > 2 && moved > 20 && detours > 2 && swept_reached > 0,
         "{goal_blocked} goals blocked, {home} at home, {moved} moved ({second} by the second \
-         pass), {detours} detours, {waits} waits, {swept} swept"
+         pass), {detours} detours, {waits} waits, {swept} swept ({swept_reached} with cells reached)"
     );
 }
