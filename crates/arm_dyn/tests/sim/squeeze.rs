@@ -27,6 +27,31 @@ fn scene(
     crossing: ([f64; 2], f64, f64),
 ) -> Scenario {
     let ([cx, cy], cv, cr) = crossing;
+    scene_with(
+        start,
+        goal,
+        rising,
+        &format!(
+            r#"
+[[obstacles]]
+shape = "disk"
+center = [{cx}, {cy}]
+radius = {cr}
+motion = {{ kind = "constant_velocity", velocity = [{cv}, 0.0] }}
+"#
+        ),
+    )
+}
+
+/// A rising scene of the suite (the paper's box and static disk, the suite's arm, the
+/// robust preset): start and goal (rad) and the rising disk's x (m), start y (m), speed
+/// (m/s) and radius (m).
+fn rising_scene(start: [f64; 2], goal: [f64; 2], rising: [f64; 4]) -> Scenario {
+    scene_with(start, goal, rising, "")
+}
+
+/// [`rising_scene`] with `more` (TOML: further obstacles) appended.
+fn scene_with(start: [f64; 2], goal: [f64; 2], rising: [f64; 4], more: &str) -> Scenario {
     let [rx, ry, rv, rr] = rising;
     Scenario::from_toml_str(&format!(
         r#"
@@ -58,12 +83,7 @@ shape = "disk"
 center = [{rx}, {ry}]
 radius = {rr}
 motion = {{ kind = "constant_velocity", velocity = [0.0, {rv}] }}
-[[obstacles]]
-shape = "disk"
-center = [{cx}, {cy}]
-radius = {cr}
-motion = {{ kind = "constant_velocity", velocity = [{cv}, 0.0] }}
-"#,
+{more}"#,
         start[0], start[1], goal[0], goal[1]
     ))
     .expect("a valid scene")
@@ -153,39 +173,11 @@ fn a_swept_return_hands_the_arm_to_evasion_rather_than_to_the_controller() {
 /// the controller there, as the preset does, the arm reaches its goal.
 #[test]
 fn a_swept_return_stays_with_the_controller_when_evasion_has_no_whole_course() {
-    let s = Scenario::from_toml_str(
-        r#"
-name = "swept return, short evasion course"
-[arm]
-preset = "paper"
-torque_limits = [150.0, 40.0]
-[controller]
-kind = "fuzzy"
-preset = "robust"
-[start]
-q = [0.9386, 0.1676]
-[goal]
-q = [-1.1589, 0.1899]
-[limits.q2]
-min = -2.6
-max = 2.6
-stop = "spring_damper"
-[[obstacles]]
-shape = "box"
-center = [1.3, 0.5]
-half_extents = [0.25, 0.08]
-[[obstacles]]
-shape = "disk"
-center = [-1.3, 0.25]
-radius = 0.15
-[[obstacles]]
-shape = "disk"
-center = [-0.8006, -2.7402]
-radius = 0.12
-motion = { kind = "constant_velocity", velocity = [0.0, 0.2303] }
-"#,
-    )
-    .expect("a valid scene");
+    let s = rising_scene(
+        [0.9386, 0.1676],
+        [-1.1589, 0.1899],
+        [-0.8006, -2.7402, 0.2303, 0.12],
+    );
     assert_all_reach_their_goals(&[("rising 8/18", s)]);
 }
 
