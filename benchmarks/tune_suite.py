@@ -31,6 +31,7 @@ import time
 from typing import Any
 
 import pyfuzzy as pf
+from pyfuzzy.commands.common import parse_speed
 from pyfuzzy.suite.families import generate
 from pyfuzzy.tune import default_objective, summarize, tune
 from scene_sets import out_dir, train_summary, write_tune_outputs
@@ -74,14 +75,19 @@ def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.S
     return out
 
 
+def near_share(metrics: list[dict[str, Any]], near: float) -> float:
+    """The share of runs that did not collide but whose smallest clearance fell below
+    ``near`` (m)."""
+    return sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
+               and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
+
+
 def near_miss_objective(near: float) -> Any:
     """The default objective plus a tenth of a collision for each run that did not collide
     but whose smallest clearance fell below ``near`` (m)."""
 
     def objective(metrics: list[dict[str, Any]], params: Any = None) -> float:
-        close = sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
-                    and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
-        return default_objective(metrics) + 1e3 * close
+        return default_objective(metrics) + 1e3 * near_share(metrics, near)
 
     return objective
 
@@ -94,20 +100,10 @@ def clearance_objective(near: float) -> Any:
 
     def objective(metrics: list[dict[str, Any]], params: Any = None) -> float:
         s = summarize(metrics)
-        close = sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
-                    and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
-        return float(1e7 * s["collision_rate"] + 1e4 * (1.0 - s["success_rate"]) + 10.0 * close
-                     + 1e-2 * s["mean_time"] / s["max_time"])
+        return float(1e7 * s["collision_rate"] + 1e4 * (1.0 - s["success_rate"])
+                     + 10.0 * near_share(metrics, near) + 1e-2 * s["mean_time"] / s["max_time"])
 
     return objective
-
-
-def speed_range(text: str) -> tuple[float, float]:
-    try:
-        lo, hi = (float(x) for x in text.split(":"))
-    except ValueError:
-        raise SystemExit(f"--speed {text!r}: expected LO:HI in m/s, such as 0.1:0.4") from None
-    return lo, hi
 
 
 def main() -> None:
@@ -134,7 +130,7 @@ def main() -> None:
     out = out_dir(a.out)
     if a.near > 0 and a.clearance > 0:
         raise SystemExit("--near and --clearance are two objectives: give one")
-    train_speed = speed_range(a.speed)
+    train_speed = parse_speed(a.speed)
     train = scenes(families, a.train, 2, train_speed, BASE)
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the

@@ -414,9 +414,8 @@ pub(crate) enum Miss {
     Leave,
     /// Return's aim: the last pass has no cell that, held still, stays clear of the movers
     /// (none holds, or none is reached): the movers will sweep every place a course could
-    /// lead to. The
-    /// caller asks evasion's search for a course through every layer before it leaves the
-    /// arm to its controller.
+    /// lead to. The caller asks evasion's search for a course through every layer before
+    /// it leaves the arm to its controller.
     Swept,
 }
 
