@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import math
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -209,6 +210,25 @@ def test_cli_writes_the_table_csv_and_png(tmp_path, capsys):
     with (out / "runs.csv").open() as f:
         assert len(list(csv.DictReader(f))) == 2
     assert (out / "speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_exported_scenes_run_as_the_suite_ran_them(small_suite, tmp_path, capsys):
+    from pyfuzzy.cli import main
+
+    code = main(["suite", "--families", "clutter,rising,goal_near_obstacle", "--count", "3", "--seed", "1",
+                 "--controllers", "fuzzy,pd_gravity,harmonic", "--export", str(tmp_path / "scenes")])
+    assert code == 0
+    assert "wrote 27 scenarios" in capsys.readouterr().out
+    for r in small_suite.records:
+        path = tmp_path / "scenes" / r.controller / r.family / f"{r.index:03d}.toml"
+        if r.outcome == "not_built":  # the same reason, from the file
+            with pytest.raises(pf.ScenarioError, match=re.escape(r.reason.split(": ")[-1][:40])):
+                pf.simulate(pf.load_scenario(path))
+            continue
+        res = pf.simulate(pf.load_scenario(path))
+        assert str(res.metrics["stop_reason"]) == r.outcome, path
+        assert res.metrics["ticks"] == r.metrics["ticks"], path
+        assert res.metrics["min_clearance"] == r.metrics["min_clearance"], path
 
 
 @pytest.mark.skipif(os.geteuid() == 0 if hasattr(os, "geteuid") else False,

@@ -28,12 +28,12 @@ from ..progress import Progress, check_progress
 from .controllers import CONTROLLERS, DEFAULT_CONTROLLERS, ControllerSpec, available, resolve
 from .families import FAMILIES, FAMILY_NAMES, SuiteScene, generate
 from .report import TABLE_COLUMNS, aggregate, markdown, plot_speed, write_runs_csv, write_table_csv
-from .runner import OUTCOMES, RunRecord, default_jobs, run_all
+from .runner import OUTCOMES, RunRecord, default_jobs, run_all, scenario_of
 
 __all__ = [
     "suite", "SuiteResult", "generate", "FAMILIES", "FAMILY_NAMES", "CONTROLLERS",
     "DEFAULT_CONTROLLERS", "ControllerSpec", "SuiteScene", "RunRecord", "OUTCOMES",
-    "TABLE_COLUMNS", "available", "default_jobs",
+    "TABLE_COLUMNS", "available", "default_jobs", "export_scenes",
 ]
 
 
@@ -111,6 +111,37 @@ def suite(
     settings = {"families": fams, "count": count, "speed": tuple(speed), "controllers": [s.name for s in specs],
                 "seed": seed, "jobs": default_jobs() if jobs is None else jobs}
     return SuiteResult(settings, scenes, records, rows, time.perf_counter() - t0, t_gen, skipped)
+
+
+def export_scenes(
+    out_dir: str | Path,
+    families: Sequence[str] | None = None,
+    count: int = 100,
+    speed: tuple[float, float] = (0.1, 0.6),
+    controllers: Sequence[str] | None = None,
+    seed: int = 1,
+    max_attempts: int = 200,
+) -> list[Path]:
+    """Writes the scenes :func:`suite` would run with the same arguments, each as the
+    scenario its run simulates (the controller's tables included), to
+    ``out_dir/CONTROLLER/FAMILY/NNN.toml`` (``NNN`` the scene's index), and returns the
+    paths; nothing is run. For the suite's scenes in other tools, or a batch of them in
+    ``pyfuzzy run``, ``simulate_batch`` or a Rust program (``Scenario::from_file``). Bad
+    arguments raise ``InputError``/``InputTypeError`` naming them before anything is
+    written."""
+    from ..scenario import save_scenario
+
+    fams = list(FAMILY_NAMES if families is None else families)
+    specs = resolve(None if controllers is None else list(controllers))
+    scenes = [sc for f in fams for sc in generate(f, count, seed=seed, speed=speed, max_attempts=max_attempts)]
+    out = Path(out_dir)
+    paths = []
+    for spec in specs:
+        for sc in scenes:
+            path = out / spec.name / sc.family / f"{sc.index:03d}.toml"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            paths.append(save_scenario(scenario_of(sc, spec), path))
+    return paths
 
 
 class _SuiteModule(types.ModuleType):

@@ -6,6 +6,7 @@ there).
 
     pyfuzzy suite [--families F,F] [--count N] [--speed LO HI] [--controllers C,C]
                   [--seed S] [--out DIR] [--jobs J] [--no-png] [--no-progress]
+                  [--export DIR]
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ WRITES = """\
           speed.png (success and collision rate against obstacle speed); DIR and the
           three files are checked before any scene is generated (--out, default suite_out)
   stderr  a progress bar when stderr is a terminal (--no-progress: none)
+  --export DIR: instead of running, every scene as the scenario its run simulates,
+          DIR/CONTROLLER/FAMILY/NNN.toml, and their count on stdout
 """
 
 
@@ -48,6 +51,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     r.add_argument("--jobs", type=int, default=None, help="worker threads (default: the CPUs)")
     r.add_argument("--no-png", action="store_true", help="skip the speed plot (no matplotlib needed)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.add_argument("--export", default=None, metavar="DIR",
+                   help="write the scenes as scenario TOML files under DIR/CONTROLLER/FAMILY/ and run nothing")
     r.set_defaults(func=run)
 
 
@@ -55,6 +60,14 @@ def run(args: argparse.Namespace) -> int:
     from ..commands.common import check_output, check_output_dir, need_plots
     from . import suite
 
+    if args.export is not None:
+        from . import export_scenes
+
+        check_output_dir(args.export, "--export")
+        exported = export_scenes(args.export, families=args.families, count=args.count, speed=tuple(args.speed),
+                                 controllers=args.controllers, seed=args.seed)
+        print(f"wrote {len(exported)} scenarios under {args.export}")
+        return 0
     out = check_output_dir(args.out, "--out")
     for name in ("table.csv", "runs.csv") + (() if args.no_png else ("speed.png",)):
         check_output(out / name, "--out")

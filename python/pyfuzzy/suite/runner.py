@@ -22,7 +22,7 @@ from .. import _native
 from .controllers import ControllerSpec
 from .families import SuiteScene
 
-__all__ = ["RunRecord", "run_all", "OUTCOMES", "METRIC_KEYS", "default_jobs"]
+__all__ = ["RunRecord", "run_all", "scenario_of", "OUTCOMES", "METRIC_KEYS", "default_jobs"]
 
 #: The mutually exclusive outcomes of a run: the simulator's stop reasons, plus
 #: ``not_built`` (the scenario's controller could not be built for this scene).
@@ -66,11 +66,17 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def scenario_of(scene: SuiteScene, spec: ControllerSpec) -> _native.Scenario:
+    """The scenario a suite run of ``scene`` by ``spec`` simulates: the controller's table,
+    its ``[sim]`` keys for movers when the scene has one, its extra tables. Raises
+    ``ScenarioError`` when the tables do not make a valid scenario."""
+    return scene.scenario(spec.controller, spec.moving_sim if scene.moving else {}, spec.extra)
+
+
 def _run_one(scene: SuiteScene, spec: ControllerSpec) -> RunRecord:
-    sim = spec.moving_sim if scene.moving else {}
     t0 = time.perf_counter()
     try:
-        scn = scene.scenario(spec.controller, sim, spec.extra)
+        scn = scenario_of(scene, spec)
         (res,) = _native.simulate_batch([scn], threads=1, progress=False)
     except _native.ScenarioError as e:
         return RunRecord(scene.family, scene.index, scene.seed, scene.speed, spec.name, "not_built", {},
