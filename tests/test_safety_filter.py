@@ -67,6 +67,58 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     assert evading == pytest.approx(r.metrics["safety_evasion_fraction"], abs=1e-12) and evading > 0
 
 
+@pytest.mark.parametrize("delay", [0.0, 0.007])
+def test_a_numpy_loop_that_evaluates_out_of_the_tick_is_the_simulators_deferred_run(delay: float) -> None:
+    """`evaluation_delay`: the filter's own ticks never evaluate; a loop that calls
+    `evaluate` after each tick the 0.05 s schedule calls for and `deliver`s the result to the
+    first tick at or after t + delay is the simulator's run bit for bit, and another run than
+    the in-tick one."""
+    scene = rising_disk_scene().replace({"safety.evaluation_delay": delay})
+    r = pf.simulate(scene)
+    settings = scene.safety
+    assert settings is not None and settings["evaluation_delay"] == delay
+    ctl = pf.FuzzyController.robust(arm())
+    sf = pf.SafetyFilter(arm(), **{k: v for k, v in settings.items() if k != "enabled"})
+    goal = np.asarray(scene.to_dict()["goal"]["q"], float)
+    q, qd = np.asarray(scene.to_dict()["start"]["q"], float), np.zeros(2)
+    qs, evading = [], []
+    at, pending = float("nan"), None
+    for k in range(len(r.t)):
+        t = k * DT
+        qs.append(q)
+        if pending is not None and pending[0] <= t:
+            sf.deliver(pending[1])
+            pending = None
+        tau = ctl.torque(q, qd, goal, t, scene.obstacles, 1.0)
+        tau, report = sf.filter(tau, q, qd, t, scene.obstacles, 1.0, q_goal=goal)
+        evading.append(report["evading"])
+        if not 0.0 <= t - at < 0.05:
+            at = t
+            pending = (t + delay, sf.evaluate(q, qd, t, scene.obstacles, 1.0, q_goal=goal))
+        q, qd = arm().step(q, qd, tau, DT)
+    np.testing.assert_array_equal(np.array(qs), np.asarray(r.q))
+    assert np.mean(evading[:-1]) == pytest.approx(r.metrics["safety_evasion_fraction"], abs=1e-12)
+    assert np.mean(evading) > 0.2
+    in_tick = pf.simulate(rising_disk_scene())
+    assert not np.array_equal(np.asarray(in_tick.q)[-1], np.asarray(r.q)[-1])
+
+
+def test_a_deferring_filter_without_deliveries_never_evades_and_bad_velocities_are_refused() -> None:
+    sf = pf.SafetyFilter(arm(), evasion_horizon=3.0, evaluation_delay=0.0)
+    scene = rising_disk_scene()
+    q, qd = np.array([0.5, 0.3]), np.zeros(2)
+    for k in range(200):
+        _, report = sf.filter(arm().gravity(q), q, qd, k * DT, scene.obstacles, 1.0)
+        assert not report["evading"]
+    sf.deliver([0.3, -0.2])
+    _, report = sf.filter(arm().gravity(q), q, qd, 0.2, scene.obstacles, 1.0)
+    assert report["evading"]
+    with pytest.raises(pf.InputError, match=r"velocity\[1\]"):
+        sf.deliver([0.0, float("nan")])
+    with pytest.raises(pf.ScenarioError, match="evaluation_delay"):
+        scene.replace({"safety.evaluation_delay": 0.05})
+
+
 def test_the_preset_evades_by_the_space_time_search_unless_told_otherwise() -> None:
     """The preset's run is the space-time search's (the same trajectory as asking for it),
     and the constant-velocity search gives another one: the key reaches the filter."""

@@ -693,6 +693,7 @@ class SafetyFilter:
         return_clearance: float | None = None,
         evasion_search: Literal["velocities", "space_time"] | None = None,
         return_search: Literal["straight", "space_time"] | None = None,
+        evaluation_delay: float | None = None,
     ) -> Self: ...
     def filter(
         self,
@@ -704,6 +705,16 @@ class SafetyFilter:
         sensing_range: float = ...,
         q_goal: Vec2Like | None = None,
     ) -> tuple[FloatArray, _SafetyReport]: ...
+    def evaluate(
+        self,
+        q: Vec2Like,
+        qdot: Vec2Like,
+        t: float = 0.0,
+        obstacles: Iterable[Obstacle] | None = None,
+        sensing_range: float = ...,
+        q_goal: Vec2Like | None = None,
+    ) -> FloatArray | None: ...
+    def deliver(self, velocity: Vec2Like | None) -> None: ...
     def reset(self) -> None: ...
     @property
     def settings(self) -> dict[str, Any]: ...

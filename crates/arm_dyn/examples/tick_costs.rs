@@ -7,32 +7,50 @@
 //! ticks took longer than 0.1 and 1 ms.
 //!
 //! ```text
-//! cargo run --release -p arm_dyn --example tick_costs -- scenarios/robust_two_movers.toml
+//! cargo run --release -p arm_dyn --example tick_costs -- scenarios/paper_case2.toml
 //! cargo run --release -p arm_dyn --example tick_costs -- DIR_OF_TOML_SCENES
+//! cargo run --release -p arm_dyn --example tick_costs -- --evaluation-delay 0.005 DIR
 //! ```
 //!
-//! Arguments: scenario files, or folders whose `*.toml` files are all read. Single-threaded
-//! (one tick at a time, as a control loop runs). A scenario without a safety filter is
-//! timed through [`control_tick`] (the sensing and the controller). The replayed
-//! torque is not checked against the run's (the simulator shapes the command before its
-//! filter); the evaluations' choices depend on the states and the memory only.
-//! Exits 2 on an unreadable file.
+//! Arguments: scenario files, or folders whose `*.toml` files are all read.
+//! `--evaluation-delay D` (s) sets `[safety] evaluation_delay` in every scenario with a
+//! filter: the ticks then never evaluate, and the replay plays the evaluating task as the
+//! simulator does (an evaluation after each tick the schedule calls for, on the memory
+//! that tick left, delivered before the first tick at or after `t + D`), timing the
+//! evaluations apart from the ticks (a second line). Single-threaded (one tick at a time,
+//! as a control loop runs). A scenario without a safety filter is timed through
+//! [`control_tick`] (the sensing and the controller). The replayed torque is not checked
+//! against the run's (the simulator shapes the command before its filter); the
+//! evaluations' choices depend on the states and the memory only. Exits 2 on an
+//! unreadable file or a bad argument.
 
+use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use std::hint::black_box;
-
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::filtered::{Filtered, FilteredState};
+use arm_dyn::control::safety::evasion::EVASION_PERIOD;
 use arm_dyn::control::{control_tick, Controller};
 use arm_dyn::model::state::{ArmState, Vec2};
 use arm_dyn::scenario::Scenario;
 
 fn main() -> ExitCode {
     let mut files: Vec<PathBuf> = Vec::new();
-    for arg in std::env::args().skip(1) {
+    let mut delay: Option<f64> = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        if arg == "--evaluation-delay" {
+            match args.next().map(|v| v.parse::<f64>()) {
+                Some(Ok(d)) => delay = Some(d),
+                other => {
+                    eprintln!("tick_costs: --evaluation-delay needs seconds, got {other:?}");
+                    return ExitCode::from(2);
+                }
+            }
+            continue;
+        }
         let path = PathBuf::from(&arg);
         if path.is_dir() {
             let Ok(entries) = std::fs::read_dir(&path) else {
@@ -50,27 +68,35 @@ fn main() -> ExitCode {
         }
     }
     if files.is_empty() {
-        eprintln!("usage: tick_costs SCENARIO.toml|DIR ...");
+        eprintln!("usage: tick_costs [--evaluation-delay S] SCENARIO.toml|DIR ...");
         return ExitCode::from(2);
     }
-    let mut ns: Vec<u64> = Vec::new();
+    let (mut ticks, mut evaluations) = (Vec::new(), Vec::new());
     for file in &files {
-        match time_run(file, &mut ns) {
-            Ok(()) => {}
-            Err(message) => {
-                eprintln!("tick_costs: {}: {message}", file.display());
-                return ExitCode::from(2);
-            }
+        if let Err(message) = time_run(file, delay, &mut ticks, &mut evaluations) {
+            eprintln!("tick_costs: {}: {message}", file.display());
+            return ExitCode::from(2);
         }
     }
+    println!("{} runs, {}", files.len(), summary("ticks", &mut ticks));
+    if !evaluations.is_empty() {
+        println!(
+            "  out of the ticks: {}",
+            summary("evaluations", &mut evaluations)
+        );
+    }
+    ExitCode::SUCCESS
+}
+
+/// The percentiles of `ns` (wall times, ns) as one line.
+fn summary(what: &str, ns: &mut [u64]) -> String {
     ns.sort_unstable();
     let n = ns.len();
     let at = |p: f64| ns[((n as f64 * p) as usize).min(n - 1)] as f64 / 1e3;
     let over = |us: u64| ns.iter().filter(|&&t| t > us * 1000).count();
-    println!(
-        "{} runs, {n} ticks: median {:.2} us, p99 {:.1} us, p99.9 {:.1} us, p99.99 {:.1} us, max {:.1} us; \
-         {} ticks over 0.1 ms, {} over 1 ms",
-        files.len(),
+    format!(
+        "{n} {what}: median {:.2} us, p99 {:.1} us, p99.9 {:.1} us, p99.99 {:.1} us, max {:.1} us; \
+         {} over 0.1 ms, {} over 1 ms",
         at(0.5),
         at(0.99),
         at(0.999),
@@ -78,21 +104,36 @@ fn main() -> ExitCode {
         ns[n - 1] as f64 / 1e3,
         over(100),
         over(1000),
-    );
-    ExitCode::SUCCESS
+    )
 }
 
-/// Runs `file`'s scenario with recording on, then replays its rows through one timed
-/// [`Filtered::tick`] each, appending the ticks' wall times (ns) to `ns`.
-fn time_run(file: &Path, ns: &mut Vec<u64>) -> Result<(), String> {
-    let scenario = Scenario::from_file(file)
+/// Runs `file`'s scenario with recording on (and `evaluation_delay` = `delay` if given and
+/// the scenario has a filter), then replays its rows through one timed [`Filtered::tick`]
+/// each, appending the ticks' wall times (ns) to `ticks` and those of the evaluations made
+/// between ticks to `evaluations`.
+fn time_run(
+    file: &Path,
+    delay: Option<f64>,
+    ticks: &mut Vec<u64>,
+    evaluations: &mut Vec<u64>,
+) -> Result<(), String> {
+    let mut scenario = Scenario::from_file(file)
         .and_then(|s| s.replace(&[("sim.record".to_owned(), Some(toml::Value::Boolean(true)))]))
         .map_err(|e| e.to_string())?;
+    if let (Some(d), Some(_)) = (delay, scenario.safety_config()) {
+        let key = "safety.evaluation_delay".to_owned();
+        scenario = scenario
+            .replace(&[(key, Some(toml::Value::Float(d)))])
+            .map_err(|e| e.to_string())?;
+    }
     let result = scenario.run().map_err(|e| e.to_string())?;
     let arm = scenario.build_arm().map_err(|e| e.to_string())?;
     let obstacles = scenario.build_obstacles().map_err(|e| e.to_string())?;
     let limits = scenario.plant_limits().map_err(|e| e.to_string())?;
-    let config = scenario.sim_config().map_err(|e| e.to_string())?;
+    let range = scenario
+        .sim_config()
+        .map_err(|e| e.to_string())?
+        .sensing_range;
     let controller = scenario
         .build_controller(&arm, &obstacles)
         .map_err(|e| e.to_string())?;
@@ -104,44 +145,58 @@ fn time_run(file: &Path, ns: &mut Vec<u64>) -> Result<(), String> {
             ArmState::new(Vec2::from(rows.q[k]), Vec2::from(rows.qdot[k])),
         )
     });
-    let mut timed = |work: &mut dyn FnMut(f64, ArmState)| {
-        for (t, state) in states.clone() {
-            let start = Instant::now();
-            work(t, black_box(state));
-            ns.push(start.elapsed().as_nanos() as u64);
-        }
-    };
-    match scenario
+    let Some(filter) = scenario
         .safety_filter(&arm, &limits)
         .map_err(|e| e.to_string())?
-    {
-        Some(filter) => {
-            let guarded = Filtered {
-                controller,
-                filter,
-                obstacles: &obstacles,
-                sensing_range: config.sensing_range,
-            };
-            let mut memory = FilteredState::<<AnyController as Controller>::State>::default();
-            timed(&mut |t, state| {
-                black_box(guarded.tick(&mut memory, &arm, state, goal, t));
-            });
+    else {
+        let mut memory = <AnyController as Controller>::State::default();
+        for (t, state) in states {
+            let start = Instant::now();
+            black_box(control_tick(
+                &controller,
+                &mut memory,
+                &arm,
+                black_box(state),
+                goal,
+                &obstacles,
+                t,
+                range,
+            ));
+            ticks.push(start.elapsed().as_nanos() as u64);
         }
-        None => {
-            let mut memory = <AnyController as Controller>::State::default();
-            timed(&mut |t, state| {
-                black_box(control_tick(
-                    &controller,
-                    &mut memory,
-                    &arm,
-                    state,
-                    goal,
-                    &obstacles,
-                    t,
-                    config.sensing_range,
-                ));
-            });
+        return Ok(());
+    };
+    let delay = filter.config().evaluation_delay;
+    let guarded = Filtered {
+        controller,
+        filter,
+        obstacles: &obstacles,
+        sensing_range: range,
+    };
+    let mut memory = FilteredState::<<AnyController as Controller>::State>::default();
+    // The evaluating task (deferred filters): the last evaluation's time, a result in
+    // flight (due time, velocity).
+    let mut at = f64::NAN;
+    let mut pending: Option<(f64, Option<Vec2>)> = None;
+    for (t, state) in states {
+        if let Some((_, v)) = pending.filter(|&(due, _)| due <= t) {
+            memory.filter.deliver(v);
+            pending = None;
         }
+        let start = Instant::now();
+        black_box(guarded.tick(&mut memory, &arm, black_box(state), goal, t));
+        ticks.push(start.elapsed().as_nanos() as u64);
+        let Some(d) = delay else { continue };
+        if (0.0..EVASION_PERIOD).contains(&(t - at)) {
+            continue;
+        }
+        at = t;
+        let start = Instant::now();
+        let v = guarded
+            .filter
+            .evaluate(&memory.filter, state, goal, t, &obstacles, range);
+        evaluations.push(start.elapsed().as_nanos() as u64);
+        pending = Some((t + d, v));
     }
     Ok(())
 }

@@ -63,7 +63,9 @@ impl FilterState {
 /// time), return_search ("straight", the default, or "space_time": when return's straight
 /// course is blocked, the first step of the search's shortest course to the reachable cell
 /// nearest `q_goal`; nothing when the goal pose is within 0.12 m of a static obstacle; it
-/// acts only with evasion and return on). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is
+/// acts only with evasion and return on), evaluation_delay (s, None: evasion's
+/// evaluations out of `filter`, which then only tracks what `deliver` hands it; `evaluate`
+/// makes one). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is
 /// the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
@@ -92,7 +94,7 @@ impl PySafetyFilter {
     #[pyo3(signature = (arm = None, *, q2_range = None, k0 = None, k1 = None, margin = None,
         joint_range = None, joint_margin = None, rate_smoothing = None, torque_bound = None,
         sweep_time = None, evasion_horizon = None, return_clearance = None, evasion_search = None,
-        return_search = None))]
+        return_search = None, evaluation_delay = None))]
     fn new(
         py: Python<'_>,
         arm: Option<&Bound<'_, PyAny>>,
@@ -109,6 +111,7 @@ impl PySafetyFilter {
         return_clearance: Option<&Bound<'_, PyAny>>,
         evasion_search: Option<&Bound<'_, PyAny>>,
         return_search: Option<&Bound<'_, PyAny>>,
+        evaluation_delay: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let arm = arm_arg(arm)?;
         let config: SafetyConfig = from_kwargs(
@@ -126,6 +129,7 @@ impl PySafetyFilter {
                 ("return_clearance", return_clearance),
                 ("evasion_search", evasion_search),
                 ("return_search", return_search),
+                ("evaluation_delay", evaluation_delay),
             ],
             true,
         )?;
@@ -159,11 +163,7 @@ impl PySafetyFilter {
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyDict>)> {
         let nominal = vec2("tau", tau)?;
         let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
-        // Evasion's progress term; without a goal, holding still is progress.
-        let goal = match q_goal {
-            Some(g) if !g.is_none() => vec2("q_goal", g)?,
-            _ => s.q,
-        };
+        let goal = goal_or_q(q_goal, &s)?;
         let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
         let (out, report) =
             self.inner
@@ -180,6 +180,46 @@ impl PySafetyFilter {
         d.set_item("barrier_min", report.barrier_min)?;
         d.set_item("evading", report.evading)?;
         Ok((vec2_out(py, out), d))
+    }
+
+    /// Evasion's evaluation at state q (rad), qdot (rad/s), time t (s) among `obstacles`
+    /// within `sensing_range` (m), toward `q_goal` (rad; default q), from this object's
+    /// memory as the last `filter` call left it: the joint velocity to track (numpy (2,),
+    /// rad/s), or None for the controller's torque (also with evasion off). Bit for bit
+    /// what a `filter` call at that tick evaluates itself; for a filter with
+    /// `evaluation_delay`, whose `filter` never evaluates, hand the result to `deliver`.
+    #[pyo3(signature = (q, qdot, t = 0.0, obstacles = None, sensing_range = f64::INFINITY, q_goal = None))]
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qdot: &Bound<'py, PyAny>,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
+        obstacles: Option<&Bound<'py, PyAny>>,
+        #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
+        q_goal: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Option<Bound<'py, PyArray1<f64>>>> {
+        let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
+        let goal = goal_or_q(q_goal, &s)?;
+        let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
+        let memory = *self.memory();
+        let v = py.detach(|| {
+            self.inner
+                .evaluate(&memory, s, goal, t, &obs, sensing_range)
+        });
+        Ok(v.map(|v| vec2_out(py, v)))
+    }
+
+    /// Hands the next `filter` calls an evaluation's result (`evaluate`): the joint
+    /// velocity (rad/s) to track, or None for the controller's torque.
+    #[pyo3(signature = (velocity))]
+    fn deliver(&self, velocity: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let v = match velocity {
+            Some(v) if !v.is_none() => Some(vec2("velocity", v)?),
+            _ => None,
+        };
+        self.memory().deliver(v);
+        Ok(())
     }
 
     /// Forgets the sensed history, so the next `filter` call is the first tick of a new run.
@@ -235,6 +275,15 @@ impl PySafetyFilter {
     fn _from_state(cls: &Bound<'_, PyType>, state: &Bound<'_, PyAny>) -> PyResult<Self> {
         let s: FilterState = from_state(cls.py(), state, "SafetyFilter")?;
         Ok(Self::new_inner(s.build()?))
+    }
+}
+
+/// Evasion's progress term: `q_goal`, or without one the state's own q (holding still is
+/// progress).
+fn goal_or_q(q_goal: Option<&Bound<'_, PyAny>>, s: &ArmState) -> PyResult<arm_dyn::Vec2> {
+    match q_goal {
+        Some(g) if !g.is_none() => vec2("q_goal", g),
+        _ => Ok(s.q),
     }
 }
 

@@ -9,6 +9,7 @@ mod common;
 static GLOBAL: common::counting_alloc::Counting = common::counting_alloc::Counting;
 
 mod control_tick;
+mod deferred_evaluation;
 mod evasion;
 mod filtered_tick;
 mod fuzzy_reactive;

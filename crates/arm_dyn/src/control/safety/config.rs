@@ -5,6 +5,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{non_negative, positive, ArmError};
 
+/// Seconds between evasion's evaluations
+/// ([`crate::control::safety::evasion`]; `evaluation_delay` stays below it).
+pub const EVASION_PERIOD: f64 = 0.05;
+
 /// The `[safety]` table (module docs). Every key optional.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -61,6 +65,19 @@ pub struct SafetyConfig {
     /// (`"space_time"`) behind the robust preset, else `"straight"`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub return_search: Option<ReturnSearch>,
+    /// `evaluation_delay` (s): evasion's evaluations out of the filter's tick, for a
+    /// real-time loop that runs them in a task of its own (an evaluation with the
+    /// space-time searches takes up to a few ms: BENCHMARKS.md, "Tick costs over whole
+    /// runs"). Set, the tick never evaluates: it tracks the velocity last handed to
+    /// [`crate::control::safety::SafetyState::deliver`] (none: the nominal torque), and
+    /// the caller runs [`crate::control::safety::SafetyFilter::evaluate`] on the memory a
+    /// tick left. The simulator does so at the in-tick schedule (every
+    /// [`EVASION_PERIOD`]) and delivers each result at
+    /// the first tick at or after `t + evaluation_delay`, never the evaluating tick itself
+    /// (so 0 is one tick late). Finite, `0 <= delay < EVASION_PERIOD` (one result in flight).
+    /// Absent: evaluations in the tick.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluation_delay: Option<f64>,
 }
 
 /// What return does when its straight course is blocked (`[safety] return_search`).
@@ -101,6 +118,7 @@ impl Default for SafetyConfig {
             return_clearance: None,
             evasion_search: None,
             return_search: None,
+            evaluation_delay: None,
         }
     }
 }
@@ -123,6 +141,16 @@ impl SafetyConfig {
         }
         if let Some(c) = self.return_clearance {
             non_negative("return_clearance", c)?;
+        }
+        if let Some(d) = self.evaluation_delay {
+            non_negative("evaluation_delay", d)?;
+            if d >= EVASION_PERIOD {
+                return Err(ArmError::OutOfRange {
+                    name: "evaluation_delay",
+                    value: d,
+                    expected: "< 0.05 s (evasion's period: one result in flight)",
+                });
+            }
         }
         Ok(())
     }

@@ -77,8 +77,9 @@ use crate::model::arm::TwoLinkArm;
 use crate::model::state::{Point, Vec2};
 use crate::Trig;
 
-/// Seconds between evaluations.
-pub const EVASION_PERIOD: f64 = 0.05;
+/// Seconds between evaluations (defined with the settings, which bound
+/// `evaluation_delay` by it).
+pub use crate::control::safety::config::EVASION_PERIOD;
 /// Poses per rollout.
 pub const EVASION_SAMPLES: usize = 10;
 /// Clearance (m) below which holding the course calls for evasion.
@@ -148,7 +149,10 @@ impl Evasion<'_> {
         }
         let t = input.t;
         let since = t - state.evasion_at;
-        if !(0.0..EVASION_PERIOD).contains(&since) {
+        // With `evaluation_delay` the caller evaluates (SafetyFilter::evaluate) and
+        // delivers (SafetyState::deliver); the tick only tracks.
+        let deferred = self.config.evaluation_delay.is_some();
+        if !deferred && !(0.0..EVASION_PERIOD).contains(&since) {
             state.evasion_at = t;
             state.evasion = self.choose::<true>(state, input, obstacles, sensing_range, horizon);
         }
@@ -164,6 +168,22 @@ impl Evasion<'_> {
             }
             None => (tau, false),
         }
+    }
+
+    /// An evaluation alone (`SafetyFilter::evaluate`): the velocity [`Self::evade`]'s own
+    /// evaluation at `input` would choose from `state`; `None` when evasion is off.
+    pub(crate) fn evaluate(
+        &self,
+        state: &SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+    ) -> Option<Vec2> {
+        let horizon = self.config.evasion_horizon.unwrap_or(0.0);
+        if horizon.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+            return None;
+        }
+        self.choose::<true>(state, input, obstacles, sensing_range, horizon)
     }
 
     /// Joint 2's range less the joint margin (rad), `[lo + jm, max(hi - jm, lo + jm)]`: the

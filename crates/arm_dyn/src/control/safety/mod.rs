@@ -174,6 +174,46 @@ impl SafetyFilter {
         })
     }
 
+    /// Whether evasion's evaluations are left to the caller (`evaluation_delay` set,
+    /// [`SafetyConfig::evaluation_delay`]).
+    pub fn defers_evaluations(&self) -> bool {
+        self.config.evaluation_delay.is_some()
+    }
+
+    /// Evasion's evaluation (evasion's module docs: the trigger, the searches, return) of
+    /// the filter's arm at `state` toward `goal` (rad) at time `t` (s), among `obstacles`
+    /// within `sensing_range` (m), from `memory` as a tick at `t` left it (the obstacles'
+    /// sensed velocities): the joint velocity (rad/s) to track until the next evaluation,
+    /// or `None` for the nominal torque (also when evasion is off). Bit for bit the choice
+    /// the tick at `t` makes in its own evaluation (a tick's evaluation reads only those
+    /// velocities of the memory, which that tick's barriers have just written). Cost: one
+    /// evaluation (up to a few ms with the space-time searches); no allocation.
+    pub fn evaluate(
+        &self,
+        memory: &SafetyState,
+        state: ArmState,
+        goal: Vec2,
+        t: f64,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+    ) -> Option<Vec2> {
+        let unsensed = Proximity::default();
+        let input = self.posed(state, goal, t, &unsensed);
+        self.evaluate_input(memory, &input, obstacles, sensing_range)
+    }
+
+    /// [`Self::evaluate`] on a tick's own input (the simulator's).
+    pub(crate) fn evaluate_input(
+        &self,
+        memory: &SafetyState,
+        input: &ControlInput<'_>,
+        obstacles: &[Obstacle],
+        sensing_range: f64,
+    ) -> Option<Vec2> {
+        self.evasion()
+            .evaluate(memory, input, obstacles, sensing_range)
+    }
+
     /// The settings.
     pub fn config(&self) -> &SafetyConfig {
         &self.config
@@ -212,17 +252,30 @@ impl SafetyFilter {
         sensing_range: f64,
         tau: Vec2,
     ) -> (Vec2, SafetyReport) {
-        let trig = Trig::new(state.q);
         let unsensed = Proximity::default();
-        let input = ControlInput {
+        let input = self.posed(state, goal, t, &unsensed);
+        self.filter(memory, &input, obstacles, sensing_range, tau)
+    }
+
+    /// The input of a tick at `t` (s) for a state read from a plant: the filter's arm
+    /// posed at `state.q`, toward `goal` (rad), the controller's sensing `unsensed` (the
+    /// filter senses for itself).
+    fn posed<'a>(
+        &self,
+        state: ArmState,
+        goal: Vec2,
+        t: f64,
+        unsensed: &'a Proximity,
+    ) -> ControlInput<'a> {
+        let trig = Trig::new(state.q);
+        ControlInput {
             t,
             state,
             goal,
             trig,
             segments: self.arm.link_segments_at(&trig),
-            proximity: &unsensed,
-        };
-        self.filter(memory, &input, obstacles, sensing_range, tau)
+            proximity: unsensed,
+        }
     }
 
     /// Whether the rows end with joint 2's range barrier.

@@ -44,6 +44,20 @@ impl Default for SafetyState {
 }
 
 impl SafetyState {
+    /// Hands the tick an evaluation's result (`SafetyFilter::evaluate`, for a filter that
+    /// defers its evaluations): the joint velocity (rad/s) to track from the next tick on,
+    /// or `None` for the nominal torque. A filter that evaluates in its own ticks
+    /// overwrites it at its next evaluation.
+    pub fn deliver(&mut self, velocity: Option<Vec2>) {
+        self.evasion = velocity;
+    }
+
+    /// The joint velocity (rad/s) evasion tracks, if it has taken over (the last
+    /// evaluation's or delivered result).
+    pub fn evasion(&self) -> Option<Vec2> {
+        self.evasion
+    }
+
     /// Feeds pair `(link, j)`'s clearance `c` (m) at a tick `dt` (s) after the previous
     /// one (`advanced`: time moved forward) and returns its closing speed if it has a
     /// history; `None` for an untracked obstacle or a fresh pair.

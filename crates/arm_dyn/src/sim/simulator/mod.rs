@@ -81,7 +81,9 @@ use crate::integrate::Integrator;
 use crate::model::arm::TwoLinkArm;
 use crate::model::joint_limit::StopModel;
 use crate::model::state::{ArmState, Point, Vec2};
+use deferred::Deferred;
 
+mod deferred;
 mod sample;
 use crate::model::trig::Trig;
 use crate::sim::config::cancel_poll_ticks;
@@ -347,6 +349,7 @@ impl<C: Controller> Simulator<C> {
     fn safe(
         &self,
         memory: &mut SafetyState,
+        deferred: Option<&mut Deferred>,
         pose: &Pose,
         tau: Vec2,
     ) -> (Vec2, Option<SafetyReport>) {
@@ -356,7 +359,13 @@ impl<C: Controller> Simulator<C> {
         let sensed = self.sensed(&pose.truth);
         let input = self.input(pose, &sensed);
         let range = self.config.sensing_range;
+        let Some(task) = deferred else {
+            let (tau, report) = filter.filter(memory, &input, &self.obstacles, range, tau);
+            return (tau, Some(report));
+        };
+        task.deliver(memory, pose.t);
         let (tau, report) = filter.filter(memory, &input, &self.obstacles, range, tau);
+        task.evaluate(filter, memory, &input, &self.obstacles, range);
         (tau, Some(report))
     }
 
@@ -434,6 +443,7 @@ impl<C: Controller> Simulator<C> {
         let mut state = self.start;
         let mut memory = C::State::default();
         let mut safety_memory = SafetyState::default();
+        let mut deferred = Deferred::of(self.safety.as_ref());
         let mut cur = self.pose_at(0.0, state);
         let mut settle_start: Option<usize> = None;
         let mut stall_start: Option<usize> = None;
@@ -460,7 +470,7 @@ impl<C: Controller> Simulator<C> {
                 let out = self.control(ctl, &mut memory, &cur);
                 let now = (ctl, memory); // a contact row's observation uses a copy
                 let tau = shaper.apply(out.tau, &self.arm);
-                let (tau, safety) = self.safe(&mut safety_memory, &cur, tau);
+                let (tau, safety) = self.safe(&mut safety_memory, deferred.as_mut(), &cur, tau);
                 if !(tau.x.is_finite() && tau.y.is_finite()) {
                     // Not recorded: every returned row and the final state stay finite.
                     break 'run Ending::at(StopReason::Diverged { time: t });

@@ -1,0 +1,247 @@
+//! Evasion's evaluations out of the filter's tick (`[safety] evaluation_delay`,
+//! `SafetyFilter::evaluate`, `SafetyState::deliver`): an evaluation made outside the tick
+//! is the tick's own choice bit for bit; a deferring tick never evaluates; delivered at
+//! once, the deferring filter is the in-tick one a tick late (equal at every tick but the
+//! evaluating ones); the simulator evaluates and delivers at the configured delay; a delay
+//! outside `[0, EVASION_PERIOD)` is refused by name.
+
+use arm_dyn::control::any_controller::AnyController;
+use arm_dyn::control::filtered::{Filtered, FilteredState};
+use arm_dyn::control::safety::evasion::EVASION_PERIOD;
+use arm_dyn::control::safety::SafetyFilter;
+use arm_dyn::control::Controller;
+use arm_dyn::geometry::obstacle::Obstacle;
+use arm_dyn::model::arm::TwoLinkArm;
+use arm_dyn::scenario::Scenario;
+use arm_dyn::{ArmState, Vec2};
+
+use crate::common;
+
+/// The robust preset's scene where evasion works hardest among the shipped ones: a rising
+/// disk squeezes the arm against a box (docs/design.md section 6).
+const SCENE: &str = "limits/squeeze_rising_disk_box.toml";
+
+/// A scenario's parts for replaying its recorded run through `Filtered::tick`.
+struct Replay {
+    arm: TwoLinkArm,
+    obstacles: Vec<Obstacle>,
+    controller: AnyController,
+    goal: Vec2,
+    range: f64,
+    /// The recorded run: (t, state) per tick.
+    rows: Vec<(f64, ArmState)>,
+}
+
+impl Replay {
+    fn of(scenario: &Scenario) -> Self {
+        let recorded = common::run(scenario);
+        let arm = scenario.build_arm().unwrap();
+        let obstacles = scenario.build_obstacles().unwrap();
+        let controller = scenario.build_controller(&arm, &obstacles).unwrap();
+        let tr = &recorded.trajectory;
+        let rows = (0..tr.len())
+            .map(|k| {
+                let state = ArmState::new(Vec2::from(tr.q[k]), Vec2::from(tr.qdot[k]));
+                (tr.t[k], state)
+            })
+            .collect();
+        Self {
+            arm,
+            obstacles,
+            controller,
+            goal: scenario.goal_q(),
+            range: scenario.sim_config().unwrap().sensing_range,
+            rows,
+        }
+    }
+
+    fn filter(&self, scenario: &Scenario) -> SafetyFilter {
+        let limits = scenario.plant_limits().unwrap();
+        scenario.safety_filter(&self.arm, &limits).unwrap().unwrap()
+    }
+
+    /// Every recorded state through one tick of `filter`, in order, with one memory;
+    /// `between(k, filter, memory)` runs after tick `k`. Returns each tick's torque bits
+    /// and whether evasion had the arm.
+    fn ticks(
+        &self,
+        filter: SafetyFilter,
+        mut between: impl FnMut(
+            usize,
+            &SafetyFilter,
+            &mut FilteredState<<AnyController as Controller>::State>,
+        ),
+    ) -> Vec<([u64; 2], bool)> {
+        let guarded = Filtered {
+            controller: self.controller.clone(),
+            filter,
+            obstacles: &self.obstacles,
+            sensing_range: self.range,
+        };
+        let mut memory = FilteredState::default();
+        let mut out = Vec::with_capacity(self.rows.len());
+        for (k, &(t, state)) in self.rows.iter().enumerate() {
+            let (o, report) = guarded.tick(&mut memory, &self.arm, state, self.goal, t);
+            out.push(([o.tau.x.to_bits(), o.tau.y.to_bits()], report.evading));
+            between(k, &guarded.filter, &mut memory);
+        }
+        out
+    }
+}
+
+fn deferring(scenario: &Scenario, delay: f64) -> Scenario {
+    scenario
+        .replace(&[(
+            "safety.evaluation_delay".to_owned(),
+            Some(toml::Value::Float(delay)),
+        )])
+        .unwrap()
+}
+
+/// The in-tick schedule: an evaluation at the first tick, then once `EVASION_PERIOD` has
+/// passed since the last (`at` NaN before the first).
+fn due(at: &mut f64, t: f64) -> bool {
+    if (0.0..EVASION_PERIOD).contains(&(t - *at)) {
+        return false;
+    }
+    *at = t;
+    true
+}
+
+#[test]
+fn an_evaluation_out_of_the_tick_is_the_ticks_own_choice() {
+    let scenario = common::load(SCENE);
+    let replay = Replay::of(&scenario);
+    let filter = replay.filter(&scenario);
+    assert!(!filter.defers_evaluations());
+    let (mut at, mut evading, mut holding) = (f64::NAN, 0, 0);
+    replay.ticks(filter, |k, filter, memory| {
+        let (t, state) = replay.rows[k];
+        if !due(&mut at, t) {
+            return;
+        }
+        let outside = filter.evaluate(
+            &memory.filter,
+            state,
+            replay.goal,
+            t,
+            &replay.obstacles,
+            replay.range,
+        );
+        assert_eq!(
+            outside.map(|v| [v.x.to_bits(), v.y.to_bits()]),
+            memory
+                .filter
+                .evasion()
+                .map(|v| [v.x.to_bits(), v.y.to_bits()]),
+            "tick {k} (t = {t} s)"
+        );
+        match outside {
+            Some(_) => evading += 1,
+            None => holding += 1,
+        }
+    });
+    // Both kinds of answer were compared.
+    assert!(
+        evading > 100 && holding > 10,
+        "{evading} evading, {holding} not"
+    );
+}
+
+#[test]
+fn a_deferring_tick_never_evaluates() {
+    let scenario = common::load(SCENE);
+    let replay = Replay::of(&scenario);
+    let deferred = replay.filter(&deferring(&scenario, 0.0));
+    assert!(deferred.defers_evaluations());
+    let off = replay.filter(
+        &scenario
+            .replace(&[(
+                "safety.evasion_horizon".to_owned(),
+                Some(toml::Value::Float(0.0)),
+            )])
+            .unwrap(),
+    );
+    let never = replay.ticks(deferred, |_, _, memory| {
+        assert_eq!(memory.filter.evasion(), None);
+    });
+    let without = replay.ticks(off, |_, _, _| {});
+    assert_eq!(
+        never, without,
+        "no delivery: the filter without evasion, bit for bit"
+    );
+    assert!(never.iter().all(|&(_, evading)| !evading));
+}
+
+#[test]
+fn delivered_at_once_the_deferring_filter_is_the_in_tick_one_a_tick_late() {
+    let scenario = common::load(SCENE);
+    let replay = Replay::of(&scenario);
+    let in_tick = replay.ticks(replay.filter(&scenario), |_, _, _| {});
+    let mut at = f64::NAN;
+    let mut evaluating = Vec::new();
+    let deferred = replay.ticks(
+        replay.filter(&deferring(&scenario, 0.0)),
+        |k, filter, memory| {
+            let (t, state) = replay.rows[k];
+            if due(&mut at, t) {
+                evaluating.push(k);
+                let v = filter.evaluate(
+                    &memory.filter,
+                    state,
+                    replay.goal,
+                    t,
+                    &replay.obstacles,
+                    replay.range,
+                );
+                memory.filter.deliver(v);
+            }
+        },
+    );
+    let mut differ = 0;
+    for (k, (a, b)) in in_tick.iter().zip(&deferred).enumerate() {
+        if evaluating.binary_search(&k).is_ok() {
+            differ += usize::from(a != b);
+        } else {
+            assert_eq!(a, b, "tick {k}, between evaluations");
+        }
+    }
+    // The evaluating ticks do differ where the choice changed (the law is not vacuous).
+    assert!(differ > 0);
+}
+
+#[test]
+fn the_simulator_evaluates_a_deferring_filter_at_its_delay() {
+    let scenario = common::load(SCENE);
+    let in_tick = common::run(&scenario).metrics;
+    for delay in [0.0, 0.005, 0.049] {
+        let m = common::run(&deferring(&scenario, delay)).metrics;
+        let evading = m.safety_evasion_fraction.unwrap_or(0.0);
+        assert!(
+            evading > 0.05,
+            "delay {delay}: evasion took the arm in {evading} of the ticks"
+        );
+        let path = (m.joint_path_length.to_bits(), m.final_time.to_bits());
+        let same = (
+            in_tick.joint_path_length.to_bits(),
+            in_tick.final_time.to_bits(),
+        );
+        assert_ne!(path, same, "delay {delay}: the same run as in the tick");
+    }
+}
+
+#[test]
+fn a_delay_outside_one_period_is_refused_by_name() {
+    let scenario = common::load(SCENE);
+    for bad in [-0.001, EVASION_PERIOD, 0.2, f64::NAN, f64::INFINITY] {
+        let e = scenario
+            .replace(&[(
+                "safety.evaluation_delay".to_owned(),
+                Some(toml::Value::Float(bad)),
+            )])
+            .err()
+            .unwrap_or_else(|| panic!("{bad} accepted"))
+            .to_string();
+        assert!(e.contains("evaluation_delay"), "{bad}: {e}");
+    }
+}
