@@ -104,17 +104,26 @@ def test_a_numpy_loop_that_evaluates_out_of_the_tick_is_the_simulators_deferred_
 
 
 def test_a_deferring_filter_without_deliveries_never_evades_and_bad_velocities_are_refused() -> None:
-    sf = pf.SafetyFilter(arm(), evasion_horizon=3.0, evaluation_delay=0.0)
+    """On the rising-disk run's own states, where the in-tick filter evades, a deferring one
+    without deliveries never does; a delivered velocity is tracked from the next call."""
     scene = rising_disk_scene()
-    q, qd = np.array([0.5, 0.3]), np.zeros(2)
-    for k in range(200):
-        _, report = sf.filter(arm().gravity(q), q, qd, k * DT, scene.obstacles, 1.0)
-        assert not report["evading"]
-    sf.deliver([0.3, -0.2])
-    _, report = sf.filter(arm().gravity(q), q, qd, 0.2, scene.obstacles, 1.0)
+    r = pf.simulate(scene)
+    settings = {k: v for k, v in (scene.safety or {}).items() if k != "enabled"}
+    in_tick = pf.SafetyFilter(arm(), **settings)
+    deferring = pf.SafetyFilter(arm(), **(settings | {"evaluation_delay": 0.0}))
+    goal = np.asarray(scene.to_dict()["goal"]["q"], float)
+    evaded = 0
+    for k in range(0, len(r.t) - 1):
+        q, qd, t = np.asarray(r.q)[k], np.asarray(r.qdot)[k], float(np.asarray(r.t)[k])
+        g = arm().gravity(q)
+        evaded += in_tick.filter(g, q, qd, t, scene.obstacles, 1.0, q_goal=goal)[1]["evading"]
+        assert not deferring.filter(g, q, qd, t, scene.obstacles, 1.0, q_goal=goal)[1]["evading"], k
+    assert evaded > 1000
+    deferring.deliver([0.3, -0.2])
+    _, report = deferring.filter(g, q, qd, t + DT, scene.obstacles, 1.0, q_goal=goal)
     assert report["evading"]
     with pytest.raises(pf.InputError, match=r"velocity\[1\]"):
-        sf.deliver([0.0, float("nan")])
+        deferring.deliver([0.0, float("nan")])
     with pytest.raises(pf.ScenarioError, match="evaluation_delay"):
         scene.replace({"safety.evaluation_delay": 0.05})
 
@@ -203,6 +212,9 @@ def test_reset_and_copies_start_a_fresh_run_with_the_same_settings() -> None:
         ({"evasion_search": 3}, pf.InputTypeError, "evasion_search"),
         ({"return_search": "planned"}, pf.InputError, "return_search"),
         ({"return_search": 1.0}, pf.InputTypeError, "return_search"),
+        ({"evaluation_delay": -0.001}, pf.ArmError, "evaluation_delay"),
+        ({"evaluation_delay": 0.05}, pf.ArmError, "evaluation_delay"),
+        ({"evaluation_delay": float("nan")}, pf.InputError, "evaluation_delay"),
         ({"arm": 3}, pf.InputTypeError, "arm"),
     ],
 )

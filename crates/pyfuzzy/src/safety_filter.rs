@@ -63,9 +63,10 @@ impl FilterState {
 /// time), return_search ("straight", the default, or "space_time": when return's straight
 /// course is blocked, the first step of the search's shortest course to the reachable cell
 /// nearest `q_goal`; nothing when the goal pose is within 0.12 m of a static obstacle; it
-/// acts only with evasion and return on), evaluation_delay (s, None: evasion's
-/// evaluations out of `filter`, which then only tracks what `deliver` hands it; `evaluate`
-/// makes one). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is
+/// acts only with evasion and return on), evaluation_delay (s, default None: evasion
+/// evaluates inside `filter`; set, 0 <= delay < 0.05, `filter` never evaluates and only
+/// tracks what `deliver` hands it: call `evaluate` every 0.05 s and `deliver` its result;
+/// the value itself matters to the simulator, which delivers that late). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is
 /// the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
 pub struct PySafetyFilter {
@@ -186,8 +187,10 @@ impl PySafetyFilter {
     /// within `sensing_range` (m), toward `q_goal` (rad; default q), from this object's
     /// memory as the last `filter` call left it: the joint velocity to track (numpy (2,),
     /// rad/s), or None for the controller's torque (also with evasion off). Bit for bit
-    /// what a `filter` call at that tick evaluates itself; for a filter with
-    /// `evaluation_delay`, whose `filter` never evaluates, hand the result to `deliver`.
+    /// what a `filter` call at that tick evaluates itself when called with that tick's q,
+    /// qdot and t before the next `filter` call (the memory is this object's, not a copy:
+    /// a later call reads later velocities); for a filter with `evaluation_delay`, whose
+    /// `filter` never evaluates, hand the result to `deliver`.
     #[pyo3(signature = (q, qdot, t = 0.0, obstacles = None, sensing_range = f64::INFINITY, q_goal = None))]
     fn evaluate<'py>(
         &self,

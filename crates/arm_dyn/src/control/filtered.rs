@@ -16,7 +16,9 @@ use crate::Trig;
 
 /// `controller` with `filter` applied to its torque (module docs); the filter senses
 /// `obstacles` (posed at each tick's `t`) within `sensing_range` (m). Cost: the
-/// controller's tick plus the filter's; no allocation.
+/// controller's tick plus the filter's; no allocation. With a filter that defers its
+/// evaluations (`[safety] evaluation_delay`) the ticks never evaluate: the caller runs
+/// [`SafetyFilter::evaluate`] and delivers to `memory.filter` ([`SafetyState::deliver`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Filtered<'a, C> {
     /// The nominal controller.

@@ -2,7 +2,9 @@
 //! `SafetyFilter::evaluate`, `SafetyState::deliver`): an evaluation made outside the tick
 //! is the tick's own choice bit for bit; a deferring tick never evaluates; delivered at
 //! once, the deferring filter is the in-tick one a tick late (equal at every tick but the
-//! evaluating ones); the simulator evaluates and delivers at the configured delay; a delay
+//! evaluating ones); the simulator evaluates and delivers at the configured delay (every
+//! delay its own run; the bit-for-bit check of its schedule is tests/test_safety_filter.py's
+//! numpy loop); a delay
 //! outside `[0, EVASION_PERIOD)` is refused by name.
 
 use arm_dyn::control::any_controller::AnyController;
@@ -213,7 +215,10 @@ fn delivered_at_once_the_deferring_filter_is_the_in_tick_one_a_tick_late() {
 #[test]
 fn the_simulator_evaluates_a_deferring_filter_at_its_delay() {
     let scenario = common::load(SCENE);
-    let in_tick = common::run(&scenario).metrics;
+    let run_of = |m: &arm_dyn::sim::metrics::Metrics| {
+        (m.joint_path_length.to_bits(), m.final_time.to_bits())
+    };
+    let mut seen = vec![run_of(&common::run(&scenario).metrics)];
     for delay in [0.0, 0.005, 0.049] {
         let m = common::run(&deferring(&scenario, delay)).metrics;
         let evading = m.safety_evasion_fraction.unwrap_or(0.0);
@@ -221,12 +226,12 @@ fn the_simulator_evaluates_a_deferring_filter_at_its_delay() {
             evading > 0.05,
             "delay {delay}: evasion took the arm in {evading} of the ticks"
         );
-        let path = (m.joint_path_length.to_bits(), m.final_time.to_bits());
-        let same = (
-            in_tick.joint_path_length.to_bits(),
-            in_tick.final_time.to_bits(),
+        // Every delay its own run, none the in-tick one.
+        assert!(
+            !seen.contains(&run_of(&m)),
+            "delay {delay}: the same run as another"
         );
-        assert_ne!(path, same, "delay {delay}: the same run as in the tick");
+        seen.push(run_of(&m));
     }
 }
 

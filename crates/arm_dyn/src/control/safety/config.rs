@@ -8,6 +8,8 @@ use crate::error::{non_negative, positive, ArmError};
 /// Seconds between evasion's evaluations
 /// ([`crate::control::safety::evasion`]; `evaluation_delay` stays below it).
 pub const EVASION_PERIOD: f64 = 0.05;
+// `validate`'s message for `evaluation_delay` states this period.
+const _: () = assert!(EVASION_PERIOD == 0.05);
 
 /// The `[safety]` table (module docs). Every key optional.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

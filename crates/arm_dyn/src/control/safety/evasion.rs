@@ -3,8 +3,9 @@
 //!
 //! The barriers keep a clearance from what is near now; they cannot see that the arm waits
 //! in a mover's path until the mover is close, nor that the nearest way out leads into a
-//! corner (docs/design.md section 8, the fold corner). Every [`EVASION_PERIOD`] seconds,
-//! with `T_e` the horizon (s):
+//! corner (docs/design.md section 8, the fold corner). Every [`EVASION_PERIOD`] seconds
+//! (in the tick, or in the caller's task with `evaluation_delay`:
+//! [`crate::control::safety::SafetyFilter::evaluate`]), with `T_e` the horizon (s):
 //!
 //! ```text
 //! c(v) = min over tau = T_e k / S (k = 1..S), links, sensed obstacles j of

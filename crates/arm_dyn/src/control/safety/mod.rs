@@ -70,6 +70,8 @@
 //!
 //! # Settings ([`SafetyConfig`], the `[safety]` table of a scenario)
 //!
+//! (Evasion's keys, `evasion_horizon`, `evasion_search`, `return_clearance`,
+//! `return_search` and `evaluation_delay`: [`config::SafetyConfig`] and [`evasion`].)
 //! `enabled`, `k0`, `k1`, `margin` (m), `joint_range` (bool), `joint_margin` (rad),
 //! `rate_smoothing` (s, `T_r` of the closing-speed estimate). Defaults: `k1 = 12` 1/s,
 //! `k0 = 36` 1/s^2 (a double pole at -6 1/s: an approach at 0.4 m/s is answered from about
@@ -175,7 +177,8 @@ impl SafetyFilter {
     }
 
     /// Whether evasion's evaluations are left to the caller (`evaluation_delay` set,
-    /// [`SafetyConfig::evaluation_delay`]).
+    /// [`SafetyConfig::evaluation_delay`]; also with evasion off, when an evaluation
+    /// answers `None`).
     pub fn defers_evaluations(&self) -> bool {
         self.config.evaluation_delay.is_some()
     }
@@ -186,7 +189,10 @@ impl SafetyFilter {
     /// sensed velocities): the joint velocity (rad/s) to track until the next evaluation,
     /// or `None` for the nominal torque (also when evasion is off). Bit for bit the choice
     /// the tick at `t` makes in its own evaluation (a tick's evaluation reads only those
-    /// velocities of the memory, which that tick's barriers have just written). Cost: one
+    /// velocities of the memory, which that tick's barriers have just written), when that
+    /// tick posed this filter's arm (`Filtered::tick` poses the `arm` it is given: the same
+    /// model there). A loop of its own copies the memory (`SafetyState` is `Copy`) for a
+    /// task that evaluates while the ticks go on. Cost: one
     /// evaluation (up to a few ms with the space-time searches); no allocation.
     pub fn evaluate(
         &self,

@@ -47,7 +47,8 @@ impl SafetyState {
     /// Hands the tick an evaluation's result (`SafetyFilter::evaluate`, for a filter that
     /// defers its evaluations): the joint velocity (rad/s) to track from the next tick on,
     /// or `None` for the nominal torque. A filter that evaluates in its own ticks
-    /// overwrites it at its next evaluation.
+    /// overwrites it at its next evaluation. A non-finite velocity gives a non-finite
+    /// torque (the simulator stops such a run as diverged); the Python `deliver` refuses it.
     pub fn deliver(&mut self, velocity: Option<Vec2>) {
         self.evasion = velocity;
     }

@@ -57,6 +57,12 @@ impl Deferred {
             return;
         }
         self.at = t;
+        // One result in flight: the last one was due at `at_before + delay`, earlier than
+        // this evaluation (delay < EVASION_PERIOD), and so delivered before this tick.
+        debug_assert!(
+            self.pending.is_none(),
+            "a result lost undelivered at t = {t}"
+        );
         let velocity = filter.evaluate_input(memory, input, obstacles, sensing_range);
         self.pending = Some((t + self.delay, velocity));
     }
