@@ -31,7 +31,7 @@ use std::time::Instant;
 
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::filtered::{Filtered, FilteredState};
-use arm_dyn::control::safety::evasion::EVASION_PERIOD;
+use arm_dyn::control::safety::evasion::evaluation_due;
 use arm_dyn::control::{control_tick, Controller};
 use arm_dyn::model::state::{ArmState, Vec2};
 use arm_dyn::scenario::Scenario;
@@ -187,7 +187,7 @@ fn time_run(
         black_box(guarded.tick(&mut memory, &arm, black_box(state), goal, t));
         ticks.push(start.elapsed().as_nanos() as u64);
         let Some(d) = delay else { continue };
-        if (0.0..EVASION_PERIOD).contains(&(t - at)) {
+        if !evaluation_due(at, t) {
             continue;
         }
         at = t;

@@ -9,7 +9,7 @@
 
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::filtered::{Filtered, FilteredState};
-use arm_dyn::control::safety::evasion::EVASION_PERIOD;
+use arm_dyn::control::safety::evasion::{evaluation_due, EVASION_PERIOD};
 use arm_dyn::control::safety::SafetyFilter;
 use arm_dyn::control::Controller;
 use arm_dyn::geometry::obstacle::Obstacle;
@@ -100,10 +100,10 @@ fn deferring(scenario: &Scenario, delay: f64) -> Scenario {
         .unwrap()
 }
 
-/// The in-tick schedule: an evaluation at the first tick, then once `EVASION_PERIOD` has
-/// passed since the last (`at` NaN before the first).
+/// The in-tick schedule (`evaluation_due`), `at` the last evaluation's time (NaN before the
+/// first), moved on when one is due.
 fn due(at: &mut f64, t: f64) -> bool {
-    if (0.0..EVASION_PERIOD).contains(&(t - *at)) {
+    if !evaluation_due(*at, t) {
         return false;
     }
     *at = t;

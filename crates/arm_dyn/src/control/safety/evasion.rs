@@ -81,6 +81,14 @@ use crate::Trig;
 /// Seconds between evaluations (defined with the settings, which bound
 /// `evaluation_delay` by it).
 pub use crate::control::safety::config::EVASION_PERIOD;
+
+/// Whether an evaluation is due at `t` (s) when the last was at `last` (s; NaN before the
+/// first): the first tick, then once [`EVASION_PERIOD`] has passed (or time went back). The
+/// schedule of the tick's own evaluations, and the one a caller's task keeps with
+/// `evaluation_delay` (the simulator's does).
+pub fn evaluation_due(last: f64, t: f64) -> bool {
+    !(0.0..EVASION_PERIOD).contains(&(t - last))
+}
 /// Poses per rollout.
 pub const EVASION_SAMPLES: usize = 10;
 /// Clearance (m) below which holding the course calls for evasion.
@@ -149,11 +157,10 @@ impl Evasion<'_> {
             return (tau, false);
         }
         let t = input.t;
-        let since = t - state.evasion_at;
         // With `evaluation_delay` the caller evaluates (SafetyFilter::evaluate) and
         // delivers (SafetyState::deliver); the tick only tracks.
         let deferred = self.config.evaluation_delay.is_some();
-        if !deferred && !(0.0..EVASION_PERIOD).contains(&since) {
+        if !deferred && evaluation_due(state.evasion_at, t) {
             state.evasion_at = t;
             state.evasion = self.choose::<true>(state, input, obstacles, sensing_range, horizon);
         }

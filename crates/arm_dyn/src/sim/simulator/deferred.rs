@@ -1,11 +1,11 @@
 //! Evasion's evaluations out of the filter's tick (`[safety] evaluation_delay`,
 //! [`crate::control::safety::SafetyConfig::evaluation_delay`]): the simulator plays the
 //! caller's task. After the tick at `t` it evaluates on the memory that tick left, at the
-//! schedule the in-tick evaluations keep (the first tick, then whenever
-//! [`EVASION_PERIOD`] has passed since the last), and before each later tick it delivers a
-//! result whose time `t + delay` has come. Cost: one evaluation per period, as in the tick.
+//! schedule the in-tick evaluations keep ([`evaluation_due`]), and before each later tick
+//! it delivers a result whose time `t + delay` has come. Cost: one evaluation per period,
+//! as in the tick.
 
-use crate::control::safety::evasion::EVASION_PERIOD;
+use crate::control::safety::evasion::evaluation_due;
 use crate::control::safety::{SafetyFilter, SafetyState};
 use crate::control::ControlInput;
 use crate::geometry::obstacle::Obstacle;
@@ -53,7 +53,7 @@ impl Deferred {
         sensing_range: f64,
     ) {
         let t = input.t;
-        if (0.0..EVASION_PERIOD).contains(&(t - self.at)) {
+        if !evaluation_due(self.at, t) {
             return;
         }
         self.at = t;
