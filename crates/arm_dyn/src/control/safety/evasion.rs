@@ -151,11 +151,9 @@ impl Evasion<'_> {
         sensing_range: f64,
         tau: Vec2,
     ) -> (Vec2, bool) {
-        let horizon = self.config.evasion_horizon.unwrap_or(0.0);
-        // NaN-safe: only a positive horizon evades.
-        if horizon.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+        let Some(horizon) = self.horizon() else {
             return (tau, false);
-        }
+        };
         let t = input.t;
         // With `evaluation_delay` the caller evaluates (SafetyFilter::evaluate) and
         // delivers (SafetyState::deliver); the tick only tracks.
@@ -187,11 +185,15 @@ impl Evasion<'_> {
         obstacles: &[Obstacle],
         sensing_range: f64,
     ) -> Option<Vec2> {
-        let horizon = self.config.evasion_horizon.unwrap_or(0.0);
-        if horizon.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
-            return None;
-        }
-        self.choose::<true>(state, input, obstacles, sensing_range, horizon)
+        self.horizon()
+            .and_then(|h| self.choose::<true>(state, input, obstacles, sensing_range, h))
+    }
+
+    /// The horizon `T_e` (s) when evasion is on (NaN-safe: only a positive one), else `None`.
+    fn horizon(&self) -> Option<f64> {
+        self.config
+            .evasion_horizon
+            .filter(|h| h.partial_cmp(&0.0) == Some(core::cmp::Ordering::Greater))
     }
 
     /// Joint 2's range less the joint margin (rad), `[lo + jm, max(hi - jm, lo + jm)]`: the

@@ -205,19 +205,8 @@ impl SafetyFilter {
     ) -> Option<Vec2> {
         let unsensed = Proximity::default();
         let input = self.posed(state, goal, t, &unsensed);
-        self.evaluate_input(memory, &input, obstacles, sensing_range)
-    }
-
-    /// [`Self::evaluate`] on a tick's own input (the simulator's).
-    pub(crate) fn evaluate_input(
-        &self,
-        memory: &SafetyState,
-        input: &ControlInput<'_>,
-        obstacles: &[Obstacle],
-        sensing_range: f64,
-    ) -> Option<Vec2> {
         self.evasion()
-            .evaluate(memory, input, obstacles, sensing_range)
+            .evaluate(memory, &input, obstacles, sensing_range)
     }
 
     /// The settings.

@@ -63,7 +63,10 @@ impl Deferred {
             self.pending.is_none(),
             "a result lost undelivered at t = {t}"
         );
-        let velocity = filter.evaluate_input(memory, input, obstacles, sensing_range);
+        // The tick's own input (its arm's pose), as an in-tick evaluation reads it.
+        let velocity = filter
+            .evasion()
+            .evaluate(memory, input, obstacles, sensing_range);
         self.pending = Some((t + self.delay, velocity));
     }
 }
