@@ -15,12 +15,12 @@
 //! Arguments: scenario files, or folders whose `*.toml` files are all read.
 //! `--evaluation-delay D` (s) sets `[safety] evaluation_delay` in every scenario with a
 //! filter: the ticks then never evaluate, and the replay plays the evaluating task as the
-//! simulator does (an evaluation after each tick the schedule calls for, on the memory
-//! that tick left, delivered before the first tick at or after `t + D`), timing the
-//! evaluations apart from the ticks (a second line). Single-threaded (one tick at a time,
-//! as a control loop runs). A scenario without a safety filter is timed through
-//! [`control_tick`] (the sensing and the controller). The replayed torque is not checked
-//! against the run's (the simulator shapes the command before its filter); the
+//! simulator does ([`EvaluationTask`]: an evaluation after each tick the schedule calls
+//! for, on the memory that tick left, delivered before the first tick at or after
+//! `t + D`), timing the evaluations apart from the ticks (a second line). Single-threaded
+//! (one tick at a time, as a control loop runs). A scenario without a safety filter is
+//! timed through [`control_tick`] (the sensing and the controller). The replayed torque is
+//! not checked against the run's (the simulator shapes the command before its filter); the
 //! evaluations' choices depend on the states and the memory only. Exits 2 on an
 //! unreadable file or a bad argument.
 
@@ -31,7 +31,7 @@ use std::time::Instant;
 
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::filtered::{Filtered, FilteredState};
-use arm_dyn::control::safety::evasion::evaluation_due;
+use arm_dyn::control::safety::evaluation_task::EvaluationTask;
 use arm_dyn::control::{control_tick, Controller};
 use arm_dyn::model::state::{ArmState, Vec2};
 use arm_dyn::scenario::Scenario;
@@ -166,7 +166,8 @@ fn time_run(
         }
         return Ok(());
     };
-    let delay = filter.config().evaluation_delay;
+    // The evaluating task of a deferring filter (none: the ticks evaluate).
+    let mut task = EvaluationTask::of(&filter);
     let guarded = Filtered {
         controller,
         filter,
@@ -174,29 +175,19 @@ fn time_run(
         sensing_range: range,
     };
     let mut memory = FilteredState::<<AnyController as Controller>::State>::default();
-    // The evaluating task (deferred filters): the last evaluation's time, a result in
-    // flight (due time, velocity).
-    let mut at = f64::NAN;
-    let mut pending: Option<(f64, Option<Vec2>)> = None;
     for (t, state) in states {
-        if let Some((_, v)) = pending.filter(|&(due, _)| due <= t) {
-            memory.filter.deliver(v);
-            pending = None;
+        if let Some(task) = &mut task {
+            task.deliver(&mut memory.filter, t);
         }
         let start = Instant::now();
         black_box(guarded.tick(&mut memory, &arm, black_box(state), goal, t));
         ticks.push(start.elapsed().as_nanos() as u64);
-        let Some(d) = delay else { continue };
-        if !evaluation_due(at, t) {
-            continue;
-        }
-        at = t;
+        let Some(task) = &mut task else { continue };
         let start = Instant::now();
-        let v = guarded
-            .filter
-            .evaluate(&memory.filter, state, goal, t, &obstacles, range);
-        evaluations.push(start.elapsed().as_nanos() as u64);
-        pending = Some((t + d, v));
+        let (f, m) = (&guarded.filter, &memory.filter);
+        if task.evaluate(t, || f.evaluate(m, state, goal, t, &obstacles, range)) {
+            evaluations.push(start.elapsed().as_nanos() as u64);
+        }
     }
     Ok(())
 }

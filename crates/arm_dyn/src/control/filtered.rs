@@ -18,7 +18,8 @@ use crate::Trig;
 /// `obstacles` (posed at each tick's `t`) within `sensing_range` (m). Cost: the
 /// controller's tick plus the filter's; no allocation. With a filter that defers its
 /// evaluations (`[safety] evaluation_delay`) the ticks never evaluate: the caller runs
-/// [`SafetyFilter::evaluate`] and delivers to `memory.filter` ([`SafetyState::deliver`]).
+/// [`SafetyFilter::evaluate`] and delivers to `memory.filter` ([`SafetyState::deliver`]),
+/// e.g. by [`crate::control::safety::evaluation_task::EvaluationTask`].
 #[derive(Clone, Copy, Debug)]
 pub struct Filtered<'a, C> {
     /// The nominal controller.

@@ -2,15 +2,18 @@
 //! `SafetyFilter::evaluate`, `SafetyState::deliver`): an evaluation made outside the tick
 //! is the tick's own choice bit for bit; a deferring tick never evaluates; delivered at
 //! once, the deferring filter is the in-tick one a tick late (equal at every tick but the
-//! evaluating ones); the simulator evaluates and delivers at the configured delay (every
-//! delay its own run; the bit-for-bit check of its schedule is tests/test_safety_filter.py's
-//! numpy loop); a delay
-//! outside `[0, EVASION_PERIOD)` is refused by name.
+//! evaluating ones); the evaluating task (`EvaluationTask`) delivers each result at the
+//! first tick at or after its time plus the delay, never before, and loses none; the
+//! simulator evaluates and delivers at the configured delay (every delay its own run; the
+//! bit-for-bit check of its loop, written without the task, is
+//! tests/test_safety_filter.py's numpy loop); a delay outside `[0, EVASION_PERIOD)` is
+//! refused by name.
 
 use arm_dyn::control::any_controller::AnyController;
 use arm_dyn::control::filtered::{Filtered, FilteredState};
+use arm_dyn::control::safety::evaluation_task::EvaluationTask;
 use arm_dyn::control::safety::evasion::{evaluation_due, EVASION_PERIOD};
-use arm_dyn::control::safety::SafetyFilter;
+use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState};
 use arm_dyn::control::Controller;
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm::TwoLinkArm;
@@ -100,16 +103,6 @@ fn deferring(scenario: &Scenario, delay: f64) -> Scenario {
         .unwrap()
 }
 
-/// The in-tick schedule (`evaluation_due`), `at` the last evaluation's time (NaN before the
-/// first), moved on when one is due.
-fn due(at: &mut f64, t: f64) -> bool {
-    if !evaluation_due(*at, t) {
-        return false;
-    }
-    *at = t;
-    true
-}
-
 #[test]
 fn an_evaluation_out_of_the_tick_is_the_ticks_own_choice() {
     let scenario = common::load(SCENE);
@@ -119,9 +112,11 @@ fn an_evaluation_out_of_the_tick_is_the_ticks_own_choice() {
     let (mut at, mut evading, mut holding) = (f64::NAN, 0, 0);
     replay.ticks(filter, |k, filter, memory| {
         let (t, state) = replay.rows[k];
-        if !due(&mut at, t) {
+        // The ticks where the filter evaluated itself (its schedule).
+        if !evaluation_due(at, t) {
             return;
         }
+        at = t;
         let outside = filter.evaluate(
             &memory.filter,
             state,
@@ -180,26 +175,21 @@ fn delivered_at_once_the_deferring_filter_is_the_in_tick_one_a_tick_late() {
     let scenario = common::load(SCENE);
     let replay = Replay::of(&scenario);
     let in_tick = replay.ticks(replay.filter(&scenario), |_, _, _| {});
-    let mut at = f64::NAN;
+    let filter = replay.filter(&deferring(&scenario, 0.0));
+    let mut task = EvaluationTask::of(&filter).unwrap();
     let mut evaluating = Vec::new();
-    let deferred = replay.ticks(
-        replay.filter(&deferring(&scenario, 0.0)),
-        |k, filter, memory| {
-            let (t, state) = replay.rows[k];
-            if due(&mut at, t) {
-                evaluating.push(k);
-                let v = filter.evaluate(
-                    &memory.filter,
-                    state,
-                    replay.goal,
-                    t,
-                    &replay.obstacles,
-                    replay.range,
-                );
-                memory.filter.deliver(v);
-            }
-        },
-    );
+    let deferred = replay.ticks(filter, |k, filter, memory| {
+        let (t, state) = replay.rows[k];
+        let (goal, obstacles, range) = (replay.goal, &replay.obstacles, replay.range);
+        let m = &memory.filter;
+        if task.evaluate(t, || filter.evaluate(m, state, goal, t, obstacles, range)) {
+            evaluating.push(k);
+        }
+        // Before the next tick: delay 0 hands it the result.
+        if let Some(&(next, _)) = replay.rows.get(k + 1) {
+            task.deliver(&mut memory.filter, next);
+        }
+    });
     let mut differ = 0;
     for (k, (a, b)) in in_tick.iter().zip(&deferred).enumerate() {
         if evaluating.binary_search(&k).is_ok() {
@@ -248,5 +238,79 @@ fn a_delay_outside_one_period_is_refused_by_name() {
             .unwrap_or_else(|| panic!("{bad} accepted"))
             .to_string();
         assert!(e.contains("evaluation_delay"), "{bad}: {e}");
+    }
+}
+
+/// A filter of the paper's arm whose evaluations, among no obstacles, answer return's
+/// straight course toward a far goal: a velocity that changes with q.
+fn returning(delay: Option<f64>) -> SafetyFilter {
+    let config = SafetyConfig {
+        evasion_horizon: Some(1.0),
+        return_clearance: Some(0.1),
+        evaluation_delay: delay,
+        ..SafetyConfig::default()
+    };
+    SafetyFilter::new(TwoLinkArm::paper(), config, None).unwrap()
+}
+
+#[test]
+fn the_task_delivers_each_result_at_the_first_tick_at_or_after_its_time_plus_the_delay() {
+    assert_eq!(
+        EvaluationTask::of(&returning(None)),
+        None,
+        "a filter that evaluates in its ticks has no task"
+    );
+    let times: Vec<f64> = (0..400).map(|k| k as f64 * 1e-3).collect();
+    let goal = Vec2::new(2.0, 1.5);
+    for delay in [0.0, 0.0005, 0.001, 0.0071, 0.049] {
+        let filter = returning(Some(delay));
+        let mut task = EvaluationTask::of(&filter).unwrap();
+        assert_eq!(task.delay(), delay);
+        assert!(task.last_evaluation().is_nan() && task.pending().is_none());
+        let mut memory = SafetyState::default();
+        // (tick, result) of each evaluation, (tick, what the memory then tracks) of each
+        // delivery.
+        let (mut evaluated, mut delivered) = (Vec::new(), Vec::new());
+        for (k, &t) in times.iter().enumerate() {
+            if task.deliver(&mut memory, t) {
+                delivered.push((k, memory.evasion()));
+            }
+            // (Here the tick, which for a deferring filter only reads `memory.evasion()`.)
+            let state = ArmState::new(Vec2::new(1e-3 * k as f64, 0.0), Vec2::zeros());
+            let evaluation = || filter.evaluate(&memory, state, goal, t, &[], f64::INFINITY);
+            if task.evaluate(t, evaluation) {
+                let p = task.pending().unwrap();
+                assert_eq!((p.due, task.last_evaluation()), (t + delay, t));
+                evaluated.push((k, p.velocity));
+            }
+        }
+        // The schedule: the first tick, then the first one EVASION_PERIOD or more after the
+        // last evaluation.
+        let mut schedule: Vec<usize> = vec![0];
+        for (k, &t) in times.iter().enumerate() {
+            if t - times[*schedule.last().unwrap()] >= EVASION_PERIOD {
+                schedule.push(k);
+            }
+        }
+        let ticks: Vec<usize> = evaluated.iter().map(|&(k, _)| k).collect();
+        assert_eq!(ticks, schedule, "delay {delay}");
+        assert!(evaluated.len() >= 7 && evaluated.iter().all(|(_, v)| v.is_some()));
+        // Each result at the first tick after the evaluating one at or after its time plus
+        // the delay, not before, and none lost (the last one still in flight if no tick is
+        // late enough).
+        let expected: Vec<_> = evaluated
+            .iter()
+            .filter_map(|&(k, v)| {
+                let later = times[k + 1..].iter().position(|&t| t >= times[k] + delay)?;
+                Some((k + 1 + later, v))
+            })
+            .collect();
+        assert_eq!(delivered, expected, "delay {delay}");
+        let in_flight = evaluated.len() - delivered.len();
+        assert_eq!(
+            usize::from(task.pending().is_some()),
+            in_flight,
+            "delay {delay}"
+        );
     }
 }

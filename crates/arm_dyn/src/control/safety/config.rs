@@ -76,7 +76,8 @@ pub struct SafetyConfig {
     /// tick left. The simulator does so at the in-tick schedule (every
     /// [`EVASION_PERIOD`]) and delivers each result at
     /// the first tick at or after `t + evaluation_delay`, never the evaluating tick itself
-    /// (so 0 is one tick late). Finite, `0 <= delay < EVASION_PERIOD` (one result in flight).
+    /// (so 0 is one tick late): [`crate::control::safety::evaluation_task::EvaluationTask`],
+    /// which a user's loop can use too. Finite, `0 <= delay < EVASION_PERIOD` (one result in flight).
     /// Absent: evaluations in the tick.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub evaluation_delay: Option<f64>,

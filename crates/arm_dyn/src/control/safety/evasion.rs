@@ -5,7 +5,8 @@
 //! in a mover's path until the mover is close, nor that the nearest way out leads into a
 //! corner (docs/design.md section 8, the fold corner). Every [`EVASION_PERIOD`] seconds
 //! (in the tick, or in the caller's task with `evaluation_delay`:
-//! [`crate::control::safety::SafetyFilter::evaluate`]), with `T_e` the horizon (s):
+//! [`crate::control::safety::SafetyFilter::evaluate`],
+//! [`crate::control::safety::evaluation_task`]), with `T_e` the horizon (s):
 //!
 //! ```text
 //! c(v) = min over tau = T_e k / S (k = 1..S), links, sensed obstacles j of
@@ -85,7 +86,8 @@ pub use crate::control::safety::config::EVASION_PERIOD;
 /// Whether an evaluation is due at `t` (s) when the last was at `last` (s; NaN before the
 /// first): the first tick, then once [`EVASION_PERIOD`] has passed (or time went back). The
 /// schedule of the tick's own evaluations, and the one a caller's task keeps with
-/// `evaluation_delay` (the simulator's does).
+/// `evaluation_delay` ([`crate::control::safety::evaluation_task::EvaluationTask`]'s, the
+/// simulator's).
 pub fn evaluation_due(last: f64, t: f64) -> bool {
     !(0.0..EVASION_PERIOD).contains(&(t - last))
 }

@@ -71,7 +71,8 @@
 //! # Settings ([`SafetyConfig`], the `[safety]` table of a scenario)
 //!
 //! (Evasion's keys, `evasion_horizon`, `evasion_search`, `return_clearance`,
-//! `return_search` and `evaluation_delay`: [`config::SafetyConfig`] and [`evasion`].)
+//! `return_search` and `evaluation_delay`: [`config::SafetyConfig`] and [`evasion`]; the
+//! task that evaluates out of the tick with `evaluation_delay`: [`evaluation_task`].)
 //! `enabled`, `k0`, `k1`, `margin` (m), `joint_range` (bool), `joint_margin` (rad),
 //! `rate_smoothing` (s, `T_r` of the closing-speed estimate). Defaults: `k1 = 12` 1/s,
 //! `k0 = 36` 1/s^2 (a double pole at -6 1/s: an approach at 0.4 m/s is answered from about
@@ -90,6 +91,7 @@
 //! controller's sensing from these separations.
 
 pub mod config;
+pub mod evaluation_task;
 pub mod evasion;
 pub mod projection;
 pub mod space_time;
@@ -192,7 +194,8 @@ impl SafetyFilter {
     /// velocities of the memory, which that tick's barriers have just written), when that
     /// tick posed this filter's arm (`Filtered::tick` poses the `arm` it is given: the same
     /// model there). A loop of its own copies the memory (`SafetyState` is `Copy`) for a
-    /// task that evaluates while the ticks go on. Cost: one
+    /// task that evaluates while the ticks go on; [`evaluation_task::EvaluationTask`] keeps
+    /// the schedule and the delivery (the simulator's). Cost: one
     /// evaluation (up to a few ms with the space-time searches); no allocation.
     pub fn evaluate(
         &self,

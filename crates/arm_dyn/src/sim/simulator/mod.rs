@@ -14,7 +14,9 @@
 //!    [`crate::control::safety`]) the shaped command is then projected onto the barrier
 //!    constraints within the torque limits (it senses every obstacle within
 //!    `sensing_range`, not only each link's nearest);
-//!    the filter comes last so that nothing after it undoes its constraint. The result is
+//!    the filter comes last so that nothing after it undoes its constraint (a filter that
+//!    defers its evaluations, `[safety] evaluation_delay`, has its evaluating task played
+//!    around it: [`EvaluationTask`] delivers before it and evaluates after it). The result is
 //!    held over the tick (zero-order hold); `tau_command` records the controller's command.
 //! 3. **Record** the row (state, torques, errors, observation, tip, clearances,
 //!    potential, Lyapunov function) and update the streaming [`crate::sim::metrics::Metrics`].
@@ -72,6 +74,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use crate::control::safety::evaluation_task::EvaluationTask;
 use crate::control::safety::{SafetyFilter, SafetyReport, SafetyState};
 use crate::control::{ControlInput, ControlOutput, Controller};
 use crate::error::{finite, ArmError};
@@ -81,9 +84,7 @@ use crate::integrate::Integrator;
 use crate::model::arm::TwoLinkArm;
 use crate::model::joint_limit::StopModel;
 use crate::model::state::{ArmState, Point, Vec2};
-use deferred::Deferred;
 
-mod deferred;
 mod sample;
 use crate::model::trig::Trig;
 use crate::sim::config::cancel_poll_ticks;
@@ -349,7 +350,7 @@ impl<C: Controller> Simulator<C> {
     fn safe(
         &self,
         memory: &mut SafetyState,
-        deferred: Option<&mut Deferred>,
+        deferred: Option<&mut EvaluationTask>,
         pose: &Pose,
         tau: Vec2,
     ) -> (Vec2, Option<SafetyReport>) {
@@ -365,7 +366,13 @@ impl<C: Controller> Simulator<C> {
         };
         task.deliver(memory, pose.t);
         let (tau, report) = filter.filter(memory, &input, &self.obstacles, range, tau);
-        task.evaluate(filter, memory, &input, &self.obstacles, range);
+        // The tick's own input (its arm's pose), as an in-tick evaluation reads it.
+        let evasion = || {
+            filter
+                .evasion()
+                .evaluate(memory, &input, &self.obstacles, range)
+        };
+        task.evaluate(pose.t, evasion);
         (tau, Some(report))
     }
 
@@ -443,7 +450,7 @@ impl<C: Controller> Simulator<C> {
         let mut state = self.start;
         let mut memory = C::State::default();
         let mut safety_memory = SafetyState::default();
-        let mut deferred = Deferred::of(self.safety.as_ref());
+        let mut deferred = self.safety.as_ref().and_then(EvaluationTask::of);
         let mut cur = self.pose_at(0.0, state);
         let mut settle_start: Option<usize> = None;
         let mut stall_start: Option<usize> = None;
