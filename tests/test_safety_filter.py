@@ -5,6 +5,7 @@ nothing is near, a reset (or a copy) starts a fresh run, and bad settings name t
 from __future__ import annotations
 
 import pickle
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -92,6 +93,8 @@ def test_a_numpy_loop_that_evaluates_out_of_the_tick_is_the_simulators_deferred_
         tau = ctl.torque(q, qd, goal, t, scene.obstacles, 1.0)
         tau, report = sf.filter(tau, q, qd, t, scene.obstacles, 1.0, q_goal=goal)
         evading.append(report["evading"])
+        # The schedule written out (not `SafetyFilter.evaluation_due`, the one the
+        # simulator's task keeps): this loop checks that task independently.
         if not 0.0 <= t - at < 0.05:
             at = t
             pending = (t + delay, sf.evaluate(q, qd, t, scene.obstacles, 1.0, q_goal=goal))
@@ -101,6 +104,29 @@ def test_a_numpy_loop_that_evaluates_out_of_the_tick_is_the_simulators_deferred_
     assert np.mean(evading) > 0.2
     in_tick = pf.simulate(rising_disk_scene())
     assert not np.array_equal(np.asarray(in_tick.q)[-1], np.asarray(r.q)[-1])
+
+
+def test_evaluation_due_is_the_schedule_of_every_0_05_s() -> None:
+    """`SafetyFilter.evaluation_due(last, t)`: due the first time (last NaN), then once
+    0.05 s have passed, or when time went back; the ticks it picks from a 1 kHz loop are the
+    written-out rule's."""
+    due = pf.SafetyFilter.evaluation_due
+    assert due(float("nan"), 0.0) and due(float("nan"), 3.2)
+    assert not due(1.0, 1.0) and not due(1.0, 1.049) and due(1.0, 1.05) and due(1.0, 0.999)
+    assert due(np.float64(0.0), 1) and not due(0, np.float64(0.01))
+    with pytest.raises(pf.InputTypeError, match="last"):
+        due("0", 0.1)  # type: ignore[arg-type]
+
+    def ticks(rule: Callable[[float, float], bool]) -> list[int]:
+        picked, at = [], float("nan")
+        for k in range(1000):
+            if rule(at, k * DT):
+                picked.append(k)
+                at = k * DT
+        return picked
+
+    written = ticks(lambda last, t: not 0.0 <= t - last < 0.05)
+    assert ticks(due) == written and written[:3] == [0, 50, 100] and len(written) > 15
 
 
 def test_a_deferring_filter_without_deliveries_never_evades_and_bad_velocities_are_refused() -> None:

@@ -5,7 +5,9 @@
 
 use std::sync::Mutex;
 
-use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE};
+use arm_dyn::control::safety::{
+    evasion, SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE,
+};
 use arm_dyn::model::arm_config::ArmConfig;
 use arm_dyn::ArmState;
 use numpy::PyArray1;
@@ -65,7 +67,8 @@ impl FilterState {
 /// nearest `q_goal`; nothing when the goal pose is within 0.12 m of a static obstacle; it
 /// acts only with evasion and return on), evaluation_delay (s, default None: evasion
 /// evaluates inside `filter`; set, 0 <= delay < 0.05, `filter` never evaluates and only
-/// tracks what `deliver` hands it: call `evaluate` every 0.05 s and `deliver` its result;
+/// tracks what `deliver` hands it: call `evaluate` after the `filter` calls at which
+/// `SafetyFilter.evaluation_due(last, t)` says so (every 0.05 s) and `deliver` its result;
 /// the value itself matters to the simulator, which delivers that late). `q2_range` ((lo, hi) rad, default (-2.6, 2.6)) is
 /// the joint barrier's range.
 #[pyclass(frozen, module = "pyfuzzy", name = "SafetyFilter")]
@@ -211,6 +214,18 @@ impl PySafetyFilter {
                 .evaluate(&memory, s, goal, t, &obs, sensing_range)
         });
         Ok(v.map(|v| vec2_out(py, v)))
+    }
+
+    /// Whether evasion's evaluation is due at time t (s) when the last one was at `last`
+    /// (s; NaN before the first): the first time, then once 0.05 s have passed since the
+    /// last one (or time went back). The schedule `filter` keeps for its own evaluations,
+    /// and the one the simulator keeps for a filter with `evaluation_delay`.
+    #[staticmethod]
+    fn evaluation_due(
+        #[pyo3(from_py_with = crate::convert::real::last)] last: f64,
+        #[pyo3(from_py_with = crate::convert::real::t)] t: f64,
+    ) -> bool {
+        evasion::evaluation_due(last, t)
     }
 
     /// Hands the next `filter` calls an evaluation's result (`evaluate`): the joint

@@ -150,6 +150,7 @@ pub mod real {
 
     real_args!(
         t,
+        last,
         sensing_range,
         radius,
         angular_velocity,
