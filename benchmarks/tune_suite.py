@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 120] [--out docs/img]
         [--families rising,crossing,two_movers] [--speed 0.1:0.4] [--near 0.0] [--clearance 0.0]
         [--eval-seeds 1,3] [--space all|gains]
+        [--mine-seeds 3-17] [--mine-families two_movers] [--mine-bands 0.1:0.4,0.4:0.6]
 
 Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
 coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
@@ -19,6 +20,11 @@ on scenes the tuner never saw: ``--eval`` scenes per moving family of suite seed
 ``--eval-seeds`` (default 1 and 3) at 0.1-0.4 m/s (the issue's goal band), the same
 families at 0.4-0.6 m/s and the static families (the first of those seeds) and the paper's
 Case 2.
+``--mine-seeds`` adds hard scenes to the training scenes: the default preset runs the
+first ``--mine-count`` (default 100) scenes of each of ``--mine-families`` and
+``--mine-bands`` of those suite seeds, and every scene where it collides joins the training
+set (the tuner's training scenes otherwise show no collision to rank by). The mining's
+wall time is printed apart from the tuning's.
 Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
 and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
@@ -62,6 +68,29 @@ def scenes(families: tuple[str, ...], count: int, seed: int, speed: tuple[float,
         for s in generate(f, count, seed=seed, speed=speed):
             out.append(pf.Scenario.from_dict(s.scenario_dict(controller, {"record": False}, SAFETY), source=s.name))
     return out
+
+
+def parse_seeds(text: str, flag: str) -> list[int]:
+    """``"3-17,100"`` -> ``[3, 4, ..., 17, 100]``; anything else exits naming ``flag``."""
+    out: list[int] = []
+    try:
+        for part in (p for p in text.split(",") if p):
+            lo, _, hi = part.partition("-")
+            out.extend(range(int(lo), int(hi or lo) + 1))
+    except ValueError:
+        raise SystemExit(f"{flag} {text!r}: expected seeds such as 3-17,100") from None
+    return out
+
+
+def mine(families: tuple[str, ...], bands: list[tuple[float, float]], seeds: list[int],
+         count: int) -> tuple[list[pf.Scenario], int]:
+    """The scenes among the first ``count`` of each family, band and seed where the default
+    preset collides (or self-collides), as training scenes, and how many ran."""
+    runs = [s for seed in seeds for f in families for band in bands
+            for s in scenes((f,), count, seed, band, BASE)]
+    res = pf.simulate_batch(runs, progress=True)
+    hard = [s for s, r in zip(runs, res) if r.metrics.get("collided") or r.metrics.get("self_collided")]
+    return hard, len(runs)
 
 
 def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.Scenario]) -> dict[str, Any]:
@@ -119,19 +148,32 @@ def main() -> None:
                     help="all: gains and the filter's settings; gains: the [controller] keys alone")
     ap.add_argument("--speed", default="0.1:0.4", help="movers' speeds of the training scenes, LO:HI m/s")
     ap.add_argument("--eval-seeds", default="1,3", help="suite seeds of the held-out sets, comma-separated")
+    ap.add_argument("--mine-seeds", default="", help="suite seeds to mine hard training scenes from, e.g. 3-17")
+    ap.add_argument("--mine-families", default="two_movers")
+    ap.add_argument("--mine-bands", default="0.1:0.4,0.4:0.6", help="movers' speed bands to mine, LO:HI,...")
+    ap.add_argument("--mine-count", type=int, default=100)
     a = ap.parse_args()
-    try:
-        eval_seeds = [int(x) for x in a.eval_seeds.split(",") if x]
-    except ValueError:
-        raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: expected integers such as 1,3") from None
+    eval_seeds = parse_seeds(a.eval_seeds, "--eval-seeds")
+    mine_seeds = parse_seeds(a.mine_seeds, "--mine-seeds")
     if not eval_seeds or 2 in eval_seeds:
         raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: give at least one seed, and not 2 (the training seed)")
+    if set(eval_seeds) & set(mine_seeds):
+        raise SystemExit(f"--eval-seeds {a.eval_seeds!r} and --mine-seeds {a.mine_seeds!r} share seeds: "
+                         "held-out scenes would be trained on")
     families = tuple(f for f in a.families.split(",") if f)
     out = out_dir(a.out)
     if a.near > 0 and a.clearance > 0:
         raise SystemExit("--near and --clearance are two objectives: give one")
     train_speed = parse_speed(a.speed)
     train = scenes(families, a.train, 2, train_speed, BASE)
+    t_mine = time.perf_counter()
+    hard: list[pf.Scenario] = []
+    mined = 0
+    if mine_seeds:
+        bands = [parse_speed(b) for b in a.mine_bands.split(",") if b]
+        hard, mined = mine(tuple(f for f in a.mine_families.split(",") if f), bands, mine_seeds, a.mine_count)
+        train += hard
+    mine_wall = time.perf_counter() - t_mine
     t0 = time.perf_counter()
     # Start from the preset and the filter as they ship (the filter's keys are not in the
     # scene's controller, so the tuner would start them at the box centre): the settings a
@@ -163,7 +205,8 @@ def main() -> None:
              for name, runs in sets.items()}
     eval_wall = time.perf_counter() - t1
     res = {
-        "tune_wall_s": wall, "eval_wall_s": eval_wall, "candidates": len(r.rows), "train_scenes": len(train),
+        "tune_wall_s": wall, "eval_wall_s": eval_wall, "mine_wall_s": mine_wall, "mined_runs": mined,
+        "hard_scenes": [s.source for s in hard], "candidates": len(r.rows), "train_scenes": len(train),
         "train_families": list(families), "train_speed": list(train_speed), "near": a.near,
         "clearance": a.clearance, "space": a.space, "eval_seeds": eval_seeds,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
@@ -171,6 +214,8 @@ def main() -> None:
         "held_out": table,
     }
     (out / "tune_suite.json").write_text(json.dumps(res, indent=1, default=float))
+    if mine_seeds:
+        print(f"mining: {len(hard)} hard scenes of {mined} in {mine_wall:.0f} s")
     print(f"tuning: {len(r.rows)} candidates x {len(train)} scenes in {wall:.0f} s; evaluation {eval_wall:.0f} s")
     print("| scenes | n | default: success / collisions | tuned: success / collisions |")
     print("|---|---:|---:|---:|")

@@ -10,6 +10,7 @@ import os
 import re
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -273,22 +274,47 @@ def test_pf_suite_is_the_function_and_the_subpackage():
     assert callable(fn) and fn is not pf.suite
 
 
+def _published_best(name: str) -> dict[str, Any]:
+    """The best candidate of ``docs/img/{name}.json`` (an output of ``benchmarks/tune_suite.py``)."""
+    import json
+
+    return json.loads((Path(__file__).parent.parent / "docs" / "img" / f"{name}.json").read_text())["best"]
+
+
+def _runs_as_the_preset_with(name: str, tables: dict[str, dict[str, Any]], family: str) -> None:
+    """The suite controller ``name`` is the robust preset with ``tables``' [controller] and
+    [safety] tables, is available, and runs a scene of ``family`` with its filter on."""
+    from pyfuzzy.suite.controllers import CONTROLLERS, available
+
+    spec = CONTROLLERS[name]
+    assert spec.controller == tables["controller"] and spec.controller["preset"] == "robust"
+    assert spec.extra == {"safety": tables["safety"]}
+    assert available(spec) is None
+    scene = fam.generate(family, 1, seed=5)[0]
+    res = pf.simulate(scene.scenario(spec.controller, {"record": False, "duration": 1.0}, spec.extra))
+    assert res.metrics["safety_active_fraction"] is not None
+
+
+def test_robust_mined_is_the_published_tuning_unrounded_and_runs():
+    """``robust_mined`` carries exactly the best candidate of ``docs/img/tune_suite_mined.json``
+    (the set measured held out, so not rounded): every tuned key and nothing else beyond
+    the preset, and builds."""
+    from pyfuzzy.suite.controllers import ROBUST_MINED
+
+    tuned = {f"{section}.{k}": v for section, table in ROBUST_MINED.items() for k, v in table.items()
+             if (section, k) not in {("controller", "kind"), ("controller", "preset")}}
+    assert tuned == _published_best("tune_suite_mined")
+    _runs_as_the_preset_with("robust_mined", ROBUST_MINED, "two_movers")
+
+
 def test_robust_tuned_is_the_published_tuning_and_runs():
     """``robust_tuned`` carries the best candidate of ``docs/img/tune_suite_before_evasion.json``
     (the output of ``benchmarks/tune_suite.py`` before evasion was among its coordinates)
     rounded to 4 significant digits, and builds."""
-    import json
+    from pyfuzzy.suite.controllers import ROBUST_TUNED
 
-    from pyfuzzy.suite.controllers import CONTROLLERS, ROBUST_TUNED, available
-
-    best = json.loads((Path(__file__).parent.parent / "docs" / "img" / "tune_suite_before_evasion.json").read_text())["best"]
     r4 = lambda v: [float(f"{x:.4g}") for x in v] if isinstance(v, list) else float(f"{v:.4g}")  # noqa: E731
-    for key, v in best.items():
+    for key, v in _published_best("tune_suite_before_evasion").items():
         section, _, name = key.partition(".")
         assert ROBUST_TUNED[section][name] == r4(v), key
-    spec = CONTROLLERS["robust_tuned"]
-    assert spec.controller["preset"] == "robust" and spec.extra == {"safety": ROBUST_TUNED["safety"]}
-    assert available(spec) is None
-    scene = fam.generate("rising", 1, seed=5)[0]
-    res = pf.simulate(scene.scenario(spec.controller, {"record": False, "duration": 1.0}, spec.extra))
-    assert res.metrics["safety_active_fraction"] is not None
+    _runs_as_the_preset_with("robust_tuned", ROBUST_TUNED, "rising")

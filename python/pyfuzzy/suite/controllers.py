@@ -17,7 +17,11 @@ controller runs on exactly the same scene tables. Defaults are the library's:
 ``robust_tuned`` (not in the default set) is the robust preset with the gains and filter
 settings :data:`ROBUST_TUNED` found by ``benchmarks/tune_suite.py`` (``pf.tune`` on the
 moving families of suite seed 2 at 0.1-0.4 m/s, 40 scenes each): scenes of any other seed
-were never seen by the tuner.
+were never seen by the tuner. ``robust_mined`` (not in the default set) is the preset as it
+is now with the settings :data:`ROBUST_MINED` that ``benchmarks/tune_suite.py
+--mine-seeds 3-17,100-129`` found when the scenes where the defaults collide joined its
+training scenes: held out it collides about five times less than the defaults and succeeds
+0.7 % less (docs/fitting.md, "Tuned on mined hard scenes").
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
@@ -41,7 +45,7 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
+           "ROBUST_MINED", "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
@@ -59,6 +63,19 @@ ROBUST_TUNED: dict[str, dict[str, Any]] = {
                    "d_a": 0.03339, "kd": [12.12, 22.57], "lookahead": 0.5173},
     "safety": {"k0": 51.54, "k1": 5.319, "margin": 0.04899, "sweep_time": 1.58,
                "evasion_search": "velocities", "return_clearance": 0.0},
+}
+
+#: The robust preset's settings tuned on mined hard scenes (``benchmarks/tune_suite.py
+#: --mine-seeds 3-17,100-129 --mine-families two_movers``, seed 0, 111 candidates on 146
+#: scenes; ``docs/img/tune_suite_mined.json``'s ``best``, unrounded, so that the suite runs
+#: the set that was measured held out): the ``[controller]`` keys and the ``[safety]`` keys
+#: tuned, the rest of the filter (evasion's space-time search, return) at its defaults.
+ROBUST_MINED: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [19.716632536354545, 82.29235745013494],
+                   "Df": [0.2464431053327564, 0.37876897355088623], "d_a": 0.06092979269615055,
+                   "kd": [7.519117784711353, 18.908957182749653], "lookahead": 0.056608170366664795},
+    "safety": {"k0": 188.04600154169407, "k1": 7.993045608480748, "margin": 0.0667720908514059,
+               "sweep_time": 0.005263226667118343, "evasion_horizon": 3.5453072608183853},
 }
 
 #: The robust preset's ``[safety]`` defaults before the space-time search became its
@@ -105,6 +122,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_tuned", ROBUST_TUNED["controller"],
                        "the robust preset with gains and filter tuned on suite seed 2 (benchmarks/tune_suite.py)",
                        extra={"safety": ROBUST_TUNED["safety"]}),
+        ControllerSpec("robust_mined", ROBUST_MINED["controller"],
+                       "the robust preset tuned with the scenes its defaults collide in (benchmarks/tune_suite.py --mine-seeds)",
+                       extra={"safety": ROBUST_MINED["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter (and so without its goal fade)",
                        extra={"safety": {"enabled": False}}),
