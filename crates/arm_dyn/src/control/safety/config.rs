@@ -19,7 +19,9 @@ pub struct SafetyConfig {
     pub enabled: bool,
     /// `k0` (1/s^2) of `h'' + k1 h' + k0 h >= 0`. Finite, >= 0.
     pub k0: f64,
-    /// `k1` (1/s). Finite, >= 0.
+    /// `k1` (1/s). Finite, >= 0. The rows guarantee `h >= 0` (from a start where they hold)
+    /// only with real poles of `s^2 + k1 s + k0`, `k1^2 >= 4 k0` (the defaults: a double pole
+    /// at -6 1/s); complex poles are accepted, and then `h` may dip into the margin.
     pub k1: f64,
     /// `margin` (m): the clearance kept, `h = s - margin`. Finite, >= 0.
     pub margin: f64,

@@ -192,7 +192,7 @@ impl Evasion<'_> {
     }
 
     /// The horizon `T_e` (s) when evasion is on (NaN-safe: only a positive one), else `None`.
-    fn horizon(&self) -> Option<f64> {
+    pub(crate) fn horizon(&self) -> Option<f64> {
         self.config
             .evasion_horizon
             .filter(|h| h.partial_cmp(&0.0) == Some(core::cmp::Ordering::Greater))

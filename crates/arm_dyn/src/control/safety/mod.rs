@@ -347,16 +347,16 @@ impl SafetyFilter {
         let mut barrier_min = f64::INFINITY;
         // Each capsule's constants once, each obstacle posed once.
         let preps = Prepared::links(&input.segments, self.arm.radius());
+        // Positions are kept only when the sweep or evasion is on (off, the tick does no
+        // extra work); evasion is on by the rule its own evaluations use.
+        let t_s = cfg.sweep_time.unwrap_or(0.0);
+        let evading = self.evasion().horizon().is_some();
         for (j, obstacle) in obstacles.iter().enumerate() {
             let position = obstacle.position_at(input.t);
             // The sensed velocity (a backward difference of the sensed position), for the
-            // swept barrier.
+            // swept barrier. The sweep keeps its own expression of the difference (its rows
+            // are bit for bit those from before evasion).
             let mut sweep = Vec2::zeros();
-            // Positions are kept only when the sweep or evasion is on (off, the tick does no
-            // extra work). The sweep keeps its own expression of the difference (its rows are
-            // bit for bit those from before evasion).
-            let t_s = cfg.sweep_time.unwrap_or(0.0);
-            let evading = cfg.evasion_horizon.is_some_and(|h| h > 0.0);
             if j < TRACKED && (t_s > 0.0 || evading) {
                 let last = state.position[j];
                 state.position[j] = position;
