@@ -12,7 +12,7 @@ it logarithmic); a key of another table tunes that table (``safety.k0``: the saf
 filter's, which is then on in every scene). Scenes: the given files, else ``--count`` scenes
 of each suite ``--family`` (suite seed ``--family-seed``, movers at ``--speed`` m/s), else
 ``--count`` seeded random scenes (moving obstacles with ``--moving``). ``--controller``: a
-controller kind, or a suite controller by name (``robust``, ``robust_tuned``,
+controller kind, or a suite controller by name (``robust``, ``robust_mined``, ``robust_tuned``,
 ``pd_gravity_safety``, ...: its ``[controller]`` table, and its other tables such as
 ``[safety]`` put in every scene), tuned from there. Prints the start and the best candidate
 (score, collision and success rates, mean time) and the best ``[controller]`` table, and
