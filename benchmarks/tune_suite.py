@@ -4,6 +4,7 @@
         [--families rising,crossing,two_movers] [--speed 0.1:0.4] [--near 0.0] [--clearance 0.0]
         [--eval-seeds 1,3] [--space all|gains]
         [--mine-seeds 3-17] [--mine-families two_movers] [--mine-bands 0.1:0.4,0.4:0.6]
+        [--start-from docs/img/tune_suite_mined.json]
 
 Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
 coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
@@ -24,7 +25,10 @@ Case 2.
 first ``--mine-count`` (default 100) scenes of each of ``--mine-families`` and
 ``--mine-bands`` of those suite seeds, and every scene where it collides joins the training
 set (the tuner's training scenes otherwise show no collision to rank by). The mining's
-wall time is printed apart from the tuning's.
+wall time is printed apart from the tuning's. ``--start-from FILE`` (the JSON of an earlier
+run) starts from that run's best instead of the defaults, mines with it (the scenes where it
+collides), keeps that run's hard scenes in the training set (a further round of the same
+idea), and compares the tuned set with it, not with the defaults, on the held-out scenes.
 Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
 and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
@@ -82,15 +86,43 @@ def parse_seeds(text: str, flag: str) -> list[int]:
     return out
 
 
+def collided(runs: list[pf.Scenario], controller: dict[str, Any], safety: dict[str, Any],
+             progress: bool = False) -> list[pf.Scenario]:
+    """The scenes of ``runs`` (with their own tables) where ``controller`` with ``safety``
+    collides or self-collides."""
+    cands = [s.replace({"controller": dict(controller), "safety": dict(safety)}) for s in runs]
+    res = pf.simulate_batch(cands, progress=progress)
+    return [s for s, r in zip(runs, res) if r.metrics.get("collided") or r.metrics.get("self_collided")]
+
+
 def mine(families: tuple[str, ...], bands: list[tuple[float, float]], seeds: list[int],
-         count: int) -> tuple[list[pf.Scenario], int]:
-    """The scenes among the first ``count`` of each family, band and seed where the default
-    preset collides (or self-collides), as training scenes, and how many ran."""
+         count: int, controller: dict[str, Any], safety: dict[str, Any]) -> tuple[list[pf.Scenario], int]:
+    """The scenes among the first ``count`` of each family, band and seed where
+    ``controller`` with ``safety`` collides (or self-collides), as training scenes, and how
+    many ran."""
     runs = [s for seed in seeds for f in families for band in bands
             for s in scenes((f,), count, seed, band, BASE)]
-    res = pf.simulate_batch(runs, progress=True)
-    hard = [s for s, r in zip(runs, res) if r.metrics.get("collided") or r.metrics.get("self_collided")]
-    return hard, len(runs)
+    return collided(runs, controller, safety, progress=True), len(runs)
+
+
+def earlier_hard(run: dict[str, Any], seeds: list[int], families: tuple[str, ...],
+                 bands: list[tuple[float, float]], count: int) -> list[pf.Scenario]:
+    """An earlier run's hard scenes: its ``hard`` scenario tables; from a run written before
+    those (``hard_scenes`` names alone, mined with the defaults), the scenes of those names
+    among ``seeds``, ``families``, ``bands`` (the first ``count``) where the defaults collide."""
+    if "hard" in run:
+        return [pf.Scenario.from_dict(h["scenario"], source=h["name"]) for h in run["hard"]]
+    names = set(run["hard_scenes"])
+    cands = [s for seed in seeds for f in families for band in bands
+             for s in scenes((f,), count, seed, band, BASE) if s.source in names]
+    return collided(cands, BASE, {})
+
+
+def split(best: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A candidate's dotted keys as the preset's ``[controller]`` table and a ``[safety]``
+    table."""
+    return ({**BASE, **{k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("controller.")}},
+            {k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("safety.")})
 
 
 def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.Scenario]) -> dict[str, Any]:
@@ -152,6 +184,7 @@ def main() -> None:
     ap.add_argument("--mine-families", default="two_movers")
     ap.add_argument("--mine-bands", default="0.1:0.4,0.4:0.6", help="movers' speed bands to mine, LO:HI,...")
     ap.add_argument("--mine-count", type=int, default=100)
+    ap.add_argument("--start-from", default="", help="an earlier run's JSON: start from its best, mine with it")
     a = ap.parse_args()
     eval_seeds = parse_seeds(a.eval_seeds, "--eval-seeds")
     mine_seeds = parse_seeds(a.mine_seeds, "--mine-seeds")
@@ -166,30 +199,39 @@ def main() -> None:
         raise SystemExit("--near and --clearance are two objectives: give one")
     train_speed = parse_speed(a.speed)
     train = scenes(families, a.train, 2, train_speed, BASE)
+    space = SPACE if a.space == "all" else {k: v for k, v in SPACE.items() if k.startswith("controller.")}
+    earlier = json.loads(open(a.start_from).read()) if a.start_from else None
+    start_controller, start_safety = (split(earlier["best"]) if earlier else (BASE, {}))
+    mine_families = tuple(f for f in a.mine_families.split(",") if f)
+    mine_bands = [parse_speed(b) for b in a.mine_bands.split(",") if b]
     t_mine = time.perf_counter()
-    hard: list[pf.Scenario] = []
+    hard = earlier_hard(earlier, mine_seeds, mine_families, mine_bands, a.mine_count) if earlier else []
+    if earlier and set(eval_seeds) & set(earlier.get("mine_seeds", mine_seeds)):
+        raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: {a.start_from} mined some of them")
     mined = 0
     if mine_seeds:
-        bands = [parse_speed(b) for b in a.mine_bands.split(",") if b]
-        hard, mined = mine(tuple(f for f in a.mine_families.split(",") if f), bands, mine_seeds, a.mine_count)
-        train += hard
+        new, mined = mine(mine_families, mine_bands, mine_seeds, a.mine_count, start_controller, start_safety)
+        known = {(s.source, json.dumps(s.to_dict(), sort_keys=True)) for s in hard}
+        hard += [s for s in new if (s.source, json.dumps(s.to_dict(), sort_keys=True)) not in known]
+    train += hard
     mine_wall = time.perf_counter() - t_mine
     t0 = time.perf_counter()
-    # Start from the preset and the filter as they ship (the filter's keys are not in the
-    # scene's controller, so the tuner would start them at the box centre): the settings a
-    # run of the preset uses (Scenario.safety, its defaults filled in).
-    shipped = train[0].safety or {}
-    space = SPACE if a.space == "all" else {k: v for k, v in SPACE.items() if k.startswith("controller.")}
-    start = {f"safety.{k}": float(shipped[k]) for k in ("k0", "k1", "margin", "sweep_time", "evasion_horizon")
-             if f"safety.{k}" in space}
+    if earlier:
+        start = {k: v for k, v in earlier["best"].items() if k in space}
+    else:
+        # Start from the preset and the filter as they ship (the filter's keys are not in the
+        # scene's controller, so the tuner would start them at the box centre): the settings a
+        # run of the preset uses (Scenario.safety, its defaults filled in).
+        shipped = train[0].safety or {}
+        start = {f"safety.{k}": float(shipped[k]) for k in ("k0", "k1", "margin", "sweep_time", "evasion_horizon")
+                 if f"safety.{k}" in space}
     objective = (near_miss_objective(a.near) if a.near > 0
                  else clearance_objective(a.clearance) if a.clearance > 0 else None)
     r = tune(space, train, objective=objective, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0
     write_tune_outputs(r, out, "tune_suite")
     best = r.best_params
-    tuned_controller = {**BASE, **{k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("controller.")}}
-    tuned_safety = {k.split(".", 1)[1]: v for k, v in best.items() if k.startswith("safety.")}
+    tuned_controller, tuned_safety = split(best)
     sets: dict[str, list[pf.Scenario]] = {}
     for seed in eval_seeds:
         for f in MOVING:
@@ -201,12 +243,17 @@ def main() -> None:
         sets[f"{f}, seed {first}"] = scenes((f,), a.eval, first, (0.1, 0.4), BASE)
     sets["Case 2 (paper arm)"] = [pf.paper_scenario("2").replace({"sim.record": False})]
     t1 = time.perf_counter()
-    table = {name: {"default": evaluate(BASE, {}, runs), "tuned": evaluate(tuned_controller, tuned_safety, runs)}
+    # "default": the run's start (the preset's defaults, or --start-from's best).
+    table = {name: {"default": evaluate(start_controller, start_safety, runs),
+                    "tuned": evaluate(tuned_controller, tuned_safety, runs)}
              for name, runs in sets.items()}
     eval_wall = time.perf_counter() - t1
     res = {
         "tune_wall_s": wall, "eval_wall_s": eval_wall, "mine_wall_s": mine_wall, "mined_runs": mined,
-        "hard_scenes": [s.source for s in hard], "candidates": len(r.rows), "train_scenes": len(train),
+        "hard_scenes": [s.source for s in hard], "mine_seeds": mine_seeds,
+        "hard": [{"name": s.source, "scenario": s.to_dict()} for s in hard],
+        "mine_families": list(mine_families), "mine_bands": [list(b) for b in mine_bands],
+        "mine_count": a.mine_count, "start_from": a.start_from, "candidates": len(r.rows), "train_scenes": len(train),
         "train_families": list(families), "train_speed": list(train_speed), "near": a.near,
         "clearance": a.clearance, "space": a.space, "eval_seeds": eval_seeds,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,

@@ -307,6 +307,16 @@ def test_robust_mined_is_the_published_tuning_unrounded_and_runs():
     _runs_as_the_preset_with("robust_mined", ROBUST_MINED, "two_movers")
 
 
+def test_robust_mined2_is_the_second_round_unrounded_and_runs():
+    """``robust_mined2`` carries exactly the best of ``docs/img/tune_suite_mined2.json``."""
+    from pyfuzzy.suite.controllers import ROBUST_MINED2
+
+    tuned = {f"{section}.{k}": v for section, table in ROBUST_MINED2.items() for k, v in table.items()
+             if (section, k) not in {("controller", "kind"), ("controller", "preset")}}
+    assert tuned == _published_best("tune_suite_mined2")
+    _runs_as_the_preset_with("robust_mined2", ROBUST_MINED2, "two_movers")
+
+
 def test_robust_tuned_is_the_published_tuning_and_runs():
     """``robust_tuned`` carries the best candidate of ``docs/img/tune_suite_before_evasion.json``
     (the output of ``benchmarks/tune_suite.py`` before evasion was among its coordinates)

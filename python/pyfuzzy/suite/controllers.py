@@ -21,7 +21,8 @@ were never seen by the tuner. ``robust_mined`` (not in the default set) is the p
 is now with the settings :data:`ROBUST_MINED` that ``benchmarks/tune_suite.py
 --mine-seeds 3-17,100-129`` found when the scenes where the defaults collide joined its
 training scenes: held out it collides about five times less than the defaults and succeeds
-0.7 % less (docs/fitting.md, "Tuned on mined hard scenes").
+0.7 % less (docs/fitting.md, "Tuned on mined hard scenes"); ``robust_mined2`` is a second
+round from it (``--start-from``).
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
@@ -45,7 +46,7 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "ROBUST_MINED", "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
+           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
@@ -76,6 +77,15 @@ ROBUST_MINED: dict[str, dict[str, Any]] = {
                    "kd": [7.519117784711353, 18.908957182749653], "lookahead": 0.056608170366664795},
     "safety": {"k0": 188.04600154169407, "k1": 7.993045608480748, "margin": 0.0667720908514059,
                "sweep_time": 0.005263226667118343, "evasion_horizon": 3.5453072608183853},
+}
+
+#: A second round of the same (``benchmarks/tune_suite.py --start-from
+#: docs/img/tune_suite_mined.json``): started from :data:`ROBUST_MINED`, trained with its
+#: hard scenes and the 11 more where it collides; ``docs/img/tune_suite_mined2.json``'s
+#: ``best``, unrounded.
+ROBUST_MINED2: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [15.613306008301937, 97.83387387742923], "Df": [0.41732945137964517, 0.2751534323077016], "d_a": 0.08125398259159329, "kd": [10.37622558322278, 15.777829215125724], "lookahead": 0.37843625144091864},
+    "safety": {"k0": 139.66911647608757, "k1": 3.751412054683722, "margin": 0.04953145491090635, "sweep_time": 0.0467042943909644, "evasion_horizon": 2.1722721745365887},
 }
 
 #: The robust preset's ``[safety]`` defaults before the space-time search became its
@@ -125,6 +135,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_mined", ROBUST_MINED["controller"],
                        "the robust preset tuned with the scenes its defaults collide in (benchmarks/tune_suite.py --mine-seeds)",
                        extra={"safety": ROBUST_MINED["safety"]}),
+        ControllerSpec("robust_mined2", ROBUST_MINED2["controller"],
+                       "robust_mined tuned again with the scenes it collides in (tune_suite.py --start-from)",
+                       extra={"safety": ROBUST_MINED2["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter (and so without its goal fade)",
                        extra={"safety": {"enabled": False}}),
