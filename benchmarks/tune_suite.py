@@ -86,13 +86,31 @@ def parse_seeds(text: str, flag: str) -> list[int]:
     return out
 
 
+def collides(metrics: dict[str, Any]) -> bool:
+    """Whether a run collided with an obstacle or with itself."""
+    return bool(metrics.get("collided") or metrics.get("self_collided"))
+
+
+def run_with(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.Scenario],
+             progress: bool = False) -> tuple[list[pf.Scenario], list[Any]]:
+    """``runs`` (their own scene tables) with ``controller`` and ``safety``, and their results."""
+    cands = [s.replace({"controller": dict(controller), "safety": dict(safety)}) for s in runs]
+    return cands, pf.simulate_batch(cands, progress=progress)
+
+
 def collided(runs: list[pf.Scenario], controller: dict[str, Any], safety: dict[str, Any],
              progress: bool = False) -> list[pf.Scenario]:
     """The scenes of ``runs`` (with their own tables) where ``controller`` with ``safety``
     collides or self-collides."""
-    cands = [s.replace({"controller": dict(controller), "safety": dict(safety)}) for s in runs]
-    res = pf.simulate_batch(cands, progress=progress)
-    return [s for s, r in zip(runs, res) if r.metrics.get("collided") or r.metrics.get("self_collided")]
+    _, res = run_with(controller, safety, runs, progress)
+    return [s for s, r in zip(runs, res) if collides(r.metrics)]
+
+
+def grid(seeds: list[int], families: tuple[str, ...], bands: list[tuple[float, float]],
+         count: int) -> list[pf.Scenario]:
+    """The first ``count`` scenes of each seed, family and speed band, in that order."""
+    return [s for seed in seeds for f in families for band in bands
+            for s in scenes((f,), count, seed, band, BASE)]
 
 
 def mine(families: tuple[str, ...], bands: list[tuple[float, float]], seeds: list[int],
@@ -100,8 +118,7 @@ def mine(families: tuple[str, ...], bands: list[tuple[float, float]], seeds: lis
     """The scenes among the first ``count`` of each family, band and seed where
     ``controller`` with ``safety`` collides (or self-collides), as training scenes, and how
     many ran."""
-    runs = [s for seed in seeds for f in families for band in bands
-            for s in scenes((f,), count, seed, band, BASE)]
+    runs = grid(seeds, families, bands, count)
     return collided(runs, controller, safety, progress=True), len(runs)
 
 
@@ -113,9 +130,7 @@ def earlier_hard(run: dict[str, Any], seeds: list[int], families: tuple[str, ...
     if "hard" in run:
         return [pf.Scenario.from_dict(h["scenario"], source=h["name"]) for h in run["hard"]]
     names = set(run["hard_scenes"])
-    cands = [s for seed in seeds for f in families for band in bands
-             for s in scenes((f,), count, seed, band, BASE) if s.source in names]
-    return collided(cands, BASE, {})
+    return collided([s for s in grid(seeds, families, bands, count) if s.source in names], BASE, {})
 
 
 def split(best: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -127,11 +142,10 @@ def split(best: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
 
 def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.Scenario]) -> dict[str, Any]:
     """The summary of ``controller`` with ``safety`` on ``runs`` (their own scene tables)."""
-    cands = [s.replace({"controller": dict(controller), "safety": dict(safety)}) for s in runs]
-    res = pf.simulate_batch(cands, progress=False)
+    cands, res = run_with(controller, safety, runs)
     ms = [{**r.metrics, "duration": s.sim["duration"]} for r, s in zip(res, cands)]
     out = {k: v for k, v in summarize(ms).items() if k != "max_time"}
-    out["collisions"] = sum(1 for m in ms if m.get("collided") or m.get("self_collided"))
+    out["collisions"] = sum(1 for m in ms if collides(m))
     out["successes"] = sum(1 for m in ms if m.get("success"))
     return out
 
@@ -139,7 +153,7 @@ def evaluate(controller: dict[str, Any], safety: dict[str, Any], runs: list[pf.S
 def near_share(metrics: list[dict[str, Any]], near: float) -> float:
     """The share of runs that did not collide but whose smallest clearance fell below
     ``near`` (m)."""
-    return sum(1 for m in metrics if not (m.get("collided") or m.get("self_collided"))
+    return sum(1 for m in metrics if not collides(m)
                and float(m.get("min_clearance") or 0.0) < near) / len(metrics)
 
 

@@ -295,15 +295,19 @@ def _runs_as_the_preset_with(name: str, tables: dict[str, dict[str, Any]], famil
     assert res.metrics["safety_active_fraction"] is not None
 
 
+def _tuned_keys(tables: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """A suite controller's tables as a tuning run's dotted keys, less the preset's name."""
+    return {f"{section}.{k}": v for section, table in tables.items() for k, v in table.items()
+            if (section, k) not in {("controller", "kind"), ("controller", "preset")}}
+
+
 def test_robust_mined_is_the_published_tuning_unrounded_and_runs():
     """``robust_mined`` carries exactly the best candidate of ``docs/img/tune_suite_mined.json``
     (the set measured held out, so not rounded): every tuned key and nothing else beyond
     the preset, and builds."""
     from pyfuzzy.suite.controllers import ROBUST_MINED
 
-    tuned = {f"{section}.{k}": v for section, table in ROBUST_MINED.items() for k, v in table.items()
-             if (section, k) not in {("controller", "kind"), ("controller", "preset")}}
-    assert tuned == _published_best("tune_suite_mined")
+    assert _tuned_keys(ROBUST_MINED) == _published_best("tune_suite_mined")
     _runs_as_the_preset_with("robust_mined", ROBUST_MINED, "two_movers")
 
 
@@ -311,9 +315,7 @@ def test_robust_mined2_is_the_second_round_unrounded_and_runs():
     """``robust_mined2`` carries exactly the best of ``docs/img/tune_suite_mined2.json``."""
     from pyfuzzy.suite.controllers import ROBUST_MINED2
 
-    tuned = {f"{section}.{k}": v for section, table in ROBUST_MINED2.items() for k, v in table.items()
-             if (section, k) not in {("controller", "kind"), ("controller", "preset")}}
-    assert tuned == _published_best("tune_suite_mined2")
+    assert _tuned_keys(ROBUST_MINED2) == _published_best("tune_suite_mined2")
     _runs_as_the_preset_with("robust_mined2", ROBUST_MINED2, "two_movers")
 
 

@@ -8,6 +8,7 @@ use std::sync::Mutex;
 use arm_dyn::control::safety::{
     evasion, SafetyConfig, SafetyFilter, SafetyState, DEFAULT_Q2_RANGE,
 };
+use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::model::arm_config::ArmConfig;
 use arm_dyn::ArmState;
 use numpy::PyArray1;
@@ -166,9 +167,8 @@ impl PySafetyFilter {
         q_goal: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyDict>)> {
         let nominal = vec2("tau", tau)?;
-        let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
-        let goal = goal_or_q(q_goal, &s)?;
-        let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
+        let (s, goal, t, sensing_range, obs) =
+            tick_args(q, qdot, q_goal, t, obstacles, sensing_range)?;
         let (out, report) =
             self.inner
                 .filter_state(&mut self.memory(), s, goal, t, &obs, sensing_range, nominal);
@@ -205,9 +205,8 @@ impl PySafetyFilter {
         #[pyo3(from_py_with = crate::convert::real::sensing_range)] sensing_range: f64,
         q_goal: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Option<Bound<'py, PyArray1<f64>>>> {
-        let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
-        let goal = goal_or_q(q_goal, &s)?;
-        let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
+        let (s, goal, t, sensing_range, obs) =
+            tick_args(q, qdot, q_goal, t, obstacles, sensing_range)?;
         let memory = *self.memory();
         let v = py.detach(|| {
             self.inner
@@ -296,13 +295,25 @@ impl PySafetyFilter {
     }
 }
 
-/// Evasion's progress term: `q_goal`, or without one the state's own q (holding still is
-/// progress).
-fn goal_or_q(q_goal: Option<&Bound<'_, PyAny>>, s: &ArmState) -> PyResult<arm_dyn::Vec2> {
-    match q_goal {
-        Some(g) if !g.is_none() => vec2("q_goal", g),
-        _ => Ok(s.q),
-    }
+/// The arguments of a filter's tick (`filter`, `evaluate`), checked by name: the state
+/// (q rad, qdot rad/s), evasion's progress term (`q_goal`, or without one the state's own
+/// q: holding still is progress) and the scene ([`scene_args`]: t s, sensing range m, the
+/// obstacles).
+fn tick_args(
+    q: &Bound<'_, PyAny>,
+    qdot: &Bound<'_, PyAny>,
+    q_goal: Option<&Bound<'_, PyAny>>,
+    t: f64,
+    obstacles: Option<&Bound<'_, PyAny>>,
+    sensing_range: f64,
+) -> PyResult<(ArmState, arm_dyn::Vec2, f64, f64, Vec<Obstacle>)> {
+    let s = ArmState::new(vec2("q", q)?, vec2("qdot", qdot)?);
+    let goal = match q_goal {
+        Some(g) if !g.is_none() => vec2("q_goal", g)?,
+        _ => s.q,
+    };
+    let (t, sensing_range, obs) = scene_args(t, obstacles, sensing_range)?;
+    Ok((s, goal, t, sensing_range, obs))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
