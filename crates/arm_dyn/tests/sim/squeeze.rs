@@ -217,3 +217,82 @@ fn a_rising_disk_still_squeezes_the_escaped_arm_against_the_box() {
         m.stop_reason
     );
 }
+
+/// A limit (docs/design.md section 6): the crossing disk catches the folded arm ahead of it
+/// (`scenarios/limits/crossing_disk_under_the_shoulder.toml`, held-out suite scene 82/65,
+/// traced after the measurement). The robust preset is hit on link 2 by the crossing disk,
+/// though a way out exists with the arm's dynamics and torque limits: from the run's own
+/// state at 3.0 s, PD plus gravity behind the barriers alone (no evasion) to the raised pose
+/// q = (1.6, 0.42) reaches it without a collision, and the crossing disk has passed below
+/// the arm by then (left of the shoulder). The test asserts both: the failure, and that the
+/// scene is not one no controller could pass.
+#[test]
+fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
+    use arm_dyn::control::config::ControllerConfig;
+    use arm_dyn::control::pd_gravity::PdGains;
+    use arm_dyn::control::safety::SafetyConfig;
+    use arm_dyn::geometry::motion::Motion;
+    use arm_dyn::model::kinematics::Link;
+    use arm_dyn::Vec2;
+
+    let s = crate::common::load("limits/crossing_disk_under_the_shoulder.toml");
+    let r = run(&s);
+    let m = &r.metrics;
+    eprintln!(
+        "crossing disk under the shoulder, robust preset: {:?}, evading {:?} of the ticks",
+        m.stop_reason, m.safety_evasion_fraction
+    );
+    assert!(
+        matches!(
+            m.stop_reason,
+            StopReason::Collision {
+                link: Link::Second,
+                obstacle: 3,
+                ..
+            }
+        ),
+        "{:?}",
+        m.stop_reason
+    );
+
+    let tr = &r.trajectory;
+    let k =
+        tr.t.iter()
+            .position(|&t| t >= 3.0)
+            .expect("the run reaches 3.0 s");
+    let t0 = tr.t[k];
+    let mut way_out = s.clone();
+    way_out.start.q = Vec2::from(tr.q[k]);
+    way_out.start.qdot = Vec2::from(tr.qdot[k]);
+    way_out.goal.q = Vec2::new(1.6, 0.42);
+    way_out.controller = ControllerConfig::PdGravity(PdGains::default());
+    way_out.safety = Some(SafetyConfig::default());
+    // The obstacles where they are at t0.
+    for o in &mut way_out.obstacles {
+        if let (Some(c), Motion::ConstantVelocity { velocity }) = (o.center, &o.motion) {
+            o.center = Some(c + velocity * t0);
+        }
+    }
+    let w = run(&way_out);
+    let wm = &w.metrics;
+    let crossing = &s.obstacles[3];
+    let passed = match (crossing.center, &crossing.motion) {
+        (Some(c), Motion::ConstantVelocity { velocity }) => (c + velocity * (t0 + wm.final_time)).x,
+        _ => unreachable!("the crossing disk moves at a constant velocity"),
+    };
+    eprintln!(
+        "way out from {t0:.3} s: {:?} at {:.3} s, min clearance {:.3} m, crossing disk at x = {passed:.3} m",
+        wm.stop_reason,
+        t0 + wm.final_time,
+        wm.min_clearance
+    );
+    assert!(
+        wm.success && !wm.collided && !wm.self_collided,
+        "{:?}",
+        wm.stop_reason
+    );
+    assert!(
+        passed < 0.0,
+        "the crossing disk has not passed the arm: x = {passed}"
+    );
+}
