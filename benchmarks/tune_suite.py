@@ -264,7 +264,10 @@ def main() -> None:
     eval_wall = time.perf_counter() - t1
     res = {
         "tune_wall_s": wall, "eval_wall_s": eval_wall, "mine_wall_s": mine_wall, "mined_runs": mined,
-        "hard_scenes": [s.source for s in hard], "mine_seeds": mine_seeds,
+        "hard_scenes": [s.source for s in hard],
+        # The chain's mined seeds (this run's and its --start-from's), so a later round started
+        # from this file refuses held-out seeds any round trained on.
+        "mine_seeds": sorted(set(mine_seeds) | set(earlier.get("mine_seeds", []) if earlier else [])),
         "hard": [{"name": s.source, "scenario": s.to_dict()} for s in hard],
         "mine_families": list(mine_families), "mine_bands": [list(b) for b in mine_bands],
         "mine_count": a.mine_count, "start_from": a.start_from, "candidates": len(r.rows), "train_scenes": len(train),
