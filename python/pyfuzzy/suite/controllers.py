@@ -22,7 +22,7 @@ is now with the settings :data:`ROBUST_MINED` that ``benchmarks/tune_suite.py
 --mine-seeds 3-17,100-129`` found when the scenes where the defaults collide joined its
 training scenes: held out it collides about five times less than the defaults and succeeds
 0.7 % less (docs/fitting.md, "Tuned on mined hard scenes"); ``robust_mined2`` is a second
-round from it (``--start-from``).
+round from it (``--start-from``), ``robust_mined3`` a third, mined on fresh seeds.
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
@@ -46,7 +46,7 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
+           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_MINED3", "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
@@ -86,6 +86,15 @@ ROBUST_MINED: dict[str, dict[str, Any]] = {
 ROBUST_MINED2: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [15.613306008301937, 97.83387387742923], "Df": [0.41732945137964517, 0.2751534323077016], "d_a": 0.08125398259159329, "kd": [10.37622558322278, 15.777829215125724], "lookahead": 0.37843625144091864},
     "safety": {"k0": 139.66911647608757, "k1": 3.751412054683722, "margin": 0.04953145491090635, "sweep_time": 0.0467042943909644, "evasion_horizon": 2.1722721745365887},
+}
+
+#: A third round (``benchmarks/tune_suite.py --start-from docs/img/tune_suite_mined2.json
+#: --mine-seeds 150-169 --mine-families rising,crossing,two_movers``): started from
+#: :data:`ROBUST_MINED2`, trained with its 37 hard scenes and the 9 more where it collides on
+#: the seeds 150-169; ``docs/img/tune_suite_mined3.json``'s ``best``, unrounded.
+ROBUST_MINED3: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [29.730050395744634, 81.34035627620166], "Df": [0.5025391761018384, 0.4582694512418599], "d_a": 0.10615880682094161, "kd": [12.225098267493461, 12.378525938885593], "lookahead": 0.47109525518607476},
+    "safety": {"k0": 199.11134922260698, "k1": 6.189976746409523, "margin": 0.047171788446129244, "sweep_time": 0.005575136014147908, "evasion_horizon": 2.9623236802178545},
 }
 
 #: The robust preset's ``[safety]`` defaults before the space-time search became its
@@ -138,6 +147,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_mined2", ROBUST_MINED2["controller"],
                        "robust_mined tuned again with the scenes it collides in (tune_suite.py --start-from)",
                        extra={"safety": ROBUST_MINED2["safety"]}),
+        ControllerSpec("robust_mined3", ROBUST_MINED3["controller"],
+                       "robust_mined2 tuned again with the scenes it collides in on fresh seeds (tune_suite.py --start-from)",
+                       extra={"safety": ROBUST_MINED3["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter (and so without its goal fade)",
                        extra={"safety": {"enabled": False}}),
