@@ -327,6 +327,14 @@ def test_robust_mined3_is_the_third_round_unrounded_and_runs():
     _runs_as_the_preset_with("robust_mined3", ROBUST_MINED3, "two_movers")
 
 
+def test_robust_mined4_is_the_fourth_round_unrounded_and_runs():
+    """``robust_mined4`` carries exactly the best of ``docs/img/tune_suite_mined4.json``."""
+    from pyfuzzy.suite.controllers import ROBUST_MINED4
+
+    assert _tuned_keys(ROBUST_MINED4) == _published_best("tune_suite_mined4")
+    _runs_as_the_preset_with("robust_mined4", ROBUST_MINED4, "two_movers")
+
+
 def test_robust_tuned_is_the_published_tuning_and_runs():
     """``robust_tuned`` carries the best candidate of ``docs/img/tune_suite_before_evasion.json``
     (the output of ``benchmarks/tune_suite.py`` before evasion was among its coordinates)

@@ -22,7 +22,8 @@ is now with the settings :data:`ROBUST_MINED` that ``benchmarks/tune_suite.py
 --mine-seeds 3-17,100-129`` found when the scenes where the defaults collide joined its
 training scenes: held out it collides about five times less than the defaults and succeeds
 0.7 % less (docs/fitting.md, "Tuned on mined hard scenes"); ``robust_mined2`` is a second
-round from it (``--start-from``), ``robust_mined3`` a third, mined on fresh seeds.
+round from it (``--start-from``), ``robust_mined3`` a third, mined on fresh seeds, and
+``robust_mined4`` a fourth (fewer successes than the third).
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
@@ -46,7 +47,8 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_MINED3", "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
+           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_MINED3", "ROBUST_MINED4",
+           "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
@@ -95,6 +97,16 @@ ROBUST_MINED2: dict[str, dict[str, Any]] = {
 ROBUST_MINED3: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [29.730050395744634, 81.34035627620166], "Df": [0.5025391761018384, 0.4582694512418599], "d_a": 0.10615880682094161, "kd": [12.225098267493461, 12.378525938885593], "lookahead": 0.47109525518607476},
     "safety": {"k0": 199.11134922260698, "k1": 6.189976746409523, "margin": 0.047171788446129244, "sweep_time": 0.005575136014147908, "evasion_horizon": 2.9623236802178545},
+}
+
+#: A fourth round (``--start-from docs/img/tune_suite_mined3.json --mine-seeds 180-199``):
+#: started from :data:`ROBUST_MINED3`, trained with its 46 hard scenes and the 2 more where it
+#: collides on the seeds 180-199; ``docs/img/tune_suite_mined4.json``'s ``best``, unrounded.
+#: Held out it trades successes for its few collisions (goal_near_obstacle 75 of 100 on seed
+#: 200): docs/fitting.md.
+ROBUST_MINED4: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [37.85049073042447, 70.3994896589742], "Df": [0.49355182047949164, 0.5304500890216988], "d_a": 0.0686701206587556, "kd": [9.056827932522364, 23.041941202341743], "lookahead": 0.4570895657794141},
+    "safety": {"k0": 187.57571086080543, "k1": 10.82377695535915, "margin": 0.05408655431012656, "sweep_time": 0.007300281238748946, "evasion_horizon": 2.617235399573026},
 }
 
 #: The robust preset's ``[safety]`` defaults before the space-time search became its
@@ -150,6 +162,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_mined3", ROBUST_MINED3["controller"],
                        "robust_mined2 tuned again with the scenes it collides in on fresh seeds (tune_suite.py --start-from)",
                        extra={"safety": ROBUST_MINED3["safety"]}),
+        ControllerSpec("robust_mined4", ROBUST_MINED4["controller"],
+                       "robust_mined3 tuned again with the scenes it collides in on fresh seeds (fewer successes)",
+                       extra={"safety": ROBUST_MINED4["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter (and so without its goal fade)",
                        extra={"safety": {"enabled": False}}),
