@@ -267,19 +267,20 @@ fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
     way_out.goal.q = Vec2::new(1.6, 0.42);
     way_out.controller = ControllerConfig::PdGravity(PdGains::default());
     way_out.safety = Some(SafetyConfig::default());
-    // The obstacles where they are at t0.
+    // The obstacles where they are at t0 (each of this scene is static or moves at a
+    // constant velocity from its center, so moving the center shifts its motion in time).
     for o in &mut way_out.obstacles {
-        if let (Some(c), Motion::ConstantVelocity { velocity }) = (o.center, &o.motion) {
-            o.center = Some(c + velocity * t0);
-        }
+        assert!(matches!(
+            o.motion,
+            Motion::Static | Motion::ConstantVelocity { .. }
+        ));
+        o.center = o.center.map(|c| o.motion.position_at(c, t0));
     }
     let w = run(&way_out);
     let wm = &w.metrics;
     let crossing = &s.obstacles[3];
-    let passed = match (crossing.center, &crossing.motion) {
-        (Some(c), Motion::ConstantVelocity { velocity }) => (c + velocity * (t0 + wm.final_time)).x,
-        _ => unreachable!("the crossing disk moves at a constant velocity"),
-    };
+    let center = crossing.center.expect("the crossing disk has a center");
+    let passed = crossing.motion.position_at(center, t0 + wm.final_time).x;
     eprintln!(
         "way out from {t0:.3} s: {:?} at {:.3} s, min clearance {:.3} m, crossing disk at x = {passed:.3} m",
         wm.stop_reason,
