@@ -301,38 +301,21 @@ def _tuned_keys(tables: dict[str, dict[str, Any]]) -> dict[str, Any]:
             if (section, k) not in {("controller", "kind"), ("controller", "preset")}}
 
 
-def test_robust_mined_is_the_published_tuning_unrounded_and_runs():
-    """``robust_mined`` carries exactly the best candidate of ``docs/img/tune_suite_mined.json``
-    (the set measured held out, so not rounded): every tuned key and nothing else beyond
-    the preset, and builds."""
-    from pyfuzzy.suite.controllers import ROBUST_MINED
+@pytest.mark.parametrize(("name", "constant", "published"), [
+    ("robust_mined", "ROBUST_MINED", "tune_suite_mined"),
+    ("robust_mined2", "ROBUST_MINED2", "tune_suite_mined2"),
+    ("robust_mined3", "ROBUST_MINED3", "tune_suite_mined3"),
+    ("robust_mined4", "ROBUST_MINED4", "tune_suite_mined4"),
+])
+def test_a_mined_round_is_its_published_best_unrounded_and_runs(name: str, constant: str, published: str) -> None:
+    """Each round of mined tuning (``robust_mined``, then each ``--start-from`` round) carries
+    exactly the best candidate of its ``docs/img/{published}.json`` (the set measured held
+    out, so not rounded): every tuned key and nothing else beyond the preset, and builds."""
+    from pyfuzzy.suite import controllers
 
-    assert _tuned_keys(ROBUST_MINED) == _published_best("tune_suite_mined")
-    _runs_as_the_preset_with("robust_mined", ROBUST_MINED, "two_movers")
-
-
-def test_robust_mined2_is_the_second_round_unrounded_and_runs():
-    """``robust_mined2`` carries exactly the best of ``docs/img/tune_suite_mined2.json``."""
-    from pyfuzzy.suite.controllers import ROBUST_MINED2
-
-    assert _tuned_keys(ROBUST_MINED2) == _published_best("tune_suite_mined2")
-    _runs_as_the_preset_with("robust_mined2", ROBUST_MINED2, "two_movers")
-
-
-def test_robust_mined3_is_the_third_round_unrounded_and_runs():
-    """``robust_mined3`` carries exactly the best of ``docs/img/tune_suite_mined3.json``."""
-    from pyfuzzy.suite.controllers import ROBUST_MINED3
-
-    assert _tuned_keys(ROBUST_MINED3) == _published_best("tune_suite_mined3")
-    _runs_as_the_preset_with("robust_mined3", ROBUST_MINED3, "two_movers")
-
-
-def test_robust_mined4_is_the_fourth_round_unrounded_and_runs():
-    """``robust_mined4`` carries exactly the best of ``docs/img/tune_suite_mined4.json``."""
-    from pyfuzzy.suite.controllers import ROBUST_MINED4
-
-    assert _tuned_keys(ROBUST_MINED4) == _published_best("tune_suite_mined4")
-    _runs_as_the_preset_with("robust_mined4", ROBUST_MINED4, "two_movers")
+    tables = getattr(controllers, constant)
+    assert _tuned_keys(tables) == _published_best(published)
+    _runs_as_the_preset_with(name, tables, "two_movers")
 
 
 def test_robust_tuned_is_the_published_tuning_and_runs():
