@@ -133,6 +133,11 @@ def earlier_hard(run: dict[str, Any], seeds: list[int], families: tuple[str, ...
     return collided([s for s in grid(seeds, families, bands, count) if s.source in names], BASE, {})
 
 
+def identity(scene: pf.Scenario) -> tuple[str, str]:
+    """A scene's name and whole table: a hard scene mined again is the same scene."""
+    return scene.source, json.dumps(scene.to_dict(), sort_keys=True)
+
+
 def split(best: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """A candidate's dotted keys as the preset's ``[controller]`` table and a ``[safety]``
     table."""
@@ -225,8 +230,8 @@ def main() -> None:
     mined = 0
     if mine_seeds:
         new, mined = mine(mine_families, mine_bands, mine_seeds, a.mine_count, start_controller, start_safety)
-        known = {(s.source, json.dumps(s.to_dict(), sort_keys=True)) for s in hard}
-        hard += [s for s in new if (s.source, json.dumps(s.to_dict(), sort_keys=True)) not in known]
+        known = {identity(s) for s in hard}
+        hard += [s for s in new if identity(s) not in known]
     train += hard
     mine_wall = time.perf_counter() - t_mine
     t0 = time.perf_counter()
