@@ -10,6 +10,7 @@ import pytest
 
 import pyfuzzy as pf
 from pyfuzzy.cli import main
+from pyfuzzy.suite.controllers import ROBUST_MINED3
 
 
 def test_pyfuzzy_fit_writes_the_figure_summary_and_a_loadable_controller(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -112,7 +113,7 @@ def test_family_scenes_of_fit_and_tune_are_the_suites(command: list[str], monkey
 def test_tune_with_a_suite_controller_tunes_its_filter_from_the_settings_a_run_uses(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """``--controller robust`` is the suite's robust preset; a ``safety.*`` key starts from
-    the filter's settings behind it (margin 0.02 m, sweep time 0: off), and the best
+    the filter's settings behind it (the values a run of the preset uses), and the best
     ``[safety]`` table is printed and written beside ``[controller]``, loadable."""
     pytest.importorskip("cma")
     toml = tmp_path / "best.toml"
@@ -121,7 +122,10 @@ def test_tune_with_a_suite_controller_tunes_its_filter_from_the_settings_a_run_u
             "--space", "safety.sweep_time=0:2", "--budget", "4", "--no-progress", "--controller-toml", str(toml)]
     assert main(argv) == 0
     out = capsys.readouterr().out
-    assert "'safety.margin': 0.02, 'safety.sweep_time': 0.0}" in out.splitlines()[0]
+    used = pf.Scenario.from_dict({**pf.paper_scenario("2").to_dict(),
+                                  "controller": {"kind": "fuzzy", "preset": "robust"}}).safety
+    assert used is not None
+    assert f"'safety.margin': {used['margin']!r}, 'safety.sweep_time': {used['sweep_time']!r}}}" in out.splitlines()[0]
     assert "best [safety]:" in out
     text = toml.read_text()
     assert '[controller]\nkind = "fuzzy"' in text and 'preset = "robust"' in text and "\n[safety]\n" in text
@@ -150,8 +154,10 @@ def test_scenario_safety_is_the_filter_a_run_uses() -> None:
     assert pf.Scenario.from_dict(d).safety is None
     robust = {**d, "controller": {"kind": "fuzzy", "preset": "robust"}}
     s = pf.Scenario.from_dict(robust).safety
-    assert s is not None and s["k0"] == 36.0 and s["margin"] == 0.02 and s["sweep_time"] == 0.0
-    assert (s["evasion_horizon"], s["evasion_search"], s["return_clearance"]) == (3.0, "space_time", 0.1)
+    # Round 3's tuned filter (the suite's robust_mined3), with evasion's searches and return.
+    assert s is not None and {k: s[k] for k in ROBUST_MINED3["safety"]} == ROBUST_MINED3["safety"]
+    assert (s["evasion_search"], s["return_clearance"], s["return_search"]) == ("space_time", 0.1, "space_time")
     assert pf.Scenario.from_dict({**robust, "safety": {"enabled": False}}).safety is None
     pd = pf.Scenario.from_dict({**d, "controller": {"kind": "pd_gravity"}, "safety": {"margin": 0.03}}).safety
-    assert pd is not None and pd["margin"] == 0.03 and "sweep_time" not in pd
+    # Behind another controller the generic defaults, k0, k1 and margin as in effect.
+    assert pd is not None and (pd["k0"], pd["k1"], pd["margin"]) == (36.0, 12.0, 0.03) and "sweep_time" not in pd

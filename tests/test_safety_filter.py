@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import pyfuzzy as pf
+from pyfuzzy.suite.controllers import ROBUST_MINED3
 
 LIMITS = (150.0, 40.0)
 DT = 1e-3
@@ -34,18 +35,24 @@ def rising_disk_scene() -> pf.Scenario:
     return pf.Scenario.from_dict(data)
 
 
-@pytest.mark.parametrize("search", [None, "velocities", "space_time"])
+@pytest.mark.parametrize("search", [None, "velocities", "space_time", "no_evasion"])
 def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulators_run(search: str | None) -> None:
     scene = rising_disk_scene()
-    if search is not None:
+    if search == "no_evasion":
+        scene = scene.replace({"safety.evasion_horizon": 0.0})
+    elif search is not None:
         scene = scene.replace({"safety.evasion_search": search})
     r = pf.simulate(scene)
     ctl = pf.FuzzyController.robust(arm())
-    # The robust preset's filter: the defaults with 3 s evasion (the space-time search unless
-    # told, return at 0.1 m) and no swept barriers (scenario.safety).
+    # The robust preset's filter: round 3's tuned barrier gains, margin, sweep time (5.6 ms)
+    # and evasion horizon (the space-time search unless told, return at 0.1 m;
+    # scenario.safety), as the suite publishes them.
     settings = scene.safety
-    assert settings is not None and (settings["sweep_time"], settings["evasion_horizon"]) == (0.0, 3.0)
-    assert (settings["evasion_search"], settings["return_clearance"]) == (search or "space_time", 0.1)
+    assert settings is not None
+    tuned = {**ROBUST_MINED3["safety"], **({"evasion_horizon": 0.0} if search == "no_evasion" else {})}
+    assert {k: settings[k] for k in tuned} == tuned
+    assert (settings["evasion_search"], settings["return_clearance"]) == (
+        search if search in ("velocities", "space_time") else "space_time", 0.1)
     assert settings["return_search"] == "space_time"
     sf = pf.SafetyFilter(arm(), **{k: v for k, v in settings.items() if k != "enabled"})
     goal = np.asarray(scene.to_dict()["goal"]["q"], float)
@@ -61,11 +68,14 @@ def test_a_numpy_loop_of_the_robust_controller_behind_the_filter_is_the_simulato
     np.testing.assert_array_equal(np.array(qs), np.asarray(r.q))
     active = np.mean([rep["active"] for rep in reports[:-1]])
     assert active == pytest.approx(r.metrics["safety_active_fraction"], abs=1e-12)
-    assert active > 0.02
+    # The space-time search keeps the arm off every barrier here (the filter never acts);
+    # the constant velocities and the barriers alone exercise the filter's rows.
+    assert active > 0.02 if search in ("velocities", "no_evasion") else active == 0.0
     assert sum(rep["infeasible"] for rep in reports[:-1]) == r.metrics["safety_infeasible_ticks"]
     assert min(rep["barrier_min"] for rep in reports) == pytest.approx(r.metrics["min_barrier"], abs=1e-12)
     evading = np.mean([rep["evading"] for rep in reports[:-1]])
-    assert evading == pytest.approx(r.metrics["safety_evasion_fraction"], abs=1e-12) and evading > 0
+    assert evading == pytest.approx(r.metrics["safety_evasion_fraction"], abs=1e-12)
+    assert evading == 0.0 if search == "no_evasion" else evading > 0
 
 
 @pytest.mark.parametrize("delay", [0.0, 0.007])
@@ -167,7 +177,9 @@ def test_the_preset_evades_by_the_space_time_search_unless_told_otherwise() -> N
 def test_return_search_leads_out_of_a_park_the_straight_course_leaves_the_arm_in() -> None:
     """The arm folded beside Case 2's box with its goal across it (a pose two_movers scenes
     park in after an escape), the movers gone: with return's straight course only the
-    fuzzy law holds the arm there; the preset's return search leads it round to the goal."""
+    fuzzy law keeps the arm more than 1 rad from its goal (1.28 rad at 20 s with the tuned
+    gains; 2.03 rad, parked, with the preset's defaults before them); the preset's return
+    search leads it round to the goal."""
     d = rising_disk_scene().to_dict()
     d["obstacles"] = [o for o in d["obstacles"] if "motion" not in o]
     d["start"], d["goal"] = {"q": [2.17, 2.38]}, {"q": [1.2, 0.34]}
@@ -177,7 +189,7 @@ def test_return_search_leads_out_of_a_park_the_straight_course_leaves_the_arm_in
     straight = pf.simulate(scene.replace({"safety.return_search": "straight"})).metrics
     assert planned["success"] and not planned["collided"], planned["stop_reason"]
     assert planned["safety_evasion_fraction"] > 0.1
-    assert not straight["success"] and straight["final_error"] > 1.5, straight["stop_reason"]
+    assert not straight["success"] and straight["final_error"] > 1.0, straight["stop_reason"]
     assert straight["safety_evasion_fraction"] == 0.0
 
 
@@ -278,3 +290,19 @@ def test_return_drives_the_arm_to_a_clear_goal_only_when_it_is_on() -> None:
     on = run(pf.SafetyFilter(a, evasion_horizon=3.0, return_clearance=0.1))
     assert off == (pytest.approx(1.3), False)
     assert on[1] and on[0] < 0.35, on
+
+
+def test_the_robust_filter_is_the_one_a_robust_scenario_runs_and_a_keyword_overrides_one_setting() -> None:
+    """``SafetyFilter.robust(arm)`` holds exactly the settings a ``preset = "robust"``
+    scenario's filter runs with (its tuned ones, not the constructor's generic defaults); a
+    keyword changes that setting only, and None keeps the preset's."""
+    scene = rising_disk_scene()
+    used = scene.safety
+    assert used is not None
+    robust = pf.SafetyFilter.robust(arm()).settings
+    assert robust == used
+    assert robust["k0"] != pf.SafetyFilter(arm()).settings["k0"]
+    wider = pf.SafetyFilter.robust(arm(), margin=0.06, k1=None).settings
+    assert wider == {**used, "margin": 0.06}
+    with pytest.raises(pf.ArmError, match="margin"):
+        pf.SafetyFilter.robust(arm(), margin=-1.0)

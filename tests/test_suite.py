@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 import pyfuzzy as pf
@@ -329,3 +330,35 @@ def test_robust_tuned_is_the_published_tuning_and_runs():
         section, _, name = key.partition(".")
         assert ROBUST_TUNED[section][name] == r4(v), key
     _runs_as_the_preset_with("robust_tuned", ROBUST_TUNED, "rising")
+
+
+def test_the_robust_presets_defaults_are_round_3s_published_best_and_the_untuned_set_is_the_paper_law_and_generic_filter():
+    """``preset = "robust"`` with no other key runs exactly round 3's best candidate
+    (``docs/img/tune_suite_mined3.json``), gains and filter, so ``robust`` and
+    ``robust_mined3`` are one controller (bit-identical runs); ``robust_untuned`` (the defaults
+    before) is the paper preset's gains with the filter behind another controller's defaults."""
+    from pyfuzzy.suite.controllers import CONTROLLERS, ROBUST_UNTUNED
+
+    base = pf.paper_scenario("2").to_dict()
+    robust = pf.Scenario.from_dict({**base, "controller": {"kind": "fuzzy", "preset": "robust"}})
+    gains, safety = robust.controller().gains, robust.safety
+    assert safety is not None
+    for key, v in _published_best("tune_suite_mined3").items():
+        section, _, name = key.partition(".")
+        got = (gains if section == "controller" else safety)[name]
+        assert got == ([v, v] if name == "d_a" and not isinstance(v, list) else v), key
+    assert pf.FuzzyController.robust().gains == gains
+    for scene in fam.generate("two_movers", 3, seed=7, speed=(0.3, 0.5)):
+        a, b = (pf.simulate(CONTROLLERS[n].on(scene.scenario())) for n in ("robust", "robust_mined3"))
+        np.testing.assert_array_equal(np.asarray(a.q), np.asarray(b.q))
+        assert a.metrics == b.metrics
+
+    paper = pf.FuzzyController().gains
+    untuned = ROBUST_UNTUNED["controller"]
+    for name in ("K", "Df", "kd", "lookahead"):
+        assert untuned[name] == paper[name], name
+    assert [untuned["d_a"]] * 2 == paper["d_a"]
+    generic = pf.Scenario.from_dict({**base, "controller": {"kind": "pd_gravity"}, "safety": {}}).safety
+    assert generic is not None
+    assert {k: generic[k] for k in ("k0", "k1", "margin")} == {k: ROBUST_UNTUNED["safety"][k] for k in ("k0", "k1", "margin")}
+    assert generic.get("sweep_time") in (None, 0.0) and ROBUST_UNTUNED["safety"]["sweep_time"] == 0.0

@@ -705,6 +705,26 @@ class SafetyFilter:
         sensing_range: float = ...,
         q_goal: Vec2Like | None = None,
     ) -> tuple[FloatArray, _SafetyReport]: ...
+    @classmethod
+    def robust(
+        cls,
+        arm: TwoLinkArm | None = None,
+        *,
+        q2_range: Vec2Like | None = None,
+        k0: float | None = None,
+        k1: float | None = None,
+        margin: float | None = None,
+        joint_range: bool | None = None,
+        joint_margin: float | None = None,
+        rate_smoothing: float | None = None,
+        torque_bound: Vec2Like | None = None,
+        sweep_time: float | None = None,
+        evasion_horizon: float | None = None,
+        return_clearance: float | None = None,
+        evasion_search: Literal["velocities", "space_time"] | None = None,
+        return_search: Literal["straight", "space_time"] | None = None,
+        evaluation_delay: float | None = None,
+    ) -> Self: ...
     def evaluate(
         self,
         q: Vec2Like,

@@ -266,13 +266,15 @@ pub fn description(c: &Bound<'_, PyController>) -> ControllerState {
 /// Keyword gains, per joint (a pair, or one number for both): E (rad, error range),
 /// K (N m per unit of consequent), Dm, Df (m, near and far distances, Df > Dm),
 /// d_a (m, minimum approach distance), kd (N m s, damping), kp (N m/rad, optional
-/// attractive P term, default 0). Defaults: E = (1.5, 3.0), K = (15, 70),
-/// Dm = (0.05, 0.20), Df = (0.15, 0.35), d_a = 0.15, kd = (8, 15), kp = 0.
+/// attractive P term, default 0). Defaults (the paper preset's): E = (1.5, 3.0), K = (15, 70),
+/// Dm = (0.05, 0.20), Df = (0.15, 0.35), d_a = 0.15, kd = (8, 15), kp = 0; the robust
+/// preset's (tuned, FuzzyController.robust): K = (29.73, 81.34), Df = (0.5025, 0.4583),
+/// d_a = 0.1062, kd = (12.23, 12.38), lookahead = 0.471, the rest the paper's.
 /// table: consequent tables replacing Table 2 (dimensionless; shape (5, 6) for both
 /// joints or (2, 5, 6) per joint; rows BN..BP of e_f, columns FL..FR of d); None = Table 2.
 /// preset: "paper" (default, eq. 17 exactly) or "robust" (FuzzyController.robust);
 /// self_avoidance, anticipation (bool, None = the preset's): the robust mechanisms;
-/// fold_angle (rad, 2.5), lookahead (s, 0.25), rate_smoothing (s, 0.02): their settings;
+/// fold_angle (rad, 2.5), lookahead (s, 0.25; robust 0.471), rate_smoothing (s, 0.02): their settings;
 /// goal_fade (rad, None = the preset's: 0.3 robust, 0 paper): within this joint error of
 /// the goal the distance inputs fade toward far, trusting a safety filter to keep the
 /// clearance there: without one, among moving obstacles, pass 0 (docs/design.md section 8). The safety filter is the scenario's [safety] table.
@@ -328,9 +330,11 @@ impl PyFuzzyController {
         Ok(PyClassInitializer::from(PyController::new(c.into())).add_subclass(Self))
     }
 
-    /// The robust preset for `arm` (FuzzyController(arm, preset="robust", **kwargs)): the
-    /// paper's gains with self-avoidance, anticipation and the goal fade on; the other
-    /// keywords as the constructor's. In a scenario (`preset = "robust"`) the safety filter runs too.
+    /// The robust preset for `arm` (FuzzyController(arm, preset="robust", **kwargs)):
+    /// self-avoidance, anticipation and the goal fade on, with tuned gains (the class
+    /// docs); the other keywords as the constructor's, overriding them. In a scenario
+    /// (`preset = "robust"`) the safety filter runs too, with its own tuned settings
+    /// (`Scenario.safety`).
     #[classmethod]
     #[pyo3(signature = (arm = None, **kwargs))]
     fn robust<'py>(

@@ -54,7 +54,9 @@ impl FilterState {
 /// h'' + k1 h' + k0 h >= 0 with h = clearance - margin (m), and on joint 2's range, enforced
 /// each tick as the smallest change of the nominal torque within the arm's torque limits.
 ///
-/// Keyword settings (the scenario files' `[safety]` table): k0 (1/s^2, 36), k1 (1/s, 12),
+/// Keyword settings (the scenario files' `[safety]` table; the defaults here are those
+/// behind any controller but the robust preset, whose scenario fills in its own tuned ones:
+/// `Scenario.safety` of a robust scenario lists them): k0 (1/s^2, 36), k1 (1/s, 12),
 /// margin (m, 0.02), joint_range (bool, True), joint_margin (rad, 0.05), rate_smoothing
 /// (s, 0), torque_bound ((N m, N m), (500, 200): the box for an arm without torque limits),
 /// sweep_time (s, 0 here: a mover's barrier is the clearance to the region it sweeps in
@@ -213,6 +215,33 @@ impl PySafetyFilter {
                 .evaluate(&memory, s, goal, t, &obs, sensing_range)
         });
         Ok(v.map(|v| vec2_out(py, v)))
+    }
+
+    /// The robust preset's filter (its tuned settings, those a robust scenario's
+    /// `Scenario.safety` lists) for `arm`; keywords as the constructor's, each overriding
+    /// that one setting (None: the preset's): SafetyFilter(arm, **robust settings, **kwargs).
+    #[classmethod]
+    #[pyo3(signature = (arm = None, **kwargs))]
+    fn robust<'py>(
+        cls: &Bound<'py, PyType>,
+        arm: Option<&Bound<'py, PyAny>>,
+        kwargs: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = cls.py();
+        let kw = PyDict::new(py);
+        let preset = to_py(py, &SafetyConfig::robust())?;
+        for (k, v) in preset.cast::<PyDict>()?.iter() {
+            if !v.is_none() && k.extract::<&str>()? != "enabled" {
+                kw.set_item(k, v)?;
+            }
+        }
+        // A keyword passed as None keeps the preset's value, as the constructor's keep theirs.
+        for (k, v) in kwargs.into_iter().flat_map(|d| d.iter()) {
+            if !v.is_none() {
+                kw.set_item(k, v)?;
+            }
+        }
+        cls.call((arm,), Some(&kw))
     }
 
     /// Whether evasion's evaluation is due at time t (s) when the last one was at `last`

@@ -11,8 +11,9 @@ controller runs on exactly the same scene tables. Defaults are the library's:
                 rebuilt every ``HARMONIC_REPLAN_PERIOD`` s (``sim.replan_period``) for
                 the obstacles' current poses
 ``robust``      the robust fuzzy preset (``preset = "robust"``: self-avoidance,
-                anticipation, the goal fade and the safety filter), when the installed wheel has it
-                (:func:`available`)
+                anticipation, the goal fade and the safety filter, with round 3's tuned
+                gains and filter settings, :data:`ROBUST_MINED3`), when the installed wheel
+                has it (:func:`available`)
 
 ``robust_tuned`` (not in the default set) is the robust preset with the gains and filter
 settings :data:`ROBUST_TUNED` found by ``benchmarks/tune_suite.py`` (``pf.tune`` on the
@@ -22,8 +23,11 @@ is now with the settings :data:`ROBUST_MINED` that ``benchmarks/tune_suite.py
 --mine-seeds 3-17,100-129`` found when the scenes where the defaults collide joined its
 training scenes: held out it collides about five times less than the defaults and succeeds
 0.7 % less (docs/fitting.md, "Tuned on mined hard scenes"); ``robust_mined2`` is a second
-round from it (``--start-from``), ``robust_mined3`` a third, mined on fresh seeds, and
-``robust_mined4`` a fourth (fewer successes than the third).
+round from it (``--start-from``), ``robust_mined3`` a third, mined on fresh seeds (the
+preset's defaults since 2026-12-25: ``robust`` runs the same), and ``robust_mined4`` a
+fourth (fewer successes than the third). ``robust_untuned`` is the preset with its defaults
+from before that (the paper's gains, the filter's generic barrier gains and margin,
+:data:`ROBUST_UNTUNED`): what every ``robust`` row measured until then.
 
 The ablation (not in the default set; ``pyfuzzy suite --controllers ...``): the robust
 preset without each mechanism (``robust_no_safety``, ``robust_no_evasion``,
@@ -48,7 +52,7 @@ from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
            "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_MINED3", "ROBUST_MINED4",
-           "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "available", "resolve"]
+           "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "ROBUST_UNTUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
 #: shipped ``limits/harmonic_moving_obstacle.toml`` uses the same).
@@ -65,7 +69,7 @@ ROBUST_TUNED: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [35.08, 103.7], "Df": [0.2218, 0.3238],
                    "d_a": 0.03339, "kd": [12.12, 22.57], "lookahead": 0.5173},
     "safety": {"k0": 51.54, "k1": 5.319, "margin": 0.04899, "sweep_time": 1.58,
-               "evasion_search": "velocities", "return_clearance": 0.0},
+               "evasion_search": "velocities", "return_clearance": 0.0, "evasion_horizon": 3.0},
 }
 
 #: The robust preset's settings tuned on mined hard scenes (``benchmarks/tune_suite.py
@@ -109,10 +113,21 @@ ROBUST_MINED4: dict[str, dict[str, Any]] = {
     "safety": {"k0": 187.57571086080543, "k1": 10.82377695535915, "margin": 0.05408655431012656, "sweep_time": 0.007300281238748946, "evasion_horizon": 2.617235399573026},
 }
 
+#: The robust preset's defaults before round 3's tuned set became them (2026-12-25): the
+#: paper's gains with the 0.25 s look ahead, and the filter's generic barrier gains and
+#: margin, no sweep and a 3 s evasion horizon: ``robust_untuned``. Every ``robust`` row of
+#: SUITE.md and docs/fitting.md measured before that date measured these.
+ROBUST_UNTUNED: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [15.0, 70.0], "Df": [0.15, 0.35],
+                   "d_a": 0.15, "kd": [8.0, 15.0], "lookahead": 0.25},
+    "safety": {"k0": 36.0, "k1": 12.0, "margin": 0.02, "sweep_time": 0.0, "evasion_horizon": 3.0},
+}
+
 #: The robust preset's ``[safety]`` defaults before the space-time search became its
-#: evasion (1 s swept barriers, the 25 constant velocities, no return): ``robust_previous``.
-ROBUST_PREVIOUS_SAFETY: dict[str, Any] = {"sweep_time": 1.0, "evasion_search": "velocities",
-                                          "return_clearance": 0.0}
+#: evasion (1 s swept barriers, the 25 constant velocities, no return): ``robust_previous``,
+#: with :data:`ROBUST_UNTUNED`'s gains and barriers.
+ROBUST_PREVIOUS_SAFETY: dict[str, Any] = {**ROBUST_UNTUNED["safety"], "sweep_time": 1.0,
+                                          "evasion_search": "velocities", "return_clearance": 0.0}
 
 
 @dataclass(frozen=True)
@@ -183,9 +198,12 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_velocities", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset with evasion's 25 constant velocities instead of the space-time search",
                        extra={"safety": {"evasion_search": "velocities"}}),
-        ControllerSpec("robust_previous", {"kind": "fuzzy", "preset": "robust"},
+        ControllerSpec("robust_previous", ROBUST_UNTUNED["controller"],
                        "the robust preset before the space-time search (1 s swept barriers, 25 constant velocities, no return)",
                        extra={"safety": dict(ROBUST_PREVIOUS_SAFETY)}),
+        ControllerSpec("robust_untuned", ROBUST_UNTUNED["controller"],
+                       "the robust preset with its defaults before round 3's tuned set (paper gains, generic barriers)",
+                       extra={"safety": dict(ROBUST_UNTUNED["safety"])}),
         ControllerSpec("robust_no_anticipation", {"kind": "fuzzy", "preset": "robust", "anticipation": False},
                        "robust preset without anticipation"),
         ControllerSpec("robust_no_self_avoidance", {"kind": "fuzzy", "preset": "robust", "self_avoidance": False},

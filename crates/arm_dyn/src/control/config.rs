@@ -135,6 +135,18 @@ impl ControllerConfig {
         }
     }
 
+    /// What a table with only this `kind` (and, for the fuzzy law, its `preset`) reads as:
+    /// the kind's defaults, the preset's for the fuzzy law ([`FuzzyGains::preset_defaults`]).
+    /// Writing a scenario leaves out the keys equal to these.
+    pub fn defaults_of_preset(&self) -> ControllerConfig {
+        match self {
+            ControllerConfig::Fuzzy(g) => {
+                ControllerConfig::Fuzzy(FuzzyGains::preset_defaults(g.preset))
+            }
+            other => other.kind().default_config(),
+        }
+    }
+
     /// Checks the gains without building anything (the harmonic field is only built by
     /// [`ControllerConfig::build`]). Errors name the key (`Df[0]`, `rho0`, `grid`, ...).
     pub fn validate(&self) -> Result<(), ArmError> {

@@ -109,6 +109,24 @@ pub fn with_fold(d_obstacle: Option<f64>, (c_fold, side): (f64, f64), range: f64
 /// seed 2's goal_near_obstacle scenes; SUITE.md measures it on other seeds).
 pub const ROBUST_GOAL_FADE: f64 = 0.3;
 
+// The robust preset's gains where they differ from the paper's: the third round of mined
+// tuning (`benchmarks/tune_suite.py --start-from docs/img/tune_suite_mined2.json
+// --mine-seeds 150-169`, docs/img/tune_suite_mined3.json's `best`, unrounded), adopted after
+// a confirmation on fresh suite seeds (SUITE.md, "The preset's defaults become round 3's").
+// The paper's `E` and `Dm` are kept; `FuzzyGains::robust` states the whole set.
+
+/// The robust preset's `K` (N m per unit consequent; the paper's `(15, 70)`).
+pub const ROBUST_TORQUE_GAIN: [f64; 2] = [29.730050395744634, 81.34035627620166];
+/// The robust preset's `Df` (m; the paper's `(0.15, 0.35)`): both joints react from about
+/// 0.5 m.
+pub const ROBUST_D_FAR: [f64; 2] = [0.5025391761018384, 0.4582694512418599];
+/// The robust preset's `d_a` (m, both joints; the paper's 0.15).
+pub const ROBUST_APPROACH: f64 = 0.10615880682094161;
+/// The robust preset's `K_D` (N m s; the paper's `(8, 15)`).
+pub const ROBUST_KD: [f64; 2] = [12.225098267493461, 12.378525938885593];
+/// The robust preset's anticipation time `T_a` (s; 0.25 before the tuning).
+pub const ROBUST_LOOKAHEAD: f64 = 0.47109525518607476;
+
 /// The distance inputs `d` (signed clipped, m) faded toward far near the goal (module
 /// docs): `e` the largest joint error `max_i |q_i - q_d,i|` (rad), `width` the fade's
 /// (rad, > 0), `d_far` each joint's `Df` (m). With `w = min(e / width, 1)`, a sensed

@@ -14,6 +14,7 @@
 //!                         pub lookahead: f64, pub rate_smoothing: f64,         // s
 //!                         pub goal_fade: Option<f64> }                         // rad
 //! impl FuzzyGains { pub const fn paper_defaults() -> Self; pub const fn robust() -> Self;
+//!                   pub const fn preset_defaults(preset: FuzzyPreset) -> Self;
 //!                   pub fn validate(&self) -> Result<(), ArmError> }
 //! impl Default for FuzzyGains                                     // = paper_defaults()
 //! pub struct FuzzyReactive                                        // Copy, 4.8 kB (two rule bases)
@@ -91,7 +92,8 @@ use fuzzy_core::{paper_rule_base, paper_rule_base_with_table, FuzzyError, PaperF
 
 use crate::control::clearance_rate::ClearanceRates;
 use crate::control::fuzzy_preset::{
-    anticipated_clearance, fold_clearance, goal_faded, with_fold, FuzzyPreset, ROBUST_GOAL_FADE,
+    anticipated_clearance, fold_clearance, goal_faded, with_fold, FuzzyPreset, ROBUST_APPROACH,
+    ROBUST_D_FAR, ROBUST_GOAL_FADE, ROBUST_KD, ROBUST_LOOKAHEAD, ROBUST_TORQUE_GAIN,
 };
 use crate::control::rule_table::{check_tables, joint_tables, ConsequentTable};
 use crate::control::{ControlInput, ControlOutput, Controller, Observation};
@@ -100,7 +102,7 @@ use crate::geometry::proximity::{joint_distances, signed_clipped_distance, Proxi
 use serde::{Deserialize, Serialize};
 
 use crate::model::arm::{TwoLinkArm, PAPER_KD};
-use crate::model::per_joint::per_joint;
+use crate::model::per_joint::per_joint_opt;
 use crate::model::state::{ArmState, Point, Vec2};
 
 /// The error names of the per-joint keys, `[joint 1, joint 2]`.
@@ -124,42 +126,40 @@ const RATE_SMOOTHING: f64 = 0.02;
 /// Configuration of [`FuzzyReactive`], one entry per joint (module docs). This is the
 /// `[controller]` table of `kind = "fuzzy"`: the keys are the paper's names (`E`, `K`,
 /// `Dm`, `Df`, `d_a`, `kd`, `kp`), each `[joint 1, joint 2]` or one number for both, every
-/// one optional ([`FuzzyGains::paper_defaults`]). Errors name the same keys.
+/// one optional: an absent key takes its `preset`'s value ([`FuzzyGains::paper_defaults`],
+/// [`FuzzyGains::robust`]). Errors name the same keys. Written, every key is there (the
+/// optional switches only when set), so a written table reads back equal.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(from = "FuzzyKeys")]
 pub struct FuzzyGains {
     /// `E` (rad): the error at which BN/BP saturate (peaks at `-E, -E/2, 0, E/2, E`).
     /// Finite, > 0.
-    #[serde(rename = "E", deserialize_with = "per_joint")]
+    #[serde(rename = "E")]
     pub e_range: [f64; 2],
     /// `K` (N m per unit consequent): scales the rule-base output (in `[-0.5, 0.5]`).
     /// Finite, >= 0.
-    #[serde(rename = "K", deserialize_with = "per_joint")]
+    #[serde(rename = "K")]
     pub torque_gain: [f64; 2],
     /// `Dm` (m): peaks of L and R at `-Dm`, `+Dm`. Finite, > 0.
-    #[serde(rename = "Dm", deserialize_with = "per_joint")]
+    #[serde(rename = "Dm")]
     pub d_mid: [f64; 2],
     /// `Df` (m): FL and FR are 1 beyond `-Df`, `+Df`. Finite, `> Dm`.
-    #[serde(rename = "Df", deserialize_with = "per_joint")]
+    #[serde(rename = "Df")]
     pub d_far: [f64; 2],
     /// `d_a` (m): minimum approach distance of eq. (11), subtracted from the clearance.
     /// Finite, >= 0.
-    #[serde(rename = "d_a", deserialize_with = "per_joint")]
+    #[serde(rename = "d_a")]
     pub approach: [f64; 2],
     /// `K_D` (N m s): damping. Finite, >= 0.
-    #[serde(deserialize_with = "per_joint")]
     pub kd: [f64; 2],
     /// `K_pa` (N m/rad): optional attractive P term (docs/design.md section 6). Finite, >= 0;
     /// 0 (the paper's law) by default.
-    #[serde(rename = "kp", deserialize_with = "per_joint")]
+    #[serde(rename = "kp")]
     pub kp_attract: [f64; 2],
     /// `table`: per-joint consequent tables replacing Table 2 (dimensionless, rows BN..BP
     /// of `e_f`, columns FL..FR of `d`; [`crate::control::rule_table`]). `None` (the
     /// default): Table 2, and the key is not written (a gains dict without it). Finite entries.
-    #[serde(
-        deserialize_with = "joint_tables",
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub table: Option<[ConsequentTable; 2]>,
     /// `preset`: `"paper"` (default, eq. 17 exactly) or `"robust"` (self-avoidance and
     /// anticipation on unless switched off below; in a scenario the safety filter too).
@@ -175,7 +175,8 @@ pub struct FuzzyGains {
     /// `fold_angle` (rad): the `|q2|` at which self-avoidance reads zero clearance.
     /// Finite, > 0 (2.5).
     pub fold_angle: f64,
-    /// `lookahead` (s): the anticipation time `T_a`. Finite, >= 0 (0.25).
+    /// `lookahead` (s): the anticipation time `T_a`. Finite, >= 0 (0.25; the robust
+    /// preset's [`crate::control::fuzzy_preset::ROBUST_LOOKAHEAD`], 0.471).
     pub lookahead: f64,
     /// `rate_smoothing` (s): smoothing time `T_r` of the closing-speed estimate
     /// ([`crate::control::clearance_rate`]). Finite, >= 0 (0.02).
@@ -225,14 +226,31 @@ impl FuzzyGains {
         }
     }
 
-    /// The robust preset ([`crate::control::fuzzy_preset`]): the paper's gains with
-    /// self-avoidance, anticipation and the goal fade on (`fold_angle` 2.5 rad, `lookahead`
-    /// 0.25 s, `rate_smoothing` 0.02 s, `goal_fade` 0.3 rad); a scenario with it runs the
-    /// safety filter too.
+    /// The robust preset ([`crate::control::fuzzy_preset`]): self-avoidance, anticipation
+    /// and the goal fade on (`fold_angle` 2.5 rad, `lookahead` 0.471 s, `rate_smoothing`
+    /// 0.02 s, `goal_fade` 0.3 rad), with tuned gains (the third round of mined tuning,
+    /// [`crate::control::fuzzy_preset::ROBUST_TORQUE_GAIN`] and its neighbours):
+    /// `K = (29.73, 81.34)` N m, `Df = (0.5025, 0.4583)` m, `d_a = 0.1062` m,
+    /// `K_D = (12.23, 12.38)` N m s; the paper's `E = (1.5, 3.0)` rad and
+    /// `Dm = (0.05, 0.20)` m. A scenario with it runs the safety filter too, with its own
+    /// defaults ([`crate::control::safety::SafetyConfig::robust`]).
     pub const fn robust() -> Self {
         let mut g = Self::paper_defaults();
         g.preset = FuzzyPreset::Robust;
+        g.torque_gain = ROBUST_TORQUE_GAIN;
+        g.d_far = ROBUST_D_FAR;
+        g.approach = [ROBUST_APPROACH; 2];
+        g.kd = ROBUST_KD;
+        g.lookahead = ROBUST_LOOKAHEAD;
         g
+    }
+
+    /// The defaults of `preset`: what a table with only `preset` reads as.
+    pub const fn preset_defaults(preset: FuzzyPreset) -> Self {
+        match preset {
+            FuzzyPreset::Paper => Self::paper_defaults(),
+            FuzzyPreset::Robust => Self::robust(),
+        }
     }
 
     /// Whether self-avoidance is on (`self_avoidance`, else the preset's).
@@ -289,6 +307,63 @@ impl FuzzyGains {
 impl Default for FuzzyGains {
     fn default() -> Self {
         Self::paper_defaults()
+    }
+}
+
+/// The `[controller]` keys of `kind = "fuzzy"` as read: every one optional, an absent one
+/// taking its value from the table's `preset` ([`FuzzyGains::preset_defaults`]). Not a
+/// second schema: [`FuzzyGains`] is what is written and shown; this only holds the keys
+/// until the preset is known. A key added to [`FuzzyGains`] is added here too (the test
+/// `a_written_gains_table_reads_back_equal_whatever_its_preset` fails otherwise, the written
+/// key being unknown here).
+#[derive(Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct FuzzyKeys {
+    #[serde(rename = "E", deserialize_with = "per_joint_opt")]
+    e_range: Option<[f64; 2]>,
+    #[serde(rename = "K", deserialize_with = "per_joint_opt")]
+    torque_gain: Option<[f64; 2]>,
+    #[serde(rename = "Dm", deserialize_with = "per_joint_opt")]
+    d_mid: Option<[f64; 2]>,
+    #[serde(rename = "Df", deserialize_with = "per_joint_opt")]
+    d_far: Option<[f64; 2]>,
+    #[serde(rename = "d_a", deserialize_with = "per_joint_opt")]
+    approach: Option<[f64; 2]>,
+    #[serde(deserialize_with = "per_joint_opt")]
+    kd: Option<[f64; 2]>,
+    #[serde(rename = "kp", deserialize_with = "per_joint_opt")]
+    kp_attract: Option<[f64; 2]>,
+    #[serde(deserialize_with = "joint_tables")]
+    table: Option<[ConsequentTable; 2]>,
+    preset: FuzzyPreset,
+    self_avoidance: Option<bool>,
+    anticipation: Option<bool>,
+    fold_angle: Option<f64>,
+    lookahead: Option<f64>,
+    rate_smoothing: Option<f64>,
+    goal_fade: Option<f64>,
+}
+
+impl From<FuzzyKeys> for FuzzyGains {
+    fn from(k: FuzzyKeys) -> Self {
+        let d = FuzzyGains::preset_defaults(k.preset);
+        FuzzyGains {
+            e_range: k.e_range.unwrap_or(d.e_range),
+            torque_gain: k.torque_gain.unwrap_or(d.torque_gain),
+            d_mid: k.d_mid.unwrap_or(d.d_mid),
+            d_far: k.d_far.unwrap_or(d.d_far),
+            approach: k.approach.unwrap_or(d.approach),
+            kd: k.kd.unwrap_or(d.kd),
+            kp_attract: k.kp_attract.unwrap_or(d.kp_attract),
+            table: k.table,
+            preset: k.preset,
+            self_avoidance: k.self_avoidance,
+            anticipation: k.anticipation,
+            fold_angle: k.fold_angle.unwrap_or(d.fold_angle),
+            lookahead: k.lookahead.unwrap_or(d.lookahead),
+            rate_smoothing: k.rate_smoothing.unwrap_or(d.rate_smoothing),
+            goal_fade: k.goal_fade,
+        }
     }
 }
 

@@ -35,7 +35,8 @@
 //!
 //! [controller]                         # required
 //! kind = "fuzzy"                       # "fuzzy" | "pd_gravity" | "khatib" | "harmonic"
-//! # fuzzy (FuzzyGains::paper_defaults): E, K, Dm, Df, d_a, kd, kp (attractive P term),
+//! # fuzzy (FuzzyGains::paper_defaults; with preset = "robust", FuzzyGains::robust's tuned
+//! #   gains): E, K, Dm, Df, d_a, kd, kp (attractive P term),
 //! #   table, preset ("paper" | "robust"), self_avoidance, anticipation, fold_angle,
 //! #   lookahead, rate_smoothing, goal_fade (docs/design.md section 8)
 //! # pd_gravity (PdGains::paper_defaults): kp, kd
@@ -86,11 +87,11 @@
 //! torque_rate_limit = [2000.0, 2000.0] # N m/s
 //! torque_filter_time_constant = 0.005  # s
 //!
-//! [safety]                             # (none; the robust preset implies the defaults)
+//! [safety]                             # (none; the robust preset implies its own)
 //! enabled = true                       # false: off, also under the robust preset
-//! k0 = 36.0                            # 1/s^2, h'' + k1 h' + k0 h >= 0
-//! k1 = 12.0                            # 1/s
-//! margin = 0.02                        # m kept from every sensed obstacle
+//! k0 = 36.0                            # 1/s^2, h'' + k1 h' + k0 h >= 0 (robust: 199.1)
+//! k1 = 12.0                            # 1/s (robust: 6.190)
+//! margin = 0.02                        # m kept from every sensed obstacle (robust: 0.0472)
 //! joint_range = true                   # q2's range ([limits.q2], else +-2.6 rad) as a barrier
 //! joint_margin = 0.05                  # rad
 //! rate_smoothing = 0.0                 # s, smoothing of the sensed closing speed

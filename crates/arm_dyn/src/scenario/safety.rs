@@ -3,10 +3,7 @@
 //! (docs/design.md section 8).
 
 use crate::control::config::ControllerConfig;
-use crate::control::safety::evasion::{
-    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
-};
-use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE, ROBUST_SWEEP_TIME};
+use crate::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
 use crate::model::arm::TwoLinkArm;
 use crate::scenario::error::{arm_error, ScenarioError};
 use crate::scenario::Scenario;
@@ -15,26 +12,21 @@ use crate::sim::config::Limits;
 impl Scenario {
     /// The safety settings that apply: the `[safety]` table if it is there (`None` when it
     /// says `enabled = false`), else the defaults for the robust fuzzy preset, else none.
-    /// Behind the robust preset an absent `sweep_time` is [`ROBUST_SWEEP_TIME`] (0, off), an
-    /// absent `evasion_horizon` [`ROBUST_EVASION_HORIZON`], `evasion_search`
-    /// [`ROBUST_EVASION_SEARCH`], `return_clearance` [`ROBUST_RETURN_CLEARANCE`] and
-    /// `return_search` [`ROBUST_RETURN_SEARCH`].
+    /// Behind the robust preset an absent key takes the preset's value
+    /// ([`SafetyConfig::with_robust_defaults`]); `k0`, `k1` and `margin` are always set, to
+    /// the values in effect ([`SafetyConfig::with_values_in_effect`]).
     pub fn safety_config(&self) -> Option<SafetyConfig> {
         let robust = matches!(&self.controller, ControllerConfig::Fuzzy(g) if g.preset.is_robust());
-        let mut config = match self.safety {
+        let config = match self.safety {
             Some(c) => c.enabled.then_some(c),
             None => robust.then(SafetyConfig::default),
         }?;
-        if robust {
-            config.sweep_time.get_or_insert(ROBUST_SWEEP_TIME);
-            config.evasion_horizon.get_or_insert(ROBUST_EVASION_HORIZON);
-            config.evasion_search.get_or_insert(ROBUST_EVASION_SEARCH);
+        let config = if robust {
+            config.with_robust_defaults()
+        } else {
             config
-                .return_clearance
-                .get_or_insert(ROBUST_RETURN_CLEARANCE);
-            config.return_search.get_or_insert(ROBUST_RETURN_SEARCH);
-        }
-        Some(config)
+        };
+        Some(config.with_values_in_effect())
     }
 
     /// The safety filter of this scenario ([`Scenario::safety_config`]) for the plant

@@ -12,7 +12,7 @@ use crate::sim::torque_shaping::TorqueShaping;
 impl Scenario {
     /// The scenario as a TOML table in the file layout, keys at their defaults left out
     /// (an empty name or description, default settings, default gains of the chosen
-    /// controller, a zero start velocity...). [`Scenario::from_value`] reads it back equal.
+    /// controller and preset, a zero start velocity...). [`Scenario::from_value`] reads it back equal.
     /// Errors only for values TOML cannot hold (an integer setting beyond `i64::MAX`).
     pub fn to_value(&self) -> Result<toml::Value, ScenarioError> {
         let write = |s: &Scenario| match value_ser::to_value(s, &LAYOUT) {
@@ -25,7 +25,7 @@ impl Scenario {
             name: String::new(),
             description: String::new(),
             arm: self.arm.defaults_of_preset(),
-            controller: self.controller.kind().default_config(),
+            controller: self.controller.defaults_of_preset(),
             start: self.start,
             goal: self.goal,
             obstacles: Vec::new(),

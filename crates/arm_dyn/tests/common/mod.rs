@@ -5,6 +5,8 @@
 //! * the shipped scenarios: [`scenarios_dir`], [`load`], [`run`], [`shipped`];
 //! * the paper's scenes: [`PAPER_START`], [`PAPER_GOAL`], [`paper_obstacles`] (from
 //!   [`PaperCase`], the shipped files compiled in);
+//! * the robust preset's defaults before its tuned set, with which the limits of
+//!   `tests/sim` were traced: [`untuned_robust_gains`], [`untuned_robust_safety`];
 //! * [`proptest_config`], the case count of the long property tests (`PROPTEST_CASES`);
 //! * [`counting_alloc`], the counting global allocator of the targets that check for
 //!   allocations.
@@ -19,6 +21,9 @@ pub mod counting_alloc;
 
 use std::path::PathBuf;
 
+use arm_dyn::control::fuzzy_preset::FuzzyPreset;
+use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+use arm_dyn::control::safety::{SafetyConfig, DEFAULT_K0, DEFAULT_K1, DEFAULT_MARGIN};
 use arm_dyn::geometry::obstacle::Obstacle;
 use arm_dyn::scenario::paper::PaperCase;
 use arm_dyn::scenario::Scenario;
@@ -41,6 +46,29 @@ pub fn load(rel: &str) -> Scenario {
 /// Runs `s`. Panics naming the scenario.
 pub fn run(s: &Scenario) -> SimResult {
     s.run().unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+/// The robust preset's gains before its tuned set was adopted (SUITE.md, "The preset's
+/// defaults become round 3's"): the paper's, with the 0.25 s look ahead.
+pub fn untuned_robust_gains() -> FuzzyGains {
+    FuzzyGains {
+        preset: FuzzyPreset::Robust,
+        ..FuzzyGains::paper_defaults()
+    }
+}
+
+/// `c` with the robust preset's `[safety]` defaults from before its tuned set in every key
+/// it leaves absent that the tuning changed: the generic `k0`, `k1`, `margin`, no sweep,
+/// a 3 s evasion horizon (the keys the set did not touch, absent, stay the preset's).
+pub fn untuned_robust_safety(c: SafetyConfig) -> SafetyConfig {
+    SafetyConfig {
+        k0: c.k0.or(Some(DEFAULT_K0)),
+        k1: c.k1.or(Some(DEFAULT_K1)),
+        margin: c.margin.or(Some(DEFAULT_MARGIN)),
+        sweep_time: c.sweep_time.or(Some(0.0)),
+        evasion_horizon: c.evasion_horizon.or(Some(3.0)),
+        ..c
+    }
 }
 
 /// Every shipped scenario file, `scenarios/*.toml` and `scenarios/limits/*.toml`, sorted.

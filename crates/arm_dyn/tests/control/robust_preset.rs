@@ -5,7 +5,7 @@
 //! goal fade reads far at the goal (the arm rests on a goal within `d_a` of an obstacle)
 //! and leaves the inputs alone beyond its width.
 
-use arm_dyn::control::fuzzy_preset::{goal_faded, ROBUST_GOAL_FADE};
+use arm_dyn::control::fuzzy_preset::{goal_faded, FuzzyPreset, ROBUST_GOAL_FADE};
 use arm_dyn::control::fuzzy_reactive::{FuzzyGains, FuzzyReactive};
 use arm_dyn::control::{control_tick, Controller};
 use arm_dyn::geometry::motion::Motion;
@@ -16,6 +16,8 @@ use arm_dyn::sim::simulator::Simulator;
 use arm_dyn::{ArmState, Point, Vec2};
 use proptest::prelude::*;
 
+/// The robust preset's mechanisms on the paper's gains (the preset's own gains are tuned:
+/// each law is checked with the gains held at the paper's).
 fn robust(self_avoidance: bool, anticipation: bool) -> FuzzyReactive {
     FuzzyReactive::new(
         TwoLinkArm::paper(),
@@ -23,7 +25,8 @@ fn robust(self_avoidance: bool, anticipation: bool) -> FuzzyReactive {
             self_avoidance: Some(self_avoidance),
             anticipation: Some(anticipation),
             goal_fade: Some(0.0),
-            ..FuzzyGains::robust()
+            preset: FuzzyPreset::Robust,
+            ..FuzzyGains::paper_defaults()
         },
     )
     .unwrap()
@@ -237,7 +240,7 @@ fn anticipation_reacts_earlier_to_a_faster_approach_of_the_same_geometry() {
         reaction_clearance(&anticipating, slow),
         reaction_clearance(&anticipating, fast),
     );
-    let t_a = FuzzyGains::robust().lookahead;
+    let t_a = anticipating.gains().lookahead;
     // c_ant = c - T_a r: the fast approach is answered about T_a (fast - slow) farther out.
     assert!(
         a_fast - a_slow >= 0.8 * t_a * (fast - slow),

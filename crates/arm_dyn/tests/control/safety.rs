@@ -224,14 +224,14 @@ fn barrier_rows_match_finite_differences_of_the_clearance() {
                     q + qddot * (0.5 * s * s),
                     &obstacles,
                     link,
-                    cfg.margin,
+                    cfg.margin(),
                 )
             };
             let e = 1e-4;
             let h2_fd = (hs(e) - 2.0 * hs(0.0) + hs(-e)) / (e * e);
             // a . tau - c = h'' + k1 h' + k0 h at rest (h' = 0).
             let h = hs(0.0);
-            let h2_row = row.a[0] * tau.x + row.a[1] * tau.y - row.c - cfg.k0 * h;
+            let h2_row = row.a[0] * tau.x + row.a[1] * tau.y - row.c - cfg.k0() * h;
             assert!(
                 (h2_row - h2_fd).abs() <= 1e-4 * (1.0 + h2_fd.abs()),
                 "q {q:?} link {link}: h'' row {h2_row} vs finite differences {h2_fd}"
@@ -246,8 +246,8 @@ fn barrier_rows_match_finite_differences_of_the_clearance() {
                 f64::INFINITY,
             );
             let row_v = row_of(&rows_v, n_v);
-            let h1_fd = (barrier(&arm, q + qdot * e, &obstacles, link, cfg.margin)
-                - barrier(&arm, q - qdot * e, &obstacles, link, cfg.margin))
+            let h1_fd = (barrier(&arm, q + qdot * e, &obstacles, link, cfg.margin())
+                - barrier(&arm, q - qdot * e, &obstacles, link, cfg.margin()))
                 / (2.0 * e);
             // a = -M^-1 g, so g = -M a: the row's gradient of h.
             let g = -(arm.mass_matrix(q) * Vec2::new(row_v.a[0], row_v.a[1]));

@@ -95,6 +95,81 @@ fn the_minimal_scenario_takes_the_documented_defaults() {
 }
 
 #[test]
+fn an_absent_fuzzy_key_takes_its_presets_value_and_a_written_table_reads_back_equal() {
+    use arm_dyn::control::fuzzy_preset::FuzzyPreset;
+    use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+    let fuzzy = |s: &Scenario| match s.controller {
+        ControllerConfig::Fuzzy(g) => g,
+        other => panic!("{other:?}"),
+    };
+    for (preset, defaults) in [
+        ("paper", FuzzyGains::paper_defaults()),
+        ("robust", FuzzyGains::robust()),
+    ] {
+        let text = MINIMAL.replace(
+            "kind = \"fuzzy\"",
+            &format!("kind = \"fuzzy\"\npreset = \"{preset}\""),
+        );
+        assert_eq!(fuzzy(&Scenario::from_toml_str(&text).unwrap()), defaults);
+        // A key given changes that key only, whatever the preset.
+        let text = text.replace("[start]", "K = 20\nlookahead = 0.1\n[start]");
+        assert_eq!(
+            fuzzy(&Scenario::from_toml_str(&text).unwrap()),
+            FuzzyGains {
+                torque_gain: [20.0, 20.0],
+                lookahead: 0.1,
+                ..defaults
+            }
+        );
+        // Every key away from both presets' values: written, it reads back equal.
+        let mut s = Scenario::from_toml_str(&text).unwrap();
+        let every = FuzzyGains {
+            e_range: [1.1, 2.2],
+            torque_gain: [11.0, 22.0],
+            d_mid: [0.07, 0.17],
+            d_far: [0.27, 0.37],
+            approach: [0.01, 0.02],
+            kd: [3.0, 4.0],
+            kp_attract: [0.5, 0.6],
+            table: Some([[[0.1; 6]; 5], [[-0.2; 6]; 5]]),
+            preset: defaults.preset,
+            self_avoidance: Some(false),
+            anticipation: Some(true),
+            fold_angle: 2.1,
+            lookahead: 0.33,
+            rate_smoothing: 0.044,
+            goal_fade: Some(0.2),
+        };
+        s.controller = ControllerConfig::Fuzzy(every);
+        let back = Scenario::from_toml_str(&s.to_toml_string().unwrap()).unwrap();
+        assert_eq!(fuzzy(&back), every, "{preset}");
+    }
+    // The presets' gains differ (the robust one's are tuned), their E and Dm do not; each
+    // preset's table holding the other's values writes them and reads them back.
+    let (p, r) = (FuzzyGains::paper_defaults(), FuzzyGains::robust());
+    for swapped in [
+        FuzzyGains {
+            preset: FuzzyPreset::Robust,
+            ..p
+        },
+        FuzzyGains {
+            preset: FuzzyPreset::Paper,
+            ..r
+        },
+    ] {
+        let mut s = Scenario::from_toml_str(MINIMAL).unwrap();
+        s.controller = ControllerConfig::Fuzzy(swapped);
+        let back = Scenario::from_value(&s.to_value().unwrap()).unwrap();
+        assert_eq!(fuzzy(&back), swapped);
+    }
+    assert_eq!(
+        (r.preset, r.e_range, r.d_mid),
+        (FuzzyPreset::Robust, p.e_range, p.d_mid)
+    );
+    assert!(r.torque_gain != p.torque_gain && r.d_far != p.d_far && r.kd != p.kd);
+}
+
+#[test]
 fn values_from_a_dict_with_integers_and_scalars_are_accepted() {
     // What a Python dict converted to toml::Value may look like: integers for floats, a
     // scalar for both joints.

@@ -10,7 +10,9 @@ use arm_dyn::control::safety::config::{EvasionSearch, ReturnSearch};
 use arm_dyn::control::safety::evasion::{
     ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
 };
-use arm_dyn::control::safety::{SafetyConfig, ROBUST_SWEEP_TIME};
+use arm_dyn::control::safety::{
+    SafetyConfig, DEFAULT_K1, ROBUST_K0, ROBUST_K1, ROBUST_MARGIN, ROBUST_SWEEP_TIME,
+};
 use arm_dyn::scenario::Scenario;
 
 use crate::common::load;
@@ -30,9 +32,12 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     assert_eq!(r.metrics.min_barrier, None);
 
     let rob = robust(load("paper_case2.toml"));
-    // The defaults, with the robust preset's evasion (the space-time search, return and its
-    // search) and its swept barriers (off).
+    // The defaults, with the robust preset's barrier gains and margin, its evasion (the
+    // space-time search, return and its search) and its swept barriers (5.6 ms).
     let preset = SafetyConfig {
+        k0: Some(ROBUST_K0),
+        k1: Some(ROBUST_K1),
+        margin: Some(ROBUST_MARGIN),
         sweep_time: Some(ROBUST_SWEEP_TIME),
         evasion_horizon: Some(ROBUST_EVASION_HORIZON),
         evasion_search: Some(ROBUST_EVASION_SEARCH),
@@ -41,7 +46,7 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
         ..SafetyConfig::default()
     };
     assert_eq!(rob.safety_config(), Some(preset));
-    assert_eq!(ROBUST_SWEEP_TIME, 0.0);
+    assert_eq!(SafetyConfig::robust(), preset);
     // A [safety] table that sets sweep_time keeps it (1 s switches the sweep on); one that
     // does not gets the preset's.
     let mut swept = rob.clone();
@@ -85,12 +90,18 @@ fn the_filter_runs_with_a_safety_table_or_the_robust_preset_and_never_else() {
     );
     let mut margin = rob.clone();
     margin.safety = Some(SafetyConfig {
-        margin: 0.03,
+        margin: Some(0.03),
         ..SafetyConfig::default()
     });
+    let cfg = margin.safety_config().unwrap();
     assert_eq!(
-        margin.safety_config().unwrap().sweep_time,
-        Some(ROBUST_SWEEP_TIME)
+        (cfg.sweep_time, cfg.k0, cfg.k1, cfg.margin),
+        (
+            Some(ROBUST_SWEEP_TIME),
+            Some(ROBUST_K0),
+            Some(ROBUST_K1),
+            Some(0.03)
+        )
     );
     let mut off = rob.clone();
     off.safety = Some(SafetyConfig {
@@ -188,7 +199,8 @@ fn safety_table_round_trips_and_its_errors_name_the_key() {
     "#;
     let s = Scenario::from_toml_str(text).unwrap();
     let c = s.safety.unwrap();
-    assert_eq!((c.k0, c.k1, c.margin), (25.0, 12.0, 0.03));
+    assert_eq!((c.k0, c.k1, c.margin), (Some(25.0), None, Some(0.03)));
+    assert_eq!((c.k0(), c.k1(), c.margin()), (25.0, DEFAULT_K1, 0.03));
     let back = Scenario::from_toml_str(&s.to_toml_string().unwrap()).unwrap();
     assert_eq!(back, s);
     // An empty [safety] table stays (it switches the filter on).

@@ -1,23 +1,25 @@
 //! The known limits of the method (docs/design.md section 6), each with its scenario in
 //! `scenarios/limits/` (and the Khatib U trap in `scenarios/u_trap.toml`), tested *as
-//! limits*: each must show the failure it documents, never a success. Run with
+//! limits*: each must show the failure it documents, never a success. The robust preset's
+//! were traced with its untuned defaults (`common::untuned_robust_gains`,
+//! `common::untuned_robust_safety`, pinned in the files that run it); each test also
+//! asserts what the preset does now, with its tuned defaults. Run with
 //! `cargo test -p arm_dyn --test sim limits:: -- --nocapture` to read the numbers.
 
 use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
-use arm_dyn::control::pd_gravity::PdGains;
-use arm_dyn::control::safety::config::{EvasionSearch, ReturnSearch};
+use arm_dyn::control::safety::config::ReturnSearch;
 use arm_dyn::control::safety::SafetyConfig;
 use arm_dyn::geometry::motion::Motion;
 use arm_dyn::model::joint_limit::{JointLimit, StopModel};
-use arm_dyn::model::kinematics::Link;
 use arm_dyn::sim::outcome::StopReason;
 use arm_dyn::sim::simulator::SimResult;
 use arm_dyn::{Point, Vec2};
 
-use crate::common::{load, run};
+use crate::common::{load, run, untuned_robust_gains, untuned_robust_safety};
+use crate::safety_limits::previous_preset;
 
-fn report(label: &str, r: &SimResult) {
+pub(crate) fn report(label: &str, r: &SimResult) {
     let m = &r.metrics;
     let q2_max = r.trajectory.q.iter().fold(0.0f64, |a, q| a.max(q[1].abs()));
     eprintln!(
@@ -105,28 +107,40 @@ fn local_minimum_under_the_base_holds_the_paper_law_and_the_robust_return_leads_
     assert!(fold > 1.0, "q2 is only {fold} rad past its goal");
     // The robust preset is not purely reactive (docs/design.md section 6): its return takes
     // the straight way back once it is clear, and return's search plans round the disk
-    // sooner.
-    let mut robust = s.clone();
-    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    let planned = run(&robust);
-    report("local minimum, robust preset", &planned);
-    robust.safety = Some(SafetyConfig {
-        return_search: Some(ReturnSearch::Straight),
-        ..SafetyConfig::default()
-    });
-    let straight = run(&robust);
-    report(
-        "local minimum, robust preset, return's straight course only",
-        &straight,
-    );
-    let (p, q) = (&planned.metrics, &straight.metrics);
-    assert!(p.success && q.success && !p.collided && !q.collided);
-    assert!(
-        p.time_to_goal.unwrap() + 5.0 < q.time_to_goal.unwrap(),
-        "{:?} against {:?}",
-        p.time_to_goal,
-        q.time_to_goal
-    );
+    // sooner. So with its defaults before the tuned set (traced with them) and with the
+    // tuned ones (the preset now), whose straight course alone stalls short of the goal.
+    for (label, gains, safety) in [
+        (
+            "robust preset before its tuned set",
+            untuned_robust_gains(),
+            untuned_robust_safety as fn(SafetyConfig) -> SafetyConfig,
+        ),
+        ("robust preset", FuzzyGains::robust(), |c| c),
+    ] {
+        let mut robust = s.clone();
+        robust.controller = ControllerConfig::Fuzzy(gains);
+        robust.safety = Some(safety(SafetyConfig::default()));
+        let planned = run(&robust);
+        report(&format!("local minimum, {label}"), &planned);
+        robust.safety = Some(safety(SafetyConfig {
+            return_search: Some(ReturnSearch::Straight),
+            ..SafetyConfig::default()
+        }));
+        let straight = run(&robust);
+        report(
+            &format!("local minimum, {label}, return's straight course only"),
+            &straight,
+        );
+        let (p, q) = (&planned.metrics, &straight.metrics);
+        assert!(p.success && !p.collided && !q.collided, "{label}");
+        let searched = p.time_to_goal.unwrap();
+        assert!(
+            q.time_to_goal.is_none_or(|t| searched + 5.0 < t),
+            "{label}: {:?} against {:?}",
+            p.time_to_goal,
+            q.time_to_goal
+        );
+    }
 }
 
 #[test]
@@ -164,32 +178,53 @@ fn without_q2_limits_link_2_folds_through_link_1_and_it_is_reported() {
         assert!(q2_max <= 2.6 + 0.02, "{name}: |q2| reached {q2_max}");
     }
 
-    // The robust preset without the filter's swept barriers (self-avoidance, the filter's
-    // q2 barrier at +-2.6 rad) does not lift this one: the disk corners link 2, the filter
-    // puts the obstacle before the joint range, and the arm still folds, later.
+    // The robust preset before its tuned set without the filter's swept barriers and
+    // evasion (self-avoidance, the filter's q2 barrier at +-2.6 rad) does not lift this one:
+    // the disk corners link 2, the filter puts the obstacle before the joint range, and the
+    // arm still folds, later.
     let mut robust = s.clone();
-    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    robust.safety = Some(SafetyConfig {
+    robust.controller = ControllerConfig::Fuzzy(untuned_robust_gains());
+    let no_sweep = SafetyConfig {
         sweep_time: Some(0.0),
         evasion_horizon: Some(0.0),
         ..SafetyConfig::default()
-    });
+    };
+    robust.safety = Some(untuned_robust_safety(no_sweep));
     let r = run(&robust);
-    report("no q2 limit, robust preset without the sweep", &r);
+    report(
+        "no q2 limit, robust preset before its tuned set, without the sweep",
+        &r,
+    );
     assert!(r.metrics.self_collided, "{:?}", r.metrics.stop_reason);
     assert!(r.metrics.stop_reason.time() > m.stop_reason.time());
     // With them (the previous preset: 1 s sweep, constant-velocity evasion; the sweep time
     // was chosen on suite scenes, never on this one) link 2 leaves the disk's path instead of
-    // folding ahead of it, and so it does with the preset's evasion now (the space-time
-    // search and return, no sweep): no contact of any kind, and the arm ends at its goal
-    // (docs/design.md sections 6 and 8).
-    for (label, safety) in [
+    // folding ahead of it, and so it does with the space-time search and return, no sweep,
+    // and with the preset now (its tuned gains and filter): no contact of any kind, and
+    // the arm ends at its goal (docs/design.md sections 6 and 8). The tuned set does so
+    // even without evasion.
+    let tuned = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    for (label, controller, safety) in [
         (
             "no q2 limit, the previous robust preset (swept barriers)",
-            Some(previous_preset(SafetyConfig::default())),
+            robust.controller,
+            Some(untuned_robust_safety(previous_preset(
+                SafetyConfig::default(),
+            ))),
         ),
-        ("no q2 limit, robust preset", None),
+        (
+            "no q2 limit, robust preset before its tuned set",
+            robust.controller,
+            Some(untuned_robust_safety(SafetyConfig::default())),
+        ),
+        ("no q2 limit, robust preset", tuned, None),
+        (
+            "no q2 limit, robust preset without the sweep",
+            tuned,
+            Some(no_sweep),
+        ),
     ] {
+        robust.controller = controller;
         robust.safety = safety;
         let r = run(&robust);
         report(label, &r);
@@ -278,264 +313,6 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
     report("fast obstacle 0.8 m/s, robust preset", &r);
     assert!(
         !r.metrics.collided && r.metrics.success,
-        "{:?}",
-        r.metrics.stop_reason
-    );
-}
-
-/// docs/design.md section 8: the safety filter keeps the clearance by the smallest change of
-/// torque, which folds the light link 2 first; a slow disk rising under the folded arm then
-/// corners it at the elbow stop, where joint 1 alone cannot open the gap within its limit.
-/// PD plus gravity meets it with or without the swept barriers, the robust preset without
-/// them; with them the robust preset gets out of the disk's path and does not collide, but
-/// is still on its way at the end of the scene, and with the constant-velocity evasion as
-/// well (the preset before the space-time search) it reaches its goal. The preset with the
-/// space-time search and return's straight course only (no sweep) does not collide either
-/// but ends parked folded beside the static disk, 2.7 rad from its goal: a local minimum
-/// after the escape. Return's search (the preset now) leads out of it to the goal (this
-/// scene is of suite seed 2, on which the sweep time and the evasion horizon were chosen,
-/// not return's search: SUITE.md has the held-out measurements).
-#[test]
-fn a_slow_mover_corners_the_folded_arm_behind_the_safety_filter() {
-    let s = load("limits/filter_fold_corner.toml");
-    assert!(s.safety.is_some(), "the scenario runs the filter");
-    let robust = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    let with_sweep = |t: f64| {
-        let mut c = s.safety.unwrap();
-        c.sweep_time = Some(t);
-        // Without evasion: the corner as the barriers alone meet it.
-        c.evasion_horizon = Some(0.0);
-        Some(c)
-    };
-    for (label, controller, safety) in [
-        ("PD plus gravity + filter", s.controller, s.safety),
-        (
-            "PD plus gravity + swept filter",
-            s.controller,
-            with_sweep(1.0),
-        ),
-        ("robust preset without sweep", robust, with_sweep(0.0)),
-    ] {
-        let mut scene = s.clone();
-        scene.controller = controller;
-        scene.safety = safety;
-        let r = run(&scene);
-        report(&format!("fold corner, {label}"), &r);
-        let m = &r.metrics;
-        assert!(
-            matches!(m.stop_reason, StopReason::Collision { obstacle: 2, .. }),
-            "{label}: {:?}",
-            m.stop_reason
-        );
-        // Folded onto the elbow stop (2.6 rad) when the disk arrives, after the filter
-        // could not hold its rows within the torque limits for a long while.
-        assert!(
-            r.final_state.q.y.abs() > 2.55,
-            "{label}: q2 {}",
-            r.final_state.q.y
-        );
-        let infeasible = m.safety_infeasible_ticks.expect("filter metrics");
-        assert!(infeasible > 100, "{label}: {infeasible} infeasible ticks");
-    }
-    // The robust preset with the swept barriers but without evasion leaves the disk's path
-    // and does not collide, still on its way at the end; with the constant-velocity evasion
-    // too (the previous preset: the look ahead sees the disk's path while the arm still
-    // waits in it) it reaches its goal. Both were chosen on suite seed 2, of which this
-    // scene is one.
-    let mut scene = s.clone();
-    scene.controller = robust;
-    scene.safety = with_sweep(1.0);
-    let r = run(&scene);
-    report(
-        "fold corner, robust preset (swept barriers, no evasion)",
-        &r,
-    );
-    assert!(
-        !r.metrics.collided && !r.metrics.success,
-        "{:?}",
-        r.metrics.stop_reason
-    );
-    scene.safety = s.safety.map(|c| SafetyConfig {
-        evasion_horizon: None,
-        ..previous_preset(c)
-    });
-    let r = run(&scene);
-    report(
-        "fold corner, the previous robust preset (swept barriers, constant-velocity evasion)",
-        &r,
-    );
-    assert!(
-        !r.metrics.collided && r.metrics.success,
-        "{:?}",
-        r.metrics.stop_reason
-    );
-    scene.safety = s.safety.map(|c| SafetyConfig {
-        sweep_time: None,
-        evasion_horizon: None,
-        ..c
-    });
-    let r = run(&scene);
-    report("fold corner, robust preset", &r);
-    let m = &r.metrics;
-    assert!(
-        !m.collided && m.success,
-        "{:?}, final error {}",
-        m.stop_reason,
-        m.final_error
-    );
-    let searched = m.time_to_goal.expect("success");
-    // Without return's search (its straight course only) the arm stays clear of the disk
-    // and, after the escape, waits folded beside the static disk: it parked there for good
-    // before evasion's 8 s hold tier (2026-12-24); now it reaches the goal at 21.5 s, long
-    // after return's search (7.1 s).
-    scene.safety = scene.safety.map(|c| SafetyConfig {
-        return_search: Some(ReturnSearch::Straight),
-        ..c
-    });
-    let r = run(&scene);
-    report(
-        "fold corner, robust preset with return's straight course only",
-        &r,
-    );
-    let m = &r.metrics;
-    assert!(
-        !m.collided && m.time_to_goal.is_none_or(|t| t > searched + 5.0),
-        "{:?}, final error {}",
-        m.stop_reason,
-        m.final_error
-    );
-}
-
-/// The robust preset's `[safety]` as it was before the space-time search: 1 s swept
-/// barriers, the 25 constant velocities, no return (each key set, so the preset's present
-/// defaults do not fill them).
-fn previous_preset(c: SafetyConfig) -> SafetyConfig {
-    SafetyConfig {
-        sweep_time: Some(1.0),
-        evasion_search: Some(EvasionSearch::Velocities),
-        return_clearance: Some(0.0),
-        ..c
-    }
-}
-
-/// docs/design.md section 8, evasion's limit: a corner that no constant joint velocity
-/// leaves. A disk crossing just under the shoulder makes link 1 swing ahead of it until it
-/// lies above the disk's path, where link 2 hangs into that path below the static disk;
-/// every one of evasion's 25 candidate velocities then collides within its rollout, the best
-/// of them is to stand still, and the crossing disk touches link 2 (the robust preset as it
-/// was, [`previous_preset`]; the preset now searches cells and time instead and leads out,
-/// `space_time_search_leads_out_of_the_evasion_corner`). Without evasion the same preset
-/// folds link 2 up behind the disk and reaches the goal, as Khatib's controller does; the
-/// paper's law and PD plus gravity are hit by link 1 much earlier. (Suite seed 2, on which
-/// evasion's settings were chosen: a limit of the design, not luck of a held-out scene.)
-#[test]
-fn evasion_holds_still_in_a_corner_no_constant_velocity_leaves() {
-    let mut s = load("limits/evasion_corner_two_movers.toml");
-    assert!(
-        s.safety.is_some(),
-        "the scenario runs the robust preset's filter"
-    );
-    s.safety = s.safety.map(previous_preset);
-    let r = run(&s);
-    report("evasion corner, the previous robust preset", &r);
-    let m = &r.metrics;
-    assert!(
-        matches!(
-            m.stop_reason,
-            StopReason::Collision {
-                link: Link::Second,
-                obstacle: 3,
-                ..
-            }
-        ),
-        "{:?}",
-        m.stop_reason
-    );
-    let evading = m.safety_evasion_fraction.expect("filter metrics");
-    assert!(evading > 0.1, "evading in {evading} of the ticks");
-
-    let mut no_evasion = s.clone();
-    no_evasion.safety = s.safety.map(|c| SafetyConfig {
-        evasion_horizon: Some(0.0),
-        ..c
-    });
-    let r = run(&no_evasion);
-    report("evasion corner, robust preset without evasion", &r);
-    assert!(
-        r.metrics.success && !r.metrics.collided,
-        "{:?}",
-        r.metrics.stop_reason
-    );
-
-    for (label, controller) in [
-        (
-            "the paper's law",
-            ControllerConfig::Fuzzy(FuzzyGains::default()),
-        ),
-        (
-            "PD plus gravity",
-            ControllerConfig::PdGravity(PdGains::default()),
-        ),
-    ] {
-        let mut scene = s.clone();
-        scene.controller = controller;
-        scene.safety = None;
-        let r = run(&scene);
-        report(&format!("evasion corner, {label}"), &r);
-        assert!(
-            matches!(
-                r.metrics.stop_reason,
-                StopReason::Collision {
-                    link: Link::First,
-                    obstacle: 3,
-                    ..
-                }
-            ),
-            "{label}: {:?}",
-            r.metrics.stop_reason
-        );
-    }
-}
-
-/// The same corner with `evasion_search = "space_time"`: a course that bends (cells and
-/// time, not one velocity held) leads out and the arm is never hit, keeping more than the
-/// search's deepest margin (0.06 m; 0.0995 m measured, 0.16 m before evasion's 8 s hold
-/// tier) from every obstacle, where the constant-velocity search above is hit. With the 1 s swept
-/// barriers and no return it then parks folded beside the static disk (the local minimum
-/// of docs/design.md section 6, 3 rad from the goal at the time limit); the robust preset
-/// (the search, return, no sweep) reaches the goal. The search's settings were chosen on
-/// suite seeds 1 and 3-9, not on this scene (seed 2).
-#[test]
-fn space_time_search_leads_out_of_the_evasion_corner() {
-    let s = load("limits/evasion_corner_two_movers.toml");
-    let mut searched = s.clone();
-    searched.safety = s.safety.map(|c| SafetyConfig {
-        evasion_search: Some(EvasionSearch::SpaceTime),
-        ..previous_preset(c)
-    });
-    let r = run(&searched);
-    report(
-        "evasion corner, space-time search, swept barriers, no return",
-        &r,
-    );
-    let m = &r.metrics;
-    assert!(
-        !m.collided && !m.self_collided && !m.success,
-        "{:?}",
-        m.stop_reason
-    );
-    assert!(
-        m.min_clearance > 0.06,
-        "min clearance {} m",
-        m.min_clearance
-    );
-    let evading = m.safety_evasion_fraction.expect("filter metrics");
-    assert!(evading > 0.05, "evading in {evading} of the ticks");
-
-    let r = run(&s);
-    report("evasion corner, robust preset", &r);
-    assert!(
-        r.metrics.success && !r.metrics.collided,
         "{:?}",
         r.metrics.stop_reason
     );

@@ -13,5 +13,6 @@ mod firmware_loop;
 mod fuzz_simulator;
 mod limits;
 mod reach;
+mod safety_limits;
 mod simulator_behaviour;
 mod squeeze;

@@ -200,15 +200,16 @@ fn assert_all_reach_their_goals(scenes: &[(&str, Scenario)]) {
 
 /// A limit (docs/design.md section 6): after an escape upward beside the box, the rising
 /// disk squeezes the arm against it (`scenarios/limits/squeeze_rising_disk_box.toml`, a
-/// held-out suite scene found after the measurement). The robust preset is hit by the
-/// rising disk; the test asserts the failure it documents.
+/// held-out suite scene found after the measurement). The robust preset with its untuned
+/// defaults (which the file pins, as traced) is hit by the rising disk; the test asserts the
+/// failure it documents, and that the tuned defaults pass the scene.
 #[test]
 fn a_rising_disk_still_squeezes_the_escaped_arm_against_the_box() {
     let s = crate::common::load("limits/squeeze_rising_disk_box.toml");
     let r = run(&s);
     let m = &r.metrics;
     eprintln!(
-        "squeeze against the box, robust preset: {:?}, evading {:?} of the ticks",
+        "squeeze against the box, robust preset before its tuned set: {:?}, evading {:?} of the ticks",
         m.stop_reason, m.safety_evasion_fraction
     );
     assert!(
@@ -216,16 +217,35 @@ fn a_rising_disk_still_squeezes_the_escaped_arm_against_the_box() {
         "{:?}",
         m.stop_reason
     );
+    assert_tuned_preset_passes(&s, "squeeze against the box");
+}
+
+/// The preset now (its tuned gains and filter) on `s`, a limit's scene traced with its
+/// defaults before the tuned set (`s` pins those): the goal without a contact of any kind.
+fn assert_tuned_preset_passes(s: &Scenario, label: &str) {
+    use arm_dyn::control::config::ControllerConfig;
+    use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+    let mut tuned = s.clone();
+    tuned.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+    tuned.safety = None;
+    let m = run(&tuned).metrics;
+    eprintln!("{label}, robust preset: {:?}", m.stop_reason);
+    assert!(
+        m.success && !m.collided && !m.self_collided,
+        "{label}: {:?}",
+        m.stop_reason
+    );
 }
 
 /// A limit (docs/design.md section 6): the crossing disk catches the folded arm ahead of it
 /// (`scenarios/limits/crossing_disk_under_the_shoulder.toml`, held-out suite scene 82/65,
-/// traced after the measurement). The robust preset is hit on link 2 by the crossing disk,
+/// traced after the measurement). The robust preset with its untuned defaults (pinned in
+/// the file, as traced) is hit on link 2 by the crossing disk,
 /// though a way out exists with the arm's dynamics and torque limits: from the run's own
 /// state at 3.0 s, PD plus gravity behind the barriers alone (no evasion) to the raised pose
 /// q = (1.6, 0.42) reaches it without a collision, and the crossing disk has passed below
 /// the arm by then (left of the shoulder). The test asserts both: the failure, and that the
-/// scene is not one no controller could pass.
+/// scene is not one no controller could pass; and that the tuned defaults pass it.
 #[test]
 fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
     use arm_dyn::control::config::ControllerConfig;
@@ -239,7 +259,7 @@ fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
     let r = run(&s);
     let m = &r.metrics;
     eprintln!(
-        "crossing disk under the shoulder, robust preset: {:?}, evading {:?} of the ticks",
+        "crossing disk under the shoulder, robust preset before its tuned set: {:?}, evading {:?} of the ticks",
         m.stop_reason, m.safety_evasion_fraction
     );
     assert!(
@@ -295,5 +315,63 @@ fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
     assert!(
         passed < 0.0,
         "the crossing disk has not passed the arm: x = {passed}"
+    );
+    assert_tuned_preset_passes(&s, "crossing disk under the shoulder");
+}
+
+/// A limit of the preset as it is now (docs/design.md section 6): its tuned defaults are
+/// squeezed between the rising disk and the box (`scenarios/limits/squeeze_tuned_preset_box.toml`,
+/// held-out suite scene 140/19, their one collision at up to 0.4 m/s in 21,000 held-out
+/// moving scenes). Link 2 touches the box with the rising disk a few millimetres away, after
+/// the filter could not hold its rows within the torque limits for hundreds of ticks; the
+/// untuned defaults, on the same scene, reach the goal. The test asserts both.
+#[test]
+fn the_tuned_preset_is_squeezed_between_the_rising_disk_and_the_box() {
+    use arm_dyn::control::config::ControllerConfig;
+    use arm_dyn::geometry::proximity::link_clearances;
+    use arm_dyn::model::kinematics::Link;
+    use arm_dyn::Vec2;
+
+    use crate::common::{untuned_robust_gains, untuned_robust_safety};
+
+    let s = crate::common::load("limits/squeeze_tuned_preset_box.toml");
+    assert!(s.safety.is_none(), "the preset's own filter");
+    let r = run(&s);
+    let m = &r.metrics;
+    eprintln!(
+        "squeeze between the rising disk and the box, robust preset: {:?}, {:?} infeasible ticks",
+        m.stop_reason, m.safety_infeasible_ticks
+    );
+    assert!(
+        matches!(
+            m.stop_reason,
+            StopReason::Collision {
+                link: Link::Second,
+                obstacle: 0,
+                ..
+            }
+        ),
+        "{:?}",
+        m.stop_reason
+    );
+    let infeasible = m.safety_infeasible_ticks.expect("filter metrics");
+    assert!(infeasible > 100, "{infeasible} infeasible ticks");
+    // Squeezed: at the contact the rising disk is within a centimetre of link 2 too.
+    let t = m.stop_reason.time();
+    let q = Vec2::from(*r.trajectory.q.last().expect("a recorded run"));
+    let arm = s.build_arm().expect("the scene's arm");
+    let disk = s.obstacles[2].build().expect("the rising disk");
+    let [_, near] = link_clearances(&arm.link_segments(q), arm.radius(), &[disk], t);
+    assert!(near < 0.01, "the rising disk is {near} m from link 2");
+
+    let mut untuned = s.clone();
+    untuned.controller = ControllerConfig::Fuzzy(untuned_robust_gains());
+    untuned.safety = Some(untuned_robust_safety(Default::default()));
+    let u = run(&untuned).metrics;
+    eprintln!("  untuned defaults: {:?}", u.stop_reason);
+    assert!(
+        u.success && !u.collided && !u.self_collided,
+        "{:?}",
+        u.stop_reason
     );
 }

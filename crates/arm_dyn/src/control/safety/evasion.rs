@@ -115,23 +115,9 @@ const SCORE_WEIGHT: f64 = 100.0;
 /// Slack (m) of the rollout's cull over the rounding of the lower bound.
 const CULL_SLACK: f64 = 1e-9;
 
-/// The `evasion_horizon` (s) behind the robust preset when `[safety]` does not set one
-/// (chosen on suite seed 2 among 1, 1.5, 2, 3 and 4 s; SUITE.md measures it on seeds 1 and 3).
-pub const ROBUST_EVASION_HORIZON: f64 = 3.0;
-
-/// The `evasion_search` behind the robust preset when `[safety]` does not set one (its
-/// settings chosen on suite seeds 1 and 3-9; SUITE.md measures it on seeds 18-33).
-pub const ROBUST_EVASION_SEARCH: EvasionSearch = EvasionSearch::SpaceTime;
-
-/// The `return_clearance` (m) behind the robust preset when `[safety]` does not set one
-/// (chosen on suite seed 2 among 0.05, 0.1, 0.15 and 0.2 m; SUITE.md measures it on seeds
-/// 18-33 with the space-time search).
-pub const ROBUST_RETURN_CLEARANCE: f64 = 0.1;
-
-/// The `return_search` behind the robust preset when `[safety]` does not set one (its
-/// speed, horizon and the goal-pose test chosen on suite seeds 3-9; SUITE.md measures it on
-/// seeds 34-49).
-pub const ROBUST_RETURN_SEARCH: ReturnSearch = ReturnSearch::SpaceTime;
+pub use super::config::{
+    ROBUST_EVASION_HORIZON, ROBUST_EVASION_SEARCH, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
+};
 
 /// What evasion reads of the filter: its arm model, settings and joint 2's range.
 #[derive(Clone, Copy)]

@@ -77,10 +77,14 @@
 //! `rate_smoothing` (s, `T_r` of the closing-speed estimate). Defaults: `k1 = 12` 1/s,
 //! `k0 = 36` 1/s^2 (a double pole at -6 1/s: an approach at 0.4 m/s is answered from about
 //! 0.13 m on), `margin = 0.02` m, `joint_range = true`, `joint_margin = 0.05` rad,
-//! `rate_smoothing = 0`, `sweep_time` (s, below; absent = 0, or [`ROBUST_SWEEP_TIME`] behind the robust preset), `torque_bound = [500, 200]` N m (the projection's box for an arm
+//! `rate_smoothing = 0`, `sweep_time` (s, below; absent = 0), `torque_bound = [500, 200]` N m (the projection's box for an arm
 //! without torque limits, widened to hold the nominal torque). The q2 range is the scenario's `[limits.q2]`, or
 //! [`DEFAULT_Q2_RANGE`] without one (inside the geometric fold of link 2 onto link 1,
 //! about 2.8 rad for the paper's arm).
+//! Behind the robust preset the absent keys take the preset's values instead
+//! ([`SafetyConfig::with_robust_defaults`]): `k0 = 199.1` 1/s^2, `k1 = 6.190` 1/s (complex
+//! poles `-3.09 +- 13.8i` 1/s: `h` may dip into the margin), `margin = 0.0472` m,
+//! `sweep_time` [`ROBUST_SWEEP_TIME`] (5.6 ms), with evasion's space-time searches on.
 //!
 //! Cost: one `M^-1`, one forward dynamics at zero torque, `2 n` capsule-obstacle
 //! separations for `n` obstacles (a pair whose bounding circle is beyond the sensing range
@@ -111,7 +115,10 @@ use crate::geometry::proximity::{LinkProximity, Proximity};
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::{ArmState, Vec2};
 use crate::Trig;
-pub use config::SafetyConfig;
+pub use config::{
+    SafetyConfig, DEFAULT_K0, DEFAULT_K1, DEFAULT_MARGIN, ROBUST_K0, ROBUST_K1, ROBUST_MARGIN,
+    ROBUST_SWEEP_TIME,
+};
 pub use projection::{project, HalfPlane, Projection, MAX_BARRIERS, MAX_OBSTACLE_ROWS};
 pub use state::{SafetyState, TRACKED};
 
@@ -121,12 +128,6 @@ const CULL_SLACK: f64 = 1e-9;
 
 /// Poses along a swept obstacle's path besides its current one (`sweep_time`).
 pub const SWEEP_SAMPLES: usize = 4;
-
-/// The `sweep_time` (s) of the filter behind the robust preset when `[safety]` does not set
-/// one: 0, off. (It was 1 s, chosen on suite seed 2 among 0.5, 1 and 2 s before evasion
-/// existed; with the space-time search the swept barriers cost collisions on sixteen
-/// held-out seeds: SUITE.md.)
-pub const ROBUST_SWEEP_TIME: f64 = 0.0;
 
 /// What the filter did in one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -171,6 +172,8 @@ impl SafetyFilter {
                 });
             }
         }
+        // The values in effect, so that `config()` shows them.
+        let config = config.with_values_in_effect();
         Ok(Self {
             arm,
             config,
@@ -212,7 +215,7 @@ impl SafetyFilter {
             .evaluate(memory, &input, obstacles, sensing_range)
     }
 
-    /// The settings.
+    /// The settings (`k0`, `k1` and `margin` the values in effect).
     pub fn config(&self) -> &SafetyConfig {
         &self.config
     }
@@ -329,6 +332,7 @@ impl SafetyFilter {
         // visited in index order, so a tie keeps the earlier one).
         let mut nearest = [f64::INFINITY; 2];
         let cfg = &self.config;
+        let (k0, k1, margin) = (cfg.k0(), cfg.k1(), cfg.margin());
         let dt = input.t - state.t_last;
         let advanced = dt > 0.0 && dt.is_finite();
         state.t_last = input.t;
@@ -416,7 +420,7 @@ impl SafetyFilter {
                 }
                 let s = sep.signed_distance();
                 let sensed_rate = state.update(i, j, s, dt, advanced, cfg.rate_smoothing);
-                let h = s - cfg.margin;
+                let h = s - margin;
                 barrier_min = barrier_min.min(h);
                 if n_rows == MAX_OBSTACLE_ROWS
                     && h.partial_cmp(&hs[n_rows - 1]) != Some(core::cmp::Ordering::Less)
@@ -452,7 +456,7 @@ impl SafetyFilter {
                 };
                 let h_dot = sensed_rate.map_or(-g.dot(&qdot), |r| -r);
                 let a = -(minv * g);
-                let c = g.dot(&qddot0) + n.dot(&drift) - turning - cfg.k1 * h_dot - cfg.k0 * h;
+                let c = g.dot(&qddot0) + n.dot(&drift) - turning - k1 * h_dot - k0 * h;
                 let row = HalfPlane { a: [a.x, a.y], c };
                 // Insert in order of h, dropping the largest when full.
                 let mut k = n_rows.min(MAX_OBSTACLE_ROWS - 1);
@@ -473,7 +477,7 @@ impl SafetyFilter {
             let h_dot = -s * qdot.y;
             let row2 = Vec2::new(minv[(1, 0)], minv[(1, 1)]);
             let a = -row2 * s;
-            let c = s * qddot0.y - cfg.k1 * h_dot - cfg.k0 * h;
+            let c = s * qddot0.y - k1 * h_dot - k0 * h;
             rows[n_rows] = HalfPlane { a: [a.x, a.y], c };
             n_rows += 1;
         }
