@@ -247,6 +247,49 @@ fn control(cr: &mut Criterion) {
         &limited,
         &cycle,
     );
+    // The robust preset's own filter between evaluations (its tuned barrier gains and
+    // margin, its 5.6 ms sweep: the swept rows' cost; evasion off, whose evaluations every
+    // 0.05 s are benched below), and the same tick with the untuned preset (the paper's
+    // gains, the generic filter), side by side.
+    let preset_filter = SafetyFilter::new(
+        limited,
+        SafetyConfig {
+            evasion_horizon: Some(0.0),
+            ..SafetyConfig::robust()
+        },
+        Some(DEFAULT_Q2_RANGE),
+    )
+    .unwrap();
+    let preset_guarded = Filtered {
+        controller: robust,
+        filter: preset_filter,
+        obstacles: &obstacles,
+        sensing_range: SENSING_RANGE,
+    };
+    bench_one_pass(
+        cr,
+        "control_tick/fuzzy_robust_preset_filter_one_pass",
+        &preset_guarded,
+        &limited,
+        &cycle,
+    );
+    let untuned = FuzzyGains {
+        preset: arm_dyn::control::fuzzy_preset::FuzzyPreset::Robust,
+        ..FuzzyGains::paper_defaults()
+    };
+    let untuned_guarded = Filtered {
+        controller: FuzzyReactive::new(limited, untuned).unwrap(),
+        filter,
+        obstacles: &obstacles,
+        sensing_range: SENSING_RANGE,
+    };
+    bench_one_pass(
+        cr,
+        "control_tick/fuzzy_robust_untuned_filtered_one_pass",
+        &untuned_guarded,
+        &limited,
+        &cycle,
+    );
     let paper_guarded = Filtered {
         controller: FuzzyReactive::new(limited, FuzzyGains::paper_defaults()).unwrap(),
         filter,
