@@ -306,3 +306,6 @@ def test_the_robust_filter_is_the_one_a_robust_scenario_runs_and_a_keyword_overr
     assert wider == {**used, "margin": 0.06}
     with pytest.raises(pf.ArmError, match="margin"):
         pf.SafetyFilter.robust(arm(), margin=-1.0)
+    for bogus in (0.1, None):
+        with pytest.raises(TypeError, match="bogus"):
+            pf.SafetyFilter.robust(arm(), bogus=bogus)  # type: ignore[call-arg]

@@ -361,4 +361,10 @@ def test_the_robust_presets_defaults_are_round_3s_published_best_and_the_untuned
     generic = pf.Scenario.from_dict({**base, "controller": {"kind": "pd_gravity"}, "safety": {}}).safety
     assert generic is not None
     assert {k: generic[k] for k in ("k0", "k1", "margin")} == {k: ROBUST_UNTUNED["safety"][k] for k in ("k0", "k1", "margin")}
-    assert generic.get("sweep_time") in (None, 0.0) and ROBUST_UNTUNED["safety"]["sweep_time"] == 0.0
+    # The limit files traced with the untuned defaults pin the same tables (their runs are
+    # bit-identical to before the tuned set: benchmarks/trajectory_hashes.py).
+    pinned = pf.shipped_scenarios()["limits/squeeze_rising_disk_box"]
+    d = pf.load_scenario(pinned).to_dict()
+    assert {k: v for k, v in d["controller"].items() if k != "kind"} == {
+        k: ([v, v] if k == "d_a" else v) for k, v in untuned.items() if k != "kind"}
+    assert d["safety"] == ROBUST_UNTUNED["safety"]

@@ -177,9 +177,11 @@ fn control(cr: &mut Criterion) {
     bench_tick(cr, &PdGravity::paper(), &arm, &obstacles, &cycle);
     bench_tick(cr, &Khatib::paper(), &arm, &obstacles, &cycle);
 
-    // The robust preset (anticipation and self-avoidance), alone and behind the safety
-    // filter (the budget: 300 ns median for the filtered tick with 4 obstacles),
-    // and the filter around the paper's law. The suite's arm: torque limits 150 / 40 N m.
+    // The robust preset's controller (its tuned gains; anticipation and self-avoidance),
+    // alone and behind the generic safety filter (no sweep, no evasion; the budget:
+    // 300 ns median for the filtered tick with 4 obstacles), and the filter around the
+    // paper's law; the preset's own filter further below. The suite's arm: torque limits
+    // 150 / 40 N m.
     let limited = arm.with_torque_limits([150.0, 40.0]).unwrap();
     let robust = FuzzyReactive::new(limited, FuzzyGains::robust()).unwrap();
     let filter =
@@ -305,7 +307,7 @@ fn control(cr: &mut Criterion) {
         &cycle,
     );
 
-    // Evasion's evaluations, by each search (evasion 3 s, no sweep): at every fourth state of
+    // Evasion's evaluations, by each search (evasion over the preset's horizon, 2.96 s, no sweep): at every fourth state of
     // the cycle a disk (r 0.12 m) 0.5 m from the tip heads for it at 0.3 m/s (its direction
     // turning from state to state), beside the scene's static box and disk; the filter's
     // memory primed 60 ms earlier (so the disk's velocity is sensed and the tick evaluates,
@@ -395,7 +397,7 @@ fn control(cr: &mut Criterion) {
         });
     }
 
-    // Return's evaluations, by each return (evasion 3 s, return 0.1 m, no sweep): the
+    // Return's evaluations, by each return (evasion 2.96 s, return 0.1 m, no sweep): the
     // scene's static box and disk alone, each state of the cycle (every fourth) at rest
     // with its goal the state's mirror image (-q1, -q2), so that the straight course often
     // meets an obstacle and the space-time return plans around it. Printed: how many of

@@ -235,9 +235,10 @@ impl PySafetyFilter {
                 kw.set_item(k, v)?;
             }
         }
-        // A keyword passed as None keeps the preset's value, as the constructor's keep theirs.
+        // A setting passed as None keeps the preset's value, as the constructor's keep
+        // theirs; any other keyword goes on to the constructor, which rejects an unknown one.
         for (k, v) in kwargs.into_iter().flat_map(|d| d.iter()) {
-            if !v.is_none() {
+            if !(v.is_none() && kw.contains(&k)?) {
                 kw.set_item(k, v)?;
             }
         }

@@ -62,8 +62,10 @@ pub enum FuzzyPreset {
     /// Eq. (17) exactly (bit-identical to the paper reproduction): no mechanism on.
     #[default]
     Paper,
-    /// The paper's law with self-collision awareness and anticipation on; a scenario
-    /// with it also runs the safety filter (`[safety]`, on unless `enabled = false`).
+    /// The paper's law with self-collision awareness, anticipation and the goal fade on
+    /// and tuned gains ([`ROBUST_TORQUE_GAIN`] and its neighbours); a scenario with it also
+    /// runs the safety filter with its own tuned settings (`[safety]`, on unless
+    /// `enabled = false`).
     Robust,
 }
 

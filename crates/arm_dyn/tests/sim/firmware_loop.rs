@@ -122,9 +122,6 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     use arm_dyn::control::filtered::Filtered;
     use arm_dyn::control::fuzzy_reactive::FuzzyGains;
     use arm_dyn::control::safety::config::EvasionSearch;
-    use arm_dyn::control::safety::evasion::{
-        ROBUST_EVASION_HORIZON, ROBUST_RETURN_CLEARANCE, ROBUST_RETURN_SEARCH,
-    };
     use arm_dyn::control::safety::{SafetyConfig, SafetyFilter, DEFAULT_Q2_RANGE};
     let arm = TwoLinkArm::paper()
         .with_torque_limits([150.0, 40.0])
@@ -161,7 +158,8 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     assert_eq!(allocations() - before, 0, "Filtered::tick allocated");
     assert!(state.is_finite(), "{state:?}");
 
-    // With evasion as the robust preset runs it (each search, and return with its search), ticks that
+    // With the robust preset's own filter (its tuned barriers and sweep, evasion with each
+    // search, and return with its search), ticks that
     // evaluate and evade included: the static box and disk, and a disk 0.5 m to the right of
     // the tip heading for it at 0.3 m/s.
     let tip = arm.link_segments(PAPER_START)[1].1;
@@ -175,11 +173,8 @@ fn robust_fuzzy_tick_allocates_nothing_with_and_without_the_safety_filter() {
     let obstacles = &threatened[..];
     for search in [EvasionSearch::Velocities, EvasionSearch::SpaceTime] {
         let config = SafetyConfig {
-            evasion_horizon: Some(ROBUST_EVASION_HORIZON),
             evasion_search: Some(search),
-            return_clearance: Some(ROBUST_RETURN_CLEARANCE),
-            return_search: Some(ROBUST_RETURN_SEARCH),
-            ..SafetyConfig::default()
+            ..SafetyConfig::robust()
         };
         let evading = Filtered {
             controller: robust,

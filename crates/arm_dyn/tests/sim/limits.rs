@@ -61,34 +61,45 @@ fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
     );
 
     // The robust preset without its goal fade (self-avoidance, anticipation, the safety
-    // filter) parks short the same way: Table 2's CL/CR column still holds it off.
-    let mut robust = s.clone();
-    robust.controller = ControllerConfig::Fuzzy(FuzzyGains {
-        goal_fade: Some(0.0),
-        ..FuzzyGains::robust()
-    });
-    let r = run(&robust);
-    report(
-        "stall near the goal, robust preset without the goal fade",
-        &r,
-    );
-    assert!(
-        matches!(r.metrics.stop_reason, StopReason::Stalled { .. }),
-        "{:?}",
-        r.metrics.stop_reason
-    );
-    // With it (the preset's default; its width was chosen on suite scenes, never on this
-    // one) the distance inputs read far at the goal, the filter keeps the clearance, and the
-    // arm settles on its goal without contact (docs/design.md sections 6 and 8).
-    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    let r = run(&robust);
-    report("stall near the goal, robust preset (goal fade)", &r);
-    assert!(
-        r.metrics.success && !r.metrics.collided,
-        "{:?}",
-        r.metrics.stop_reason
-    );
-    assert!(r.metrics.min_clearance > 0.0);
+    // filter) parks short the same way: Table 2's CL/CR column still holds it off. With it
+    // (the preset's default; its width was chosen on suite scenes, never on this one) the
+    // distance inputs read far at the goal, the filter keeps the clearance, and the arm
+    // settles on its goal without contact (docs/design.md sections 6 and 8). So with the
+    // untuned defaults (traced with them) and with the tuned ones.
+    for (label, gains, safety) in [
+        (
+            "robust preset before its tuned set",
+            untuned_robust_gains(),
+            Some(untuned_robust_safety(SafetyConfig::default())),
+        ),
+        ("robust preset", FuzzyGains::robust(), None),
+    ] {
+        let mut robust = s.clone();
+        robust.safety = safety;
+        robust.controller = ControllerConfig::Fuzzy(FuzzyGains {
+            goal_fade: Some(0.0),
+            ..gains
+        });
+        let r = run(&robust);
+        report(
+            &format!("stall near the goal, {label} without the goal fade"),
+            &r,
+        );
+        assert!(
+            matches!(r.metrics.stop_reason, StopReason::Stalled { .. }),
+            "{label}: {:?}",
+            r.metrics.stop_reason
+        );
+        robust.controller = ControllerConfig::Fuzzy(gains);
+        let r = run(&robust);
+        report(&format!("stall near the goal, {label} (goal fade)"), &r);
+        assert!(
+            r.metrics.success && !r.metrics.collided,
+            "{label}: {:?}",
+            r.metrics.stop_reason
+        );
+        assert!(r.metrics.min_clearance > 0.0, "{label}");
+    }
 }
 
 #[test]
@@ -109,13 +120,14 @@ fn local_minimum_under_the_base_holds_the_paper_law_and_the_robust_return_leads_
     // the straight way back once it is clear, and return's search plans round the disk
     // sooner. So with its defaults before the tuned set (traced with them) and with the
     // tuned ones (the preset now), whose straight course alone stalls short of the goal.
-    for (label, gains, safety) in [
+    for (label, gains, safety, straight_reaches) in [
         (
             "robust preset before its tuned set",
             untuned_robust_gains(),
             untuned_robust_safety as fn(SafetyConfig) -> SafetyConfig,
+            true,
         ),
-        ("robust preset", FuzzyGains::robust(), |c| c),
+        ("robust preset", FuzzyGains::robust(), |c| c, false),
     ] {
         let mut robust = s.clone();
         robust.controller = ControllerConfig::Fuzzy(gains);
@@ -133,6 +145,7 @@ fn local_minimum_under_the_base_holds_the_paper_law_and_the_robust_return_leads_
         );
         let (p, q) = (&planned.metrics, &straight.metrics);
         assert!(p.success && !p.collided && !q.collided, "{label}");
+        assert_eq!(q.success, straight_reaches, "{label}: {:?}", q.stop_reason);
         let searched = p.time_to_goal.unwrap();
         assert!(
             q.time_to_goal.is_none_or(|t| searched + 5.0 < t),
@@ -306,16 +319,27 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
     assert!(margins.windows(2).all(|w| w[1] < w[0]), "{margins:?}");
 
     // The robust preset (anticipation and the safety filter; never tuned on this scene)
-    // answers the 0.8 m/s disk in time and reaches the goal.
-    let mut robust = s.clone();
-    robust.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    let r = run(&robust);
-    report("fast obstacle 0.8 m/s, robust preset", &r);
-    assert!(
-        !r.metrics.collided && r.metrics.success,
-        "{:?}",
-        r.metrics.stop_reason
-    );
+    // answers the 0.8 m/s disk in time and reaches the goal, with its untuned defaults and
+    // with its tuned ones.
+    for (label, gains, safety) in [
+        (
+            "robust preset before its tuned set",
+            untuned_robust_gains(),
+            Some(untuned_robust_safety(SafetyConfig::default())),
+        ),
+        ("robust preset", FuzzyGains::robust(), None),
+    ] {
+        let mut robust = s.clone();
+        robust.controller = ControllerConfig::Fuzzy(gains);
+        robust.safety = safety;
+        let r = run(&robust);
+        report(&format!("fast obstacle 0.8 m/s, {label}"), &r);
+        assert!(
+            !r.metrics.collided && r.metrics.success,
+            "{label}: {:?}",
+            r.metrics.stop_reason
+        );
+    }
 }
 
 #[test]

@@ -44,8 +44,9 @@ motion = {{ kind = "constant_velocity", velocity = [{cv}, 0.0] }}
 }
 
 /// A rising scene of the suite (the paper's box and static disk, the suite's arm, the
-/// robust preset): start and goal (rad) and the rising disk's x (m), start y (m), speed
-/// (m/s) and radius (m).
+/// robust preset with the untuned defaults these scenes were traced with, pinned in the
+/// table: `common::untuned_robust_gains`, `common::untuned_robust_safety`): start and goal
+/// (rad) and the rising disk's x (m), start y (m), speed (m/s) and radius (m).
 fn rising_scene(start: [f64; 2], goal: [f64; 2], rising: [f64; 4]) -> Scenario {
     scene_with(start, goal, rising, "")
 }
@@ -62,6 +63,17 @@ torque_limits = [150.0, 40.0]
 [controller]
 kind = "fuzzy"
 preset = "robust"
+K = [15.0, 70.0]
+Df = [0.15, 0.35]
+d_a = 0.15
+kd = [8.0, 15.0]
+lookahead = 0.25
+[safety]
+k0 = 36.0
+k1 = 12.0
+margin = 0.02
+sweep_time = 0.0
+evasion_horizon = 3.0
 [start]
 q = [{}, {}]
 [goal]
@@ -181,10 +193,26 @@ fn a_swept_return_stays_with_the_controller_when_evasion_has_no_whole_course() {
     assert_all_reach_their_goals(&[("rising 8/18", s)]);
 }
 
-/// Each labelled scene reaches its goal without a collision.
+/// Each labelled scene reaches its goal without a collision, with the untuned defaults it
+/// was traced with (the scene's) and with the preset's tuned ones.
 fn assert_all_reach_their_goals(scenes: &[(&str, Scenario)]) {
-    for (label, s) in scenes {
-        let r = run(s);
+    use arm_dyn::control::config::ControllerConfig;
+    use arm_dyn::control::fuzzy_reactive::FuzzyGains;
+    let tuned: Vec<(String, Scenario)> = scenes
+        .iter()
+        .map(|(label, s)| {
+            let mut t = s.clone();
+            t.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
+            t.safety = None;
+            (format!("{label}, tuned defaults"), t)
+        })
+        .collect();
+    let all = scenes
+        .iter()
+        .map(|(l, s)| (l.to_string(), s.clone()))
+        .chain(tuned);
+    for (label, s) in all {
+        let r = run(&s);
         let m = &r.metrics;
         eprintln!(
             "{label}: {:?}, min clearance {:.3} m",

@@ -90,8 +90,8 @@ pub struct SafetyConfig {
     pub torque_bound: [f64; 2],
     /// `sweep_time` (s): a moving obstacle's barrier is the clearance to the region it
     /// sweeps in the next `sweep_time` seconds at its sensed velocity (module docs).
-    /// Finite, >= 0; 0 is off. Absent: [`crate::control::safety::ROBUST_SWEEP_TIME`] (0)
-    /// behind the robust preset, else 0.
+    /// Finite, >= 0; 0 is off. Absent: [`ROBUST_SWEEP_TIME`] (5.6 ms) behind the robust
+    /// preset, else 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sweep_time: Option<f64>,
     /// `evasion_horizon` (s): the look ahead of evasion, which takes over the nominal torque

@@ -53,7 +53,7 @@
 //! Cost per pair with a moving obstacle: `SWEEP_SAMPLES` more signed distances (closed
 //! form for disks and boxes, the nearest pose's whole separation once; parry's whole
 //! separation at every pose for polygons). Behind the robust preset `T_s` is
-//! [`ROBUST_SWEEP_TIME`] (0: off) unless `[safety]` sets it.
+//! [`ROBUST_SWEEP_TIME`] (5.6 ms, the tuned set's) unless `[safety]` sets it.
 //!
 //! The history ([`SafetyState`]) is kept for the first [`TRACKED`] obstacles (by index);
 //! beyond them `h'` is the obstacle-at-rest value `-g . qdot`, which misses the obstacle's
