@@ -349,7 +349,7 @@ fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
 
 /// A limit of the preset as it is now (docs/design.md section 6): its tuned defaults are
 /// squeezed between the rising disk and the box (`scenarios/limits/squeeze_tuned_preset_box.toml`,
-/// held-out suite scene 140/19, their one collision at up to 0.4 m/s in 21,000 held-out
+/// held-out suite scene 140/19, one of their two collisions at up to 0.4 m/s in 24,000 held-out
 /// moving scenes). Link 2 touches the box with the rising disk a few millimetres away, after
 /// the filter could not hold its rows within the torque limits for hundreds of ticks; the
 /// untuned defaults, on the same scene, reach the goal. The test asserts both.
