@@ -6,7 +6,8 @@
 //! * the paper's scenes: [`PAPER_START`], [`PAPER_GOAL`], [`paper_obstacles`] (from
 //!   [`PaperCase`], the shipped files compiled in);
 //! * the robust preset's defaults before its tuned set, with which the limits of
-//!   `tests/sim` were traced: [`untuned_robust_gains`], [`untuned_robust_safety`];
+//!   `tests/sim` were traced: [`untuned_robust_gains`], [`untuned_robust_safety`],
+//!   [`with_untuned_robust_preset`]; the preset now: [`with_tuned_robust_preset`];
 //! * [`proptest_config`], the case count of the long property tests (`PROPTEST_CASES`);
 //! * [`counting_alloc`], the counting global allocator of the targets that check for
 //!   allocations.
@@ -21,6 +22,7 @@ pub mod counting_alloc;
 
 use std::path::PathBuf;
 
+use arm_dyn::control::config::ControllerConfig;
 use arm_dyn::control::fuzzy_preset::FuzzyPreset;
 use arm_dyn::control::fuzzy_reactive::FuzzyGains;
 use arm_dyn::control::safety::{SafetyConfig, DEFAULT_K0, DEFAULT_K1, DEFAULT_MARGIN};
@@ -68,6 +70,26 @@ pub fn untuned_robust_safety(c: SafetyConfig) -> SafetyConfig {
         sweep_time: c.sweep_time.or(Some(0.0)),
         evasion_horizon: c.evasion_horizon.or(Some(3.0)),
         ..c
+    }
+}
+
+/// `s` run by the robust preset with its untuned defaults: [`untuned_robust_gains`] and
+/// `s`'s `[safety]` table (or an empty one) through [`untuned_robust_safety`].
+pub fn with_untuned_robust_preset(s: &Scenario) -> Scenario {
+    Scenario {
+        controller: ControllerConfig::Fuzzy(untuned_robust_gains()),
+        safety: Some(untuned_robust_safety(s.safety.unwrap_or_default())),
+        ..s.clone()
+    }
+}
+
+/// `s` run by the robust preset as it is now: its tuned gains and the filter it implies
+/// (no `[safety]` table).
+pub fn with_tuned_robust_preset(s: &Scenario) -> Scenario {
+    Scenario {
+        controller: ControllerConfig::Fuzzy(FuzzyGains::robust()),
+        safety: None,
+        ..s.clone()
     }
 }
 

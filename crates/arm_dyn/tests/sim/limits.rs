@@ -41,6 +41,23 @@ pub(crate) fn report(label: &str, r: &SimResult) {
     );
 }
 
+/// What a robust preset makes of a `[safety]` table.
+type SafetyFill = fn(SafetyConfig) -> SafetyConfig;
+
+/// The robust preset with its untuned defaults (traced with them) and as it is now (tuned):
+/// a label, the gains, and what the preset makes of a `[safety]` table (the tuned preset
+/// fills it itself).
+fn robust_presets() -> [(&'static str, FuzzyGains, SafetyFill); 2] {
+    [
+        (
+            "robust preset before its tuned set",
+            untuned_robust_gains(),
+            untuned_robust_safety,
+        ),
+        ("robust preset", FuzzyGains::robust(), |c| c),
+    ]
+}
+
 #[test]
 fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
     let s = load("limits/stall_goal_near_obstacle.toml");
@@ -66,16 +83,9 @@ fn stall_a_goal_near_an_obstacle_ends_off_the_goal() {
     // distance inputs read far at the goal, the filter keeps the clearance, and the arm
     // settles on its goal without contact (docs/design.md sections 6 and 8). So with the
     // untuned defaults (traced with them) and with the tuned ones.
-    for (label, gains, safety) in [
-        (
-            "robust preset before its tuned set",
-            untuned_robust_gains(),
-            Some(untuned_robust_safety(SafetyConfig::default())),
-        ),
-        ("robust preset", FuzzyGains::robust(), None),
-    ] {
+    for (label, gains, safety) in robust_presets() {
         let mut robust = s.clone();
-        robust.safety = safety;
+        robust.safety = Some(safety(SafetyConfig::default()));
         robust.controller = ControllerConfig::Fuzzy(FuzzyGains {
             goal_fade: Some(0.0),
             ..gains
@@ -120,15 +130,9 @@ fn local_minimum_under_the_base_holds_the_paper_law_and_the_robust_return_leads_
     // the straight way back once it is clear, and return's search plans round the disk
     // sooner. So with its defaults before the tuned set (traced with them) and with the
     // tuned ones (the preset now), whose straight course alone stalls short of the goal.
-    for (label, gains, safety, straight_reaches) in [
-        (
-            "robust preset before its tuned set",
-            untuned_robust_gains(),
-            untuned_robust_safety as fn(SafetyConfig) -> SafetyConfig,
-            true,
-        ),
-        ("robust preset", FuzzyGains::robust(), |c| c, false),
-    ] {
+    for ((label, gains, safety), straight_reaches) in
+        robust_presets().into_iter().zip([true, false])
+    {
         let mut robust = s.clone();
         robust.controller = ControllerConfig::Fuzzy(gains);
         robust.safety = Some(safety(SafetyConfig::default()));
@@ -321,17 +325,10 @@ fn a_fast_head_on_obstacle_still_hits_the_arm() {
     // The robust preset (anticipation and the safety filter; never tuned on this scene)
     // answers the 0.8 m/s disk in time and reaches the goal, with its untuned defaults and
     // with its tuned ones.
-    for (label, gains, safety) in [
-        (
-            "robust preset before its tuned set",
-            untuned_robust_gains(),
-            Some(untuned_robust_safety(SafetyConfig::default())),
-        ),
-        ("robust preset", FuzzyGains::robust(), None),
-    ] {
+    for (label, gains, safety) in robust_presets() {
         let mut robust = s.clone();
         robust.controller = ControllerConfig::Fuzzy(gains);
-        robust.safety = safety;
+        robust.safety = Some(safety(SafetyConfig::default()));
         let r = run(&robust);
         report(&format!("fast obstacle 0.8 m/s, {label}"), &r);
         assert!(

@@ -13,7 +13,9 @@ use arm_dyn::control::safety::SafetyConfig;
 use arm_dyn::model::kinematics::Link;
 use arm_dyn::sim::outcome::StopReason;
 
-use crate::common::{load, run, untuned_robust_gains, untuned_robust_safety};
+use crate::common::{
+    load, run, untuned_robust_gains, untuned_robust_safety, with_tuned_robust_preset,
+};
 use crate::limits::report;
 
 /// docs/design.md section 8: the safety filter keeps the clearance by the smallest change of
@@ -294,9 +296,7 @@ fn space_time_search_leads_out_of_the_evasion_corner() {
     // The scene's robust preset (its defaults before the tuned set) and the preset now (the
     // tuned gains and filter; seed 2 gave the tuning its training scenes, this one not among
     // them) both reach the goal.
-    let mut tuned = s.clone();
-    tuned.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    tuned.safety = Some(SafetyConfig::default());
+    let tuned = with_tuned_robust_preset(&s);
     for (label, scene) in [
         ("robust preset before its tuned set", &s),
         ("robust preset", &tuned),

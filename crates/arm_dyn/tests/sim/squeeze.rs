@@ -15,7 +15,7 @@
 use arm_dyn::scenario::Scenario;
 use arm_dyn::sim::outcome::StopReason;
 
-use crate::common::run;
+use crate::common::{run, with_tuned_robust_preset, with_untuned_robust_preset};
 
 /// A two_movers scene of the suite: start and goal (rad), the rising disk's x (m), start y
 /// (m), speed (m/s) and radius (m), and the crossing disk's start (m), speed (m/s, signed
@@ -44,9 +44,9 @@ motion = {{ kind = "constant_velocity", velocity = [{cv}, 0.0] }}
 }
 
 /// A rising scene of the suite (the paper's box and static disk, the suite's arm, the
-/// robust preset with the untuned defaults these scenes were traced with, pinned in the
-/// table: `common::untuned_robust_gains`, `common::untuned_robust_safety`): start and goal
-/// (rad) and the rising disk's x (m), start y (m), speed (m/s) and radius (m).
+/// robust preset with the untuned defaults these scenes were traced with,
+/// [`with_untuned_robust_preset`]): start and goal (rad) and the rising disk's x (m), start y
+/// (m), speed (m/s) and radius (m).
 fn rising_scene(start: [f64; 2], goal: [f64; 2], rising: [f64; 4]) -> Scenario {
     scene_with(start, goal, rising, "")
 }
@@ -63,17 +63,6 @@ torque_limits = [150.0, 40.0]
 [controller]
 kind = "fuzzy"
 preset = "robust"
-K = [15.0, 70.0]
-Df = [0.15, 0.35]
-d_a = 0.15
-kd = [8.0, 15.0]
-lookahead = 0.25
-[safety]
-k0 = 36.0
-k1 = 12.0
-margin = 0.02
-sweep_time = 0.0
-evasion_horizon = 3.0
 [start]
 q = [{}, {}]
 [goal]
@@ -98,6 +87,7 @@ motion = {{ kind = "constant_velocity", velocity = [0.0, {rv}] }}
 {more}"#,
         start[0], start[1], goal[0], goal[1]
     ))
+    .map(|s| with_untuned_robust_preset(&s))
     .expect("a valid scene")
 }
 
@@ -196,34 +186,27 @@ fn a_swept_return_stays_with_the_controller_when_evasion_has_no_whole_course() {
 /// Each labelled scene reaches its goal without a collision, with the untuned defaults it
 /// was traced with (the scene's) and with the preset's tuned ones.
 fn assert_all_reach_their_goals(scenes: &[(&str, Scenario)]) {
-    use arm_dyn::control::config::ControllerConfig;
-    use arm_dyn::control::fuzzy_reactive::FuzzyGains;
-    let tuned: Vec<(String, Scenario)> = scenes
-        .iter()
-        .map(|(label, s)| {
-            let mut t = s.clone();
-            t.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-            t.safety = None;
-            (format!("{label}, tuned defaults"), t)
-        })
-        .collect();
-    let all = scenes
-        .iter()
-        .map(|(l, s)| (l.to_string(), s.clone()))
-        .chain(tuned);
-    for (label, s) in all {
-        let r = run(&s);
-        let m = &r.metrics;
-        eprintln!(
-            "{label}: {:?}, min clearance {:.3} m",
-            m.stop_reason, m.min_clearance
-        );
-        assert!(
-            m.success && !m.collided && !m.self_collided,
-            "{label}: {:?}",
-            m.stop_reason
+    for (label, s) in scenes {
+        assert_reaches(label, s);
+        assert_reaches(
+            &format!("{label}, tuned defaults"),
+            &with_tuned_robust_preset(s),
         );
     }
+}
+
+/// `s` reaches its goal without a contact of any kind.
+fn assert_reaches(label: &str, s: &Scenario) {
+    let m = run(s).metrics;
+    eprintln!(
+        "{label}: {:?}, min clearance {:.3} m",
+        m.stop_reason, m.min_clearance
+    );
+    assert!(
+        m.success && !m.collided && !m.self_collided,
+        "{label}: {:?}",
+        m.stop_reason
+    );
 }
 
 /// A limit (docs/design.md section 6): after an escape upward beside the box, the rising
@@ -251,17 +234,9 @@ fn a_rising_disk_still_squeezes_the_escaped_arm_against_the_box() {
 /// The preset now (its tuned gains and filter) on `s`, a limit's scene traced with its
 /// defaults before the tuned set (`s` pins those): the goal without a contact of any kind.
 fn assert_tuned_preset_passes(s: &Scenario, label: &str) {
-    use arm_dyn::control::config::ControllerConfig;
-    use arm_dyn::control::fuzzy_reactive::FuzzyGains;
-    let mut tuned = s.clone();
-    tuned.controller = ControllerConfig::Fuzzy(FuzzyGains::robust());
-    tuned.safety = None;
-    let m = run(&tuned).metrics;
-    eprintln!("{label}, robust preset: {:?}", m.stop_reason);
-    assert!(
-        m.success && !m.collided && !m.self_collided,
-        "{label}: {:?}",
-        m.stop_reason
+    assert_reaches(
+        &format!("{label}, robust preset"),
+        &with_tuned_robust_preset(s),
     );
 }
 
@@ -355,12 +330,9 @@ fn a_crossing_disk_catches_the_folded_arm_though_a_way_out_exists() {
 /// untuned defaults, on the same scene, reach the goal. The test asserts both.
 #[test]
 fn the_tuned_preset_is_squeezed_between_the_rising_disk_and_the_box() {
-    use arm_dyn::control::config::ControllerConfig;
     use arm_dyn::geometry::proximity::link_clearances;
     use arm_dyn::model::kinematics::Link;
     use arm_dyn::Vec2;
-
-    use crate::common::{untuned_robust_gains, untuned_robust_safety};
 
     let s = crate::common::load("limits/squeeze_tuned_preset_box.toml");
     assert!(s.safety.is_none(), "the preset's own filter");
@@ -392,10 +364,7 @@ fn the_tuned_preset_is_squeezed_between_the_rising_disk_and_the_box() {
     let [_, near] = link_clearances(&arm.link_segments(q), arm.radius(), &[disk], t);
     assert!(near < 0.01, "the rising disk is {near} m from link 2");
 
-    let mut untuned = s.clone();
-    untuned.controller = ControllerConfig::Fuzzy(untuned_robust_gains());
-    untuned.safety = Some(untuned_robust_safety(Default::default()));
-    let u = run(&untuned).metrics;
+    let u = run(&with_untuned_robust_preset(&s)).metrics;
     eprintln!("  untuned defaults: {:?}", u.stop_reason);
     assert!(
         u.success && !u.collided && !u.self_collided,
