@@ -70,8 +70,10 @@
 //! distance; the separation only when it is within `m`), and for a last-layer cell that
 //! could be the best, up to 32 more checks against the movers (the hold tiers, every cell
 //! until one holds the long hold, then only those nearer the goal; return's aim: every cell
-//! nearer the goal than the best so far, up to 35 checks); three `49 x 49` byte arrays and
-//! each joint's 49 sines and cosines on the stack (8.8 KB). No allocation. Measured:
+//! nearer the goal than the best so far, up to 35 checks); a `49 x 49` byte array (the
+//! static checks), two `51 x 51` ones (two layers' labels, with a border of unreached
+//! cells), the layer's 49 mean steps and each joint's 49 sines and cosines on the stack
+//! (9.6 KB). No allocation. Measured:
 //! BENCHMARKS.md ("Evasion's space-time search").
 
 use crate::control::safety::state::TRACKED;
@@ -81,11 +83,13 @@ use crate::geometry::obstacle::Obstacle;
 use crate::model::arm::TwoLinkArm;
 use crate::model::state::{Point, Vec2};
 use crate::Trig;
+pub use labels::SEARCH_HALF_WIDTH;
+use labels::{offset, step_of, Labels, Means, N, START, W};
+
+mod labels;
 
 /// Cell size (rad) on both joints.
 pub const SEARCH_CELL: f64 = 0.15;
-/// Cells either side of the arm's joint angles, and the most layers.
-pub const SEARCH_HALF_WIDTH: usize = 24;
 /// Clearances (m) of evasion's two passes: through every layer, then the deepest (the
 /// first chosen on suite seeds 3-17 among 0.12, 0.14, 0.16 and 0.2 m).
 pub const EVADE_MARGINS: [f64; 2] = [0.16, 0.06];
@@ -99,23 +103,6 @@ pub const SEARCH_HOLD: f64 = 3.0;
 pub const SEARCH_LONG_HOLD: f64 = 8.0;
 /// Step (s) of that check.
 const HOLD_STEP: f64 = 0.25;
-
-const W: usize = SEARCH_HALF_WIDTH;
-const N: usize = 2 * W + 1;
-/// A cell's label: 0 unreached, `1 + 3 (di + 1) + (dj + 1)` the first step `(di, dj)`.
-const START: u8 = 10;
-/// Predecessor offsets, in the order of the module docs.
-const STEPS: [(i64, i64); 9] = [
-    (0, 0),
-    (0, -1),
-    (0, 1),
-    (-1, 0),
-    (-1, -1),
-    (-1, 1),
-    (1, 0),
-    (1, -1),
-    (1, 1),
-];
 
 /// The obstacles as the search sees them at the evaluation's time `t`.
 pub(crate) struct Scene<'a> {
@@ -167,31 +154,79 @@ impl<'a> Scene<'a> {
         }
     }
 
-    /// Whether both capsules keep `margin` from every sensed obstacle with `moving` sensed
-    /// velocity (`true`: a velocity other than zero), each at `x_j + u_j tau`.
-    fn clear(&self, preps: &[Prepared; 2], tau: f64, margin: f64, moving: bool) -> bool {
+    /// Whether both capsules keep `margin` from every sensed obstacle without a sensed
+    /// velocity (static and untracked ones, and tracked ones sensed at rest), where it is
+    /// now.
+    fn clear_of_statics(&self, preps: &[Prepared; 2], margin: f64) -> bool {
         for (j, obstacle) in self.obstacles.iter().enumerate() {
-            let u = self.velocity(j);
-            if (u != Vec2::zeros()) != moving {
+            if self.velocity(j) != Vec2::zeros() {
                 continue;
             }
             let Some(now) = self.posed(j) else {
                 continue;
             };
-            let at: Point = now + u * tau;
-            for prep in preps {
-                if lower_bound(prep, obstacle, at) >= margin {
-                    continue;
-                }
-                // NaN-safe: a NaN separation is not clear.
-                let s = separation_prepared(prep, obstacle, at).signed_distance();
-                if s.partial_cmp(&margin) == Some(core::cmp::Ordering::Less) || s.is_nan() {
-                    return false;
-                }
+            if !pair_clear(preps, obstacle, now, margin) {
+                return false;
             }
         }
         true
     }
+
+    /// The sensed movers (a velocity other than zero; tracked obstacles only) posed at
+    /// `x_j + u_j tau`, once for every cell of a layer (or hold step).
+    fn movers_at(&self, tau: f64) -> Movers {
+        let mut movers = Movers {
+            at: [(0, Point::origin()); TRACKED],
+            n: 0,
+        };
+        for j in 0..self.obstacles.len().min(TRACKED) {
+            let u = self.velocity[j];
+            if u == Vec2::zeros() {
+                continue;
+            }
+            let Some(now) = self.tracked[j] else {
+                continue;
+            };
+            movers.at[movers.n] = (j, now + u * tau);
+            movers.n += 1;
+        }
+        movers
+    }
+
+    /// Whether both capsules keep `margin` from the movers posed at `movers` (of
+    /// [`Self::movers_at`]).
+    #[inline(always)]
+    fn clear_of(&self, preps: &[Prepared; 2], movers: &Movers, margin: f64) -> bool {
+        for &(j, at) in &movers.at[..movers.n] {
+            if !pair_clear(preps, &self.obstacles[j], at, margin) {
+                return false;
+            }
+        }
+        true
+    }
+}
+
+/// The sensed movers posed at one time: `(index, position)`, the first `n` entries.
+#[derive(Clone, Copy)]
+struct Movers {
+    at: [(usize, Point); TRACKED],
+    n: usize,
+}
+
+/// Whether both capsules keep `margin` from `obstacle` posed at `at` (a lower bound first;
+/// the separation only when it is within `margin`; NaN is not clear).
+#[inline(always)]
+fn pair_clear(preps: &[Prepared; 2], obstacle: &Obstacle, at: Point, margin: f64) -> bool {
+    for prep in preps {
+        if lower_bound(prep, obstacle, at) >= margin {
+            continue;
+        }
+        let s = separation_prepared(prep, obstacle, at).signed_distance();
+        if s.partial_cmp(&margin) == Some(core::cmp::Ordering::Less) || s.is_nan() {
+            return false;
+        }
+    }
+    true
 }
 
 /// What the search looks for (module docs): a way out for evasion, or a way back to the
@@ -249,7 +284,7 @@ impl SpaceTime<'_> {
         if aim == Aim::Return {
             let at = Trig::new(goal);
             let preps = Prepared::links(&self.arm.link_segments_at(&at), self.arm.radius());
-            if !scene.clear(&preps, 0.0, whole, false) {
+            if !scene.clear_of_statics(&preps, whole) {
                 return Err(Miss::Leave);
             }
         }
@@ -286,18 +321,27 @@ impl SpaceTime<'_> {
             .clamp(1, W);
         // 0 unknown, 1 clear, 2 blocked: each cell's static obstacles, checked once.
         let mut statics = [[0u8; N]; N];
-        let mut reached = [[0u8; N]; N];
-        reached[W][W] = START;
+        // The layer before and the layer being built, swapped after each layer (not
+        // copied): layer k writes every cell of its square, which holds every cell the
+        // buffer's layer k - 2 reached.
+        let (mut before, mut building) = (Labels::EMPTY, Labels::EMPTY);
+        let (mut reached, mut next) = (&mut before, &mut building);
+        reached.set(W, W, START);
         let mut best: Option<Best> = None;
         // The deepest layer reached (evasion's best cell is always in it).
         let mut depth = 0;
         for k in 1..=layers {
             let tau = k as f64 * dt;
-            let mut next = [[0u8; N]; N];
+            let mean = Means::of_layer(k);
+            let movers = scene.movers_at(tau);
             let mut any = false;
+            // (i, j) is a cell: it indexes the labels, the trig tables and the static checks.
+            #[allow(clippy::needless_range_loop)]
             for i in (W - k)..=(W + k) {
                 for j in (W - k)..=(W + k) {
-                    let label = inherited(&reached, i, j, k);
+                    let label = reached.inherited(i, j, &mean);
+                    // Unreached unless it passes every check below.
+                    next.set(i, j, 0);
                     if label == 0 {
                         continue;
                     }
@@ -311,13 +355,13 @@ impl SpaceTime<'_> {
                     let at = Trig::from_sin_cos(trig.q1[i], trig.q2[j]);
                     let preps = Prepared::links(&self.arm.link_segments_at(&at), self.arm.radius());
                     if statics[i][j] == 0 {
-                        statics[i][j] = if scene.clear(&preps, 0.0, margin, false) {
+                        statics[i][j] = if scene.clear_of_statics(&preps, margin) {
                             1
                         } else {
                             2
                         };
                     }
-                    if statics[i][j] == 2 || !scene.clear(&preps, tau, margin, true) {
+                    if statics[i][j] == 2 || !scene.clear_of(&preps, &movers, margin) {
                         continue;
                     }
                     let e = qc - goal;
@@ -368,7 +412,7 @@ impl SpaceTime<'_> {
                             }
                         }
                     }
-                    next[i][j] = label;
+                    next.set(i, j, label);
                     any = true;
                 }
             }
@@ -376,7 +420,7 @@ impl SpaceTime<'_> {
                 break;
             }
             depth = k;
-            reached = next;
+            core::mem::swap(&mut reached, &mut next);
         }
         if whole && depth < layers {
             return Err(Miss::Leave);
@@ -461,49 +505,6 @@ struct Tables {
     q2: [(f64, f64); N],
 }
 
-/// The label of the first step `(di, dj)` (each in -1..=1): `1 + 3 (di + 1) + (dj + 1)`.
-fn label_of(di: i64, dj: i64) -> u8 {
-    (1 + 3 * (di + 1) + (dj + 1)) as u8
-}
-
-/// The first step `(di, dj)` a label (1..=9) names; [`label_of`]'s inverse.
-fn step_of(label: u8) -> (i64, i64) {
-    let l = i64::from(label) - 1;
-    (l / 3 - 1, l % 3 - 1)
-}
-
-/// The cell's offset (cells) from the arm's.
-fn offset(i: usize) -> f64 {
-    i as f64 - W as f64
-}
-
-/// The label cell `(i, j)` of layer `k` inherits from its reached predecessors (0: none):
-/// of their first steps, the one nearest (squared distance, first in [`STEPS`] order on
-/// ties) to the mean step `(i - W, j - W) / k` that reaches the cell from the start.
-fn inherited(reached: &[[u8; N]; N], i: usize, j: usize, k: usize) -> u8 {
-    let (mi, mj) = (offset(i) / k as f64, offset(j) / k as f64);
-    let mut best: Option<(f64, u8)> = None;
-    for (di, dj) in STEPS {
-        let (pi, pj) = (i as i64 + di, j as i64 + dj);
-        if !(0..N as i64).contains(&pi) || !(0..N as i64).contains(&pj) {
-            continue;
-        }
-        let label = match reached[pi as usize][pj as usize] {
-            0 => continue,
-            // A first step: the label names the step from the start to this cell.
-            START => label_of(i as i64 - W as i64, j as i64 - W as i64),
-            l => l,
-        };
-        let (si, sj) = step_of(label);
-        let (si, sj) = (si as f64 - mi, sj as f64 - mj);
-        let d = si * si + sj * sj;
-        if best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, label));
-        }
-    }
-    best.map_or(0, |(_, l)| l)
-}
-
 /// Evasion's hold tiers: a last-layer cell that, held still, stays clear of the movers
 /// [`SEARCH_HOLD`] seconds (`SHORT`) or [`SEARCH_LONG_HOLD`] (`LONG`); 0 for less.
 const SHORT: u8 = 1;
@@ -539,7 +540,9 @@ fn held_steps(
     margin: f64,
 ) -> usize {
     (1..=steps)
-        .take_while(|&n| scene.clear(preps, tau + n as f64 * HOLD_STEP, margin, true))
+        .take_while(|&n| {
+            scene.clear_of(preps, &scene.movers_at(tau + n as f64 * HOLD_STEP), margin)
+        })
         .count()
 }
 

@@ -3,6 +3,7 @@
 
 use std::collections::BTreeSet;
 
+use super::labels::STEPS;
 use super::*;
 use crate::geometry::capsule::LinkCapsule;
 use crate::geometry::distance::capsule_obstacle_parry;
