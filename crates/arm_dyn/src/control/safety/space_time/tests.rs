@@ -479,3 +479,76 @@ fn return_search_steps_onto_a_shortest_course_to_the_cell_nearest_the_goal() {
          pass), {detours} detours, {waits} waits, {swept} swept ({swept_reached} with cells reached)"
     );
 }
+
+/// The inheritance rule as first written: every predecessor's distance computed, bounds
+/// checked, in [`STEPS`] order (the reference of [`Labels::inherited`]'s shortcuts).
+fn inherited_in_full(reached: &[[u8; N]; N], i: usize, j: usize, k: usize) -> u8 {
+    let (mi, mj) = (offset(i) / k as f64, offset(j) / k as f64);
+    let mut best: Option<(f64, u8)> = None;
+    for (di, dj) in STEPS {
+        let (pi, pj) = (i as i64 + di, j as i64 + dj);
+        if !(0..N as i64).contains(&pi) || !(0..N as i64).contains(&pj) {
+            continue;
+        }
+        let label = match reached[pi as usize][pj as usize] {
+            0 => continue,
+            START => 1 + 3 * (i as i64 - W as i64 + 1) as u8 + (j as i64 - W as i64 + 1) as u8,
+            l => l,
+        };
+        let (si, sj) = step_of(label);
+        let (si, sj) = (si as f64 - mi, sj as f64 - mj);
+        let d = si * si + sj * sj;
+        if best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, label));
+        }
+    }
+    best.map_or(0, |(_, l)| l)
+}
+
+#[test]
+fn a_cells_inherited_label_is_the_full_rules_on_random_layers() {
+    let mut seed = 0x3c6e_f372_fe94_f82b;
+    let mut nonzero = 0;
+    for case in 0..400 {
+        let k = 1 + case % W;
+        // Layer k - 1's labels: sparse, dense, or patches of one label, as a search makes.
+        let density = [0.1, 0.5, 0.95][case % 3];
+        let mut full = [[0u8; N]; N];
+        let mut grid = Labels::EMPTY;
+        if k == 1 {
+            full[W][W] = START;
+            grid.set(W, W, START);
+        } else {
+            let r = k - 1;
+            let patch = 1 + (uniform(&mut seed, 0.0, 9.0) as u8).min(8);
+            // (i, j) is a cell of both grids.
+            #[allow(clippy::needless_range_loop)]
+            for i in (W - r)..=(W + r) {
+                for j in (W - r)..=(W + r) {
+                    if uniform(&mut seed, 0.0, 1.0) < density {
+                        let l = if case % 2 == 0 {
+                            patch
+                        } else {
+                            1 + (uniform(&mut seed, 0.0, 9.0) as u8).min(8)
+                        };
+                        full[i][j] = l;
+                        grid.set(i, j, l);
+                    }
+                }
+            }
+        }
+        let mean = Means::of_layer(k);
+        for i in (W - k)..=(W + k) {
+            for j in (W - k)..=(W + k) {
+                let want = inherited_in_full(&full, i, j, k);
+                assert_eq!(
+                    grid.inherited(i, j, &mean),
+                    want,
+                    "case {case}, layer {k}, cell ({i}, {j})"
+                );
+                nonzero += usize::from(want != 0);
+            }
+        }
+    }
+    assert!(nonzero > 10_000, "only {nonzero} cells inherited a label");
+}
