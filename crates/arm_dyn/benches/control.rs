@@ -184,8 +184,16 @@ fn control(cr: &mut Criterion) {
     // 150 / 40 N m.
     let limited = arm.with_torque_limits([150.0, 40.0]).unwrap();
     let robust = FuzzyReactive::new(limited, FuzzyGains::robust()).unwrap();
-    let filter =
-        SafetyFilter::new(limited, SafetyConfig::default(), Some(DEFAULT_Q2_RANGE)).unwrap();
+    // A filter of the suite's arm and joint range, and a fuzzy law behind it among the scene.
+    let filter_of =
+        |config: SafetyConfig| SafetyFilter::new(limited, config, Some(DEFAULT_Q2_RANGE)).unwrap();
+    let behind = |controller: FuzzyReactive, filter: SafetyFilter| Filtered {
+        controller,
+        filter,
+        obstacles: &obstacles,
+        sensing_range: SENSING_RANGE,
+    };
+    let filter = filter_of(SafetyConfig::default());
     bench_named(
         cr,
         "control_tick/fuzzy_robust",
@@ -194,12 +202,7 @@ fn control(cr: &mut Criterion) {
         &obstacles,
         &cycle,
     );
-    let guarded = Filtered {
-        controller: robust,
-        filter,
-        obstacles: &obstacles,
-        sensing_range: SENSING_RANGE,
-    };
+    let guarded = behind(robust, filter);
     bench_named(
         cr,
         "control_tick/fuzzy_robust_filtered",
@@ -219,21 +222,13 @@ fn control(cr: &mut Criterion) {
     );
     // The filter's swept barriers of movers (1 s; the previous robust preset's, off behind
     // the preset since its evasion became the space-time search).
-    let swept = SafetyFilter::new(
-        limited,
-        SafetyConfig {
+    let guarded_swept = behind(
+        robust,
+        filter_of(SafetyConfig {
             sweep_time: Some(1.0),
             ..SafetyConfig::default()
-        },
-        Some(DEFAULT_Q2_RANGE),
-    )
-    .unwrap();
-    let guarded_swept = Filtered {
-        controller: robust,
-        filter: swept,
-        obstacles: &obstacles,
-        sensing_range: SENSING_RANGE,
-    };
+        }),
+    );
     bench_named(
         cr,
         "control_tick/fuzzy_robust_filtered_swept",
@@ -253,21 +248,13 @@ fn control(cr: &mut Criterion) {
     // margin, its 5.6 ms sweep: the swept rows' cost; evasion off, whose evaluations every
     // 0.05 s are benched below), and the same tick with the untuned preset (the paper's
     // gains, the generic filter), side by side.
-    let preset_filter = SafetyFilter::new(
-        limited,
-        SafetyConfig {
+    let preset_guarded = behind(
+        robust,
+        filter_of(SafetyConfig {
             evasion_horizon: Some(0.0),
             ..SafetyConfig::robust()
-        },
-        Some(DEFAULT_Q2_RANGE),
-    )
-    .unwrap();
-    let preset_guarded = Filtered {
-        controller: robust,
-        filter: preset_filter,
-        obstacles: &obstacles,
-        sensing_range: SENSING_RANGE,
-    };
+        }),
+    );
     bench_one_pass(
         cr,
         "control_tick/fuzzy_robust_preset_filter_one_pass",
@@ -279,12 +266,7 @@ fn control(cr: &mut Criterion) {
         preset: arm_dyn::control::fuzzy_preset::FuzzyPreset::Robust,
         ..FuzzyGains::paper_defaults()
     };
-    let untuned_guarded = Filtered {
-        controller: FuzzyReactive::new(limited, untuned).unwrap(),
-        filter,
-        obstacles: &obstacles,
-        sensing_range: SENSING_RANGE,
-    };
+    let untuned_guarded = behind(FuzzyReactive::new(limited, untuned).unwrap(), filter);
     bench_one_pass(
         cr,
         "control_tick/fuzzy_robust_untuned_filtered_one_pass",
@@ -292,12 +274,10 @@ fn control(cr: &mut Criterion) {
         &limited,
         &cycle,
     );
-    let paper_guarded = Filtered {
-        controller: FuzzyReactive::new(limited, FuzzyGains::paper_defaults()).unwrap(),
+    let paper_guarded = behind(
+        FuzzyReactive::new(limited, FuzzyGains::paper_defaults()).unwrap(),
         filter,
-        obstacles: &obstacles,
-        sensing_range: SENSING_RANGE,
-    };
+    );
     bench_named(
         cr,
         "control_tick/fuzzy_paper_filtered",

@@ -314,8 +314,8 @@ impl Default for FuzzyGains {
 /// taking its value from the table's `preset` ([`FuzzyGains::preset_defaults`]). Not a
 /// second schema: [`FuzzyGains`] is what is written and shown; this only holds the keys
 /// until the preset is known. A key added to [`FuzzyGains`] is added here too (the test
-/// `an_absent_fuzzy_key_takes_its_presets_value_and_a_written_table_reads_back_equal` fails otherwise, the written
-/// key being unknown here).
+/// `an_absent_fuzzy_key_takes_its_presets_value_and_a_written_table_reads_back_equal`
+/// fails otherwise, the written key being unknown here).
 #[derive(Default, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 struct FuzzyKeys {
