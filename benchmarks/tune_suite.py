@@ -4,7 +4,8 @@
         [--families rising,crossing,two_movers] [--speed 0.1:0.4] [--near 0.0] [--clearance 0.0]
         [--eval-seeds 1,3] [--space all|gains]
         [--mine-seeds 3-17] [--mine-families two_movers] [--mine-bands 0.1:0.4,0.4:0.6]
-        [--start-from docs/img/tune_suite_mined.json]
+        [--start-from docs/img/tune_suite_mined.json | --start-from untuned]
+        [--hard-from docs/img/tune_suite_mined4.json]
 
 Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
 coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
@@ -29,6 +30,12 @@ wall time is printed apart from the tuning's. ``--start-from FILE`` (the JSON of
 run) starts from that run's best instead of the defaults, mines with it (the scenes where it
 collides), keeps that run's hard scenes in the training set (a further round of the same
 idea), and compares the tuned set with it, not with the defaults, on the held-out scenes.
+``--start-from untuned`` starts (and compares) from the preset's defaults before round 3's
+set became them (the paper's gains: the suite's ``robust_untuned``). ``--hard-from FILE``
+adds an earlier run's hard scenes (its ``hard`` scenario tables) to the training set without
+mining: one round on a fixed training set, with the earlier mining's cost paid once (that
+file's ``mine_wall_s``, and its own ``--start-from`` chain's); its mined seeds are refused as
+held-out seeds.
 Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
 and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
@@ -42,6 +49,7 @@ from typing import Any
 
 import pyfuzzy as pf
 from pyfuzzy.commands.common import parse_speed
+from pyfuzzy.suite.controllers import ROBUST_UNTUNED
 from pyfuzzy.suite.families import generate
 from pyfuzzy.tune import default_objective, summarize, tune
 from scene_sets import out_dir, train_summary, write_tune_outputs
@@ -203,7 +211,10 @@ def main() -> None:
     ap.add_argument("--mine-families", default="two_movers")
     ap.add_argument("--mine-bands", default="0.1:0.4,0.4:0.6", help="movers' speed bands to mine, LO:HI,...")
     ap.add_argument("--mine-count", type=int, default=100)
-    ap.add_argument("--start-from", default="", help="an earlier run's JSON: start from its best, mine with it")
+    ap.add_argument("--start-from", default="", help="an earlier run's JSON: start from its best, mine with it; "
+                    "'untuned': start from the preset's defaults before round 3 (the paper's gains)")
+    ap.add_argument("--hard-from", default="", help="an earlier run's JSON: its hard scenes join the training set "
+                    "(no mining needed)")
     a = ap.parse_args()
     eval_seeds = parse_seeds(a.eval_seeds, "--eval-seeds")
     mine_seeds = parse_seeds(a.mine_seeds, "--mine-seeds")
@@ -219,14 +230,25 @@ def main() -> None:
     train_speed = parse_speed(a.speed)
     train = scenes(families, a.train, 2, train_speed, BASE)
     space = SPACE if a.space == "all" else {k: v for k, v in SPACE.items() if k.startswith("controller.")}
-    earlier = json.loads(open(a.start_from).read()) if a.start_from else None
-    start_controller, start_safety = (split(earlier["best"]) if earlier else (BASE, {}))
+    untuned = a.start_from == "untuned"
+    earlier = json.loads(open(a.start_from).read()) if a.start_from and not untuned else None
+    start_controller, start_safety = (split(earlier["best"]) if earlier
+                                      else (dict(ROBUST_UNTUNED["controller"]), dict(ROBUST_UNTUNED["safety"]))
+                                      if untuned else (BASE, {}))
     mine_families = tuple(f for f in a.mine_families.split(",") if f)
     mine_bands = [parse_speed(b) for b in a.mine_bands.split(",") if b]
     t_mine = time.perf_counter()
     hard = earlier_hard(earlier, mine_seeds, mine_families, mine_bands, a.mine_count) if earlier else []
     if earlier and set(eval_seeds) & set(earlier.get("mine_seeds", mine_seeds)):
         raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: {a.start_from} mined some of them")
+    given = json.loads(open(a.hard_from).read()) if a.hard_from else None
+    if given is not None:
+        if "hard" not in given:
+            raise SystemExit(f"--hard-from {a.hard_from}: the file has no 'hard' scenario tables")
+        if set(eval_seeds) & set(given.get("mine_seeds", [])):
+            raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: {a.hard_from} mined some of them")
+        known = {identity(s) for s in hard}
+        hard += [s for s in earlier_hard(given, [], (), [], 0) if identity(s) not in known]
     mined = 0
     if mine_seeds:
         new, mined = mine(mine_families, mine_bands, mine_seeds, a.mine_count, start_controller, start_safety)
@@ -237,6 +259,9 @@ def main() -> None:
     t0 = time.perf_counter()
     if earlier:
         start = {k: v for k, v in earlier["best"].items() if k in space}
+    elif untuned:
+        start = {f"{table}.{k}": v for table in ("controller", "safety") for k, v in ROBUST_UNTUNED[table].items()
+                 if f"{table}.{k}" in space}
     else:
         # Start from the preset and the filter as they ship (the filter's keys are not in the
         # scene's controller, so the tuner would start them at the box centre): the settings a
@@ -272,7 +297,9 @@ def main() -> None:
         "hard_scenes": [s.source for s in hard],
         # The chain's mined seeds (this run's and its --start-from's), so a later round started
         # from this file refuses held-out seeds any round trained on.
-        "mine_seeds": sorted(set(mine_seeds) | set(earlier.get("mine_seeds", []) if earlier else [])),
+        "mine_seeds": sorted(set(mine_seeds) | set(earlier.get("mine_seeds", []) if earlier else [])
+                             | set(given.get("mine_seeds", []) if given else [])),
+        "hard_from": a.hard_from,
         "hard": [{"name": s.source, "scenario": s.to_dict()} for s in hard],
         "mine_families": list(mine_families), "mine_bands": [list(b) for b in mine_bands],
         "mine_count": a.mine_count, "start_from": a.start_from, "candidates": len(r.rows), "train_scenes": len(train),
