@@ -5,7 +5,7 @@
         [--eval-seeds 1,3] [--space all|gains]
         [--mine-seeds 3-17] [--mine-families two_movers] [--mine-bands 0.1:0.4,0.4:0.6]
         [--start-from docs/img/tune_suite_mined.json | --start-from untuned]
-        [--hard-from docs/img/tune_suite_mined4.json]
+        [--hard-from docs/img/tune_suite_mined4.json] [--bounds '{"controller.kd": [[8, 20], [15, 40]]}']
 
 Tunes the robust fuzzy preset's gains and its safety filter's settings (``SPACE``, 15
 coordinates, the swept barriers' ``sweep_time`` and evasion's ``evasion_horizon`` among
@@ -35,7 +35,9 @@ set became them (the paper's gains: the suite's ``robust_untuned``). ``--hard-fr
 adds an earlier run's hard scenes (its ``hard`` scenario tables) to the training set without
 mining: one round on a fixed training set, with the earlier mining's cost paid once (that
 file's ``mine_wall_s``, and its own ``--start-from`` chain's); its mined seeds are refused as
-held-out seeds.
+held-out seeds. ``--bounds JSON`` replaces the bounds of some of the space's keys (the
+same forms as ``SPACE``'s values; a key not in the space is refused): a narrower box, such
+as the damping gains held at or above the paper's.
 Writes ``tune_suite_convergence.png``, ``tune_suite_pareto.png``, ``tune_suite_pareto.csv``
 and ``tune_suite.json`` to ``--out``; prints the before/after table and the wall times.
 """
@@ -146,6 +148,27 @@ def identity(scene: pf.Scenario) -> tuple[str, str]:
     return scene.source, json.dumps(scene.to_dict(), sort_keys=True)
 
 
+def with_bounds(space: dict[str, Any], text: str) -> dict[str, Any]:
+    """``space`` with the bounds of ``text`` (a JSON object of dotted keys, each already in
+    ``space``) in place of its own; the tuner checks the bounds themselves."""
+    if not text:
+        return space
+    try:
+        given = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise SystemExit(f"--bounds {text!r}: not JSON ({e})") from None
+    if not isinstance(given, dict):
+        raise SystemExit(f"--bounds {text!r}: expected a JSON object of dotted keys")
+    unknown = sorted(set(given) - set(space))
+    if unknown:
+        raise SystemExit(f"--bounds: {', '.join(map(repr, unknown))} not in the space ({', '.join(space)})")
+    bad = [k for k, v in given.items() if not isinstance(v, list) or not v]
+    if bad:
+        raise SystemExit(f"--bounds: {bad[0]!r} = {given[bad[0]]!r}: expected [lo, hi] or [[lo, hi], ...] per joint")
+    return {**space, **{k: [tuple(b) for b in v] if isinstance(v[0], list) else tuple(v)
+                        for k, v in given.items()}}
+
+
 def split(best: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """A candidate's dotted keys as the preset's ``[controller]`` table and a ``[safety]``
     table."""
@@ -215,6 +238,8 @@ def main() -> None:
                     "'untuned': start from the preset's defaults before round 3 (the paper's gains)")
     ap.add_argument("--hard-from", default="", help="an earlier run's JSON: its hard scenes join the training set "
                     "(no mining needed)")
+    ap.add_argument("--bounds", default="", help="JSON object: new bounds for some of the space's keys, "
+                    "e.g. '{\"controller.kd\": [[8, 20], [15, 40]]}'")
     a = ap.parse_args()
     eval_seeds = parse_seeds(a.eval_seeds, "--eval-seeds")
     mine_seeds = parse_seeds(a.mine_seeds, "--mine-seeds")
@@ -230,6 +255,7 @@ def main() -> None:
     train_speed = parse_speed(a.speed)
     train = scenes(families, a.train, 2, train_speed, BASE)
     space = SPACE if a.space == "all" else {k: v for k, v in SPACE.items() if k.startswith("controller.")}
+    space = with_bounds(space, a.bounds)
     untuned = a.start_from == "untuned"
     earlier = json.loads(open(a.start_from).read()) if a.start_from and not untuned else None
     start_controller, start_safety = (split(earlier["best"]) if earlier
@@ -304,7 +330,7 @@ def main() -> None:
         "mine_families": list(mine_families), "mine_bands": [list(b) for b in mine_bands],
         "mine_count": a.mine_count, "start_from": a.start_from, "candidates": len(r.rows), "train_scenes": len(train),
         "train_families": list(families), "train_speed": list(train_speed), "near": a.near,
-        "clearance": a.clearance, "space": a.space, "eval_seeds": eval_seeds,
+        "clearance": a.clearance, "space": a.space, "bounds": a.bounds, "eval_seeds": eval_seeds,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
         "train": train_summary(r, "default"),
         "held_out": table,
