@@ -307,9 +307,11 @@ def _tuned_keys(tables: dict[str, dict[str, Any]]) -> dict[str, Any]:
     ("robust_mined2", "ROBUST_MINED2", "tune_suite_mined2"),
     ("robust_mined3", "ROBUST_MINED3", "tune_suite_mined3"),
     ("robust_mined4", "ROBUST_MINED4", "tune_suite_mined4"),
+    ("robust_one_round", "ROBUST_ONE_ROUND", "tune_suite_one_round"),
 ])
 def test_a_mined_round_is_its_published_best_unrounded_and_runs(name: str, constant: str, published: str) -> None:
-    """Each round of mined tuning (``robust_mined``, then each ``--start-from`` round) carries
+    """Each round of mined tuning (``robust_mined``, then each ``--start-from`` round, and the
+    one round from the paper's gains on their mined scenes, ``robust_one_round``) carries
     exactly the best candidate of its ``docs/img/{published}.json`` (the set measured held
     out, so not rounded): every tuned key and nothing else beyond the preset, and builds."""
     from pyfuzzy.suite import controllers

@@ -25,7 +25,9 @@ training scenes: held out it collides about five times less than the defaults an
 0.7 % less (docs/fitting.md, "Tuned on mined hard scenes"); ``robust_mined2`` is a second
 round from it (``--start-from``), ``robust_mined3`` a third, mined on fresh seeds (the
 preset's defaults since 2026-12-25: ``robust`` runs the same), and ``robust_mined4`` a
-fourth (fewer successes than the third). ``robust_untuned`` is the preset with its defaults
+fourth (fewer successes than the third). ``robust_one_round`` is one round of under ten
+minutes from the paper's gains on the rounds' mined scenes, with the damping held at or above
+the paper's (:data:`ROBUST_ONE_ROUND`). ``robust_untuned`` is the preset with its defaults
 from before that (the paper's gains, the filter's generic barrier gains and margin,
 :data:`ROBUST_UNTUNED`): what every ``robust`` row measured until then.
 
@@ -51,7 +53,7 @@ from .. import _native
 from .._errors import input_error
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "DEFAULT_CONTROLLERS", "HARMONIC_REPLAN_PERIOD",
-           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_MINED3", "ROBUST_MINED4",
+           "ROBUST_MINED", "ROBUST_MINED2", "ROBUST_MINED3", "ROBUST_MINED4", "ROBUST_ONE_ROUND",
            "ROBUST_PREVIOUS_SAFETY", "ROBUST_TUNED", "ROBUST_UNTUNED", "available", "resolve"]
 
 #: Replanning period (s) of the harmonic field on scenes with moving obstacles (the
@@ -111,6 +113,17 @@ ROBUST_MINED3: dict[str, dict[str, Any]] = {
 ROBUST_MINED4: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [37.85049073042447, 70.3994896589742], "Df": [0.49355182047949164, 0.5304500890216988], "d_a": 0.0686701206587556, "kd": [9.056827932522364, 23.041941202341743], "lookahead": 0.4570895657794141},
     "safety": {"k0": 187.57571086080543, "k1": 10.82377695535915, "margin": 0.05408655431012656, "sweep_time": 0.007300281238748946, "evasion_horizon": 2.617235399573026},
+}
+
+#: One round from the paper's gains (``--start-from untuned --hard-from
+#: docs/img/tune_suite_mined4.json --budget 88 --bounds '{"controller.kd": [[8, 20], [15, 40]]}'``):
+#: trained on the 48 mined scenes and 15 per family of seed 2, 89 candidates in 291 s;
+#: ``docs/img/tune_suite_one_round.json``'s ``best``, unrounded. Held out on the fresh seeds
+#: 250-259 it meets the rule written before its runs (docs/fitting.md, "One round with the
+#: paper's damping").
+ROBUST_ONE_ROUND: dict[str, dict[str, Any]] = {
+    "controller": {"kind": "fuzzy", "preset": "robust", "K": [19.42593477835969, 134.68184864343894], "Df": [0.2894793396715041, 0.611937588813603], "d_a": 0.03238630802221066, "kd": [11.183733419252851, 22.908780289576065], "lookahead": 0.5964138170963872},
+    "safety": {"k0": 34.98981154580755, "k1": 7.171554845450154, "margin": 0.02510557392846694, "sweep_time": 0.086672437459829, "evasion_horizon": 2.843512377520765},
 }
 
 #: The robust preset's defaults before round 3's tuned set became them (2026-12-25): the
@@ -180,6 +193,9 @@ CONTROLLERS: dict[str, ControllerSpec] = {
         ControllerSpec("robust_mined4", ROBUST_MINED4["controller"],
                        "robust_mined3 tuned again with the scenes it collides in on fresh seeds (fewer successes)",
                        extra={"safety": ROBUST_MINED4["safety"]}),
+        ControllerSpec("robust_one_round", ROBUST_ONE_ROUND["controller"],
+                       "the robust preset tuned in one round of under ten minutes from the paper's gains, damping at or above theirs",
+                       extra={"safety": ROBUST_ONE_ROUND["safety"]}),
         ControllerSpec("robust_no_safety", {"kind": "fuzzy", "preset": "robust"},
                        "robust preset without the safety filter (and so without its goal fade)",
                        extra={"safety": {"enabled": False}}),
