@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/tune_suite.py [--train 40] [--eval 100] [--budget 120] [--out docs/img]
         [--families rising,crossing,two_movers] [--speed 0.1:0.4] [--near 0.0] [--clearance 0.0]
-        [--eval-seeds 1,3] [--space all|gains]
+        [--eval-seeds 1,3] [--space all|gains] [--seed 0]
         [--mine-seeds 3-17] [--mine-families two_movers] [--mine-bands 0.1:0.4,0.4:0.6]
         [--start-from docs/img/tune_suite_mined.json | --start-from untuned]
         [--hard-from docs/img/tune_suite_mined4.json] [--bounds '{"controller.kd": [[8, 20], [15, 40]]}']
@@ -238,6 +238,7 @@ def main() -> None:
                     "'untuned': start from the preset's defaults before round 3 (the paper's gains)")
     ap.add_argument("--hard-from", default="", help="an earlier run's JSON: its hard scenes join the training set "
                     "(no mining needed)")
+    ap.add_argument("--seed", type=int, default=0, help="the tuner's seed (pf.tune's seed)")
     ap.add_argument("--bounds", default="", help="JSON object: new bounds for some of the space's keys, "
                     "e.g. '{\"controller.kd\": [[8, 20], [15, 40]]}'")
     a = ap.parse_args()
@@ -297,7 +298,7 @@ def main() -> None:
                  if f"safety.{k}" in space}
     objective = (near_miss_objective(a.near) if a.near > 0
                  else clearance_objective(a.clearance) if a.clearance > 0 else None)
-    r = tune(space, train, objective=objective, budget=a.budget, seed=0, base=BASE, start=start, progress=True)
+    r = tune(space, train, objective=objective, budget=a.budget, seed=a.seed, base=BASE, start=start, progress=True)
     wall = time.perf_counter() - t0
     write_tune_outputs(r, out, "tune_suite")
     best = r.best_params
@@ -330,7 +331,7 @@ def main() -> None:
         "mine_families": list(mine_families), "mine_bands": [list(b) for b in mine_bands],
         "mine_count": a.mine_count, "start_from": a.start_from, "candidates": len(r.rows), "train_scenes": len(train),
         "train_families": list(families), "train_speed": list(train_speed), "near": a.near,
-        "clearance": a.clearance, "space": a.space, "bounds": a.bounds, "eval_seeds": eval_seeds,
+        "clearance": a.clearance, "space": a.space, "bounds": a.bounds, "seed": a.seed, "eval_seeds": eval_seeds,
         "best": best, "tuned_controller": tuned_controller, "tuned_safety": tuned_safety,
         "train": train_summary(r, "default"),
         "held_out": table,
