@@ -120,7 +120,8 @@ ROBUST_MINED4: dict[str, dict[str, Any]] = {
 #: trained on the 48 mined scenes and 15 per family of seed 2, 89 candidates in 291 s;
 #: ``docs/img/tune_suite_one_round.json``'s ``best``, unrounded. Held out on the fresh seeds
 #: 250-259 it meets the rule written before its runs (docs/fitting.md, "One round with the
-#: paper's damping").
+#: paper's damping"); the same round with the tuner's seeds 1 and 2 does not, and on the seeds
+#: 260-269 this set collides once at up to 0.4 m/s ("The procedure or one seed?").
 ROBUST_ONE_ROUND: dict[str, dict[str, Any]] = {
     "controller": {"kind": "fuzzy", "preset": "robust", "K": [19.42593477835969, 134.68184864343894], "Df": [0.2894793396715041, 0.611937588813603], "d_a": 0.03238630802221066, "kd": [11.183733419252851, 22.908780289576065], "lookahead": 0.5964138170963872},
     "safety": {"k0": 34.98981154580755, "k1": 7.171554845450154, "margin": 0.02510557392846694, "sweep_time": 0.086672437459829, "evasion_horizon": 2.843512377520765},
