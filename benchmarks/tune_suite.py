@@ -148,6 +148,12 @@ def identity(scene: pf.Scenario) -> tuple[str, str]:
     return scene.source, json.dumps(scene.to_dict(), sort_keys=True)
 
 
+def with_new(hard: list[pf.Scenario], new: list[pf.Scenario]) -> list[pf.Scenario]:
+    """``hard`` followed by the scenes of ``new`` not already in it (by :func:`identity`)."""
+    known = {identity(s) for s in hard}
+    return hard + [s for s in new if identity(s) not in known]
+
+
 def with_bounds(space: dict[str, Any], text: str) -> dict[str, Any]:
     """``space`` with the bounds of ``text`` (a JSON object of dotted keys, each already in
     ``space``) in place of its own; the tuner checks the bounds themselves."""
@@ -259,9 +265,12 @@ def main() -> None:
     space = with_bounds(space, a.bounds)
     untuned = a.start_from == "untuned"
     earlier = json.loads(open(a.start_from).read()) if a.start_from and not untuned else None
-    start_controller, start_safety = (split(earlier["best"]) if earlier
-                                      else (dict(ROBUST_UNTUNED["controller"]), dict(ROBUST_UNTUNED["safety"]))
-                                      if untuned else (BASE, {}))
+    # The start as dotted keys (--start-from's best, or the untuned set's tables), None for
+    # the preset as it ships.
+    start_best = (earlier["best"] if earlier
+                  else {f"{table}.{k}": v for table, keys in ROBUST_UNTUNED.items() for k, v in keys.items()
+                        if not (table == "controller" and k in BASE)} if untuned else None)
+    start_controller, start_safety = split(start_best) if start_best is not None else (BASE, {})
     mine_families = tuple(f for f in a.mine_families.split(",") if f)
     mine_bands = [parse_speed(b) for b in a.mine_bands.split(",") if b]
     t_mine = time.perf_counter()
@@ -274,21 +283,16 @@ def main() -> None:
             raise SystemExit(f"--hard-from {a.hard_from}: the file has no 'hard' scenario tables")
         if set(eval_seeds) & set(given.get("mine_seeds", [])):
             raise SystemExit(f"--eval-seeds {a.eval_seeds!r}: {a.hard_from} mined some of them")
-        known = {identity(s) for s in hard}
-        hard += [s for s in earlier_hard(given, [], (), [], 0) if identity(s) not in known]
+        hard = with_new(hard, earlier_hard(given, [], (), [], 0))
     mined = 0
     if mine_seeds:
         new, mined = mine(mine_families, mine_bands, mine_seeds, a.mine_count, start_controller, start_safety)
-        known = {identity(s) for s in hard}
-        hard += [s for s in new if identity(s) not in known]
+        hard = with_new(hard, new)
     train += hard
     mine_wall = time.perf_counter() - t_mine
     t0 = time.perf_counter()
-    if earlier:
-        start = {k: v for k, v in earlier["best"].items() if k in space}
-    elif untuned:
-        start = {f"{table}.{k}": v for table in ("controller", "safety") for k, v in ROBUST_UNTUNED[table].items()
-                 if f"{table}.{k}" in space}
+    if start_best is not None:
+        start = {k: v for k, v in start_best.items() if k in space}
     else:
         # Start from the preset and the filter as they ship (the filter's keys are not in the
         # scene's controller, so the tuner would start them at the box centre): the settings a
